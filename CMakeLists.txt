@@ -1,0 +1,61 @@
+# RoboDojo — top level: options, dependencies, then the tree in dependency order.
+cmake_minimum_required(VERSION 3.22)
+project(RoboDojo VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(DOJO_WERROR "Treat compiler warnings as errors" OFF)
+option(DOJO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DOJO_BUILD_GUI "Build the Qt studio (widgets/ and the GUI parts of app/)" ON)
+option(DOJO_BUILD_TESTS "Build the test suite" ON)
+
+# Compiler cache when present: rebuilds after a branch switch take seconds.
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+# Warnings for our own code; -march stays generic so binaries run on any x86-64 machine.
+add_library(dojo_warnings INTERFACE)
+target_compile_options(dojo_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-unused-parameter -Wno-missing-field-initializers
+  # GCC 12 reports false -Wrestrict and -Wmaybe-uninitialized warnings inside libstdc++ and Eigen.
+  -Wno-restrict -Wno-maybe-uninitialized)
+if(DOJO_WERROR)
+  target_compile_options(dojo_warnings INTERFACE -Werror)
+endif()
+if(DOJO_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Bullet REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+
+if(DOJO_BUILD_GUI)
+  find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets PrintSupport Svg Test)
+  find_package(QCustomPlotQt6 REQUIRED)
+endif()
+
+add_subdirectory(core)
+add_subdirectory(scenes)
+if(DOJO_BUILD_GUI)
+  add_subdirectory(widgets)
+endif()
+add_subdirectory(app)
+
+if(DOJO_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,2 @@
+// Placeholder entry until the CLI lands.
+int main() { return 0; }

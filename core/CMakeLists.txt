@@ -1,0 +1,30 @@
+# The engine: one static library per folder, linked in dependency order. No Qt anywhere below.
+# Each folder's sources are picked up by glob so adding a file needs no CMake edit.
+
+function(dojo_core_library name folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  add_library(${name} STATIC ${sources})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE dojo_warnings)
+endfunction()
+
+dojo_core_library(dojo_base base)
+target_link_libraries(dojo_base PUBLIC Eigen3::Eigen Threads::Threads)
+
+dojo_core_library(dojo_params params)
+target_link_libraries(dojo_params PUBLIC dojo_base yaml-cpp)
+
+dojo_core_library(dojo_env env)
+target_link_libraries(dojo_env PUBLIC dojo_params)
+
+dojo_core_library(dojo_nn nn)
+target_link_libraries(dojo_nn PUBLIC dojo_base)
+
+# Learners: the shared bases plus one folder per algorithm, in one library.
+file(GLOB rl_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rl/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/rl/*/*.cpp)
+add_library(dojo_rl STATIC ${rl_sources})
+target_include_directories(dojo_rl PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dojo_rl PUBLIC dojo_env dojo_nn PRIVATE dojo_warnings)
+
+dojo_core_library(dojo_train train)
+target_link_libraries(dojo_train PUBLIC dojo_rl dojo_env PkgConfig::ZSTD)

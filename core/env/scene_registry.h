@@ -1,0 +1,38 @@
+#pragma once
+// The scene registry: the only list of scenes; the CLI, dialogs and tests enumerate it.
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/base/registry.h"
+#include "core/env/agent_batch_env.h"
+#include "core/env/env.h"
+
+namespace dojo::core {
+
+/// One registered scene.
+struct SceneEntry {
+  /// Stable snake_case id, as in `--scene cartpole`.
+  std::string id;
+  /// Human name.
+  std::string displayName;
+  /// One or two sentences: what the scene is and what it reproduces.
+  std::string description;
+  /// The scene's parameters (including `max_episode_steps` when it has a time limit).
+  std::function<std::vector<ParamSpec>()> paramSpecs;
+  /// Creates one single-agent env (the time limit is applied by the env pipeline, not here).
+  std::function<std::unique_ptr<Env>(const ParamSet& params)> create;
+  /// Optional: scenes with several behaviours or a shared world create their batch env directly.
+  std::function<std::unique_ptr<AgentBatchEnv>(const ParamSet& params, int numAgents)> createBatch;
+  /// Algorithm id of the preset used when none is given.
+  std::string defaultAlgorithm;
+};
+
+using SceneRegistry = Registry<SceneEntry>;
+
+/// The registry with every scene of this build (filled once, on first use, by registerAllScenes).
+const SceneRegistry& sceneRegistry();
+
+}  // namespace dojo::core

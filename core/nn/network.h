@@ -1,0 +1,87 @@
+#pragma once
+// A sequential network whose parameters live in one flat vector (so optimizers, Polyak averaging,
+// gradient clipping and serialization work on a single Eigen vector).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/nn/layer.h"
+
+namespace dojo::nn {
+
+/// Hidden-layer activations.
+enum class Activation { Identity, Tanh, Relu, Sigmoid };
+/// Optional normalization after each hidden Linear layer (before the activation).
+enum class Normalization { None, LayerNorm, BatchNorm };
+
+/// Describes a multilayer perceptron: input → [Linear → norm → activation] × hidden → Linear → output activation.
+struct MlpSpec {
+  /// Input features.
+  int inputSize = 1;
+  /// Hidden layer widths, e.g. {64, 64}; empty for a single linear layer.
+  std::vector<int> hidden = {64, 64};
+  /// Output features.
+  int outputSize = 1;
+  Activation activation = Activation::Tanh;
+  Normalization normalization = Normalization::None;
+  Activation outputActivation = Activation::Identity;
+  Init init = Init::TorchDefault;
+  /// Orthogonal gain of hidden layers (√2 as SB3) and of the output layer (0.01 for policies, 1 for values).
+  float hiddenGain = 1.41421356f;
+  float outputGain = 1.0f;
+};
+
+/// A stack of layers with flat parameter and gradient vectors.
+class Network {
+ public:
+  Network() = default;
+  /// Builds an MLP and initializes it from `rng`.
+  Network(const MlpSpec& spec, core::Rng& rng);
+  Network(const Network& other);
+  Network& operator=(const Network& other);
+  Network(Network&&) noexcept = default;
+  Network& operator=(Network&&) noexcept = default;
+
+  /// Appends a layer (its input size must match the previous output); rebinds parameters.
+  void add(std::unique_ptr<Layer> layer);
+
+  int inputSize() const;
+  int outputSize() const;
+  /// Forward over a batch (inputSize × batch); the result stays valid until the next forward.
+  const Matrix& forward(const Matrix& input, bool training = false);
+  /// Backward for the last forward; accumulates gradients and returns d loss / d input.
+  const Matrix& backward(const Matrix& gradOutput);
+
+  /// All trainable parameters, flat.
+  Vector& parameters() { return m_parameters; }
+  const Vector& parameters() const { return m_parameters; }
+  /// Their gradients, same layout.
+  Vector& gradients() { return m_gradients; }
+  void zeroGradients() { m_gradients.setZero(); }
+
+  /// Copies parameters and layer state from a network of identical architecture.
+  void copyFrom(const Network& source);
+  /// target ← (1 − tau) · target + tau · source, over parameters (and BatchNorm statistics).
+  void polyakUpdate(const Network& source, float tau);
+
+  /// The layers, in order.
+  const std::vector<std::unique_ptr<Layer>>& layers() const { return m_layers; }
+  /// The spec this network was built from (for export and checkpoints).
+  const MlpSpec& spec() const { return m_spec; }
+
+  /// Writes the architecture, parameters and layer state.
+  void save(core::BinaryWriter& out) const;
+  /// Reads parameters and layer state into a network of the same architecture; a mismatch throws InputError.
+  void load(core::BinaryReader& in);
+
+ private:
+  void rebind();
+
+  MlpSpec m_spec;
+  std::vector<std::unique_ptr<Layer>> m_layers;
+  Vector m_parameters;
+  Vector m_gradients;
+};
+
+}  // namespace dojo::nn

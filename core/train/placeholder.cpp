@@ -1,0 +1,1 @@
+// placeholder: remove when the folder has real sources

@@ -1,0 +1,5 @@
+# Scenes: one folder each, no Qt. registerAllScenes (all_scenes.cpp) calls each folder's register function.
+file(GLOB scene_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
+add_library(dojo_scenes STATIC ${scene_sources})
+target_include_directories(dojo_scenes PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dojo_scenes PUBLIC dojo_env PRIVATE dojo_warnings)

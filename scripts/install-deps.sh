@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs every build, test and run dependency of RoboDojo from Debian 12 packages.
+# Idempotent: packages already present are skipped by apt-get; safe to run again.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config ccache
+  qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev libqt6svg6-dev
+  libqcustomplot-dev
+  libbullet-dev libeigen3-dev libyaml-cpp-dev libcli11-dev libzstd-dev
+  googletest libgtest-dev libgmock-dev
+  libgl-dev libgl1-mesa-dri libxkbcommon-dev xvfb xauth imagemagick
+)
+
+# Only ask apt when something is missing, so a warm machine starts at once.
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
