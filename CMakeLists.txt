@@ -14,6 +14,7 @@ option(DOJO_WERROR "Treat compiler warnings as errors" OFF)
 option(DOJO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DOJO_BUILD_GUI "Build the Qt studio (widgets/ and the GUI parts of app/)" ON)
 option(DOJO_BUILD_TESTS "Build the test suite" ON)
+option(DOJO_NATIVE "Optimize for this machine's CPU (AVX2/FMA for Eigen); the project always builds where it runs" ON)
 
 # Compiler cache when present: rebuilds after a branch switch take seconds.
 find_program(CCACHE_PROGRAM ccache)
@@ -21,7 +22,11 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
 endif()
 
-# Warnings for our own code; -march stays generic so binaries run on any x86-64 machine.
+if(DOJO_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+# Warnings for our own code.
 add_library(dojo_warnings INTERFACE)
 target_compile_options(dojo_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-unused-parameter -Wno-missing-field-initializers
   # GCC 12 reports false -Wrestrict and -Wmaybe-uninitialized warnings inside libstdc++ and Eigen.
