@@ -11,6 +11,10 @@ packages=(
   googletest libgtest-dev libgmock-dev
   libgl-dev libgl1-mesa-dri libxkbcommon-dev xvfb xauth imagemagick
 )
+# Benchmarks compare against PyTorch on the CPU (Debian's build, run with /usr/bin/python3).
+if [ "${1:-}" = "--bench" ]; then
+  packages+=(python3 python3-torch python3-numpy)
+fi
 
 # Only ask apt when something is missing, so a warm machine starts at once.
 missing=()
