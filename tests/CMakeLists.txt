@@ -11,7 +11,9 @@ function(dojo_test_folder name folder labels)
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main dojo_warnings)
   target_compile_definitions(${name} PRIVATE DOJO_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/testdata"
                                              DOJO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+  # Tests whose name contains "Slow" get the slow label, the rest the folder's labels.
+  gtest_discover_tests(${name} TEST_FILTER "-*Slow*" PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} TEST_FILTER "*Slow*" PROPERTIES LABELS "slow" TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 endfunction()
 
 dojo_test_folder(test_core_base core/base unit dojo_base)
@@ -22,6 +24,7 @@ dojo_test_folder(test_core_rl core/rl unit dojo_rl dojo_scenes)
 dojo_test_folder(test_core_train core/train unit dojo_train dojo_scenes)
 dojo_test_folder(test_scenes scenes unit dojo_scenes dojo_rl)
 dojo_test_folder(test_cli cli unit dojo_cli)
+dojo_test_folder(test_alloc alloc unit dojo_rl dojo_scenes)
 
 # The CLI's end-to-end tests call the real binary.
 if(TARGET test_cli)
@@ -38,3 +41,26 @@ foreach(source ${bench_sources})
   add_test(NAME ${stem} COMMAND ${stem})
   set_tests_properties(${stem} PROPERTIES LABELS bench)
 endforeach()
+
+# Widget tests: one QtTest executable per tests/widgets/*_test.cpp, label gui. Plain widget tests
+# run on the offscreen platform; *_gl_test.cpp files need a real OpenGL context and run under Xvfb.
+if(TARGET dojo_widgets)
+  find_program(XVFB_RUN xvfb-run)
+  file(GLOB widget_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/widgets/*_test.cpp)
+  foreach(source ${widget_tests})
+    get_filename_component(stem ${source} NAME_WE)
+    add_executable(${stem} ${source})
+    set_target_properties(${stem} PROPERTIES AUTOMOC ON)
+    target_link_libraries(${stem} PRIVATE dojo_widgets Qt6::Test dojo_warnings)
+    target_compile_definitions(${stem} PRIVATE DOJO_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/testdata"
+                                               DOJO_ARTIFACT_DIR="${CMAKE_BINARY_DIR}/artifacts")
+    if(stem MATCHES "_gl_test$" AND XVFB_RUN)
+      add_test(NAME widgets.${stem}
+               COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:${stem}>)
+    else()
+      add_test(NAME widgets.${stem} COMMAND ${stem})
+      set_tests_properties(widgets.${stem} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+    endif()
+    set_tests_properties(widgets.${stem} PROPERTIES LABELS gui TIMEOUT 120)
+  endforeach()
+endif()

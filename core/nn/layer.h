@@ -31,7 +31,9 @@ class Layer {
 
   /// Stable kind name for serialization and export: "linear", "tanh", "relu", "layer_norm", ...
   virtual std::string kind() const = 0;
+  /// Features per input sample (for images: channels · height · width, channel-major).
   virtual int inputSize() const = 0;
+  /// Features per output sample.
   virtual int outputSize() const = 0;
 
   /// Number of trainable floats this layer owns in the network's flat parameter vector.
@@ -50,7 +52,12 @@ class Layer {
 
   /// Non-trainable state such as BatchNorm running statistics, for checkpoints.
   virtual void saveState(core::BinaryWriter& out) const {}
+  /// Reads what saveState wrote; malformed data throws core::InputError.
   virtual void loadState(core::BinaryReader& in) {}
+  /// Copies non-trainable state from a layer of the same kind and shape (used by Network::copyFrom).
+  virtual void copyStateFrom(const Layer& source) {}
+  /// Blends non-trainable state, state ← (1 − tau) · state + tau · source's (used by Network::polyakUpdate).
+  virtual void blendStateFrom(const Layer& source, float tau) {}
   /// Fresh copy with the same shape and state (parameters bound later by the owning network).
   virtual std::unique_ptr<Layer> cloneShape() const = 0;
 };

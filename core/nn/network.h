@@ -23,12 +23,17 @@ struct MlpSpec {
   std::vector<int> hidden = {64, 64};
   /// Output features.
   int outputSize = 1;
+  /// Activation after every hidden layer (identity layers are left out of the stack).
   Activation activation = Activation::Tanh;
+  /// Normalization between each hidden Linear layer and its activation.
   Normalization normalization = Normalization::None;
+  /// Activation applied to the output (Identity for values and logits).
   Activation outputActivation = Activation::Identity;
+  /// Weight initialization of the Linear layers (normalization layers always start at gain 1, bias 0).
   Init init = Init::TorchDefault;
-  /// Orthogonal gain of hidden layers (√2 as SB3) and of the output layer (0.01 for policies, 1 for values).
+  /// Orthogonal gain of hidden layers (√2 as SB3); ignored by the other schemes.
   float hiddenGain = 1.41421356f;
+  /// Orthogonal gain of the output layer (0.01 for policies, 1 for values); ignored by the other schemes.
   float outputGain = 1.0f;
 };
 
@@ -43,12 +48,16 @@ class Network {
   Network(Network&&) noexcept = default;
   Network& operator=(Network&&) noexcept = default;
 
-  /// Appends a layer (its input size must match the previous output); rebinds parameters.
+  /// Appends a layer (its input size must match the previous output); rebinds parameters. Existing
+  /// parameters keep their values; the new layer's start at zero until `layers().back()->initialize(...)`.
   void add(std::unique_ptr<Layer> layer);
 
+  /// Features per input sample (0 without layers).
   int inputSize() const;
+  /// Features per output sample (0 without layers).
   int outputSize() const;
-  /// Forward over a batch (inputSize × batch); the result stays valid until the next forward.
+  /// Forward over a batch (inputSize × batch); the result stays valid until the next forward. The input is
+  /// copied, so it may be a temporary. A wrong row count throws std::invalid_argument.
   const Matrix& forward(const Matrix& input, bool training = false);
   /// Backward for the last forward; accumulates gradients and returns d loss / d input.
   const Matrix& backward(const Matrix& gradOutput);
@@ -60,9 +69,9 @@ class Network {
   Vector& gradients() { return m_gradients; }
   void zeroGradients() { m_gradients.setZero(); }
 
-  /// Copies parameters and layer state from a network of identical architecture.
+  /// Copies parameters and layer state from a network of identical architecture (else std::invalid_argument).
   void copyFrom(const Network& source);
-  /// target ← (1 − tau) · target + tau · source, over parameters (and BatchNorm statistics).
+  /// target ← (1 − tau) · target + tau · source, over parameters (and BatchNorm statistics); tau in [0, 1].
   void polyakUpdate(const Network& source, float tau);
 
   /// The layers, in order.
@@ -70,18 +79,22 @@ class Network {
   /// The spec this network was built from (for export and checkpoints).
   const MlpSpec& spec() const { return m_spec; }
 
-  /// Writes the architecture, parameters and layer state.
+  /// Writes the architecture (format version, then kind and sizes of every layer), the parameters and
+  /// each layer's state.
   void save(core::BinaryWriter& out) const;
-  /// Reads parameters and layer state into a network of the same architecture; a mismatch throws InputError.
+  /// Reads parameters and layer state into a network of the same architecture; a mismatch or corrupt data
+  /// throws InputError naming the layer, and leaves the network unchanged.
   void load(core::BinaryReader& in);
 
  private:
   void rebind();
+  void requireSameShape(const Network& other, const char* operation) const;
 
   MlpSpec m_spec;
   std::vector<std::unique_ptr<Layer>> m_layers;
   Vector m_parameters;
   Vector m_gradients;
+  Matrix m_input;  // copy of the last forward input, so callers may pass temporaries
 };
 
 }  // namespace dojo::nn

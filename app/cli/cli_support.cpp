@@ -1,0 +1,54 @@
+#include "app/cli/cli_support.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "core/base/input_error.h"
+
+namespace dojo::app {
+
+std::filesystem::path resourceDir() {
+  if (const char* dir = std::getenv("ROBODOJO_RESOURCE_DIR"); dir && *dir) return dir;
+  return DOJO_RESOURCE_DIR;
+}
+
+std::filesystem::path presetDir() { return resourceDir() / "configs"; }
+
+long long parseIntegerFlag(const std::string& text, const std::string& flag, long long min, long long max) {
+  // Whole-text decimal integers only, then the range.
+  std::size_t used = 0;
+  long long value = 0;
+  try {
+    value = std::stoll(text, &used, 10);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (text.empty() || used != text.size()) throw core::InputError({"", 0, 0, flag}, "expected an integer, got '" + text + "'");
+  if (value < min || value > max)
+    throw core::InputError({"", 0, 0, flag}, text + " is out of range [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+  return value;
+}
+
+bool stdoutIsTerminal() { return ::isatty(STDOUT_FILENO) == 1; }
+
+std::string formatDuration(double seconds) {
+  if (seconds < 0) return "?";
+  const long long total = static_cast<long long>(seconds + 0.5);
+  char buffer[48];
+  if (total >= 3600)
+    std::snprintf(buffer, sizeof buffer, "%lld:%02lld:%02lld", total / 3600, (total / 60) % 60, total % 60);
+  else
+    std::snprintf(buffer, sizeof buffer, "%lld:%02lld", total / 60, total % 60);
+  return buffer;
+}
+
+std::string oneLine(std::string text) {
+  for (char& c : text)
+    if (c == '\n' || c == '\r') c = ' ';
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
+}
+
+}  // namespace dojo::app

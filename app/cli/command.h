@@ -1,0 +1,36 @@
+#pragma once
+// The robodojo subcommands: each declares its options on a CLI11 subcommand and runs when chosen.
+
+#include <memory>
+
+#include <CLI/CLI.hpp>
+
+namespace dojo::app {
+
+/// Exit code for success.
+inline constexpr int kExitOk = 0;
+/// Exit code for an internal failure (a bug, a full disk): never for bad input.
+inline constexpr int kExitInternal = 1;
+/// Exit code for bad input: a config, checkpoint, actions file or flag that cannot be used.
+inline constexpr int kExitBadInput = 2;
+
+/// One subcommand of the robodojo executable.
+class Command {
+ public:
+  virtual ~Command() = default;
+  /// Adds the subcommand with its options and flags to `parent` and returns it.
+  virtual CLI::App* declare(CLI::App& parent) = 0;
+  /// Runs the parsed subcommand and returns the exit code; bad input throws core::InputError.
+  virtual int run() = 0;
+};
+
+/// `robodojo train`: trains a scene with an algorithm into a run folder, or resumes one.
+std::unique_ptr<Command> makeTrainCommand();
+/// `robodojo eval`: evaluates a checkpoint's deterministic policy.
+std::unique_ptr<Command> makeEvalCommand();
+/// `robodojo rollout`: plays one episode from an actions file or a policy and prints every step as JSON.
+std::unique_ptr<Command> makeRolloutCommand();
+/// `robodojo list`: lists scenes, algorithms and parameters.
+std::unique_ptr<Command> makeListCommand();
+
+}  // namespace dojo::app

@@ -1,0 +1,152 @@
+// robodojo train [CONFIG.yaml] [--scene S] [--algo A] [--set key=value]... [--steps N] [--seed N]
+//                [--out DIR] [--resume DIR]
+#include <pthread.h>
+#include <signal.h>
+
+#include <atomic>
+#include <ctime>
+#include <iostream>
+
+#include "app/cli/cli_support.h"
+#include "app/cli/command.h"
+#include "app/cli/progress_printer.h"
+#include "core/train/session.h"
+
+namespace dojo::app {
+namespace {
+
+// The signal that asked training to stop (0: none); set by the handler, read by the main thread.
+std::atomic<int> g_stopSignal{0};
+
+void onStopSignal(int signal) { g_stopSignal.store(signal); }
+
+// SIGINT and SIGTERM: the first one asks for a clean stop, a second one kills as usual.
+void installStopHandlers() {
+  struct sigaction action {};
+  action.sa_handler = onStopSignal;
+  action.sa_flags = SA_RESETHAND | SA_RESTART;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+// Blocks (or unblocks) the stop signals in the calling thread; threads started meanwhile inherit it.
+void blockStopSignals(bool block) {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  pthread_sigmask(block ? SIG_BLOCK : SIG_UNBLOCK, &set, nullptr);
+}
+
+// runs/<scene>_<algo>_<yyyymmdd-hhmmss>, with a -2, -3, ... suffix if that exists already.
+std::filesystem::path defaultRunFolder(const core::RunConfig& config) {
+  const std::time_t now = std::time(nullptr);
+  std::tm local{};
+  localtime_r(&now, &local);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
+  const std::filesystem::path base = std::filesystem::path("runs") / (config.sceneId + "_" + config.algorithmId + "_" + stamp);
+  std::filesystem::path candidate = base;
+  for (int n = 2; std::filesystem::exists(candidate); ++n) candidate = base.string() + "-" + std::to_string(n);
+  return candidate;
+}
+
+class TrainCommand final : public Command {
+ public:
+  CLI::App* declare(CLI::App& parent) override {
+    CLI::App* sub = parent.add_subcommand("train", "Train a scene with an algorithm, writing a run folder.");
+    sub->add_option("config", m_configFile, "Run config YAML (sections scene, algorithm, reward, trainer).");
+    sub->add_option("--scene", m_scene, "Scene id (see robodojo list scenes); overrides the file's scene.id.");
+    sub->add_option("--algo", m_algorithm, "Algorithm id (see robodojo list algos); default: the scene's preset.");
+    sub->add_option("--set", m_sets, "Override one parameter: key=value, key qualified (algorithm.learning_rate) or bare when unambiguous.")
+        ->expected(1)->allow_extra_args(false)->take_all();
+    sub->add_option("--steps", m_steps, "Total env steps (trainer.steps).");
+    sub->add_option("--seed", m_seed, "Master seed (trainer.seed).");
+    sub->add_option("--out", m_out, "Run folder to create (default runs/<scene>_<algo>_<date-time>); must be new or empty.");
+    sub->add_option("--resume", m_resume, "Continue the run in this folder from its newest valid checkpoint.");
+    return sub;
+  }
+
+  int run() override {
+    std::unique_ptr<core::Session> session = m_resume.empty() ? startNewRun() : resumeRun();
+    const std::string runDir = session->runDirectory().root().string();
+    std::cout << (m_resume.empty() ? "training " : "resuming ") << session->initialConfig().sceneId << " with "
+              << session->initialConfig().algorithmId << " in " << runDir << std::endl;
+
+    // The worker must not take the stop signals: block them while it starts, then take them here.
+    const bool terminal = stdoutIsTerminal();
+    ProgressPrinter printer(std::cout, terminal);
+    session->addCallback(&printer);
+    g_stopSignal.store(0);
+    installStopHandlers();
+    blockStopSignals(true);
+    session->start();
+    blockStopSignals(false);
+
+    // Wait, redrawing the bar on a terminal and passing a stop signal on as a clean stop.
+    bool stopSent = false;
+    while (!session->waitFor(std::chrono::milliseconds(terminal ? 200 : 100))) {
+      if (g_stopSignal.load() != 0 && !stopSent) {
+        session->stop();
+        stopSent = true;
+      }
+      printer.draw(session->state());
+    }
+    const core::SessionState state = session->state();
+    printer.printFinal(state, runDir);
+    if (state.status == core::RunStatus::Failed) {
+      std::cerr << "robodojo train: training failed: " << oneLine(state.error) << std::endl;
+      return kExitInternal;
+    }
+    if (const int signal = g_stopSignal.load(); signal != 0) return 128 + signal;
+    return kExitOk;
+  }
+
+ private:
+  // Overrides from --set, --steps and --seed, in that order (so the dedicated flags win).
+  std::vector<core::ConfigOverride> overrides(bool withSets) const {
+    std::vector<core::ConfigOverride> out;
+    if (withSets)
+      for (const auto& text : m_sets) out.push_back(core::parseOverride(text, "--set"));
+    if (!m_steps.empty()) out.push_back({"trainer.steps", m_steps, "--steps"});
+    if (!m_seed.empty()) out.push_back({"trainer.seed", m_seed, "--seed"});
+    return out;
+  }
+
+  std::unique_ptr<core::Session> startNewRun() const {
+    core::RunConfigSources sources;
+    sources.file = m_configFile;
+    sources.sceneId = m_scene;
+    sources.algorithmId = m_algorithm;
+    sources.overrides = overrides(true);
+    sources.presetDir = presetDir();
+    core::RunConfig config = core::resolveRunConfig(sources);
+    const std::filesystem::path out = m_out.empty() ? defaultRunFolder(config) : std::filesystem::path(m_out);
+    return std::make_unique<core::Session>(std::move(config), out);
+  }
+
+  std::unique_ptr<core::Session> resumeRun() const {
+    // A resumed run keeps its stored config; only the length of the run may change.
+    const char* conflicting = !m_configFile.empty() ? "CONFIG"
+                              : !m_scene.empty()    ? "--scene"
+                              : !m_algorithm.empty() ? "--algo"
+                              : !m_sets.empty()     ? "--set"
+                              : !m_seed.empty()     ? "--seed"
+                              : !m_out.empty()      ? "--out"
+                                                    : nullptr;
+    if (conflicting)
+      throw core::InputError({"", 0, 0, "--resume"}, std::string("continues a run with the config stored in its checkpoint; ") +
+                                                         conflicting + " cannot be combined with it (only --steps can)");
+    return core::Session::resumeRun(m_resume, overrides(false));
+  }
+
+  std::string m_configFile, m_scene, m_algorithm, m_steps, m_seed, m_out, m_resume;
+  std::vector<std::string> m_sets;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> makeTrainCommand() { return std::make_unique<TrainCommand>(); }
+
+}  // namespace dojo::app

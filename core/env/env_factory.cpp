@@ -1,0 +1,43 @@
+#include "core/env/env_factory.h"
+
+#include "core/env/time_limit_env.h"
+#include "core/env/vec_env.h"
+
+namespace dojo::core {
+
+std::unique_ptr<Env> makeEnv(const SceneEntry& entry, const ParamSet& sceneParams) {
+  if (!entry.create) throw InputError({.key = "scene.id"}, "scene '" + entry.id + "' only runs as a batch env");
+  auto env = entry.create(sceneParams);
+  // The time limit lives in the pipeline, so scenes stay time-unaware.
+  if (sceneParams.has("max_episode_steps")) {
+    const auto limit = static_cast<long long>(sceneParams.number("max_episode_steps"));
+    if (limit > 0) env = std::make_unique<TimeLimitEnv>(std::move(env), limit);
+  }
+  return env;
+}
+
+std::unique_ptr<AgentBatchEnv> makeAgentBatchEnv(const SceneEntry& entry, const ParamSet& sceneParams,
+                                                 const Eigen::VectorXd& rewardWeights, int numEnvs,
+                                                 const NormalizeOptions& normalize) {
+  if (numEnvs < 1) throw InputError({.key = "trainer.n_envs"}, "must be at least 1, got " + std::to_string(numEnvs));
+
+  // Copies of a single-agent scene, or the scene's own batch env.
+  std::unique_ptr<AgentBatchEnv> env;
+  if (entry.createBatch) {
+    env = entry.createBatch(sceneParams, numEnvs);
+  } else {
+    std::vector<std::unique_ptr<Env>> copies;
+    copies.reserve(static_cast<std::size_t>(numEnvs));
+    for (int i = 0; i < numEnvs; ++i) copies.push_back(makeEnv(entry, sceneParams));
+    env = std::make_unique<VecEnv>(std::move(copies));
+  }
+
+  // The run's reward weights, on every behaviour.
+  if (rewardWeights.size() > 0)
+    for (int b = 0; b < env->numBehaviours(); ++b) env->setRewardWeights(b, rewardWeights);
+
+  if (normalize.observation || normalize.reward) env = std::make_unique<VecNormalize>(std::move(env), normalize);
+  return env;
+}
+
+}  // namespace dojo::core

@@ -1,0 +1,72 @@
+// Element-wise activations. Each keeps its output (tanh, sigmoid, ReLU need only y for the derivative)
+// and writes the input gradient into a member buffer that is resized only when the batch size changes.
+#include "core/nn/activation_layers.h"
+
+#include <stdexcept>
+
+namespace dojo::nn {
+
+ActivationLayer::ActivationLayer(int features) : m_features(features) {
+  if (features <= 0) throw std::invalid_argument("activation layer: feature count must be positive");
+}
+
+const Matrix& TanhLayer::forward(const Matrix& input, bool) {
+  m_output.resize(input.rows(), input.cols());
+  m_output.array() = input.array().tanh();
+  return m_output;
+}
+
+const Matrix& TanhLayer::backward(const Matrix& gradOutput) {
+  // d tanh(x) / dx = 1 − tanh(x)².
+  m_gradInput.resize(gradOutput.rows(), gradOutput.cols());
+  m_gradInput.array() = gradOutput.array() * (1.0f - m_output.array().square());
+  return m_gradInput;
+}
+
+std::unique_ptr<Layer> TanhLayer::cloneShape() const { return std::make_unique<TanhLayer>(m_features); }
+
+const Matrix& ReluLayer::forward(const Matrix& input, bool) {
+  m_output.resize(input.rows(), input.cols());
+  m_output.array() = input.array().max(0.0f);
+  return m_output;
+}
+
+const Matrix& ReluLayer::backward(const Matrix& gradOutput) {
+  // The gradient passes where the output is positive.
+  m_gradInput.resize(gradOutput.rows(), gradOutput.cols());
+  m_gradInput.array() = (m_output.array() > 0.0f).select(gradOutput.array(), 0.0f);
+  return m_gradInput;
+}
+
+std::unique_ptr<Layer> ReluLayer::cloneShape() const { return std::make_unique<ReluLayer>(m_features); }
+
+const Matrix& SigmoidLayer::forward(const Matrix& input, bool) {
+  m_output.resize(input.rows(), input.cols());
+  m_output.array() = input.array().logistic();
+  return m_output;
+}
+
+const Matrix& SigmoidLayer::backward(const Matrix& gradOutput) {
+  // d σ(x) / dx = σ(x)·(1 − σ(x)).
+  m_gradInput.resize(gradOutput.rows(), gradOutput.cols());
+  m_gradInput.array() = gradOutput.array() * m_output.array() * (1.0f - m_output.array());
+  return m_gradInput;
+}
+
+std::unique_ptr<Layer> SigmoidLayer::cloneShape() const { return std::make_unique<SigmoidLayer>(m_features); }
+
+const Matrix& IdentityLayer::forward(const Matrix& input, bool) {
+  m_output.resize(input.rows(), input.cols());
+  m_output = input;
+  return m_output;
+}
+
+const Matrix& IdentityLayer::backward(const Matrix& gradOutput) {
+  m_gradInput.resize(gradOutput.rows(), gradOutput.cols());
+  m_gradInput = gradOutput;
+  return m_gradInput;
+}
+
+std::unique_ptr<Layer> IdentityLayer::cloneShape() const { return std::make_unique<IdentityLayer>(m_features); }
+
+}  // namespace dojo::nn

@@ -1,0 +1,83 @@
+#pragma once
+// 2-D convolution over images stored one per column, channel-major (as a flattened NCHW sample).
+
+#include "core/nn/layer.h"
+
+namespace dojo::nn {
+
+/// Geometry of a convolution; every field is a count of pixels or channels.
+struct Conv2dShape {
+  /// Input channels (≥ 1).
+  int inChannels = 1;
+  /// Input image height and width in pixels (≥ 1).
+  int inHeight = 1;
+  int inWidth = 1;
+  /// Output channels, i.e. filters (≥ 1).
+  int outChannels = 1;
+  /// Square kernel side in pixels (≥ 1).
+  int kernel = 3;
+  /// Step between kernel positions in pixels (≥ 1).
+  int stride = 1;
+  /// Zero padding added on every border in pixels (≥ 0).
+  int padding = 0;
+
+  /// Output height and width: (in + 2·padding − kernel) / stride + 1.
+  int outHeight() const { return (inHeight + 2 * padding - kernel) / stride + 1; }
+  int outWidth() const { return (inWidth + 2 * padding - kernel) / stride + 1; }
+  /// Values per input sample, channels · height · width.
+  int inputSize() const { return inChannels * inHeight * inWidth; }
+  /// Values per output sample.
+  int outputSize() const { return outChannels * outHeight() * outWidth(); }
+  /// Inputs seen by one output value, channels · kernel².
+  int patchSize() const { return inChannels * kernel * kernel; }
+};
+
+/// Convolution (cross-correlation, as torch.nn.Conv2d) computed by im2col and one GEMM per sample. A sample
+/// is a column holding channel c, row y, column x at c·H·W + y·W + x, for input and output alike. Parameters
+/// are the filter matrix W (outChannels × inChannels·kernel², column-major, patch index (c·k + ky)·k + kx)
+/// followed by one bias per output channel.
+class Conv2dLayer final : public Layer {
+ public:
+  /// Creates an unbound layer; an invalid shape (non-positive sizes, kernel larger than the padded image)
+  /// throws std::invalid_argument.
+  explicit Conv2dLayer(const Conv2dShape& shape);
+
+  std::string kind() const override { return "conv2d"; }
+  int inputSize() const override { return m_shape.inputSize(); }
+  int outputSize() const override { return m_shape.outputSize(); }
+  int parameterCount() const override;
+  void bindParameters(float* values, float* gradients) override;
+  /// Initializes W with fan_in = inChannels·kernel² and fan_out = outChannels·kernel², as PyTorch.
+  void initialize(core::Rng& rng, Init scheme, float gain) override;
+
+  const Matrix& forward(const Matrix& input, bool training) override;
+  /// Adds dW += Σ_samples dYᵀ·patches and db += Σ dY, and returns the input gradient (col2im of dY·W).
+  const Matrix& backward(const Matrix& gradOutput) override;
+
+  /// The geometry is the layer's state: a checkpoint with another geometry of equal sizes is rejected.
+  void saveState(core::BinaryWriter& out) const override;
+  void loadState(core::BinaryReader& in) override;
+  std::unique_ptr<Layer> cloneShape() const override;
+
+  /// The layer's geometry.
+  const Conv2dShape& shape() const { return m_shape; }
+  /// The filters (outChannels × inChannels·kernel²) and biases, viewing the bound parameter vector.
+  const Eigen::Map<Matrix>& weight() const { return m_weight; }
+  const Eigen::Map<Vector>& bias() const { return m_bias; }
+
+ private:
+  void gatherPatches(const float* image, float* patches) const;
+  void scatterPatches(const float* patches, float* image) const;
+
+  Conv2dShape m_shape;
+  Eigen::Map<Matrix> m_weight{nullptr, 0, 0};
+  Eigen::Map<Vector> m_bias{nullptr, 0};
+  Eigen::Map<Matrix> m_weightGradient{nullptr, 0, 0};
+  Eigen::Map<Vector> m_biasGradient{nullptr, 0};
+  Matrix m_patches;       // positions × (patchSize · batch): one im2col block per sample
+  Matrix m_patchGradient;  // positions × patchSize, reused per sample
+  Matrix m_output;
+  Matrix m_gradInput;
+};
+
+}  // namespace dojo::nn

@@ -1,0 +1,25 @@
+#include "core/rl/common/schedules.h"
+
+#include <algorithm>
+
+namespace dojo::rl {
+
+const std::vector<std::pair<std::string, ScheduleKind>>& scheduleKindNames() {
+  static const std::vector<std::pair<std::string, ScheduleKind>> names = {{"constant", ScheduleKind::Constant},
+                                                                          {"linear", ScheduleKind::Linear}};
+  return names;
+}
+
+double scheduleValue(ScheduleKind kind, double initial, double progressRemaining) {
+  const double remaining = std::clamp(progressRemaining, 0.0, 1.0);
+  return kind == ScheduleKind::Linear ? initial * remaining : initial;
+}
+
+double linearInterpolation(double start, double end, double endFraction, double progressRemaining) {
+  // Fraction of training done, rescaled so the ramp ends at endFraction.
+  const double done = 1.0 - std::clamp(progressRemaining, 0.0, 1.0);
+  if (endFraction <= 0.0 || done >= endFraction) return end;
+  return start + done / endFraction * (end - start);
+}
+
+}  // namespace dojo::rl

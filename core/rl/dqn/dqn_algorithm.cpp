@@ -1,0 +1,234 @@
+// Deep Q-Network: Mnih et al., "Human-level control through deep reinforcement learning", Nature
+// 2015; Double DQN: van Hasselt, Guez & Silver, "Deep Reinforcement Learning with Double
+// Q-learning", AAAI 2016; prioritized replay: Schaul et al., ICLR 2016. Follows Stable-Baselines3's DQN.
+//  1. ε-greedy acting; ε falls linearly from exploration_initial_eps to exploration_final_eps over
+//     the first exploration_fraction of the run and is re-evaluated after every vector step. Each
+//     agent flips its own coin (SB3 flips one coin for the whole vector env).
+//  2. Target y = r + γ(1 − terminated)·Q̄(s′, a*), a* from the target network (DQN) or the online
+//     network (Double DQN); both next-state passes run in inference mode (BatchNorm running stats).
+//  3. Huber (smooth-L1, δ = 1) loss on Q(s, a) − y, mean over the batch; with prioritized replay
+//     each sample's loss is scaled by its importance weight and |y − Q(s, a)| becomes its priority,
+//     and β is annealed linearly from prioritized_replay_beta0 to 1 over the run.
+//  4. The gradient is clipped to max_grad_norm (global L2 norm) before the optimizer step.
+//  5. The target network is updated every target_update_interval env steps (summed over agents),
+//     by copying when tau = 1 and by Polyak averaging otherwise, as SB3's _on_step does.
+//  6. Acting uses a copy of the Q-network refreshed after each update phase, so acting and
+//     training keep their own batch-sized buffers.
+#include "core/rl/dqn/dqn_algorithm.h"
+
+#include <cmath>
+
+#include "core/nn/loss.h"
+#include "core/rl/common/schedules.h"
+#include "core/rl/dqn/dqn_targets.h"
+
+namespace dojo::rl {
+namespace {
+
+nn::MlpSpec qNetworkSpec(const DqnConfig& config, int inputs, int actions) {
+  nn::MlpSpec spec;
+  spec.inputSize = inputs;
+  spec.hidden = config.netArch;
+  spec.outputSize = actions;
+  spec.activation = config.activationFn;
+  spec.normalization = config.normalization;
+  spec.init = nn::Init::TorchDefault;
+  return spec;
+}
+
+nn::OptimizerOptions optimizerOptions(const DqnConfig& config) {
+  nn::OptimizerOptions options;
+  options.kind = config.optimizer;
+  options.learningRate = config.learningRate;
+  options.weightDecay = config.weightDecay;
+  return options;
+}
+
+std::unique_ptr<ReplayBuffer> makeBuffer(const DqnConfig& config, const BehaviourInfo& behaviour) {
+  const int observationSize = behaviour.observationSpace.flatSize();
+  if (!config.prioritizedReplay) return std::make_unique<ReplayBuffer>(config.bufferSize, observationSize, 1);
+  PrioritizedReplayOptions options;
+  options.alpha = config.prioritizedReplayAlpha;
+  options.beta0 = config.prioritizedReplayBeta0;
+  options.epsilon = config.prioritizedReplayEps;
+  return std::make_unique<PrioritizedReplayBuffer>(config.bufferSize, observationSize, 1, options);
+}
+
+}  // namespace
+
+DqnAlgorithm::DqnAlgorithm(const DqnConfig& config, const BehaviourInfo& behaviour, std::uint64_t seed)
+    : OffPolicyAlgorithm(behaviour, config.loopSettings(), seed, makeBuffer(config, behaviour)), m_config(config),
+      m_params(core::paramSetOf(config)), m_actionCount(behaviour.actionSpace.nvec.at(0)),
+      m_q(qNetworkSpec(config, observationSize(), m_actionCount), rng()),
+      m_optimizer(optimizerOptions(config), static_cast<int>(m_q.parameters().size())),
+      m_explorationRate(config.explorationInitialEps) {
+  m_prioritized = dynamic_cast<PrioritizedReplayBuffer*>(&buffer());
+  m_actingQ = m_q;
+  m_qTarget = m_q;
+}
+
+void DqnAlgorithm::explore(const Eigen::MatrixXf& observations, Eigen::MatrixXf& bufferActions) {
+  // Greedy values for every agent, then one coin per agent: a uniform action with probability ε.
+  const Eigen::MatrixXf& q = m_actingQ.forward(observations);
+  for (Eigen::Index i = 0; i < observations.cols(); ++i) {
+    if (rng().uniform() < m_explorationRate) {
+      bufferActions(0, i) = static_cast<float>(rng().integer(static_cast<std::uint64_t>(m_actionCount)));
+    } else {
+      Eigen::Index best = 0;
+      q.col(i).maxCoeff(&best);
+      bufferActions(0, i) = static_cast<float>(best);
+    }
+  }
+}
+
+void DqnAlgorithm::predict(const Eigen::MatrixXf& observations, Eigen::MatrixXf& actions) {
+  const Eigen::MatrixXf& q = m_actingQ.forward(observations);
+  actions.resize(1, observations.cols());
+  for (Eigen::Index i = 0; i < observations.cols(); ++i) {
+    Eigen::Index best = 0;
+    q.col(i).maxCoeff(&best);
+    actions(0, i) = static_cast<float>(best);
+  }
+}
+
+void DqnAlgorithm::onStep(const TrainingProgress& progress) {
+  // ε follows the run's progress; the target network follows the env-step count.
+  m_explorationRate = linearInterpolation(m_config.explorationInitialEps, m_config.explorationFinalEps,
+                                              m_config.explorationFraction, progress.remaining());
+  m_stepsSinceTargetUpdate += behaviour().numAgents;
+  if (m_stepsSinceTargetUpdate >= m_config.targetUpdateInterval) {
+    m_stepsSinceTargetUpdate = 0;
+    syncTarget();
+  }
+}
+
+void DqnAlgorithm::syncTarget() {
+  if (m_config.tau >= 1.0) m_qTarget.copyFrom(m_q);
+  else m_qTarget.polyakUpdate(m_q, static_cast<float>(m_config.tau));
+}
+
+UpdateStats DqnAlgorithm::train(int gradientSteps, const TrainingProgress& progress) {
+  const int batch = loopSettings().batchSize;
+  m_optimizer.setLearningRate(m_config.learningRate);
+  if (m_prioritized)
+    m_prioritized->setBeta(linearInterpolation(m_config.prioritizedReplayBeta0, 1.0, 1.0, progress.remaining()));
+  m_chosenQ.resize(1, batch);
+  m_tdErrors.resize(batch);
+
+  double lossSum = 0.0, qSum = 0.0;
+  for (int step = 0; step < gradientSteps; ++step) {
+    buffer().sample(batch, rng(), m_batch);
+
+    // Targets from the next states, in inference mode.
+    const Eigen::MatrixXf* nextOnline = nullptr;
+    if (m_config.doubleQ) {
+      m_nextQOnline = m_q.forward(m_batch.nextObservations, false);
+      nextOnline = &m_nextQOnline;
+    }
+    dqnTargets(m_batch.rewards, m_batch.terminated, m_qTarget.forward(m_batch.nextObservations, false), nextOnline,
+               static_cast<float>(m_config.gamma), m_targets);
+
+    // Q(s, a) of the replayed actions, in training mode.
+    const Eigen::MatrixXf& q = m_q.forward(m_batch.observations, true);
+    for (int i = 0; i < batch; ++i) m_chosenQ(0, i) = q(static_cast<Eigen::Index>(m_batch.actions(0, i)), i);
+
+    // Huber loss (importance-weighted under prioritized replay), scattered back to the taken actions.
+    const float loss = m_prioritized
+                           ? nn::weightedHuberLoss(m_chosenQ, m_targets, m_batch.weights, m_gradChosen)
+                           : nn::huberLoss(m_chosenQ, m_targets, m_gradChosen);
+    m_gradQ.setZero(m_actionCount, batch);
+    for (int i = 0; i < batch; ++i) m_gradQ(static_cast<Eigen::Index>(m_batch.actions(0, i)), i) = m_gradChosen(0, i);
+
+    // Backward, clip, step.
+    m_q.zeroGradients();
+    m_q.backward(m_gradQ);
+    if (m_config.maxGradNorm > 0.0) nn::clipGradientNorm(m_q.gradients(), static_cast<float>(m_config.maxGradNorm));
+    m_optimizer.step(m_q.parameters(), m_q.gradients());
+
+    // New priorities from the TD errors of this batch.
+    if (m_prioritized) {
+      m_tdErrors = (m_targets - m_chosenQ).transpose();
+      m_prioritized->updatePriorities(m_batch.indices, m_tdErrors);
+    }
+    lossSum += loss;
+    qSum += m_chosenQ.mean();
+  }
+  addUpdates(gradientSteps);
+  if (gradientSteps > 0) m_actingQ.copyFrom(m_q);
+
+  const double n = std::max(1, gradientSteps);
+  return {{"train/loss", lossSum / n},
+          {"train/q_mean", qSum / n},
+          {"train/exploration_rate", m_explorationRate},
+          {"train/learning_rate", m_config.learningRate},
+          {"train/n_updates", static_cast<double>(numUpdates())}};
+}
+
+std::vector<std::string> DqnAlgorithm::updateStatKeys() const {
+  return {"train/loss", "train/q_mean", "train/exploration_rate", "train/learning_rate", "train/n_updates"};
+}
+
+void DqnAlgorithm::setParams(const ParamSet& params) {
+  // Only Live keys change.
+  const DqnConfig edited = core::configFrom<DqnConfig>(params);
+  m_config.learningRate = edited.learningRate;
+  m_config.batchSize = edited.batchSize;
+  m_config.tau = edited.tau;
+  m_config.trainFreq = edited.trainFreq;
+  m_config.gradientSteps = edited.gradientSteps;
+  m_config.targetUpdateInterval = edited.targetUpdateInterval;
+  m_config.explorationFraction = edited.explorationFraction;
+  m_config.explorationInitialEps = edited.explorationInitialEps;
+  m_config.explorationFinalEps = edited.explorationFinalEps;
+  m_config.maxGradNorm = edited.maxGradNorm;
+  setLoopSettings(m_config.loopSettings());
+  m_params = core::paramSetOf(m_config);
+}
+
+UpdateStats DqnAlgorithm::scheduleValues() const {
+  return {{"train/exploration_rate", m_explorationRate}, {"train/learning_rate", m_config.learningRate}};
+}
+
+void DqnAlgorithm::saveModel(core::BinaryWriter& out) const {
+  out.writeString("dqn");
+  m_q.save(out);
+  m_qTarget.save(out);
+  m_optimizer.save(out);
+  out.write<double>(m_explorationRate);
+  out.write<std::int64_t>(m_stepsSinceTargetUpdate);
+}
+
+void DqnAlgorithm::loadModel(core::BinaryReader& in) {
+  if (in.readString() != "dqn") in.corrupt("not a DQN learner state");
+  m_q.load(in);
+  m_qTarget.load(in);
+  m_optimizer.load(in);
+  const double explorationRate = in.read<double>();
+  const auto stepsSinceTargetUpdate = in.read<std::int64_t>();
+  if (!(explorationRate >= 0.0 && explorationRate <= 1.0) || stepsSinceTargetUpdate < 0)
+    in.corrupt("DQN exploration state");
+  m_explorationRate = explorationRate;
+  m_stepsSinceTargetUpdate = stepsSinceTargetUpdate;
+  m_actingQ.copyFrom(m_q);
+}
+
+void registerDqn(AlgorithmRegistry& registry) {
+  registry.add({
+      .id = "dqn",
+      .displayName = "DQN",
+      .description = "Deep Q-Network with ε-greedy exploration, a target network, Huber loss and optional Double-DQN "
+                     "targets and prioritized replay, for discrete actions (Mnih et al. 2015).",
+      .paramSpecs = [] { return core::paramSpecsOf<DqnConfig>(); },
+      .supports =
+          [](const core::Space& observation, const core::Space& action) {
+            return observation.kind == core::Space::Kind::Box && action.kind == core::Space::Kind::Discrete &&
+                   !action.nvec.empty() && action.nvec[0] >= 1;
+          },
+      .create =
+          [](const ParamSet& params, const BehaviourInfo& behaviour, std::uint64_t seed) -> std::unique_ptr<Algorithm> {
+        return std::make_unique<DqnAlgorithm>(core::configFrom<DqnConfig>(params), behaviour, seed);
+      },
+  });
+}
+
+}  // namespace dojo::rl

@@ -1,0 +1,198 @@
+#pragma once
+// Deep Q-Network for Discrete action spaces, with optional Double-DQN targets and prioritized replay.
+
+#include <cstdint>
+#include <vector>
+
+#include "core/nn/network.h"
+#include "core/nn/optimizer.h"
+#include "core/params/param_binding.h"
+#include "core/rl/common/off_policy_algorithm.h"
+#include "core/rl/common/prioritized_replay_buffer.h"
+
+namespace dojo::rl {
+
+/// DQN hyperparameters, with Stable-Baselines3's key names and defaults (plus Double DQN,
+/// prioritized replay, the optimizer and hidden-layer normalization).
+struct DqnConfig {
+  /// Optimizer step size (learning_rate, > 0).
+  double learningRate = 1e-4;
+  /// Replay capacity in transitions (buffer_size).
+  int bufferSize = 1000000;
+  /// Env steps of uniformly random actions before learning (learning_starts).
+  int learningStarts = 100;
+  /// Transitions per gradient step (batch_size).
+  int batchSize = 32;
+  /// Target update coefficient: 1 copies the network, < 1 is Polyak averaging (tau, in (0, 1]).
+  double tau = 1.0;
+  /// Discount factor (gamma, in [0, 1]).
+  double gamma = 0.99;
+  /// Vector steps between update phases (train_freq).
+  int trainFreq = 4;
+  /// Gradient steps per phase; −1 means one per env step collected (gradient_steps).
+  int gradientSteps = 1;
+  /// Env steps (summed over agents) between target-network updates (target_update_interval, ≥ 1).
+  int targetUpdateInterval = 10000;
+  /// Fraction of the run over which ε falls from its initial to its final value (exploration_fraction, in [0, 1]).
+  double explorationFraction = 0.1;
+  /// ε at the start (exploration_initial_eps, in [0, 1]).
+  double explorationInitialEps = 1.0;
+  /// ε after the decay (exploration_final_eps, in [0, 1]).
+  double explorationFinalEps = 0.05;
+  /// Global gradient-norm limit; 0 disables clipping (max_grad_norm, ≥ 0).
+  double maxGradNorm = 10.0;
+  /// Hidden layer widths of the Q-network (net_arch).
+  std::vector<int> netArch = {64, 64};
+  /// Hidden activation (activation_fn).
+  nn::Activation activationFn = nn::Activation::Relu;
+  /// Normalization after each hidden linear layer (normalization).
+  nn::Normalization normalization = nn::Normalization::None;
+  /// Use Double-DQN targets: the online network picks a′, the target network scores it (double_q).
+  bool doubleQ = false;
+  /// Optimizer (optimizer).
+  nn::OptimizerOptions::Kind optimizer = nn::OptimizerOptions::Kind::Adam;
+  /// L2 penalty (adam, sgd) or decoupled weight decay (adamw) (weight_decay, ≥ 0).
+  double weightDecay = 0.0;
+  /// Sample transitions in proportion to their TD error (prioritized_replay).
+  bool prioritizedReplay = false;
+  /// Prioritization exponent α (prioritized_replay_alpha, in [0, 1]).
+  double prioritizedReplayAlpha = 0.6;
+  /// Initial importance exponent β, annealed linearly to 1 over the run (prioritized_replay_beta0, in [0, 1]).
+  double prioritizedReplayBeta0 = 0.4;
+  /// Added to |TD error| for the priority (prioritized_replay_eps, > 0).
+  double prioritizedReplayEps = 1e-6;
+
+  /// The loop settings the base class uses.
+  OffPolicySettings loopSettings() const { return {bufferSize, learningStarts, batchSize, trainFreq, gradientSteps}; }
+
+  template <class Binder>
+  void describe(Binder& b) {
+    using core::ApplyWhen;
+    b.field(learningRate, {.key = "learning_rate", .label = "Learning rate", .help = "Optimizer step size.",
+                           .min = 1e-7, .max = 1.0, .logScale = true, .group = "Optimizer", .when = ApplyWhen::Live});
+    b.field(bufferSize, {.key = "buffer_size", .label = "Replay size",
+                         .help = "Replay buffer capacity in transitions.", .min = 1, .max = 1e8,
+                         .unit = "transitions", .group = "Replay"});
+    b.field(learningStarts, {.key = "learning_starts", .label = "Learning starts",
+                             .help = "Env steps of uniformly random actions before the first update.", .min = 0,
+                             .max = 1e9, .unit = "steps", .group = "Replay"});
+    b.field(batchSize, {.key = "batch_size", .label = "Batch size", .help = "Transitions per gradient step.",
+                        .min = 1, .max = 1e6, .group = "Replay", .when = ApplyWhen::Live});
+    b.field(tau, {.key = "tau", .label = "Target τ",
+                  .help = "Target update coefficient: 1 copies the network, less than 1 averages (Polyak).",
+                  .min = 1e-6, .max = 1.0, .group = "Targets", .when = ApplyWhen::Live});
+    b.field(gamma, {.key = "gamma", .label = "Discount γ", .help = "Discount factor per step.", .min = 0.0,
+                    .max = 1.0, .group = "Targets"});
+    b.field(trainFreq, {.key = "train_freq", .label = "Train frequency",
+                        .help = "Vector steps between update phases.", .min = 1, .max = 1e7, .unit = "steps",
+                        .group = "Schedule", .when = ApplyWhen::Live});
+    b.field(gradientSteps, {.key = "gradient_steps", .label = "Gradient steps",
+                            .help = "Gradient steps per update phase; -1 takes one per env step collected.",
+                            .min = -1, .max = 1e6, .group = "Schedule", .when = ApplyWhen::Live});
+    b.field(targetUpdateInterval, {.key = "target_update_interval", .label = "Target interval",
+                                   .help = "Env steps between target-network updates.", .min = 1, .max = 1e9,
+                                   .unit = "steps", .group = "Targets", .when = ApplyWhen::Live});
+    b.field(explorationFraction, {.key = "exploration_fraction", .label = "ε decay fraction",
+                                  .help = "Fraction of the run over which ε falls to its final value.", .min = 0.0,
+                                  .max = 1.0, .group = "Exploration", .when = ApplyWhen::Live});
+    b.field(explorationInitialEps, {.key = "exploration_initial_eps", .label = "Initial ε",
+                                    .help = "Probability of a random action at the start.", .min = 0.0, .max = 1.0,
+                                    .group = "Exploration", .when = ApplyWhen::Live});
+    b.field(explorationFinalEps, {.key = "exploration_final_eps", .label = "Final ε",
+                                  .help = "Probability of a random action after the decay.", .min = 0.0, .max = 1.0,
+                                  .group = "Exploration", .when = ApplyWhen::Live});
+    b.field(maxGradNorm, {.key = "max_grad_norm", .label = "Max gradient norm",
+                          .help = "Global L2 norm the gradient is clipped to; 0 disables clipping.", .min = 0.0,
+                          .max = 1e6, .group = "Optimizer", .when = ApplyWhen::Live});
+    b.field(netArch, {.key = "net_arch", .label = "Hidden layers", .help = "Hidden layer widths of the Q-network.",
+                      .min = 1, .max = 4096, .group = "Network"});
+    b.enumField(activationFn, {.key = "activation_fn", .label = "Activation", .help = "Hidden-layer activation.",
+                               .group = "Network"},
+                activationChoices());
+    b.enumField(normalization, {.key = "normalization", .label = "Normalization",
+                                .help = "Normalization after each hidden linear layer.", .group = "Network"},
+                {{"none", nn::Normalization::None},
+                 {"layer_norm", nn::Normalization::LayerNorm},
+                 {"batch_norm", nn::Normalization::BatchNorm}});
+    b.field(doubleQ, {.key = "double_q", .label = "Double DQN",
+                      .help = "The online network picks the next action and the target network scores it.",
+                      .group = "Targets"});
+    b.enumField(optimizer, {.key = "optimizer", .label = "Optimizer", .help = "Gradient optimizer.",
+                            .group = "Optimizer"},
+                {{"adam", nn::OptimizerOptions::Kind::Adam},
+                 {"adamw", nn::OptimizerOptions::Kind::AdamW},
+                 {"sgd", nn::OptimizerOptions::Kind::Sgd}});
+    b.field(weightDecay, {.key = "weight_decay", .label = "Weight decay",
+                          .help = "L2 penalty (adam, sgd) or decoupled weight decay (adamw).", .min = 0.0,
+                          .max = 1.0, .group = "Optimizer"});
+    b.field(prioritizedReplay, {.key = "prioritized_replay", .label = "Prioritized replay",
+                                .help = "Sample transitions in proportion to their TD error (Schaul et al. 2016).",
+                                .group = "Replay"});
+    b.field(prioritizedReplayAlpha, {.key = "prioritized_replay_alpha", .label = "Priority α",
+                                     .help = "Prioritization exponent; 0 is uniform sampling.", .min = 0.0,
+                                     .max = 1.0, .group = "Replay"});
+    b.field(prioritizedReplayBeta0, {.key = "prioritized_replay_beta0", .label = "Initial β",
+                                     .help = "Importance-sampling exponent at the start, annealed to 1.", .min = 0.0,
+                                     .max = 1.0, .group = "Replay"});
+    b.field(prioritizedReplayEps, {.key = "prioritized_replay_eps", .label = "Priority ε",
+                                   .help = "Added to the absolute TD error to form the priority.", .min = 1e-12,
+                                   .max = 1.0, .logScale = true, .group = "Replay"});
+  }
+};
+
+/// DQN (Mnih et al. 2015) with ε-greedy exploration on a linear schedule, Huber loss, gradient
+/// clipping and a target network synced every target_update_interval env steps. Needs a
+/// Discrete action space.
+class DqnAlgorithm final : public OffPolicyAlgorithm {
+ public:
+  /// Builds the Q-network, its target and the optimizer; `seed` drives everything random.
+  DqnAlgorithm(const DqnConfig& config, const BehaviourInfo& behaviour, std::uint64_t seed);
+
+  /// argmax_a Q(s, a); uses no randomness.
+  void predict(const Eigen::MatrixXf& observations, Eigen::MatrixXf& actions) override;
+  std::vector<std::string> updateStatKeys() const override;
+  void setParams(const ParamSet& params) override;
+  const ParamSet& params() const override { return m_params; }
+  UpdateStats scheduleValues() const override;
+
+  /// The current ε.
+  double explorationRate() const { return m_explorationRate; }
+  /// The online Q-network, for tests and export.
+  const nn::Network& qNetwork() const { return m_q; }
+
+ protected:
+  void explore(const Eigen::MatrixXf& observations, Eigen::MatrixXf& bufferActions) override;
+  void onStep(const TrainingProgress& progress) override;
+  UpdateStats train(int gradientSteps, const TrainingProgress& progress) override;
+  void saveModel(core::BinaryWriter& out) const override;
+  void loadModel(core::BinaryReader& in) override;
+
+ private:
+  void syncTarget();
+
+  DqnConfig m_config;
+  ParamSet m_params;
+  int m_actionCount;
+  PrioritizedReplayBuffer* m_prioritized = nullptr;  // the buffer, when prioritized
+
+  nn::Network m_q;
+  nn::Network m_actingQ;   // copy of m_q for act() and predict(), synced after each phase
+  nn::Network m_qTarget;
+  nn::Optimizer m_optimizer;
+  double m_explorationRate;
+  long long m_stepsSinceTargetUpdate = 0;
+
+  // Per-update buffers, sized by batch size.
+  ReplayBatch m_batch;
+  Eigen::MatrixXf m_nextQOnline;
+  Eigen::MatrixXf m_targets;     // y (1 × batch)
+  Eigen::MatrixXf m_chosenQ;     // Q(s, a) (1 × batch)
+  Eigen::MatrixXf m_gradChosen;  // ∂L/∂Q(s, a) (1 × batch)
+  Eigen::MatrixXf m_gradQ;       // ∂L/∂Q (actions × batch)
+  Eigen::VectorXf m_tdErrors;
+};
+
+/// Registers "dqn".
+void registerDqn(AlgorithmRegistry& registry);
+
+}  // namespace dojo::rl

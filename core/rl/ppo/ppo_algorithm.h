@@ -1,0 +1,68 @@
+#pragma once
+// Proximal Policy Optimization with a clipped surrogate objective (Schulman et al. 2017).
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/nn/optimizer.h"
+#include "core/rl/common/on_policy_algorithm.h"
+#include "core/rl/ppo/actor_critic_policy.h"
+#include "core/rl/ppo/ppo_config.h"
+#include "core/rl/ppo/ppo_loss.h"
+
+namespace dojo::rl {
+
+/// PPO for Box observations and Discrete, MultiDiscrete or Box actions, with SB3's details.
+class PpoAlgorithm : public OnPolicyAlgorithm {
+ public:
+  /// A learner for `behaviour` with the given hyperparameters, initialized from `seed`.
+  PpoAlgorithm(const PpoConfig& config, const BehaviourInfo& behaviour, std::uint64_t seed);
+
+  std::vector<std::string> updateStatKeys() const override;
+  /// Applies the Live keys (learning rate, coefficients, clip range, epochs, …); others are ignored.
+  void setParams(const ParamSet& params) override;
+  const ParamSet& params() const override { return m_params; }
+  /// Current learning rate, clip range, entropy coefficient and (Box actions) mean σ.
+  UpdateStats scheduleValues() const override;
+
+  /// The hyperparameters in effect.
+  const PpoConfig& config() const { return m_config; }
+  /// The policy (for tests and export).
+  ActorCriticPolicy& policy() { return m_policy; }
+  const ActorCriticPolicy& policy() const { return m_policy; }
+
+ protected:
+  void policySample(const Eigen::MatrixXf& observations, core::Rng& rng, Eigen::MatrixXf& actions,
+                    Eigen::VectorXf& values, Eigen::VectorXf& logProbs) override;
+  void policyMode(const Eigen::MatrixXf& observations, Eigen::MatrixXf& actions) override;
+  void policyValues(const Eigen::MatrixXf& observations, Eigen::VectorXf& values) override;
+  UpdateStats train(const TrainingProgress& progress) override;
+  void saveLearner(core::BinaryWriter& out) const override;
+  void loadLearner(core::BinaryReader& in) override;
+
+ private:
+  // Copies the samples m_indices[start, start + n) of the buffer into `batch`.
+  void gatherMinibatch(int start, PpoMinibatch& batch) const;
+  // Scheduled values at a progress_remaining.
+  double learningRateAt(double remaining) const;
+  double clipRangeAt(double remaining) const;
+
+  PpoConfig m_config;
+  ParamSet m_params;
+  ActorCriticPolicy m_policy;
+  nn::Optimizer m_actorOptimizer, m_criticOptimizer, m_logStdOptimizer;
+  PpoLoss m_loss;
+  // Minibatch buffers: full-size and (when batch_size does not divide the rollout) the remainder.
+  PpoMinibatch m_minibatch, m_remainderMinibatch;
+  std::vector<int> m_indices;
+  long long m_nUpdates = 0;
+  double m_lastProgressRemaining = 1.0;
+  std::vector<std::string> m_statKeys;
+};
+
+/// Adds the "ppo" entry to the algorithm registry.
+void registerPpo(AlgorithmRegistry& registry);
+
+}  // namespace dojo::rl

@@ -1,0 +1,158 @@
+#pragma once
+// Soft Actor-Critic for Box action spaces.
+
+#include <cstdint>
+#include <vector>
+
+#include "core/nn/network.h"
+#include "core/nn/optimizer.h"
+#include "core/params/param_binding.h"
+#include "core/rl/common/off_policy_algorithm.h"
+#include "core/rl/common/squashed_gaussian.h"
+#include "core/rl/sac/sac_actor_objective.h"
+
+namespace dojo::rl {
+
+/// SAC hyperparameters, with Stable-Baselines3's key names and defaults.
+struct SacConfig {
+  /// Adam step size of actor, critics and entropy coefficient (learning_rate, > 0).
+  double learningRate = 3e-4;
+  /// Replay capacity in transitions (buffer_size).
+  int bufferSize = 1000000;
+  /// Env steps of uniformly random actions before learning (learning_starts).
+  int learningStarts = 100;
+  /// Transitions per gradient step (batch_size).
+  int batchSize = 256;
+  /// Polyak coefficient of the target critics, target ← (1 − τ)·target + τ·critic (tau, in (0, 1]).
+  double tau = 0.005;
+  /// Discount factor (gamma, in [0, 1]).
+  double gamma = 0.99;
+  /// Vector steps between update phases (train_freq).
+  int trainFreq = 1;
+  /// Gradient steps per phase; −1 means one per env step collected (gradient_steps).
+  int gradientSteps = 1;
+  /// Learn the entropy coefficient α by dual gradient descent toward the target entropy (ent_coef_auto).
+  bool entCoefAuto = true;
+  /// The fixed α, or α's initial value when it is learned (ent_coef, > 0).
+  double entCoef = 1.0;
+  /// Target entropy of the learned α in nats; 0 means −dim(A) (target_entropy).
+  double targetEntropy = 0.0;
+  /// Gradient steps between target-critic updates (target_update_interval, ≥ 1).
+  int targetUpdateInterval = 1;
+  /// Hidden layer widths of the actor and of each critic (net_arch).
+  std::vector<int> netArch = {256, 256};
+  /// Hidden activation (activation_fn).
+  nn::Activation activationFn = nn::Activation::Relu;
+
+  /// The loop settings the base class uses.
+  OffPolicySettings loopSettings() const { return {bufferSize, learningStarts, batchSize, trainFreq, gradientSteps}; }
+
+  template <class Binder>
+  void describe(Binder& b) {
+    using core::ApplyWhen;
+    b.field(learningRate, {.key = "learning_rate", .label = "Learning rate",
+                           .help = "Adam step size of the actor, the critics and the entropy coefficient.",
+                           .min = 1e-7, .max = 1.0, .logScale = true, .group = "Optimizer", .when = ApplyWhen::Live});
+    b.field(bufferSize, {.key = "buffer_size", .label = "Replay size",
+                         .help = "Replay buffer capacity in transitions.", .min = 1, .max = 1e8,
+                         .unit = "transitions", .group = "Replay"});
+    b.field(learningStarts, {.key = "learning_starts", .label = "Learning starts",
+                             .help = "Env steps of uniformly random actions before the first update.", .min = 0,
+                             .max = 1e9, .unit = "steps", .group = "Replay"});
+    b.field(batchSize, {.key = "batch_size", .label = "Batch size", .help = "Transitions per gradient step.",
+                        .min = 1, .max = 1e6, .group = "Replay", .when = ApplyWhen::Live});
+    b.field(tau, {.key = "tau", .label = "Target τ",
+                  .help = "Polyak coefficient of the target critics (1 copies the critics).", .min = 1e-6,
+                  .max = 1.0, .logScale = true, .group = "Targets", .when = ApplyWhen::Live});
+    b.field(gamma, {.key = "gamma", .label = "Discount γ", .help = "Discount factor per step.", .min = 0.0,
+                    .max = 1.0, .group = "Targets"});
+    b.field(trainFreq, {.key = "train_freq", .label = "Train frequency",
+                        .help = "Vector steps between update phases.", .min = 1, .max = 1e7, .unit = "steps",
+                        .group = "Schedule", .when = ApplyWhen::Live});
+    b.field(gradientSteps, {.key = "gradient_steps", .label = "Gradient steps",
+                            .help = "Gradient steps per update phase; -1 takes one per env step collected.",
+                            .min = -1, .max = 1e6, .group = "Schedule", .when = ApplyWhen::Live});
+    b.field(entCoefAuto, {.key = "ent_coef_auto", .label = "Learn α",
+                          .help = "Learn the entropy coefficient toward the target entropy (SB3's ent_coef='auto').",
+                          .group = "Entropy"});
+    b.field(entCoef, {.key = "ent_coef", .label = "Entropy coefficient α",
+                      .help = "The fixed entropy coefficient, or its initial value when it is learned (live only when fixed).",
+                      .min = 1e-8, .max = 1e3, .logScale = true, .group = "Entropy", .when = ApplyWhen::Live});
+    b.field(targetEntropy, {.key = "target_entropy", .label = "Target entropy",
+                            .help = "Entropy the learned α aims for, in nats; 0 uses -dim(A).", .min = -1e3,
+                            .max = 1e3, .unit = "nats", .group = "Entropy"});
+    b.field(targetUpdateInterval, {.key = "target_update_interval", .label = "Target interval",
+                                   .help = "Gradient steps between Polyak updates of the target critics.", .min = 1,
+                                   .max = 1e7, .unit = "updates", .group = "Targets", .when = ApplyWhen::Live});
+    b.field(netArch, {.key = "net_arch", .label = "Hidden layers",
+                      .help = "Hidden layer widths of the actor and of each critic.", .min = 1, .max = 4096,
+                      .group = "Network"});
+    b.enumField(activationFn, {.key = "activation_fn", .label = "Activation", .help = "Hidden-layer activation.",
+                               .group = "Network"},
+                activationChoices());
+  }
+};
+
+/// Soft Actor-Critic (Haarnoja et al. 2018) with twin critics, Polyak target critics and
+/// automatic entropy tuning, with SB3's defaults. Needs a Box action space with finite bounds.
+class SacAlgorithm final : public OffPolicyAlgorithm {
+ public:
+  /// Builds actor, critics, targets and optimizers for a behaviour; `seed` drives everything random.
+  SacAlgorithm(const SacConfig& config, const BehaviourInfo& behaviour, std::uint64_t seed);
+
+  /// tanh(μ(s)) rescaled to the bounds; uses no randomness.
+  void predict(const Eigen::MatrixXf& observations, Eigen::MatrixXf& actions) override;
+  std::vector<std::string> updateStatKeys() const override;
+  void setParams(const ParamSet& params) override;
+  const ParamSet& params() const override { return m_params; }
+  UpdateStats scheduleValues() const override;
+
+  /// The current entropy coefficient α.
+  float entropyCoefficient() const;
+  /// The networks, for tests and export.
+  const nn::Network& actor() const { return m_actor; }
+  const nn::Network& critic(int k) const { return k == 0 ? m_q1 : m_q2; }
+
+ protected:
+  void explore(const Eigen::MatrixXf& observations, Eigen::MatrixXf& bufferActions) override;
+  UpdateStats train(int gradientSteps, const TrainingProgress& progress) override;
+  void saveModel(core::BinaryWriter& out) const override;
+  void loadModel(core::BinaryReader& in) override;
+
+ private:
+  void fillNoise(Eigen::MatrixXf& noise);
+  void assembleCriticInput(const Eigen::MatrixXf& observations, const Eigen::MatrixXf& actions, Eigen::MatrixXf& input);
+
+  SacConfig m_config;
+  ParamSet m_params;
+  float m_targetEntropy;
+
+  nn::Network m_actor;         // s → [μ; raw log σ] (2A outputs)
+  nn::Network m_actingActor;   // copy of m_actor used by act() and predict(), synced after each phase
+  nn::Network m_q1, m_q2;      // [s; a] → Q
+  nn::Network m_q1Target, m_q2Target;
+  nn::Optimizer m_actorOptimizer;
+  nn::Optimizer m_q1Optimizer, m_q2Optimizer;
+  nn::Optimizer m_entCoefOptimizer;
+  nn::Vector m_logEntCoef;     // log α (1 element)
+  nn::Vector m_logEntCoefGradient;
+
+  // Per-update buffers, sized by batch size.
+  ReplayBatch m_batch;
+  Eigen::MatrixXf m_noise, m_nextNoise;
+  SquashedGaussian m_policy, m_nextPolicy;
+  Eigen::MatrixXf m_criticInput, m_nextCriticInput;
+  Eigen::MatrixXf m_targets;    // y (1 × batch)
+  Eigen::MatrixXf m_gradQ;      // ∂L/∂Q (1 × batch)
+  Eigen::MatrixXf m_gradActorOutput;
+  SacActorObjective m_actorObjective;
+  // Acting buffers, sized by agent count.
+  Eigen::MatrixXf m_actNoise;
+  SquashedGaussian m_actPolicy;
+  Eigen::MatrixXf m_predictActions;
+};
+
+/// Registers "sac".
+void registerSac(AlgorithmRegistry& registry);
+
+}  // namespace dojo::rl

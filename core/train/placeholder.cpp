@@ -1,1 +1,0 @@
-// placeholder: remove when the folder has real sources

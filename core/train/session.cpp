@@ -1,0 +1,631 @@
+// Session: the training loop of one run on a worker thread.
+//
+// 1. Per env step: every behaviour's learner acts on its batch, the env steps (auto-resetting
+//    finished agents), then every learner observes the outcome and updates when it wants to.
+// 2. Finished episodes go to metrics.csv, updates to train.csv; both rows depend only on the
+//    seed, the config and the edits, never on timing (wall_time aside).
+// 3. Evaluations run on their own env copy reset with trainer.eval_seed every time and use
+//    predict(), so they never touch a training stream; an improvement writes best.ckpt.
+// 4. At a step where several things are due the order is: progress, evaluation, checkpoint; so a
+//    checkpoint's recorded log line counts include the evaluation of its own step.
+// 5. Commands and edits are queued by callers and taken by the worker between env steps (the
+//    safe point); Live edits apply at once, NextEpisode scene edits at each agent's next episode.
+// 6. A resumed run rebuilds the env and learners from the checkpoint's config and loads their
+//    states, so the rows it appends equal those of an uninterrupted run.
+#include "core/train/session.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/base/atomic_file.h"
+#include "core/train/run_env.h"
+#include "core/train/json_text.h"
+
+namespace dojo::core {
+namespace {
+
+// True when a counter moving from `before` to `after` passed a multiple of `every`.
+bool crossed(long long before, long long after, long long every) {
+  return every > 0 && before / every != after / every;
+}
+
+std::string seconds3(double seconds) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3f", seconds);
+  return buffer;
+}
+
+// A CSV field, quoted only when it needs to be.
+std::string csvField(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string evalJson(const std::optional<EvalResult>& eval) {
+  if (!eval) return "null";
+  JsonObject o;
+  o.integer("step", eval->step).integer("episodes", eval->episodes).number("mean_return", eval->meanReturn);
+  o.number("std_return", eval->stdReturn).number("mean_length", eval->meanLength);
+  if (eval->definesSuccess) o.number("success_rate", eval->successRate);
+  return o.str();
+}
+
+}  // namespace
+
+const char* runStatusName(RunStatus status) {
+  switch (status) {
+    case RunStatus::Running: return "running";
+    case RunStatus::Finished: return "finished";
+    case RunStatus::Interrupted: return "interrupted";
+    case RunStatus::Failed: return "failed";
+  }
+  return "?";
+}
+
+Session::Session(RunConfig config, std::filesystem::path runDir)
+    : m_initialConfig(config), m_config(std::move(config)), m_run(runDir) {
+  // Refuse a used folder before doing anything, then build (which validates) before creating files.
+  RunDirectory::requireFreshFolder(runDir, "--out");
+  m_rng.reseed(static_cast<std::uint64_t>(m_config.trainerConfig().seed));
+  buildRun();
+  m_env->reset(m_rng.next());
+
+  // The run folder: resolved config, log headers, first summary and the start event.
+  m_run.create(logHeaders());
+  writeFileAtomically(m_run.configPath(), m_config.toYaml());
+  m_pendingConfig = m_config;
+  m_startTime = std::chrono::steady_clock::now();
+  emitEvent("start", {});
+  writeSummary(RunStatus::Running);
+  publishState();
+}
+
+Session::Session(ResumeTag, const CheckpointData& checkpoint, const std::filesystem::path& checkpointPath,
+                 const std::filesystem::path& runDir, const RunConfig& config)
+    : m_initialConfig(config), m_config(config), m_run(runDir) {
+  // Rebuild from the checkpoint's config, then overwrite every state with the stored one.
+  buildRun();
+  BinaryReader envState(checkpoint.envState, checkpointPath.string());
+  m_env->load(envState);
+  if (checkpoint.algorithmStates.size() != m_learners.size())
+    throw InputError({checkpointPath.string()}, "checkpoint holds " + std::to_string(checkpoint.algorithmStates.size()) +
+                                                    " learner states but the scene has " +
+                                                    std::to_string(m_learners.size()) + " behaviours");
+  for (std::size_t b = 0; b < m_learners.size(); ++b) {
+    BinaryReader learnerState(checkpoint.algorithmStates[b], checkpointPath.string());
+    m_learners[b]->load(learnerState);
+  }
+  m_rng.setState(checkpoint.rng);
+  m_envSteps = checkpoint.envSteps;
+  m_steps = checkpoint.steps;
+  m_episodes = checkpoint.episodes;
+  m_updates = checkpoint.updates;
+  m_recentReturns.assign(checkpoint.recentReturns.begin(), checkpoint.recentReturns.end());
+  m_lastEval = checkpoint.lastEval;
+  m_bestEval = checkpoint.bestEval;
+  m_wallTimeBase = checkpoint.wallTime;
+  m_lastCheckpointStep = checkpoint.steps;
+  m_stepsAtStart = checkpoint.steps;
+  m_startTime = std::chrono::steady_clock::now();
+  m_pendingConfig = m_config;
+}
+
+std::unique_ptr<Session> Session::resumeRun(const std::filesystem::path& runDir,
+                                            const std::vector<ConfigOverride>& overrides) {
+  std::error_code error;
+  if (!std::filesystem::is_directory(runDir, error)) throw InputError({runDir.string(), 0, 0, "--resume"}, "no such run folder");
+  RunDirectory run(runDir);
+
+  // Newest checkpoint first; one that cannot be read or loaded is skipped with its reason noted.
+  std::unique_ptr<Session> session;
+  std::filesystem::path used;
+  CheckpointData data;
+  std::string reasons;
+  for (const auto& [step, path] : run.stepCheckpoints()) {
+    RunConfig config;
+    try {
+      data = readCheckpoint(path);
+      RunConfigSources sources;
+      sources.text = data.configYaml;
+      sources.textName = path.string() + " (stored config)";
+      config = resolveRunConfig(sources);
+    } catch (const InputError& e) {
+      reasons += (reasons.empty() ? "" : "; ") + std::string(e.what());
+      continue;
+    }
+    // Overrides are the user's input: their errors are reported, not skipped over.
+    for (const auto& o : overrides) applyOverride(config, o);
+    try {
+      session.reset(new Session(ResumeTag{}, data, path, runDir, config));
+      used = path;
+      break;
+    } catch (const InputError& e) {
+      reasons += (reasons.empty() ? "" : "; ") + std::string(e.what());
+    }
+  }
+  if (!session) {
+    if (reasons.empty()) throw InputError({run.checkpointsDir().string(), 0, 0, "--resume"}, "no checkpoint to resume from");
+    throw InputError({run.checkpointsDir().string(), 0, 0, "--resume"}, "no valid checkpoint to resume from: " + reasons);
+  }
+
+  // Forget the future the checkpoint does not know: newer checkpoints, temporaries, log lines.
+  for (const auto& [step, path] : run.stepCheckpoints())
+    if (step > data.steps) std::filesystem::remove(path, error);
+  run.removeStaleTemporaries();
+  session->m_run.reopen(data.logLines);
+  session->emitEvent("resume_from_checkpoint", [&](JsonObject& o) {
+    o.string("checkpoint", std::filesystem::relative(used, runDir, error).string());
+  });
+  session->writeSummary(RunStatus::Running);
+  session->publishState();
+  return session;
+}
+
+Session::~Session() {
+  stop();
+  if (m_worker.joinable()) m_worker.join();
+}
+
+void Session::buildRun() {
+  // Registry entries of the scene and the algorithm.
+  m_trainer = m_config.trainerConfig();
+  m_scene = &sceneRegistry().find(m_config.sceneId, {"", 0, 0, "scene.id"}, "scene");
+  m_algorithmEntry = &rl::algorithmRegistry().find(m_config.algorithmId, {"", 0, 0, "algorithm.id"}, "algorithm");
+
+  // The training env and its evaluation twin, with the run's reward weights.
+  m_env = makeRunEnv(m_config);
+  m_evaluator = std::make_unique<Evaluator>(makeRunEnv(m_config));
+
+  // One learner per behaviour, each seeded from the session stream (after the env's seed is drawn).
+  const std::uint64_t envSeed = m_rng.next();
+  Rng seeds(envSeed);
+  m_learners.clear();
+  m_learnerPointers.clear();
+  m_totalAgents = 0;
+  for (int b = 0; b < m_env->numBehaviours(); ++b) {
+    m_learners.push_back(m_algorithmEntry->create(m_config.algorithm, m_env->behaviour(b), seeds.next()));
+    m_learnerPointers.push_back(m_learners.back().get());
+    m_totalAgents += m_env->behaviour(b).numAgents;
+  }
+
+  // metrics.csv columns: the union of every behaviour's reward terms, in first-seen order.
+  m_termKeys.clear();
+  m_termColumns.assign(static_cast<std::size_t>(m_env->numBehaviours()), {});
+  m_definesSuccess = false;
+  for (int b = 0; b < m_env->numBehaviours(); ++b) {
+    const BehaviourInfo& info = m_env->behaviour(b);
+    m_definesSuccess = m_definesSuccess || info.definesSuccess;
+    for (const auto& term : info.rewardTerms) {
+      auto it = std::find(m_termKeys.begin(), m_termKeys.end(), term.key);
+      if (it == m_termKeys.end()) it = m_termKeys.insert(m_termKeys.end(), term.key);
+      m_termColumns[static_cast<std::size_t>(b)].push_back(static_cast<int>(it - m_termKeys.begin()));
+    }
+  }
+}
+
+std::array<std::string, kRunLogCount> Session::logHeaders() const {
+  std::string metrics = "step,episode,behaviour,agent,return,length";
+  if (m_definesSuccess) metrics += ",success";
+  metrics += ",wall_time";
+  for (const auto& key : m_termKeys) metrics += ",reward/" + key;
+  std::string train = "step,update,behaviour,wall_time";
+  for (const auto& key : m_learners.front()->updateStatKeys()) train += "," + csvField(key);
+  std::string eval = "step,mean_return,std_return,mean_length";
+  if (m_definesSuccess) eval += ",success_rate";
+  return {metrics, train, eval, ""};
+}
+
+void Session::addCallback(SessionCallback* callback) {
+  std::lock_guard lock(m_mutex);
+  m_callbacks.push_back(callback);
+}
+
+void Session::start(bool paused) {
+  std::lock_guard lock(m_mutex);
+  if (m_started) return;
+  m_started = true;
+  m_running = !paused;
+  m_state.phase = paused ? SessionState::Phase::Paused : SessionState::Phase::Running;
+  m_worker = std::thread([this] { workerMain(); });
+}
+
+void Session::pause() {
+  std::lock_guard lock(m_mutex);
+  m_commands.push_back({CommandKind::Pause});
+  m_wake.notify_all();
+}
+
+void Session::resume() {
+  std::lock_guard lock(m_mutex);
+  m_commands.push_back({CommandKind::Resume});
+  m_wake.notify_all();
+}
+
+void Session::step(long long envSteps) {
+  std::lock_guard lock(m_mutex);
+  m_commands.push_back({CommandKind::Step, std::max(1LL, envSteps)});
+  m_wake.notify_all();
+}
+
+void Session::stepUpdate() {
+  std::lock_guard lock(m_mutex);
+  m_commands.push_back({CommandKind::StepUpdate});
+  m_wake.notify_all();
+}
+
+void Session::stop() {
+  std::lock_guard lock(m_mutex);
+  m_stopRequested = true;
+  m_wake.notify_all();
+}
+
+bool Session::waitFor(std::chrono::milliseconds timeout) {
+  std::unique_lock lock(m_mutex);
+  if (!m_started) return m_finished;
+  return m_finishedSignal.wait_for(lock, timeout, [&] { return m_finished; });
+}
+
+void Session::wait() {
+  std::unique_lock lock(m_mutex);
+  if (!m_started) return;
+  m_finishedSignal.wait(lock, [&] { return m_finished; });
+}
+
+SessionState Session::state() const {
+  std::lock_guard lock(m_mutex);
+  return m_state;
+}
+
+void Session::submit(const std::string& section, const std::string& key, const std::string& valueText) {
+  validateEdit(section, key, [&](ParamSet& set) { set.setFromText(key, valueText, {"", 0, 0, section + "." + key}); });
+}
+
+void Session::submit(const std::string& section, const std::string& key, const ParamValue& value) {
+  validateEdit(section, key, [&](ParamSet& set) { set.set(key, value, {"", 0, 0, section + "." + key}); });
+}
+
+void Session::validateEdit(const std::string& section, const std::string& key,
+                           const std::function<void(ParamSet&)>& set) {
+  // Check against the config with every earlier edit applied, so edits queue consistently.
+  std::lock_guard lock(m_mutex);
+  const InputLocation where{"", 0, 0, section + "." + key};
+  ParamSet& pending = m_pendingConfig.section(section, where);
+  const ParamSpec* spec = pending.spec(key);
+  if (!spec) throw InputError(where, "unknown parameter" + didYouMean(key, pending.keys()));
+  if (spec->when == ApplyWhen::Restart)
+    throw InputError(where, "is a restart parameter and cannot change during a run; start a new run with --set " +
+                                section + "." + key + "=VALUE");
+  if (m_finished) throw InputError(where, "the run has ended; edits are no longer applied");
+  set(pending);  // validates; throws InputError without changing anything
+  m_edits.push_back({section, key, pending.value(key)});
+  m_wake.notify_all();
+}
+
+void Session::workerMain() {
+  RunStatus status = RunStatus::Interrupted;
+  std::string error;
+  try {
+    auto lastTick = std::chrono::steady_clock::now();
+    for (;;) {
+      // Wait for work, then take the queued commands and edits (the safe point).
+      std::deque<Command> commands;
+      std::deque<Edit> edits;
+      bool stopRequested = false;
+      {
+        std::unique_lock lock(m_mutex);
+        m_wake.wait(lock, [&] { return m_running || m_stopRequested || !m_commands.empty() || !m_edits.empty(); });
+        commands.swap(m_commands);
+        edits.swap(m_edits);
+        stopRequested = m_stopRequested;
+      }
+      const bool wasRunning = m_running;
+      for (const Command& command : commands) {
+        switch (command.kind) {
+          case CommandKind::Pause:
+            if (m_running) emitEvent("pause", {});
+            m_running = false;
+            m_stepBudget = -1;
+            m_untilUpdate = false;
+            break;
+          case CommandKind::Resume:
+            if (!m_running || m_stepBudget >= 0 || m_untilUpdate) emitEvent("resume", {});
+            m_running = true;
+            m_stepBudget = -1;
+            m_untilUpdate = false;
+            break;
+          case CommandKind::Step:
+            m_running = true;
+            m_stepBudget = command.count;
+            m_untilUpdate = false;
+            break;
+          case CommandKind::StepUpdate:
+            m_running = true;
+            m_stepBudget = -1;
+            m_untilUpdate = true;
+            break;
+          case CommandKind::Stop: stopRequested = true; break;
+        }
+      }
+      applyEdits(edits);
+      if (stopRequested || m_steps >= m_trainer.steps) break;
+      if (!m_running) {
+        publishState();
+        continue;
+      }
+
+      // One env step, timed for the speed estimate.
+      const auto now = std::chrono::steady_clock::now();
+      if (wasRunning) m_runningSeconds += std::chrono::duration<double>(now - lastTick).count();
+      lastTick = now;
+      stepOnce();
+      if (m_stepBudget > 0 && --m_stepBudget == 0) m_running = false;
+      if (m_untilUpdate && m_updatedThisStep) m_running = false;
+      if (!m_running) {
+        m_stepBudget = -1;
+        m_untilUpdate = false;
+      }
+      publishState();
+    }
+    status = m_steps >= m_trainer.steps ? RunStatus::Finished : RunStatus::Interrupted;
+  } catch (const std::exception& e) {
+    status = RunStatus::Failed;
+    error = e.what();
+  }
+  finish(status, error);
+}
+
+void Session::applyEdits(std::deque<Edit>& edits) {
+  for (const Edit& edit : edits) {
+    // Swap the value in, then push it to whoever uses that section.
+    ParamSet& set = m_config.section(edit.section);
+    const ParamValue old = set.value(edit.key);
+    set.set(edit.key, edit.value);
+    if (edit.section == "algorithm") {
+      for (auto& learner : m_learners) learner->setParams(m_config.algorithm);
+    } else if (edit.section == "reward") {
+      applyRewardWeights(*m_env, m_config.reward);
+      applyRewardWeights(m_evaluator->env(), m_config.reward);
+    } else if (edit.section == "scene") {
+      m_env->setSceneParams(m_config.scene);
+      m_evaluator->env().setSceneParams(m_config.scene);
+    } else if (edit.section == "trainer") {
+      m_trainer = m_config.trainerConfig();
+    }
+    emitEvent("param", [&](JsonObject& o) {
+      o.string("section", edit.section).string("key", edit.key);
+      o.raw("old", jsonParamValue(old)).raw("new", jsonParamValue(edit.value));
+    });
+  }
+}
+
+rl::TrainingProgress Session::progress(int behaviour) const {
+  // A behaviour's share of the run's steps is its share of the agents.
+  const long long agents = m_env->behaviour(behaviour).numAgents;
+  rl::TrainingProgress p;
+  p.steps = m_envSteps * agents;
+  p.totalSteps = std::max(1LL, m_trainer.steps * agents / std::max(1, m_totalAgents));
+  return p;
+}
+
+bool Session::stepOnce() {
+  // Act, step, observe, update: the loop every learner shares.
+  m_updatedThisStep = false;
+  const int behaviours = m_env->numBehaviours();
+  for (int b = 0; b < behaviours; ++b) {
+    AgentBatch& batch = m_env->batch(b);
+    m_learners[static_cast<std::size_t>(b)]->act(batch.observations, batch.actions);
+  }
+  m_env->step();
+  const long long before = m_steps;
+  ++m_envSteps;
+  m_steps += m_totalAgents;
+  for (int b = 0; b < behaviours; ++b) {
+    rl::Algorithm& learner = *m_learners[static_cast<std::size_t>(b)];
+    const AgentBatch& batch = m_env->batch(b);
+    const rl::TrainingProgress p = progress(b);
+    learner.observe(batch, p);
+    for (const EpisodeSummary& episode : batch.finishedEpisodes) logEpisode(b, episode);
+    if (!learner.wantsUpdate()) continue;
+    UpdateRecord record;
+    record.stats = learner.update(p);
+    record.step = m_steps;
+    record.update = ++m_updates;
+    record.behaviour = b;
+    record.behaviourName = m_env->behaviour(b).name;
+    record.wallTime = wallTime();
+    std::string row = std::to_string(record.step) + "," + std::to_string(record.update) + "," +
+                      csvField(record.behaviourName) + "," + seconds3(record.wallTime);
+    for (const auto& [key, value] : record.stats) row += "," + formatNumber(value);
+    m_run.append(RunLog::Train, row);
+    for (auto* callback : m_callbacks) callback->onUpdate(record);
+    m_updatedThisStep = true;
+  }
+
+  // What is due at this step: progress, then evaluation, then a checkpoint.
+  if (crossed(before, m_steps, m_trainer.logEvery)) {
+    publishState();
+    const SessionState snapshot = state();
+    for (auto* callback : m_callbacks) callback->onProgress(snapshot);
+  }
+  if (crossed(before, m_steps, m_trainer.evalEvery)) runEvaluation();
+  if (crossed(before, m_steps, m_trainer.checkpointEvery)) writePeriodicCheckpoint();
+  return m_updatedThisStep;
+}
+
+void Session::logEpisode(int behaviour, const EpisodeSummary& summary) {
+  EpisodeRecord record;
+  record.step = m_steps;
+  record.episode = ++m_episodes;
+  record.behaviour = behaviour;
+  record.behaviourName = m_env->behaviour(behaviour).name;
+  record.summary = summary;
+  record.wallTime = wallTime();
+  m_recentReturns.push_back(summary.episodeReturn);
+  if (m_recentReturns.size() > 100) m_recentReturns.pop_front();
+
+  // One metrics.csv row; term columns this behaviour lacks stay empty.
+  std::string row = std::to_string(record.step) + "," + std::to_string(record.episode) + "," +
+                    csvField(record.behaviourName) + "," + std::to_string(summary.agent) + "," +
+                    formatNumber(summary.episodeReturn) + "," + std::to_string(summary.length);
+  if (m_definesSuccess) row += summary.success ? ",1" : ",0";
+  row += "," + seconds3(record.wallTime);
+  std::vector<std::string> terms(m_termKeys.size());
+  const auto& columns = m_termColumns[static_cast<std::size_t>(behaviour)];
+  for (std::size_t k = 0; k < columns.size() && static_cast<Eigen::Index>(k) < summary.termSums.size(); ++k)
+    terms[static_cast<std::size_t>(columns[k])] = formatNumber(summary.termSums[static_cast<Eigen::Index>(k)]);
+  for (const auto& term : terms) row += "," + term;
+  m_run.append(RunLog::Metrics, row);
+  for (auto* callback : m_callbacks) callback->onEpisode(record);
+}
+
+void Session::runEvaluation() {
+  // Evaluate; a stop request aborts it and the partial result is dropped.
+  const int wanted = m_trainer.evalEpisodes * m_env->numBehaviours();
+  EvalResult result = m_evaluator->evaluate(m_learnerPointers, m_trainer.evalEpisodes,
+                                            static_cast<std::uint64_t>(m_trainer.evalSeed), m_env.get(),
+                                            [this] {
+                                              std::lock_guard lock(m_mutex);
+                                              return m_stopRequested;
+                                            });
+  if (result.episodes < wanted) return;
+  result.step = m_steps;
+  std::string row = std::to_string(result.step) + "," + formatNumber(result.meanReturn) + "," +
+                    formatNumber(result.stdReturn) + "," + formatNumber(result.meanLength);
+  if (m_definesSuccess) row += "," + formatNumber(result.successRate);
+  m_run.append(RunLog::Eval, row);
+
+  // Remember it, and keep the state that produced the best mean return so far.
+  const bool best = !m_bestEval || result.meanReturn > m_bestEval->meanReturn;
+  m_lastEval = result;
+  if (best) m_bestEval = result;
+  for (auto* callback : m_callbacks) callback->onEvaluation(result, best);
+  if (best) {
+    m_run.sync();
+    writeCheckpoint(m_run.bestCheckpointPath(), checkpointData());
+    for (auto* callback : m_callbacks) callback->onCheckpoint(m_run.bestCheckpointPath().string(), m_steps);
+  }
+  writeSummary(RunStatus::Running);
+}
+
+CheckpointData Session::checkpointData() const {
+  CheckpointData data;
+  data.configYaml = m_config.toYaml();
+  data.envSteps = m_envSteps;
+  data.steps = m_steps;
+  data.episodes = m_episodes;
+  data.updates = m_updates;
+  data.wallTime = wallTime();
+  data.rng = m_rng.state();
+  data.logLines = m_run.lineCounts();
+  data.recentReturns.assign(m_recentReturns.begin(), m_recentReturns.end());
+  data.lastEval = m_lastEval;
+  data.bestEval = m_bestEval;
+  for (const auto& learner : m_learners) {
+    BinaryWriter out;
+    learner->save(out);
+    data.algorithmStates.push_back(out.bytes());
+  }
+  BinaryWriter envOut;
+  m_env->save(envOut);
+  data.envState = envOut.bytes();
+  return data;
+}
+
+void Session::writePeriodicCheckpoint() {
+  // Logs reach the disk before the checkpoint that counts their lines.
+  m_run.sync();
+  const auto path = m_run.stepCheckpointPath(m_steps);
+  writeCheckpoint(path, checkpointData());
+  m_run.pruneCheckpoints(m_trainer.keepCheckpoints);
+  m_lastCheckpointStep = m_steps;
+  writeSummary(RunStatus::Running);
+  for (auto* callback : m_callbacks) callback->onCheckpoint(path.string(), m_steps);
+}
+
+void Session::finish(RunStatus status, const std::string& error) {
+  // The closing event first (so a resume keeps it), then the final checkpoint and summary.
+  try {
+    if (status == RunStatus::Failed) {
+      emitEvent("error", [&](JsonObject& o) { o.string("message", error); });
+    } else {
+      emitEvent(status == RunStatus::Finished ? "finish" : "stop", {});
+      if (m_steps > m_lastCheckpointStep) writePeriodicCheckpoint();
+    }
+    writeSummary(status, error);
+  } catch (const std::exception& e) {
+    status = RunStatus::Failed;
+    try {
+      writeSummary(status, e.what());
+    } catch (const std::exception&) {
+    }
+  }
+  publishState();
+  SessionState final;
+  {
+    std::lock_guard lock(m_mutex);
+    m_state.phase = SessionState::Phase::Finished;
+    m_state.status = status;
+    if (status == RunStatus::Failed) m_state.error = error;
+    final = m_state;
+  }
+  for (auto* callback : m_callbacks) callback->onFinished(final);
+  std::lock_guard lock(m_mutex);
+  m_finished = true;
+  m_finishedSignal.notify_all();
+}
+
+void Session::publishState() {
+  std::lock_guard lock(m_mutex);
+  if (m_state.phase != SessionState::Phase::Finished)
+    m_state.phase = !m_started ? SessionState::Phase::Idle
+                    : m_running ? SessionState::Phase::Running
+                                : SessionState::Phase::Paused;
+  m_state.steps = m_steps;
+  m_state.totalSteps = m_trainer.steps;
+  m_state.episodes = m_episodes;
+  m_state.updates = m_updates;
+  m_state.wallTime = wallTime();
+  m_state.stepsPerSecond = m_runningSeconds > 0.0 ? static_cast<double>(m_steps - m_stepsAtStart) / m_runningSeconds : 0.0;
+  m_state.etaSeconds = m_state.stepsPerSecond > 0.0
+                           ? static_cast<double>(std::max(0LL, m_trainer.steps - m_steps)) / m_state.stepsPerSecond
+                           : -1.0;
+  m_state.recentEpisodes = static_cast<int>(m_recentReturns.size());
+  double sum = 0.0;
+  for (double r : m_recentReturns) sum += r;
+  m_state.meanReturn = m_recentReturns.empty() ? 0.0 : sum / static_cast<double>(m_recentReturns.size());
+}
+
+void Session::writeSummary(RunStatus status, const std::string& error) {
+  JsonObject o;
+  o.string("status", runStatusName(status)).string("scene", m_config.sceneId).string("algorithm", m_config.algorithmId);
+  o.integer("steps", m_steps).integer("total_steps", m_trainer.steps).integer("episodes", m_episodes);
+  o.integer("updates", m_updates).number("wall_time", std::round(wallTime() * 1000.0) / 1000.0);
+  double sum = 0.0;
+  for (double r : m_recentReturns) sum += r;
+  o.raw("final_mean_return", m_recentReturns.empty() ? "null" : jsonNumber(sum / static_cast<double>(m_recentReturns.size())));
+  o.integer("final_mean_return_episodes", static_cast<long long>(m_recentReturns.size()));
+  o.raw("last_eval", evalJson(m_lastEval)).raw("best_eval", evalJson(m_bestEval));
+  const auto checkpoints = m_run.stepCheckpoints();
+  o.raw("latest_checkpoint", checkpoints.empty() ? "null"
+                                                 : jsonString("checkpoints/" + checkpoints.front().second.filename().string()));
+  if (status == RunStatus::Failed) o.string("error", error);
+  writeFileAtomically(m_run.summaryPath(), o.str() + "\n");
+}
+
+void Session::emitEvent(const std::string& type, const std::function<void(JsonObject&)>& fields) {
+  JsonObject o;
+  o.integer("step", m_steps).string("type", type);
+  if (fields) fields(o);
+  o.number("wall_time", std::round(wallTime() * 1000.0) / 1000.0);
+  SessionEvent event{m_steps, type, o.str()};
+  m_run.append(RunLog::Events, event.json);
+  for (auto* callback : m_callbacks) callback->onEvent(event);
+}
+
+double Session::wallTime() const {
+  return m_wallTimeBase + std::chrono::duration<double>(std::chrono::steady_clock::now() - m_startTime).count();
+}
+
+}  // namespace dojo::core

@@ -1,0 +1,182 @@
+#pragma once
+// Session: one training run on a worker thread, driven by commands (start, pause, resume, step,
+// step-until-update, stop) and live parameter edits, writing its run directory as it goes.
+
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/base/rng.h"
+#include "core/env/agent_batch_env.h"
+#include "core/rl/common/algorithm.h"
+#include "core/train/checkpoint.h"
+#include "core/train/evaluator.h"
+#include "core/train/run_config.h"
+#include "core/train/run_directory.h"
+#include "core/train/session_callback.h"
+
+namespace dojo::core {
+
+/// Owns a run: the AgentBatchEnv, one learner per behaviour, an evaluation env and the run folder.
+/// Per env step it asks each behaviour's learner for actions, steps the env, shows each learner
+/// the outcome and lets it update when it wants to; finished episodes, updates, evaluations and
+/// checkpoints are logged and reported to the callbacks. All public methods are thread-safe;
+/// commands take effect at the next safe point between env steps.
+class Session {
+ public:
+  /// Prepares a new run of `config` in `runDir`, which must be missing or empty: builds the env
+  /// and learners (InputError when they refuse the config), then creates the folder with
+  /// config.yaml, the log headers and summary.json. Training starts with start().
+  Session(RunConfig config, std::filesystem::path runDir);
+
+  /// Prepares to continue the run in `runDir` from its newest checkpoint that loads (older ones
+  /// are tried when newer ones are corrupt): logs are rolled back to that checkpoint's line counts
+  /// and a resume event is appended. `overrides` (such as trainer.steps) are applied to the
+  /// checkpoint's config. Throws InputError when the folder has no usable checkpoint.
+  static std::unique_ptr<Session> resumeRun(const std::filesystem::path& runDir,
+                                            const std::vector<ConfigOverride>& overrides = {});
+
+  /// Stops the worker (checkpointing like stop()) and waits for it.
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+
+  /// Registers a callback (not owned; must outlive the session). Call before start().
+  void addCallback(SessionCallback* callback);
+
+  /// Starts the worker thread, running or, with `paused`, waiting for commands. Once only.
+  void start(bool paused = false);
+  /// Pauses at the next safe point (recorded as a "pause" event).
+  void pause();
+  /// Continues after a pause (recorded as a "resume" event).
+  void resume();
+  /// Runs `envSteps` ≥ 1 more vectorized env steps (each advances every agent once), then pauses.
+  void step(long long envSteps = 1);
+  /// Runs until the next learner update completes, then pauses.
+  void stepUpdate();
+  /// Ends the run at the next safe point: a checkpoint is written and summary.json says
+  /// "interrupted" (or "finished" when all steps were done).
+  void stop();
+
+  /// Waits up to `timeout` for the worker to finish; true when it has.
+  bool waitFor(std::chrono::milliseconds timeout);
+  /// Waits until the worker has finished.
+  void wait();
+  /// Where the run stands now.
+  SessionState state() const;
+
+  /// Edits one parameter of section "scene", "algorithm", "reward" or "trainer", with the value
+  /// given as YAML text. It is validated now (InputError for an unknown key, a bad value or a
+  /// Restart key) and applied at the next safe point: Live keys at once, NextEpisode scene keys as
+  /// each agent starts its next episode. Every applied edit is recorded in events.jsonl.
+  void submit(const std::string& section, const std::string& key, const std::string& valueText);
+  /// As above with a typed value.
+  void submit(const std::string& section, const std::string& key, const ParamValue& value);
+
+  /// The config the run started with (or resumed from), before later edits.
+  const RunConfig& initialConfig() const { return m_initialConfig; }
+  /// The run folder.
+  const RunDirectory& runDirectory() const { return m_run; }
+
+ private:
+  struct ResumeTag {};
+  Session(ResumeTag, const CheckpointData& checkpoint, const std::filesystem::path& checkpointPath,
+          const std::filesystem::path& runDir, const RunConfig& config);
+
+  enum class CommandKind { Pause, Resume, Step, StepUpdate, Stop };
+  struct Command {
+    CommandKind kind;
+    long long count = 0;
+  };
+  struct Edit {
+    std::string section, key;
+    ParamValue value;
+  };
+
+  // Construction shared by new and resumed runs.
+  void buildRun();
+  std::array<std::string, kRunLogCount> logHeaders() const;
+  void validateEdit(const std::string& section, const std::string& key, const std::function<void(ParamSet&)>& set);
+
+  // The worker.
+  void workerMain();
+  void applyEdits(std::deque<Edit>& edits);
+  bool stepOnce();
+  void logEpisode(int behaviour, const EpisodeSummary& summary);
+  void runEvaluation();
+  void writePeriodicCheckpoint();
+  CheckpointData checkpointData() const;
+  void finish(RunStatus status, const std::string& error = {});
+  void publishState();
+  void writeSummary(RunStatus status, const std::string& error = {});
+  void emitEvent(const std::string& type, const std::function<void(class JsonObject&)>& fields);
+  rl::TrainingProgress progress(int behaviour) const;
+  double wallTime() const;
+
+  // Configuration: the initial one, the worker's current one, and the one edits are validated against.
+  RunConfig m_initialConfig;
+  RunConfig m_config;
+  TrainerConfig m_trainer;
+  RunDirectory m_run;
+  const SceneEntry* m_scene = nullptr;
+  const rl::AlgorithmEntry* m_algorithmEntry = nullptr;
+
+  // What is stepped and who learns.
+  std::unique_ptr<AgentBatchEnv> m_env;
+  std::vector<std::unique_ptr<rl::Algorithm>> m_learners;
+  std::vector<rl::Algorithm*> m_learnerPointers;
+  std::unique_ptr<Evaluator> m_evaluator;
+  Rng m_rng;
+  int m_totalAgents = 0;
+  bool m_definesSuccess = false;
+  // Per behaviour: the metrics.csv column of each of its reward terms.
+  std::vector<std::vector<int>> m_termColumns;
+  std::vector<std::string> m_termKeys;
+
+  // Counters and results, owned by the worker.
+  long long m_envSteps = 0;
+  long long m_steps = 0;
+  long long m_episodes = 0;
+  long long m_updates = 0;
+  long long m_lastCheckpointStep = -1;
+  std::deque<double> m_recentReturns;
+  std::optional<EvalResult> m_lastEval;
+  std::optional<EvalResult> m_bestEval;
+  bool m_updatedThisStep = false;
+
+  // Time: wall time before this process took over, and where this process started counting.
+  double m_wallTimeBase = 0.0;
+  std::chrono::steady_clock::time_point m_startTime;
+  double m_runningSeconds = 0.0;
+  long long m_stepsAtStart = 0;
+
+  // Shared between the worker and callers, under m_mutex.
+  mutable std::mutex m_mutex;
+  std::condition_variable m_wake;
+  std::condition_variable m_finishedSignal;
+  std::deque<Command> m_commands;
+  std::deque<Edit> m_edits;
+  RunConfig m_pendingConfig;
+  SessionState m_state;
+  bool m_started = false;
+  bool m_finished = false;
+  bool m_stopRequested = false;
+
+  // The worker's run mode (touched by the worker only; read under m_mutex by its wait).
+  bool m_running = false;
+  long long m_stepBudget = -1;
+  bool m_untilUpdate = false;
+
+  std::vector<SessionCallback*> m_callbacks;
+  std::thread m_worker;
+};
+
+}  // namespace dojo::core

@@ -1,0 +1,116 @@
+#pragma once
+// What a training session reports while it runs, and the callback interface that receives it.
+// Callbacks run on the session's worker thread: the GUI copies what it needs and returns quickly.
+
+#include <string>
+#include <vector>
+
+#include "core/rl/common/algorithm.h"
+
+namespace dojo::core {
+
+/// One finished episode as logged to metrics.csv.
+struct EpisodeRecord {
+  /// Session step count (summed over all agents) at the step that ended the episode.
+  long long step = 0;
+  /// 1-based index of the episode among all episodes of the run.
+  long long episode = 0;
+  /// Behaviour index and name.
+  int behaviour = 0;
+  std::string behaviourName;
+  /// The episode itself (agent, return, length, success, term sums).
+  EpisodeSummary summary;
+  /// Seconds of training wall time since the run began.
+  double wallTime = 0.0;
+};
+
+/// One update of one behaviour's learner as logged to train.csv.
+struct UpdateRecord {
+  long long step = 0;
+  /// 1-based index of the update among all updates of the run.
+  long long update = 0;
+  int behaviour = 0;
+  std::string behaviourName;
+  /// The learner's statistics, keys from updateStatKeys().
+  rl::UpdateStats stats;
+  double wallTime = 0.0;
+};
+
+/// The result of one evaluation with the deterministic policy, as logged to eval.csv.
+struct EvalResult {
+  /// Session step at which it ran.
+  long long step = 0;
+  /// Episodes evaluated.
+  int episodes = 0;
+  /// Mean and population standard deviation of the undiscounted episode return.
+  double meanReturn = 0.0;
+  double stdReturn = 0.0;
+  /// Mean episode length in steps.
+  double meanLength = 0.0;
+  /// Whether the scene defines success (else successRate is meaningless).
+  bool definesSuccess = false;
+  /// Fraction of episodes that reached success, in [0, 1].
+  double successRate = 0.0;
+};
+
+/// Something that happened to the run itself, as logged to events.jsonl (one JSON object per line).
+struct SessionEvent {
+  /// Session step when it happened.
+  long long step = 0;
+  /// "start", "pause", "resume", "stop", "finish", "param", "resume_from_checkpoint", "error".
+  std::string type;
+  /// The whole JSON line, including step, type and wall_time.
+  std::string json;
+};
+
+/// Run status as written to summary.json.
+enum class RunStatus { Running, Finished, Interrupted, Failed };
+/// "running", "finished", "interrupted", "failed".
+const char* runStatusName(RunStatus status);
+
+/// A snapshot of where a session stands, safe to read from any thread.
+struct SessionState {
+  enum class Phase { Idle, Running, Paused, Finished };
+  /// Idle before start(), Finished after the worker has exited.
+  Phase phase = Phase::Idle;
+  /// Final status once finished (Running until then).
+  RunStatus status = RunStatus::Running;
+  /// Env steps so far summed over agents, and the configured total.
+  long long steps = 0;
+  long long totalSteps = 0;
+  long long episodes = 0;
+  long long updates = 0;
+  /// Recent speed in env steps (summed over agents) per second of running time.
+  double stepsPerSecond = 0.0;
+  /// Estimated seconds to the end at the recent speed (negative when unknown).
+  double etaSeconds = -1.0;
+  /// Mean return of the last (up to) 100 episodes; valid when recentEpisodes > 0.
+  double meanReturn = 0.0;
+  int recentEpisodes = 0;
+  /// Training wall time so far in seconds.
+  double wallTime = 0.0;
+  /// The error that ended the run when status is Failed.
+  std::string error;
+};
+
+/// Receives a session's reports. Every method has an empty default; all run on the worker thread.
+class SessionCallback {
+ public:
+  virtual ~SessionCallback() = default;
+  /// An episode ended (after it was appended to metrics.csv).
+  virtual void onEpisode(const EpisodeRecord& record) {}
+  /// A learner finished an update (after it was appended to train.csv).
+  virtual void onUpdate(const UpdateRecord& record) {}
+  /// An evaluation finished; `best` when it improved on every earlier one.
+  virtual void onEvaluation(const EvalResult& result, bool best) {}
+  /// A run event was recorded in events.jsonl.
+  virtual void onEvent(const SessionEvent& event) {}
+  /// A checkpoint file was written.
+  virtual void onCheckpoint(const std::string& path, long long step) {}
+  /// Progress, every trainer.log_every steps.
+  virtual void onProgress(const SessionState& state) {}
+  /// The worker is about to exit; `state.status` says how the run ended.
+  virtual void onFinished(const SessionState& state) {}
+};
+
+}  // namespace dojo::core

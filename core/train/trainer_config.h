@@ -1,0 +1,71 @@
+#pragma once
+// The `trainer:` section of a run: how long to train, how many env copies, evaluation and checkpoints.
+
+#include "core/params/param_binding.h"
+
+namespace dojo::core {
+
+/// Settings of the training loop itself (not of the scene or the learner).
+struct TrainerConfig {
+  /// Master seed; every env, learner and session stream is derived from it. Range 0..2^62.
+  long long seed = 1;
+  /// Total env steps to train for, summed over all agents. Range 1..10^12.
+  long long steps = 100000;
+  /// Parallel copies of the scene (agents of its behaviour). Range 1..1024.
+  int nEnvs = 1;
+  /// Normalize observations by a running mean/std (SB3 VecNormalize semantics).
+  bool normalizeObservation = false;
+  /// Scale rewards by the running std of the discounted return (SB3 VecNormalize semantics).
+  bool normalizeReward = false;
+  /// Normalized observations are clipped to ±clip_obs. Range (0, 10^6].
+  double clipObs = 10.0;
+  /// Normalized rewards are clipped to ±clip_reward. Range (0, 10^6].
+  double clipReward = 10.0;
+  /// Evaluate every this many steps (0: never). Range 0..10^12.
+  long long evalEvery = 10000;
+  /// Episodes per evaluation. Range 1..10^6.
+  int evalEpisodes = 10;
+  /// Seed of the evaluation env, the same at every evaluation. Range 0..2^62.
+  long long evalSeed = 1000;
+  /// Write a checkpoint every this many steps (0: only at the end). Range 0..10^12.
+  long long checkpointEvery = 10000;
+  /// How many periodic checkpoints to keep (the newest ones; best.ckpt is kept apart). Range 1..10^6.
+  int keepCheckpoints = 3;
+  /// Report progress every this many steps (0: never). Range 0..10^12.
+  long long logEvery = 1000;
+
+  template <class Binder>
+  void describe(Binder& b) {
+    constexpr double kMaxSeed = 4611686018427387904.0;  // 2^62
+    b.field(seed, {.key = "seed", .label = "Seed", .help = "Master seed from which every random stream of the run is derived.",
+                   .min = 0, .max = kMaxSeed, .group = "Run", .when = ApplyWhen::Restart});
+    b.field(steps, {.key = "steps", .label = "Total steps", .help = "Env steps to train for, summed over all agents.",
+                    .min = 1, .max = 1e12, .unit = "steps", .group = "Run", .when = ApplyWhen::Live});
+    b.field(nEnvs, {.key = "n_envs", .label = "Parallel envs", .help = "Number of copies of the scene stepped together.",
+                    .min = 1, .max = 1024, .group = "Run", .when = ApplyWhen::Restart});
+    b.field(normalizeObservation, {.key = "normalize_observation", .label = "Normalize observations",
+                                   .help = "Normalize observations by a running mean and standard deviation.",
+                                   .group = "Normalization", .when = ApplyWhen::Restart});
+    b.field(normalizeReward, {.key = "normalize_reward", .label = "Normalize rewards",
+                              .help = "Divide rewards by the running standard deviation of the discounted return.",
+                              .group = "Normalization", .when = ApplyWhen::Restart});
+    b.field(clipObs, {.key = "clip_obs", .label = "Observation clip", .help = "Normalized observations are clipped to plus or minus this value.",
+                      .min = 1e-6, .max = 1e6, .group = "Normalization", .when = ApplyWhen::Restart});
+    b.field(clipReward, {.key = "clip_reward", .label = "Reward clip", .help = "Normalized rewards are clipped to plus or minus this value.",
+                         .min = 1e-6, .max = 1e6, .group = "Normalization", .when = ApplyWhen::Restart});
+    b.field(evalEvery, {.key = "eval_every", .label = "Evaluate every", .help = "Steps between evaluations (0 disables evaluation).",
+                        .min = 0, .max = 1e12, .unit = "steps", .group = "Evaluation", .when = ApplyWhen::Live});
+    b.field(evalEpisodes, {.key = "eval_episodes", .label = "Evaluation episodes", .help = "Episodes run with the deterministic policy per evaluation.",
+                           .min = 1, .max = 1e6, .group = "Evaluation", .when = ApplyWhen::Live});
+    b.field(evalSeed, {.key = "eval_seed", .label = "Evaluation seed", .help = "Seed of the evaluation env, reused at every evaluation so results are comparable.",
+                       .min = 0, .max = kMaxSeed, .group = "Evaluation", .when = ApplyWhen::Live});
+    b.field(checkpointEvery, {.key = "checkpoint_every", .label = "Checkpoint every", .help = "Steps between checkpoints (0: only at the end of the run).",
+                              .min = 0, .max = 1e12, .unit = "steps", .group = "Checkpoints", .when = ApplyWhen::Live});
+    b.field(keepCheckpoints, {.key = "keep_checkpoints", .label = "Keep checkpoints", .help = "Number of newest periodic checkpoints kept on disk.",
+                              .min = 1, .max = 1e6, .group = "Checkpoints", .when = ApplyWhen::Live});
+    b.field(logEvery, {.key = "log_every", .label = "Progress every", .help = "Steps between progress reports (0 disables them).",
+                       .min = 0, .max = 1e12, .unit = "steps", .group = "Run", .when = ApplyWhen::Live});
+  }
+};
+
+}  // namespace dojo::core

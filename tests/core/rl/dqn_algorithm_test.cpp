@@ -1,0 +1,194 @@
+// DqnAlgorithm: targets against hand values, ε schedule, learning a chain with a known optimal
+// policy (plain, Double DQN with prioritized replay, AdamW + BatchNorm), determinism and save/load.
+#include <gtest/gtest.h>
+
+#include "core/rl/dqn/dqn_algorithm.h"
+#include "core/rl/dqn/dqn_targets.h"
+#include "tests/core/rl/offpolicy_test_envs.h"
+
+namespace dojo::rl {
+namespace {
+
+using offpolicy_testing::ChainEnv;
+using offpolicy_testing::TinyLoop;
+
+DqnConfig chainConfig() {
+  DqnConfig config;
+  config.learningRate = 1e-3;
+  config.bufferSize = 5000;
+  config.learningStarts = 200;
+  config.batchSize = 32;
+  config.gamma = 0.9;
+  config.trainFreq = 1;
+  config.targetUpdateInterval = 100;
+  config.explorationFraction = 0.3;
+  config.netArch = {32};
+  return config;
+}
+
+std::vector<double> flatten(const std::vector<UpdateStats>& stats) {
+  std::vector<double> out;
+  for (const auto& s : stats)
+    for (const auto& [key, value] : s) out.push_back(value);
+  return out;
+}
+
+// True when the greedy policy moves right in every non-goal cell.
+void expectAlwaysRight(DqnAlgorithm& algo, int length) {
+  Eigen::MatrixXf obs = Eigen::MatrixXf::Identity(length, length - 1), actions;
+  algo.predict(obs, actions);
+  for (int cell = 0; cell < length - 1; ++cell) EXPECT_EQ(actions(0, cell), 1.0f) << "cell " << cell;
+}
+
+TEST(DqnTargets, PlainAndDoubleTargetsMatchHandValues) {
+  const Eigen::VectorXf rewards = Eigen::Vector3f(1.0f, 0.5f, -1.0f);
+  const Eigen::VectorXf terminated = Eigen::Vector3f(0.0f, 1.0f, 0.0f);
+  Eigen::MatrixXf nextTarget(2, 3), nextOnline(2, 3);
+  nextTarget << 1.0f, 3.0f, -2.0f,  //
+      2.0f, 0.0f, -4.0f;
+  nextOnline << 5.0f, 0.0f, -1.0f,  //
+      0.0f, 9.0f, 7.0f;
+  Eigen::MatrixXf plain, doubled;
+  dqnTargets(rewards, terminated, nextTarget, nullptr, 0.9f, plain);
+  dqnTargets(rewards, terminated, nextTarget, &nextOnline, 0.9f, doubled);
+  // Plain: max of the target's values.
+  EXPECT_FLOAT_EQ(plain(0, 0), 1.0f + 0.9f * 2.0f);
+  EXPECT_FLOAT_EQ(plain(0, 1), 0.5f);
+  EXPECT_FLOAT_EQ(plain(0, 2), -1.0f + 0.9f * -2.0f);
+  // Double: the online argmax (0, 1, 1) scored by the target.
+  EXPECT_FLOAT_EQ(doubled(0, 0), 1.0f + 0.9f * 1.0f);
+  EXPECT_FLOAT_EQ(doubled(0, 1), 0.5f);
+  EXPECT_FLOAT_EQ(doubled(0, 2), -1.0f + 0.9f * -4.0f);
+}
+
+TEST(DqnAlgorithm, RegistryEntryAcceptsDiscreteActionsOnly) {
+  const auto* entry = algorithmRegistry().findOrNull("dqn");
+  ASSERT_NE(entry, nullptr);
+  const core::Space obs = core::Space::box(Eigen::VectorXf::Zero(4), Eigen::VectorXf::Ones(4));
+  EXPECT_TRUE(entry->supports(obs, core::Space::discrete(2)));
+  EXPECT_FALSE(entry->supports(obs, core::Space::box(Eigen::VectorXf::Zero(1), Eigen::VectorXf::Ones(1))));
+  EXPECT_FALSE(entry->supports(obs, core::Space::multiDiscrete({2, 2})));
+  TinyLoop<ChainEnv> loop(ChainEnv{}, 1, 1);
+  core::ParamSet params(entry->paramSpecs());
+  params.set("buffer_size", 100LL);
+  params.set("optimizer", std::string("adamw"));
+  params.set("normalization", std::string("layer_norm"));
+  auto algo = entry->create(params, loop.behaviour(), 3);
+  EXPECT_EQ(algo->updateStatKeys(), (std::vector<std::string>{"train/loss", "train/q_mean", "train/exploration_rate",
+                                                               "train/learning_rate", "train/n_updates"}));
+}
+
+TEST(DqnAlgorithm, ExplorationRateFollowsTheLinearSchedule) {
+  DqnConfig config = chainConfig();
+  config.explorationInitialEps = 1.0;
+  config.explorationFinalEps = 0.1;
+  config.explorationFraction = 0.5;
+  TinyLoop<ChainEnv> loop(ChainEnv{}, 1, 1);
+  DqnAlgorithm algo(config, loop.behaviour(), 3);
+  EXPECT_DOUBLE_EQ(algo.explorationRate(), 1.0);
+  loop.train(algo, 250, 1000);  // a quarter of the run: halfway down the ramp
+  EXPECT_NEAR(algo.explorationRate(), 0.55, 1e-9);
+  EXPECT_EQ(algo.scheduleValues().front().first, "train/exploration_rate");
+  EXPECT_NEAR(algo.scheduleValues().front().second, 0.55, 1e-9);
+  loop.train(algo, 500, 1000);
+  EXPECT_DOUBLE_EQ(algo.explorationRate(), 0.1);
+}
+
+TEST(DqnAlgorithm, LearnsToWalkTheChain) {
+  TinyLoop<ChainEnv> loop(ChainEnv{}, 1, 2);
+  DqnAlgorithm algo(chainConfig(), loop.behaviour(), 5);
+  std::vector<UpdateStats> stats;
+  loop.train(algo, 3000, 3000, &stats);
+  expectAlwaysRight(algo, 5);
+  EXPECT_DOUBLE_EQ(loop.evaluate(algo, 3, 1), 1.0);
+  // Q(start, right) approaches γ³ = 0.729.
+  Eigen::MatrixXf start = Eigen::MatrixXf::Zero(5, 1);
+  start(0, 0) = 1.0f;
+  nn::Network q = algo.qNetwork();
+  EXPECT_NEAR(q.forward(start)(1, 0), 0.729f, 0.1f);
+  EXPECT_EQ(stats.back()[4].second, static_cast<double>(stats.size()));  // one gradient step per phase
+}
+
+TEST(DqnAlgorithm, DoubleDqnWithPrioritizedReplayLearnsTheChain) {
+  DqnConfig config = chainConfig();
+  config.doubleQ = true;
+  config.prioritizedReplay = true;
+  config.tau = 0.1;
+  config.targetUpdateInterval = 10;
+  TinyLoop<ChainEnv> loop(ChainEnv{}, 2, 3);
+  DqnAlgorithm algo(config, loop.behaviour(), 6);
+  loop.train(algo, 1500, 3000);
+  expectAlwaysRight(algo, 5);
+}
+
+TEST(DqnAlgorithm, AdamWWithBatchNormLearnsTheChain) {
+  DqnConfig config = chainConfig();
+  config.optimizer = nn::OptimizerOptions::Kind::AdamW;
+  config.weightDecay = 1e-4;
+  config.normalization = nn::Normalization::BatchNorm;
+  config.netArch = {32, 32};
+  TinyLoop<ChainEnv> loop(ChainEnv{}, 1, 4);
+  DqnAlgorithm algo(config, loop.behaviour(), 7);
+  loop.train(algo, 3000, 3000);
+  expectAlwaysRight(algo, 5);
+}
+
+TEST(DqnAlgorithm, SameSeedGivesIdenticalRuns) {
+  DqnConfig config = chainConfig();
+  config.prioritizedReplay = true;
+  TinyLoop<ChainEnv> loopA(ChainEnv{}, 3, 4), loopB(ChainEnv{}, 3, 4);
+  DqnAlgorithm a(config, loopA.behaviour(), 9), b(config, loopB.behaviour(), 9);
+  std::vector<UpdateStats> statsA, statsB;
+  std::vector<float> actionsA, actionsB;
+  loopA.train(a, 300, 900, &statsA, &actionsA);
+  loopB.train(b, 300, 900, &statsB, &actionsB);
+  ASSERT_FALSE(statsA.empty());
+  EXPECT_EQ(actionsA, actionsB);
+  EXPECT_EQ(flatten(statsA), flatten(statsB));
+}
+
+TEST(DqnAlgorithm, SaveLoadResumesExactly) {
+  for (bool prioritized : {false, true}) {
+    DqnConfig config = chainConfig();
+    config.prioritizedReplay = prioritized;
+    config.doubleQ = prioritized;
+    TinyLoop<ChainEnv> loop(ChainEnv{}, 2, 4);
+    DqnAlgorithm original(config, loop.behaviour(), 9);
+    loop.train(original, 250, 1000);
+    DqnAlgorithm resumed(config, loop.behaviour(), 4321);
+    offpolicy_testing::loadState(resumed, offpolicy_testing::saveState(original));
+    TinyLoop<ChainEnv> loopCopy = loop;
+    std::vector<UpdateStats> statsA, statsB;
+    std::vector<float> actionsA, actionsB;
+    loop.train(original, 200, 1000, &statsA, &actionsA);
+    loopCopy.train(resumed, 200, 1000, &statsB, &actionsB);
+    ASSERT_FALSE(statsA.empty());
+    EXPECT_EQ(actionsA, actionsB) << "prioritized " << prioritized;
+    EXPECT_EQ(flatten(statsA), flatten(statsB)) << "prioritized " << prioritized;
+    EXPECT_EQ(offpolicy_testing::saveState(original), offpolicy_testing::saveState(resumed));
+    // A state with the other replay kind is refused.
+    config.prioritizedReplay = !prioritized;
+    DqnAlgorithm otherKind(config, loop.behaviour(), 9);
+    EXPECT_THROW(offpolicy_testing::loadState(otherKind, offpolicy_testing::saveState(original)), core::InputError);
+  }
+}
+
+TEST(DqnAlgorithm, LiveEditsApply) {
+  TinyLoop<ChainEnv> loop(ChainEnv{}, 1, 4);
+  DqnAlgorithm algo(chainConfig(), loop.behaviour(), 9);
+  core::ParamSet edited = algo.params();
+  edited.set("learning_rate", 5e-4);
+  edited.set("exploration_initial_eps", 0.5);
+  edited.set("exploration_final_eps", 0.5);
+  edited.set("gradient_steps", 2LL);
+  algo.setParams(edited);
+  std::vector<UpdateStats> stats;
+  loop.train(algo, 300, 1000, &stats);
+  ASSERT_FALSE(stats.empty());
+  EXPECT_DOUBLE_EQ(algo.explorationRate(), 0.5);
+  EXPECT_DOUBLE_EQ(stats.back()[3].second, 5e-4);
+  EXPECT_EQ(stats.back()[4].second, 2.0 * static_cast<double>(stats.size()));
+}
+
+}  // namespace
+}  // namespace dojo::rl

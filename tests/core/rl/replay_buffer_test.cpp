@@ -1,0 +1,96 @@
+// ReplayBuffer: ring wraparound, uniform sampling of whole transitions, save/load.
+#include <gtest/gtest.h>
+
+#include "core/rl/common/replay_buffer.h"
+
+namespace dojo::rl {
+namespace {
+
+// Transition k has obs (k, −k), action k/10, reward 100 + k, next obs (k + 0.5, 0), terminated for odd k.
+void addTransition(ReplayBuffer& buffer, int k) {
+  Eigen::Vector2f obs(static_cast<float>(k), static_cast<float>(-k));
+  Eigen::VectorXf action = Eigen::VectorXf::Constant(1, k / 10.0f);
+  Eigen::Vector2f next(k + 0.5f, 0.0f);
+  buffer.add(obs, action, 100.0f + k, next, k % 2 == 1);
+}
+
+TEST(ReplayBuffer, RingOverwritesTheOldestTransition) {
+  ReplayBuffer buffer(3, 2, 1);
+  EXPECT_EQ(buffer.size(), 0);
+  addTransition(buffer, 0);
+  addTransition(buffer, 1);
+  EXPECT_EQ(buffer.size(), 2);
+  EXPECT_EQ(buffer.position(), 2);
+  for (int k = 2; k < 5; ++k) addTransition(buffer, k);
+  EXPECT_EQ(buffer.size(), 3);
+  EXPECT_EQ(buffer.position(), 2);
+  // Slots now hold transitions 3, 4, 2; sample until each slot was seen and check it.
+  core::Rng rng(1);
+  ReplayBatch batch;
+  buffer.sample(64, rng, batch);
+  const int expected[] = {3, 4, 2};
+  std::vector<int> seen(3, 0);
+  for (int i = 0; i < 64; ++i) {
+    const int slot = batch.indices[static_cast<std::size_t>(i)];
+    ASSERT_GE(slot, 0);
+    ASSERT_LT(slot, 3);
+    const int k = expected[slot];
+    ++seen[static_cast<std::size_t>(slot)];
+    EXPECT_EQ(batch.observations(0, i), k);
+    EXPECT_EQ(batch.observations(1, i), -k);
+    EXPECT_FLOAT_EQ(batch.actions(0, i), k / 10.0f);
+    EXPECT_EQ(batch.rewards[i], 100.0f + k);
+    EXPECT_EQ(batch.nextObservations(0, i), k + 0.5f);
+    EXPECT_EQ(batch.terminated[i], k % 2 == 1 ? 1.0f : 0.0f);
+    EXPECT_EQ(batch.weights[i], 1.0f);
+  }
+  for (int count : seen) EXPECT_GT(count, 0);
+}
+
+TEST(ReplayBuffer, SamplesOnlyFilledSlotsUniformly) {
+  ReplayBuffer buffer(100, 2, 1);
+  for (int k = 0; k < 10; ++k) addTransition(buffer, k);
+  core::Rng rng(2);
+  ReplayBatch batch;
+  std::vector<int> counts(10, 0);
+  for (int round = 0; round < 1000; ++round) {
+    buffer.sample(50, rng, batch);
+    for (int slot : batch.indices) {
+      ASSERT_LT(slot, 10);
+      ++counts[static_cast<std::size_t>(slot)];
+    }
+  }
+  for (int count : counts) EXPECT_NEAR(count / 50000.0, 0.1, 0.01);
+}
+
+TEST(ReplayBuffer, SaveLoadRoundTripsContentsAndPosition) {
+  ReplayBuffer buffer(4, 2, 1);
+  for (int k = 0; k < 6; ++k) addTransition(buffer, k);
+  core::BinaryWriter out;
+  buffer.save(out);
+  ReplayBuffer copy(4, 2, 1);
+  core::BinaryReader in(out.bytes(), "buffer");
+  copy.load(in);
+  EXPECT_TRUE(in.atEnd());
+  EXPECT_EQ(copy.size(), 4);
+  EXPECT_EQ(copy.position(), 2);
+  core::Rng rngA(3), rngB(3);
+  ReplayBatch a, b;
+  buffer.sample(16, rngA, a);
+  copy.sample(16, rngB, b);
+  EXPECT_EQ(a.observations, b.observations);
+  EXPECT_EQ(a.nextObservations, b.nextObservations);
+  EXPECT_EQ(a.rewards, b.rewards);
+  EXPECT_EQ(a.terminated, b.terminated);
+  // Another shape, or a truncated payload, is refused.
+  ReplayBuffer other(5, 2, 1);
+  core::BinaryReader again(out.bytes(), "buffer");
+  EXPECT_THROW(other.load(again), core::InputError);
+  core::BinaryReader truncated(out.bytes().substr(0, out.bytes().size() - 3), "buffer");
+  ReplayBuffer fresh(4, 2, 1);
+  EXPECT_THROW(fresh.load(truncated), core::InputError);
+  EXPECT_EQ(fresh.size(), 0);
+}
+
+}  // namespace
+}  // namespace dojo::rl

@@ -1,0 +1,81 @@
+#pragma once
+// ParamPanel: editors for one or more titled ParamSets ("Scene", "Algorithm", ...), grouped by spec group.
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <QStringList>
+#include <QWidget>
+
+#include "core/params/param_set.h"
+#include "widgets/params/param_editor.h"
+
+class QVBoxLayout;
+
+namespace dojo::widgets {
+
+class CollapsibleSectionWidget;
+class ParamFieldController;
+
+/// A scrollable form generated from ParamSets: one collapsible section per set, one collapsible
+/// group per ParamSpec::group, one row per spec with an editor for its type, unit, tooltip (the
+/// help), a Live / NextEpisode / Restart mark and a reset button. Invalid input is refused in
+/// place with the reason; only valid user edits emit paramEdited. While training is active,
+/// Restart fields are locked.
+class ParamPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit ParamPanel(QWidget* parent = nullptr);
+  ~ParamPanel() override;
+
+  /// Adds a section showing a copy of `params`, after the existing ones; a section with the same
+  /// title is replaced in place.
+  void addSection(const QString& title, const core::ParamSet& params);
+  /// Removes every section.
+  void clear();
+  /// Section titles in display order.
+  QStringList sections() const;
+  /// The section's current values, or nullptr for an unknown section.
+  const core::ParamSet* params(const QString& section) const;
+
+  /// Sets a value without emitting paramEdited (for values changed elsewhere, e.g. by a schedule);
+  /// false when the section or key is unknown or the value is invalid for the spec.
+  bool setValue(const QString& section, const QString& key, const core::ParamValue& value);
+  /// Resets a field to its default as its reset button does (emits paramEdited when it changes).
+  void resetToDefault(const QString& section, const QString& key);
+
+  /// Locks (true) or unlocks the Restart fields; call when training starts and stops.
+  void setTrainingActive(bool active);
+  /// True while Restart fields are locked.
+  bool trainingActive() const { return m_trainingActive; }
+
+  /// The field of a key, or nullptr (for tests and for focusing a field from an error message).
+  ParamFieldController* field(const QString& section, const QString& key) const;
+  /// The collapsible widget of a section, or nullptr.
+  CollapsibleSectionWidget* sectionWidget(const QString& section) const;
+
+ signals:
+  /// The user changed `key` of `section` to a valid value.
+  void paramEdited(const QString& section, const QString& key, const dojo::core::ParamValue& newValue,
+                   const dojo::core::ParamValue& oldValue);
+
+ private:
+  struct Section {
+    QString title;
+    core::ParamSet params;
+    CollapsibleSectionWidget* widget = nullptr;
+    std::map<std::string, ParamFieldController*> fields;
+  };
+
+  Section* find(const QString& title) const;
+  CollapsibleSectionWidget* buildSection(Section& section);
+
+  std::vector<std::unique_ptr<Section>> m_sections;
+  QVBoxLayout* m_sectionLayout = nullptr;
+  bool m_trainingActive = false;
+};
+
+}  // namespace dojo::widgets
