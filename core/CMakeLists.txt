@@ -10,6 +10,9 @@ endfunction()
 
 dojo_core_library(dojo_base base)
 target_link_libraries(dojo_base PUBLIC Eigen3::Eigen Threads::Threads)
+# Eigen packs GEMM blocks on the stack up to this size instead of the heap, so products of
+# 256-wide layers allocate nothing (glibc returning freed blocks to the OS slows them down).
+target_compile_definitions(dojo_base PUBLIC EIGEN_STACK_ALLOCATION_LIMIT=1048576)
 
 dojo_core_library(dojo_params params)
 target_link_libraries(dojo_params PUBLIC dojo_base yaml-cpp)

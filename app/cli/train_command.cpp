@@ -109,8 +109,10 @@ class TrainCommand final : public Command {
     std::vector<core::ConfigOverride> out;
     if (withSets)
       for (const auto& text : m_sets) out.push_back(core::parseOverride(text, "--set"));
-    if (!m_steps.empty()) out.push_back({"trainer.steps", m_steps, "--steps"});
-    if (!m_seed.empty()) out.push_back({"trainer.seed", m_seed, "--seed"});
+    if (!m_steps.empty())
+      out.push_back({"trainer.steps", std::to_string(parseIntegerFlag(m_steps, "--steps", 1, 1000000000000LL)), "--steps"});
+    if (!m_seed.empty())
+      out.push_back({"trainer.seed", std::to_string(parseIntegerFlag(m_seed, "--seed", 0, 4611686018427387904LL)), "--seed"});
     return out;
   }
 

@@ -90,7 +90,7 @@ class BinaryReader {
     const auto count = read<std::uint64_t>();
     if (count > maxCount || count > remaining() / std::max<std::size_t>(1, sizeof(T))) corrupt("vector length");
     std::vector<T> values(count);
-    std::memcpy(values.data(), m_payload.data() + m_position, count * sizeof(T));
+    if (count > 0) std::memcpy(values.data(), m_payload.data() + m_position, count * sizeof(T));
     m_position += count * sizeof(T);
     return values;
   }
@@ -106,7 +106,7 @@ class BinaryReader {
     if (cols != 0 && bytes / static_cast<std::size_t>(cols) / sizeof(Scalar) != static_cast<std::size_t>(rows)) corrupt("matrix size");
     need(bytes);
     MatrixType m(rows, cols);
-    std::memcpy(m.data(), m_payload.data() + m_position, bytes);
+    if (bytes > 0) std::memcpy(m.data(), m_payload.data() + m_position, bytes);
     m_position += bytes;
     return m;
   }

@@ -4,7 +4,8 @@
 // 2. A copy whose step terminated or truncated keeps that step's observation in finalObservations,
 //    reports an EpisodeSummary (unnormalized return, length, success, term sums) and is reset at
 //    once without a seed, so its random stream continues (SB3's auto-reset).
-// 3. reset(seed) seeds copy i with seed + i, as Gymnasium's vector envs do.
+// 3. The first reset(seed) seeds copy i with seed + i, as Gymnasium's vector envs do; later resets
+//    continue every copy's stream.
 // 4. Scene parameter edits wait per copy until that copy's next episode starts (NextEpisode).
 // 5. No allocation while stepping: every buffer is sized in the constructor, and summaries borrow
 //    pre-sized term-sum vectors that return to a pool on the next step.
@@ -119,11 +120,11 @@ void VecEnv::finishEpisode(std::size_t agent, bool truncated) {
 }
 
 void VecEnv::reset(std::uint64_t seed) {
-  // Seed copy i with seed + i and clear every per-episode record.
+  // Seed copy i with seed + i the first time, then continue; clear every per-episode record.
   recycleSummaries();
   for (std::size_t i = 0; i < m_envs.size(); ++i) {
     applyPendingParams(i);
-    m_envs[i]->reset(seed + i, m_resetObservation);
+    m_envs[i]->reset(m_hasReset ? std::nullopt : std::optional<std::uint64_t>(seed + i), m_resetObservation);
     m_batch.observations.col(static_cast<Eigen::Index>(i)) = m_resetObservation;
   }
   m_batch.rewards.setZero();

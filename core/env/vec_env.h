@@ -20,8 +20,9 @@ class VecEnv final : public AgentBatchEnv {
   const BehaviourInfo& behaviour(int b) const override;
   AgentBatch& batch(int b) override;
 
-  /// Resets copy i with seed + i (Gymnasium's vector-env convention); auto-resets afterwards
-  /// continue each copy's own random stream.
+  /// Resets every copy. The first call seeds copy i with seed + i (Gymnasium's vector-env
+  /// convention); later calls, like auto-resets, continue each copy's own random stream and ignore
+  /// `seed`, so repeated resets (evaluation rounds) see fresh episodes.
   void reset(std::uint64_t seed) override;
   /// Steps every copy with its column of batch(0).actions; requires a prior reset().
   void step() override;
@@ -49,6 +50,7 @@ class VecEnv final : public AgentBatchEnv {
   std::vector<std::unique_ptr<Env>> m_envs;
   BehaviourInfo m_info;
   AgentBatch m_batch;
+  // Whether reset() has seeded the copies (saved with the state).
   bool m_hasReset = false;
 
   // Scratch reused every step.

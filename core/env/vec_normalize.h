@@ -60,6 +60,7 @@ class VecNormalize final : public AgentBatchEnv {
 
   /// Resets the inner env and the discounted returns; the first observations update the statistics.
   void reset(std::uint64_t seed) override;
+  /// Steps the inner env, updates the statistics (training only) and writes the normalized batch.
   void step() override;
 
   void setRewardWeights(int b, const Eigen::VectorXd& weights) override { m_inner->setRewardWeights(b, weights); }

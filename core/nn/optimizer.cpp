@@ -70,7 +70,7 @@ void Optimizer::save(core::BinaryWriter& out) const {
   out.write<std::int32_t>(static_cast<std::int32_t>(m_options.kind));
   out.write<std::int64_t>(m_steps);
   out.writeMatrix(m_first);
-  out.writeMatrix(m_second);
+  if (m_options.kind != OptimizerOptions::Kind::Sgd) out.writeMatrix(m_second);
 }
 
 void Optimizer::load(core::BinaryReader& in) {
@@ -81,7 +81,8 @@ void Optimizer::load(core::BinaryReader& in) {
   const auto steps = in.read<std::int64_t>();
   if (steps < 0) in.corrupt("negative optimizer step count");
   Vector first = in.readMatrix<Vector>(-1, 1);
-  Vector second = in.readMatrix<Vector>(-1, 1);
+  Vector second;
+  if (m_options.kind != OptimizerOptions::Kind::Sgd) second = in.readMatrix<Vector>(-1, 1);
   if (first.size() != m_first.size() || second.size() != m_second.size())
     throw core::InputError({in.source()}, "optimizer mismatch: the file has moments for " + std::to_string(first.size()) +
                                               " parameters, this optimizer has " + std::to_string(m_first.size()));

@@ -32,6 +32,7 @@ struct CartPoleConfig {
   /// Steps after which the env pipeline truncates an episode (0: no limit), in [0, 1e7].
   int maxEpisodeSteps = 500;
 
+  /// Declares every field's ParamSpec once (keys as Gymnasium names them).
   template <class Binder>
   void describe(Binder& b) {
     using core::ApplyWhen;

@@ -27,6 +27,7 @@ struct PendulumConfig {
   /// Steps after which the env pipeline truncates an episode (0: no limit), in [0, 1e7].
   int maxEpisodeSteps = 200;
 
+  /// Declares every field's ParamSpec once (keys as Gymnasium names them).
   template <class Binder>
   void describe(Binder& b) {
     using core::ApplyWhen;

@@ -193,6 +193,9 @@ TEST_P(SceneContract, PipelineIsDeterministicAndSaveLoadExact) {
   auto b = makeBatch();
   a->reset(11);
   b->reset(11);
+  auto other = makeBatch();
+  other->reset(12);
+  EXPECT_NE(other->batch(0).observations, a->batch(0).observations) << "different seeds, same episodes";
   Rng rngA(1), rngB(1);
   auto randomActions = [](AgentBatchEnv& env, Rng& rng) {
     for (int beh = 0; beh < env.numBehaviours(); ++beh) {

@@ -6,12 +6,15 @@
 namespace dojo::widgets {
 
 std::size_t MetricSeries::append(std::span<const MetricPoint> points) {
-  // Grow once for the whole batch.
+  // Grow at most once per batch, geometrically, so a long run costs O(n) copies in total.
   const std::size_t target = m_values.size() + points.size();
-  m_steps.reserve(target);
-  m_episodes.reserve(target);
-  m_wallTimes.reserve(target);
-  m_values.reserve(target);
+  if (target > m_values.capacity()) {
+    const std::size_t capacity = std::max(target, 2 * m_values.capacity());
+    m_steps.reserve(capacity);
+    m_episodes.reserve(capacity);
+    m_wallTimes.reserve(capacity);
+    m_values.reserve(capacity);
+  }
 
   std::size_t kept = 0;
   for (const MetricPoint& p : points) {

@@ -96,6 +96,7 @@ bool saveCustomPlotImage(QCustomPlot* plot, const QString& path, ImageFormat for
       generator.setFileName(path);
       generator.setSize(QSize(width, height));
       generator.setViewBox(QRect(0, 0, width, height));
+      generator.setResolution(96);  // the PNG export's resolution, so fonts come out the same size
       generator.setTitle(QFileInfo(path).completeBaseName());
       generator.setDescription(QStringLiteral("RoboDojo plot"));
       QCPPainter painter;

@@ -192,6 +192,9 @@ void PlotPanel::relayout() {
       m_contentLayout->addWidget(title);
       m_contentLayout->addWidget(holder);
       m_sections << title << holder;
+      // Widgets added to an already visible panel would only show on the next event loop pass.
+      title->show();
+      holder->show();
       index = 0;
     }
     PlotWidget* plot = m_plots.at(key);

@@ -151,6 +151,9 @@ PlotWidget::PlotWidget(MetricSeriesModel* model, const QString& key, QWidget* pa
   connect(m_plot->yAxis, QOverload<const QCPRange&>::of(&QCPAxis::rangeChanged), this, stopFollowing);
   // Decimate for the current view right before every replot.
   connect(m_plot, &QCustomPlot::beforeReplot, this, [this] {
+    // Lay out first so the axis rect width (= pixel columns) matches the tick labels of the new ranges.
+    for (auto phase : {QCPLayoutElement::upPreparation, QCPLayoutElement::upMargins, QCPLayoutElement::upLayout})
+      m_plot->plotLayout()->update(phase);
     int columns = m_plot->axisRect()->width();
     if (columns < 16) columns = std::max(m_plot->width(), 16);
     updateDrawData(columns, m_forceRedecimate);
@@ -402,6 +405,7 @@ void PlotWidget::fitRanges() {
   // Data bounds from the min/max trees: O(log n) per run, however long the series.
   double xLo = kInf, xHi = -kInf, yLo = kInf, yHi = -kInf, positiveLo = kInf;
   const bool rawShown = m_settings.smoothing > 0.0;
+  int trend = 0;  // rising runs minus falling runs
   for (const auto& trace : m_traces) {
     const std::size_t n = trace->cache.size();
     const MetricSeries* series = m_model ? m_model->series(trace->runId, m_key) : nullptr;
@@ -418,7 +422,13 @@ void PlotWidget::fitRanges() {
     if (rawShown) include(trace->cache.rawPyramid(), series->values());
     include(trace->cache.smoothedPyramid(), trace->cache.smoothed());
     positiveLo = std::min(positiveLo, trace->cache.minPositive());
+    const double first = trace->cache.smoothed().front(), last = trace->cache.smoothed()[n - 1];
+    if (last > first) ++trend;
+    if (last < first) --trend;
   }
+
+  // The legend goes to the top corner the curves leave free: left for rising, right for falling ones.
+  m_plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | (trend >= 0 ? Qt::AlignLeft : Qt::AlignRight));
 
   // x: the data span, or a unit window around a single point / an empty plot.
   if (!(xLo <= xHi)) xLo = 0.0, xHi = 1.0;

@@ -1,5 +1,6 @@
 #include "widgets/plots/smoothed_trace.h"
 
+#include <algorithm>
 #include <limits>
 
 namespace dojo::widgets {
@@ -39,7 +40,7 @@ void SmoothedTrace::sync(const MetricSeries& series) {
   if (values.size() == m_smoothed.size()) return;
 
   // Continue the EMA over the new tail only.
-  m_smoothed.reserve(values.capacity());
+  if (m_smoothed.capacity() < values.size()) m_smoothed.reserve(std::max(values.capacity(), values.size()));
   for (std::size_t i = m_smoothed.size(); i < values.size(); ++i) {
     const double s = m_smoother.push(values[i]);
     m_smoothed.push_back(s);

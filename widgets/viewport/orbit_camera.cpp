@@ -27,7 +27,7 @@ void OrbitCamera::setViewportSize(int width, int height) {
 }
 
 void OrbitCamera::setDistance(float distance) {
-  if (!std::isfinite(distance)) distance = 3.0f;
+  if (std::isnan(distance)) distance = 3.0f;
   m_distance = std::clamp(distance, kMinDistance, kMaxDistance);
 }
 

@@ -173,7 +173,8 @@ void ViewportWidget::paintOverlay() {
   painter.setPen(QColor(230, 230, 230));
   int y = 18;
   if (m_showFps) {
-    painter.drawText(8, y, QStringLiteral("%1 FPS").arg(m_fps, 0, 'f', 1));
+    // Nothing to show until the first full second has been measured.
+    painter.drawText(8, y, m_fps > 0.0 ? QStringLiteral("%1 FPS").arg(m_fps, 0, 'f', 1) : QStringLiteral("– FPS"));
     y += 18;
   }
   if (m_followBody >= 0)

@@ -25,6 +25,7 @@ OffPolicyAlgorithm::OffPolicyAlgorithm(const BehaviourInfo& behaviour, const Off
                                        std::uint64_t seed, std::unique_ptr<ReplayBuffer> buffer)
     : m_behaviour(behaviour), m_settings(settings), m_observationSize(behaviour.observationSpace.flatSize()),
       m_actionSize(behaviour.actionSpace.flatSize()), m_rng(seed), m_buffer(std::move(buffer)) {
+  if (behaviour.actionSpace.kind != core::Space::Kind::Box) m_buffer->requireActionIndices(behaviour.actionSpace.nvec);
   m_lastObservations.setZero(m_observationSize, behaviour.numAgents);
   m_lastActions.setZero(m_actionSize, behaviour.numAgents);
 }

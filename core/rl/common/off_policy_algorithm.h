@@ -73,10 +73,13 @@ class OffPolicyAlgorithm : public Algorithm {
   virtual void saveModel(core::BinaryWriter& out) const = 0;
   virtual void loadModel(core::BinaryReader& in) = 0;
 
-  /// Uniformly random actions in buffer form, drawn from the learner's random stream.
-  void randomBufferActions(Eigen::MatrixXf& bufferActions);
-  /// Maps buffer-form actions to env actions (rescales Box actions from [−1, 1] to the bounds).
-  void toEnvActions(const Eigen::MatrixXf& bufferActions, Eigen::MatrixXf& envActions) const;
+  /// Uniformly random actions in buffer form, drawn from the learner's random stream: Box
+  /// elements uniform in [−1, 1], discrete elements uniform indices. A learner with another buffer
+  /// form (such as bin indices of a discretized Box) overrides this and toEnvActions together.
+  virtual void randomBufferActions(Eigen::MatrixXf& bufferActions);
+  /// Maps buffer-form actions to env actions: rescales Box actions from [−1, 1] to the bounds and
+  /// copies discrete indices.
+  virtual void toEnvActions(const Eigen::MatrixXf& bufferActions, Eigen::MatrixXf& envActions) const;
   /// Applies Live edits of the loop settings (buffer_size and learning_starts stay as created).
   void setLoopSettings(const OffPolicySettings& settings);
 

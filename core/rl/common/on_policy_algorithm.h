@@ -60,14 +60,19 @@ class OnPolicyAlgorithm : public Algorithm {
   virtual void policyValues(const Eigen::MatrixXf& observations, Eigen::VectorXf& values) = 0;
   /// The gradient phase on buffer() (advantages and returns are computed); returns its statistics.
   virtual UpdateStats train(const TrainingProgress& progress) = 0;
-  /// The derived class's learning state (weights, optimizer moments, counters).
+  /// Writes the derived class's learning state (weights, optimizer moments, counters).
   virtual void saveLearner(core::BinaryWriter& out) const = 0;
+  /// Reads saveLearner() output; throws InputError when it does not fit.
   virtual void loadLearner(core::BinaryReader& in) = 0;
 
+  /// The behaviour this learner serves.
   const BehaviourInfo& behaviour() const { return m_behaviour; }
+  /// Flat sizes of one observation and one action.
   int observationSize() const { return m_observationSize; }
   int actionSize() const { return m_actionSize; }
+  /// The learner's only random stream (initialization, sampling, shuffling); saved in checkpoints.
   core::Rng& rng() { return m_rng; }
+  /// The rollout being collected (full when train() runs).
   RolloutBuffer& buffer() { return m_buffer; }
   const RolloutBuffer& buffer() const { return m_buffer; }
   /// γ and λ may change between rollouts (λ is a Live parameter).

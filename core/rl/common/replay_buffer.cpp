@@ -1,5 +1,6 @@
 #include "core/rl/common/replay_buffer.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -102,6 +103,14 @@ void ReplayBuffer::load(core::BinaryReader& in) {
   const auto rewards = in.readMatrix<Eigen::VectorXf>(n, 1);
   const auto nextObservations = in.readMatrix<Eigen::MatrixXf>(observationSize(), n);
   const auto terminated = in.readMatrix<Eigen::VectorXf>(n, 1);
+  if (!m_actionChoices.empty()) {
+    for (Eigen::Index j = 0; j < std::min<Eigen::Index>(actions.rows(), m_actionChoices.size()); ++j) {
+      const auto row = actions.row(j).array();
+      const auto choices = static_cast<float>(m_actionChoices[static_cast<std::size_t>(j)]);
+      if ((row < 0.0f).any() || (row >= choices).any() || (row != row.floor()).any())
+        in.corrupt("replay action outside the action space");
+    }
+  }
   m_observations.leftCols(n) = observations;
   m_actions.leftCols(n) = actions;
   m_rewards.head(n) = rewards;

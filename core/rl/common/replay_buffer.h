@@ -1,6 +1,7 @@
 #pragma once
 // Uniform experience replay: a fixed-capacity ring of transitions stored as float columns.
 
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -55,6 +56,9 @@ class ReplayBuffer {
   int observationSize() const { return static_cast<int>(m_observations.rows()); }
   /// Flat action size.
   int actionSize() const { return static_cast<int>(m_actions.rows()); }
+  /// Declares actions as indices: row j must hold an integer in 0..choices[j]−1, checked by load()
+  /// (so a crafted file cannot index past a Q-table). Empty: any float is accepted.
+  void requireActionIndices(std::vector<int> choices) { m_actionChoices = std::move(choices); }
 
   /// Writes the stored transitions and the ring position.
   virtual void save(core::BinaryWriter& out) const;
@@ -77,6 +81,7 @@ class ReplayBuffer {
   Eigen::VectorXf m_rewards;
   Eigen::MatrixXf m_nextObservations;
   Eigen::VectorXf m_terminated;
+  std::vector<int> m_actionChoices;  // per action row, the number of valid indices (empty: Box actions)
 };
 
 }  // namespace dojo::rl

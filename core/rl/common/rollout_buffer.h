@@ -18,7 +18,9 @@ class RolloutBuffer {
   /// Storage for nSteps ≥ 1 steps of nAgents ≥ 1 agents with the given flat sizes.
   RolloutBuffer(int nSteps, int nAgents, int observationSize, int actionSize);
 
+  /// Steps per agent in a full rollout.
   int nSteps() const { return m_nSteps; }
+  /// Agents stepped together.
   int nAgents() const { return m_nAgents; }
   /// nSteps · nAgents.
   int size() const { return m_nSteps * m_nAgents; }
@@ -49,13 +51,15 @@ class RolloutBuffer {
   /// Empties the buffer for the next rollout (the storage is kept).
   void reset() { m_position = 0; }
 
+  /// Stored observations (observationSize × size()) and unclipped actions (actionSize × size()).
   const Eigen::MatrixXf& observations() const { return m_observations; }
   const Eigen::MatrixXf& actions() const { return m_actions; }
+  /// Stored per-sample series (nAgents × nSteps): rewards, episode starts, V(s_t), log π(a_t|s_t).
   const Eigen::MatrixXf& rewards() const { return m_rewards; }
   const Eigen::MatrixXf& episodeStarts() const { return m_episodeStarts; }
   const Eigen::MatrixXf& values() const { return m_values; }
   const Eigen::MatrixXf& logProbs() const { return m_logProbs; }
-  /// Valid after computeReturnsAndAdvantages().
+  /// GAE advantages and λ-returns (nAgents × nSteps), valid after computeReturnsAndAdvantages().
   const Eigen::MatrixXf& advantages() const { return m_advantages; }
   const Eigen::MatrixXf& returns() const { return m_returns; }
 

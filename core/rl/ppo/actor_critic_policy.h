@@ -60,6 +60,7 @@ class ActorCriticPolicy {
   /// Multiplies all gradients by `factor`.
   void scaleGradients(float factor);
 
+  /// The policy MLP (observations → logits or means) and the value MLP (observations → V).
   nn::Network& actor() { return m_actor; }
   nn::Network& critic() { return m_critic; }
   const nn::Network& actor() const { return m_actor; }
@@ -68,11 +69,12 @@ class ActorCriticPolicy {
   Eigen::VectorXf& logStd() { return m_logStd; }
   const Eigen::VectorXf& logStd() const { return m_logStd; }
   Eigen::VectorXf& logStdGradient() { return m_logStdGradient; }
+  /// True for a Gaussian policy (Box actions).
   bool hasLogStd() const { return m_logStd.size() > 0; }
   /// The action distribution head.
   const ActionDistribution& distribution() const { return *m_distribution; }
 
-  /// Networks and log σ.
+  /// Writes both networks and log σ.
   void save(core::BinaryWriter& out) const;
   /// Reads save() output into a policy of the same architecture; a mismatch throws InputError.
   void load(core::BinaryReader& in);

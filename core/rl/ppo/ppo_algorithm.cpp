@@ -63,11 +63,24 @@ nn::OptimizerOptions adamOf(const PpoConfig& config) {
 
 // 1 − Var(y − ŷ) / Var(y) over all entries; NaN when the targets are constant.
 double explainedVariance(const Eigen::MatrixXf& predictions, const Eigen::MatrixXf& targets) {
-  const Eigen::ArrayXd y = targets.reshaped().cast<double>().array();
-  const Eigen::ArrayXd residual = y - predictions.reshaped().cast<double>().array();
-  const double varY = (y - y.mean()).square().mean();
+  // Two passes in double: means, then the centred second moments.
+  const Eigen::Index n = targets.size();
+  double meanY = 0.0, meanResidual = 0.0;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    meanY += targets.data()[k];
+    meanResidual += static_cast<double>(targets.data()[k]) - predictions.data()[k];
+  }
+  meanY /= static_cast<double>(n);
+  meanResidual /= static_cast<double>(n);
+  double varY = 0.0, varResidual = 0.0;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const double y = targets.data()[k];
+    const double residual = y - predictions.data()[k];
+    varY += (y - meanY) * (y - meanY);
+    varResidual += (residual - meanResidual) * (residual - meanResidual);
+  }
   if (varY == 0.0) return std::numeric_limits<double>::quiet_NaN();
-  return 1.0 - (residual - residual.mean()).square().mean() / varY;
+  return 1.0 - varResidual / varY;
 }
 
 // Mean σ of a Gaussian policy (SB3's train/std).

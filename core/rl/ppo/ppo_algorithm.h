@@ -20,9 +20,12 @@ class PpoAlgorithm : public OnPolicyAlgorithm {
   /// A learner for `behaviour` with the given hyperparameters, initialized from `seed`.
   PpoAlgorithm(const PpoConfig& config, const BehaviourInfo& behaviour, std::uint64_t seed);
 
+  /// SB3's keys: train/policy_gradient_loss, value_loss, entropy_loss, approx_kl, clip_fraction, loss,
+  /// explained_variance, learning_rate, clip_range, [clip_range_vf], n_updates, [std].
   std::vector<std::string> updateStatKeys() const override;
   /// Applies the Live keys (learning rate, coefficients, clip range, epochs, …); others are ignored.
   void setParams(const ParamSet& params) override;
+  /// The hyperparameters in effect, as a ParamSet of PpoConfig's specs.
   const ParamSet& params() const override { return m_params; }
   /// Current learning rate, clip range, entropy coefficient and (Box actions) mean σ.
   UpdateStats scheduleValues() const override;
@@ -34,6 +37,8 @@ class PpoAlgorithm : public OnPolicyAlgorithm {
   const ActorCriticPolicy& policy() const { return m_policy; }
 
  protected:
+  // The on-policy hooks: sampling, mode and values come from the actor-critic policy; train()
+  // runs PPO's epochs over the buffer; the learner state is the policy, optimizers and counters.
   void policySample(const Eigen::MatrixXf& observations, core::Rng& rng, Eigen::MatrixXf& actions,
                     Eigen::VectorXf& values, Eigen::VectorXf& logProbs) override;
   void policyMode(const Eigen::MatrixXf& observations, Eigen::MatrixXf& actions) override;

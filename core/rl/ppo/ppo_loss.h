@@ -18,6 +18,7 @@ struct PpoMinibatch {
 
   /// Sizes every member for n samples.
   void resize(int observationSize, int actionSize, int n);
+  /// Number of samples.
   int size() const { return static_cast<int>(oldValues.size()); }
 };
 

@@ -87,6 +87,9 @@ TEST(VecEnv, SeedsCopyIWithSeedPlusIAndContinuesStreamsOnAutoReset) {
   const Eigen::MatrixXf first = env.batch(0).observations;
   env.step();
   const Eigen::MatrixXf second = env.batch(0).observations;
+  // A later reset continues the streams too (whatever seed it is given).
+  env.reset(100);
+  const Eigen::MatrixXf third = env.batch(0).observations;
   for (int i = 0; i < 3; ++i) {
     CountingEnv single(1);
     Eigen::VectorXf obs;
@@ -94,10 +97,13 @@ TEST(VecEnv, SeedsCopyIWithSeedPlusIAndContinuesStreamsOnAutoReset) {
     EXPECT_EQ(obs[1], first(1, i)) << "copy " << i;
     single.reset(std::nullopt, obs);
     EXPECT_EQ(obs[1], second(1, i)) << "copy " << i;
+    single.reset(std::nullopt, obs);
+    EXPECT_EQ(obs[1], third(1, i)) << "copy " << i;
   }
-  // Re-seeding gives the same first observations again.
-  env.reset(100);
-  EXPECT_EQ(env.batch(0).observations, first);
+  // A new VecEnv with the same seed starts the same episodes.
+  VecEnv again(countingEnvs({1, 1, 1}));
+  again.reset(100);
+  EXPECT_EQ(again.batch(0).observations, first);
 }
 
 TEST(VecEnv, TimeLimitTruncationIsReported) {

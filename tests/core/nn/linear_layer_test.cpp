@@ -66,8 +66,9 @@ TEST(LinearLayer, BuffersAreReusedWhileTheBatchSizeStays) {
   const float* gradInput = layer.backward(randomMatrix(2, 8, rng)).data();
   EXPECT_EQ(layer.forward(x, true).data(), output);
   EXPECT_EQ(layer.backward(randomMatrix(2, 8, rng)).data(), gradInput);
-  // A different batch size still gives the right shape.
-  EXPECT_EQ(layer.forward(randomMatrix(3, 1, rng), true).cols(), 1);
+  // A different batch size still gives the right shape (the input must outlive backward).
+  const Matrix single = randomMatrix(3, 1, rng);
+  EXPECT_EQ(layer.forward(single, true).cols(), 1);
   EXPECT_EQ(layer.backward(randomMatrix(2, 1, rng)).rows(), 3);
 }
 

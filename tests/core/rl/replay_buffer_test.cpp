@@ -92,5 +92,21 @@ TEST(ReplayBuffer, SaveLoadRoundTripsContentsAndPosition) {
   EXPECT_EQ(fresh.size(), 0);
 }
 
+TEST(ReplayBuffer, LoadRefusesActionsThatAreNotValidIndices) {
+  ReplayBuffer loose(4, 2, 1);
+  for (int k = 0; k < 3; ++k) addTransition(loose, k * 10);  // actions 0, 1, 2
+  core::BinaryWriter out;
+  loose.save(out);
+  ReplayBuffer twoChoices(4, 2, 1);
+  twoChoices.requireActionIndices({2});
+  core::BinaryReader in(out.bytes(), "buffer");
+  EXPECT_THROW(twoChoices.load(in), core::InputError);
+  ReplayBuffer threeChoices(4, 2, 1);
+  threeChoices.requireActionIndices({3});
+  core::BinaryReader again(out.bytes(), "buffer");
+  threeChoices.load(again);
+  EXPECT_EQ(threeChoices.size(), 3);
+}
+
 }  // namespace
 }  // namespace dojo::rl

@@ -1,10 +1,14 @@
-// PPO with the CartPole preset (resources/configs/cartpole/ppo.yaml) on the real scene, driven
-// by the test loop: the RL Zoo's goal is a mean evaluation return ≥ 475 over 20 episodes within
-// 100,000 steps, for at least 4 of 5 seeds. Prints the returns and the training throughput.
+// PPO with its preset configs on the real scenes, driven by the test loop (not the session), for
+// five seeds each; prints every seed's evaluation return and the training throughput.
+//  - cartpole/ppo.yaml: mean evaluation return ≥ 475 over 20 episodes after 100,000 steps, for
+//    at least 4 of 5 seeds (the RL Zoo's goal).
+//  - pendulum/ppo.yaml: mean evaluation return ≥ −250 over 10 episodes after 100,000 steps, for
+//    at least 4 of 5 seeds.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 
 #include "core/env/env_factory.h"
@@ -38,34 +42,42 @@ Preset loadPreset(const std::string& file) {
   return preset;
 }
 
-// Trains one seed; returns the evaluation return and adds the training time.
-double trainSeed(const Preset& preset, std::uint64_t seed, double& seconds) {
+// Trains one seed; returns the evaluation return and adds the training wall and CPU time.
+double trainSeed(const Preset& preset, std::uint64_t seed, double& seconds, double& cpuSeconds) {
   auto env = core::makeAgentBatchEnv(*preset.scene, preset.sceneParams, {}, preset.nEnvs);
   env->reset(seed);
   PpoAlgorithm ppo(core::configFrom<PpoConfig>(preset.algorithmParams), env->behaviour(0), seed);
   long long done = 0;
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpuStart = std::clock();
   testing::runTraining(*env, ppo, preset.steps / preset.nEnvs, preset.steps, done);
+  cpuSeconds += static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
   seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   auto eval = core::makeAgentBatchEnv(*preset.scene, preset.sceneParams, {}, 1);
   eval->reset(seed + 12345);
   return testing::evaluate(*eval, ppo, preset.evalEpisodes);
 }
 
-TEST(PpoCartPole, PresetReachesGoalSlow) {
-  const Preset preset = loadPreset(std::string(DOJO_SOURCE_DIR) + "/resources/configs/cartpole/ppo.yaml");
+// Trains five seeds of a preset; returns how many reached `goal`.
+int solvedSeeds(const std::string& name, double goal) {
+  const Preset preset = loadPreset(std::string(DOJO_SOURCE_DIR) + "/resources/configs/" + name + "/ppo.yaml");
   int solved = 0;
-  double seconds = 0.0;
+  double seconds = 0.0, cpuSeconds = 0.0;
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    const double meanReturn = trainSeed(preset, seed, seconds);
-    std::printf("[ppo cartpole] seed %llu: mean eval return %.1f over %d episodes\n",
+    const double meanReturn = trainSeed(preset, seed, seconds, cpuSeconds);
+    std::printf("[ppo %s] seed %llu: mean eval return %.1f over %d episodes\n", name.c_str(),
                 static_cast<unsigned long long>(seed), meanReturn, preset.evalEpisodes);
-    solved += meanReturn >= 475.0 ? 1 : 0;
+    solved += meanReturn >= goal ? 1 : 0;
   }
-  std::printf("[ppo cartpole] %d of 5 seeds solved; training throughput %.0f env steps/s\n", solved,
-              5.0 * static_cast<double>(preset.steps) / seconds);
-  EXPECT_GE(solved, 4);
+  const double steps = 5.0 * static_cast<double>(preset.steps);
+  std::printf("[ppo %s] %d of 5 seeds reached %.0f; training %.0f env steps/s wall, %.0f per CPU second\n",
+              name.c_str(), solved, goal, steps / seconds, steps / cpuSeconds);
+  return solved;
 }
+
+TEST(PpoPresets, CartPoleReachesGoalSlow) { EXPECT_GE(solvedSeeds("cartpole", 475.0), 4); }
+
+TEST(PpoPresets, PendulumReachesGoalSlow) { EXPECT_GE(solvedSeeds("pendulum", -250.0), 4); }
 
 }  // namespace
 }  // namespace dojo::rl

@@ -1,0 +1,5 @@
+scene:
+  id: cartpole
+reward:
+  weights:
+    alive: [1, 2]

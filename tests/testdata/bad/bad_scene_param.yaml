@@ -1,0 +1,4 @@
+scene:
+  id: cartpole
+  params:
+    max_episode_steps: -3

@@ -1,0 +1,4 @@
+scene:
+  id: cartpole
+algorithm:
+  id: sac

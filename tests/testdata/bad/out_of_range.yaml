@@ -1,0 +1,6 @@
+scene:
+  id: cartpole
+algorithm:
+  id: ppo
+  params:
+    gamma: 1.5

@@ -1,0 +1,6 @@
+scene:
+  id: cartpole
+algorithm:
+  id: ppo
+  params:
+    learning_rat: 0.001

@@ -1,0 +1,4 @@
+scene:
+  id: cartpole
+  prams:
+    max_episode_steps: 100

@@ -1,0 +1,4 @@
+scene:
+  id: cartpole
+trainr:
+  steps: 100

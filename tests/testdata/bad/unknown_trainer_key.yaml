@@ -1,0 +1,4 @@
+scene:
+  id: cartpole
+trainer:
+  n_env: 4

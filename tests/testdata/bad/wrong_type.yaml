@@ -1,0 +1,4 @@
+scene:
+  id: cartpole
+trainer:
+  steps: abc

@@ -1,0 +1,4 @@
+scene:
+  id: cartpole
+trainer:
+  n_envs: 0
