@@ -35,7 +35,7 @@ class EvalCommand final : public Command {
     const long long seed = m_seed.empty() ? -1 : parseIntegerFlag(m_seed, "--seed", 0, 4611686018427387904LL);
     core::RestoredRun run = core::restoreRun(m_target);
     const core::TrainerConfig trainer = run.config.trainerConfig();
-    core::Evaluator evaluator(core::makeRunEnv(run.config));
+    core::Evaluator evaluator([&] { return core::makeRunEnv(run.config); });
     const core::EvalResult result = evaluator.evaluate(
         run.learnerPointers(), static_cast<int>(episodes > 0 ? episodes : trainer.evalEpisodes),
         static_cast<std::uint64_t>(seed >= 0 ? seed : trainer.evalSeed), run.env.get());

@@ -7,17 +7,19 @@
 
 namespace dojo::core {
 
-Evaluator::Evaluator(std::unique_ptr<AgentBatchEnv> env) : m_env(std::move(env)) {
-  if (!m_env) throw std::invalid_argument("Evaluator: null env");
+Evaluator::Evaluator(EnvMaker makeEnv) : m_makeEnv(std::move(makeEnv)) {
+  if (!m_makeEnv) throw std::invalid_argument("Evaluator: no env maker");
 }
 
 EvalResult Evaluator::evaluate(const std::vector<rl::Algorithm*>& learners, int episodes, std::uint64_t seed,
                                AgentBatchEnv* training, const std::function<bool()>& abort) {
-  const int behaviours = m_env->numBehaviours();
+  // A fresh env, so the seeded reset below fixes every episode start.
+  const std::unique_ptr<AgentBatchEnv> env = m_makeEnv();
+  const int behaviours = env->numBehaviours();
   if (static_cast<int>(learners.size()) != behaviours) throw std::invalid_argument("Evaluator: one learner per behaviour");
 
   // Use the training normalizer's statistics, frozen, so inputs look as the learners know them.
-  if (VecNormalize* normalizer = findNormalizer(*m_env)) {
+  if (VecNormalize* normalizer = findNormalizer(*env)) {
     normalizer->setTraining(false);
     if (VecNormalize* source = training ? findNormalizer(*training) : nullptr)
       for (int b = 0; b < behaviours; ++b) normalizer->setStatistics(b, source->statistics(b));
@@ -27,7 +29,7 @@ EvalResult Evaluator::evaluate(const std::vector<rl::Algorithm*>& learners, int 
   m_wanted.assign(static_cast<std::size_t>(behaviours), {});
   long long remaining = 0;
   for (int b = 0; b < behaviours; ++b) {
-    const int agents = m_env->behaviour(b).numAgents;
+    const int agents = env->behaviour(b).numAgents;
     for (int i = 0; i < agents; ++i) {
       m_wanted[static_cast<std::size_t>(b)].push_back((episodes + i) / agents);
       remaining += (episodes + i) / agents;
@@ -37,19 +39,19 @@ EvalResult Evaluator::evaluate(const std::vector<rl::Algorithm*>& learners, int 
   m_lengths.clear();
   int successes = 0;
   bool definesSuccess = false;
-  for (int b = 0; b < behaviours; ++b) definesSuccess = definesSuccess || m_env->behaviour(b).definesSuccess;
+  for (int b = 0; b < behaviours; ++b) definesSuccess = definesSuccess || env->behaviour(b).definesSuccess;
 
   // Step every behaviour with its deterministic policy; keep the first wanted episodes of each agent.
-  m_env->reset(seed);
+  env->reset(seed);
   while (remaining > 0) {
     if (abort && abort()) break;
     for (int b = 0; b < behaviours; ++b) {
-      AgentBatch& batch = m_env->batch(b);
+      AgentBatch& batch = env->batch(b);
       learners[static_cast<std::size_t>(b)]->predict(batch.observations, batch.actions);
     }
-    m_env->step();
+    env->step();
     for (int b = 0; b < behaviours; ++b)
-      for (const EpisodeSummary& episode : m_env->batch(b).finishedEpisodes) {
+      for (const EpisodeSummary& episode : env->batch(b).finishedEpisodes) {
         int& wanted = m_wanted[static_cast<std::size_t>(b)][static_cast<std::size_t>(episode.agent)];
         if (wanted <= 0) continue;
         --wanted;

@@ -11,12 +11,17 @@
 
 namespace dojo::core {
 
-/// Runs episodes with Algorithm::predict() on its own env, which it resets with the same seed at
-/// every evaluation, so evaluating never touches the training env's or the learners' streams.
+/// Runs episodes with Algorithm::predict() on an env of its own, built afresh and reset with the
+/// given seed at every evaluation (an env's later resets continue its streams, so reusing one would
+/// make results depend on earlier evaluations); evaluating never touches the training env's or
+/// the learners' streams.
 class Evaluator {
  public:
-  /// Evaluates on `env` (not null), which must have the training env's behaviours and agent counts.
-  explicit Evaluator(std::unique_ptr<AgentBatchEnv> env);
+  /// Builds the env of one evaluation; it must match the training env's behaviours and agent counts.
+  using EnvMaker = std::function<std::unique_ptr<AgentBatchEnv>()>;
+
+  /// Evaluates on envs made by `makeEnv` (called once per evaluation, so it sees current parameters).
+  explicit Evaluator(EnvMaker makeEnv);
 
   /// Plays until every behaviour has finished `episodes` ≥ 1 episodes, spread over its agents as
   /// Stable-Baselines3's evaluate_policy does (agent i runs (episodes + i) / agents of them), and
@@ -26,11 +31,8 @@ class Evaluator {
   EvalResult evaluate(const std::vector<rl::Algorithm*>& learners, int episodes, std::uint64_t seed,
                       AgentBatchEnv* training = nullptr, const std::function<bool()>& abort = {});
 
-  /// The evaluation env, for live parameter and reward-weight edits.
-  AgentBatchEnv& env() { return *m_env; }
-
  private:
-  std::unique_ptr<AgentBatchEnv> m_env;
+  EnvMaker m_makeEnv;
   // Per behaviour and agent: episodes still wanted from that agent.
   std::vector<std::vector<int>> m_wanted;
   std::vector<double> m_returns, m_lengths;

@@ -3,25 +3,32 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 namespace dojo::core {
 
-std::string formatNumber(double value) {
+namespace {
+
+// The shortest %g text (fewest significant digits) that reads back to the same value.
+template <class T>
+std::string shortestText(T value, int maxDigits) {
   if (std::isnan(value)) return "nan";
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  // std::to_chars without a precision gives the shortest text that round-trips.
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
+  char buffer[40];
+  for (int digits = 1; digits <= maxDigits; ++digits) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", digits, static_cast<double>(value));
+    T back{};
+    std::from_chars(buffer, buffer + std::strlen(buffer), back);
+    if (back == value) break;
+  }
+  return buffer;
 }
 
-std::string formatFloat(float value) {
-  if (std::isnan(value)) return "nan";
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
-}
+}  // namespace
+
+std::string formatNumber(double value) { return shortestText(value, 17); }
+
+std::string formatFloat(float value) { return shortestText(value, 9); }
 
 std::string jsonNumber(double value) { return std::isfinite(value) ? formatNumber(value) : "null"; }
 

@@ -4,7 +4,7 @@
 //    finished agents), then every learner observes the outcome and updates when it wants to.
 // 2. Finished episodes go to metrics.csv, updates to train.csv; both rows depend only on the
 //    seed, the config and the edits, never on timing (wall_time aside).
-// 3. Evaluations run on their own env copy reset with trainer.eval_seed every time and use
+// 3. Evaluations run on a fresh env copy reset with trainer.eval_seed every time and use
 //    predict(), so they never touch a training stream; an improvement writes best.ckpt.
 // 4. At a step where several things are due the order is: progress, evaluation, checkpoint; so a
 //    checkpoint's recorded log line counts include the evaluation of its own step.
@@ -176,7 +176,7 @@ void Session::buildRun() {
 
   // The training env and its evaluation twin, with the run's reward weights.
   m_env = makeRunEnv(m_config);
-  m_evaluator = std::make_unique<Evaluator>(makeRunEnv(m_config));
+  m_evaluator = std::make_unique<Evaluator>([this] { return makeRunEnv(m_config); });
 
   // One learner per behaviour, each seeded from the session stream (after the env's seed is drawn).
   const std::uint64_t envSeed = m_rng.next();
@@ -282,7 +282,7 @@ void Session::submit(const std::string& section, const std::string& key, const s
   validateEdit(section, key, [&](ParamSet& set) { set.setFromText(key, valueText, {"", 0, 0, section + "." + key}); });
 }
 
-void Session::submit(const std::string& section, const std::string& key, const ParamValue& value) {
+void Session::submitValue(const std::string& section, const std::string& key, const ParamValue& value) {
   validateEdit(section, key, [&](ParamSet& set) { set.set(key, value, {"", 0, 0, section + "." + key}); });
 }
 
@@ -386,10 +386,8 @@ void Session::applyEdits(std::deque<Edit>& edits) {
       for (auto& learner : m_learners) learner->setParams(m_config.algorithm);
     } else if (edit.section == "reward") {
       applyRewardWeights(*m_env, m_config.reward);
-      applyRewardWeights(m_evaluator->env(), m_config.reward);
     } else if (edit.section == "scene") {
       m_env->setSceneParams(m_config.scene);
-      m_evaluator->env().setSceneParams(m_config.scene);
     } else if (edit.section == "trainer") {
       m_trainer = m_config.trainerConfig();
     }

@@ -78,8 +78,8 @@ class Session {
   /// Restart key) and applied at the next safe point: Live keys at once, NextEpisode scene keys as
   /// each agent starts its next episode. Every applied edit is recorded in events.jsonl.
   void submit(const std::string& section, const std::string& key, const std::string& valueText);
-  /// As above with a typed value.
-  void submit(const std::string& section, const std::string& key, const ParamValue& value);
+  /// As submit() with a typed value (as the GUI's editors produce).
+  void submitValue(const std::string& section, const std::string& key, const ParamValue& value);
 
   /// The config the run started with (or resumed from), before later edits.
   const RunConfig& initialConfig() const { return m_initialConfig; }

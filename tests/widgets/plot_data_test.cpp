@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <thread>
 
 #include "widgets/plots/ema_smoother.h"
 #include "widgets/plots/envelope_decimation.h"
@@ -251,6 +252,27 @@ private slots:
     model.clear();
     QVERIFY(model.keys().isEmpty());
     QVERIFY(model.runIds().isEmpty());
+  }
+
+  void batchesFromATrainingThreadArriveOnTheGuiThread() {
+    MetricSeriesModel model;
+    QSignalSpy appended(&model, &MetricSeriesModel::pointsAppended);
+    // A worker thread builds copies and queues them to the model's (GUI) thread, as a session callback would.
+    std::thread worker([&model] {
+      for (int b = 0; b < 5; ++b) {
+        MetricBatch batch;
+        batch.runId = QStringLiteral("live");
+        batch.series.push_back({QStringLiteral("rollout/ep_return"), ramp(b * 10, b * 10 + 10)});
+        batch.series.push_back({QStringLiteral("train/entropy"), ramp(b * 10, b * 10 + 2)});
+        if (b == 3) batch.events.push_back({35.0, 0.35, QStringLiteral("lr"), QStringLiteral("learning_rate 3e-4 → 1e-3")});
+        QMetaObject::invokeMethod(&model, [&model, batch] { model.appendBatch(batch); }, Qt::QueuedConnection);
+      }
+    });
+    worker.join();
+    QTRY_COMPARE(appended.count(), 10);
+    QCOMPARE(model.series("live", "rollout/ep_return")->size(), std::size_t(50));
+    QCOMPARE(model.series("live", "train/entropy")->size(), std::size_t(10));
+    QCOMPARE(model.events("live").size(), std::size_t(1));
   }
 
   void modelIgnoresEmptyIds() {

@@ -20,7 +20,9 @@ using core::ParamType;
 using core::ParamValue;
 
 // Bounds for spin boxes when a spec's range is open.
-constexpr double kOpenBound = 1e9;
+constexpr double kOpenBound = 1e6;
+// Spin boxes size themselves for their widest value; this keeps rows narrow enough for a dock.
+constexpr int kSpinMinimumWidth = 56;
 
 QHBoxLayout* tightLayout(QWidget* owner) {
   auto* layout = new QHBoxLayout(owner);
@@ -65,6 +67,7 @@ class IntEditor : public ParamEditor {
     m_spin->setSingleStep(spec.step >= 1.0 ? static_cast<int>(spec.step) : 1);
     m_spin->setKeyboardTracking(false);
     m_spin->setAccelerated(true);
+    m_spin->setMinimumWidth(kSpinMinimumWidth);
     tightLayout(this)->addWidget(m_spin, 1);
     connect(m_spin, &QSpinBox::valueChanged, this, [this](int v) {
       if (!m_showing) emit valueEntered(ParamValue(static_cast<long long>(v)));
@@ -92,6 +95,7 @@ class FloatEditor : public ParamEditor {
   explicit FloatEditor(const core::ParamSpec& spec, QWidget* parent) : ParamEditor(spec, parent) {
     auto* layout = tightLayout(this);
     m_edit = new QLineEdit(this);
+    m_edit->setMinimumWidth(kSpinMinimumWidth);
     m_edit->setValidator(new QRegularExpressionValidator(QRegularExpression(QStringLiteral("[-+0-9.eEinfINF]*")), m_edit));
     layout->addWidget(m_edit, 1);
     connect(m_edit, &QLineEdit::editingFinished, this, [this] { emit textEntered(m_edit->text()); });
@@ -102,7 +106,7 @@ class FloatEditor : public ParamEditor {
       m_slider = new QSlider(Qt::Horizontal, this);
       m_slider->setRange(0, kSliderSteps);
       m_slider->setTracking(false);
-      m_slider->setMinimumWidth(80);
+      m_slider->setMinimumWidth(60);
       layout->addWidget(m_slider, 1);
       // Dragging previews the value in the text; the release (or a key step) commits it.
       connect(m_slider, &QSlider::sliderMoved, this, [this](int position) { m_edit->setText(formatValue(fromSlider(position))); });
@@ -180,6 +184,7 @@ class Vec3Editor : public ParamEditor {
       spin->setDecimals(std::max(decimals, 1));
       spin->setSingleStep(spec.step > 0.0 ? spec.step : 0.1);
       spin->setKeyboardTracking(false);
+      spin->setMinimumWidth(kSpinMinimumWidth);
       layout->addWidget(spin, 1);
       connect(spin, &QDoubleSpinBox::valueChanged, this, [this] {
         if (!m_showing) emit valueEntered(ParamValue(std::array<double, 3>{m_spins[0]->value(), m_spins[1]->value(), m_spins[2]->value()}));

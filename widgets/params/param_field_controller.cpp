@@ -47,6 +47,7 @@ ParamFieldController::ParamFieldController(const core::ParamSpec& spec, const co
   m_mark->setAlignment(Qt::AlignCenter);
   m_reset = new QToolButton(owner);
   m_reset->setIcon(owner->style()->standardIcon(QStyle::SP_BrowserReload));
+  if (m_reset->icon().isNull()) m_reset->setText(QStringLiteral("↺"));
   m_reset->setAutoRaise(true);
   m_reset->setToolTip(tr("Reset to default (%1)").arg(qs(core::formatParamValue(spec.defaultValue))));
 

@@ -28,7 +28,9 @@ class ParamPanel : public QWidget {
   Q_OBJECT
 
  public:
+  /// Creates an empty panel; add sections with addSection.
   explicit ParamPanel(QWidget* parent = nullptr);
+  /// Destroys the sections and their editors.
   ~ParamPanel() override;
 
   /// Adds a section showing a copy of `params`, after the existing ones; a section with the same

@@ -120,6 +120,11 @@ std::size_t MetricSeriesModel::appendBatch(const QString& runId, const QString& 
   return kept;
 }
 
+void MetricSeriesModel::appendBatch(const MetricBatch& batch) {
+  for (const MetricBatch::KeyPoints& keyPoints : batch.series) appendBatch(batch.runId, keyPoints.key, keyPoints.points);
+  for (const EventMarker& event : batch.events) addEvent(batch.runId, event);
+}
+
 void MetricSeriesModel::addEvent(const QString& runId, const EventMarker& marker) {
   if (runId.isEmpty()) return;
   ensureRun(runId).events.push_back(marker);

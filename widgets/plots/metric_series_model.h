@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QColor>
+#include <QMetaType>
 #include <QObject>
 #include <QString>
 #include <QStringList>
@@ -28,6 +29,19 @@ struct EventMarker {
   double wallTime = 0.0;  ///< Seconds since the run started (≥ 0).
   QString label;          ///< Short text drawn at the top of the line, e.g. "lr".
   QString tooltip;        ///< Full text shown on hover, e.g. "learning_rate 3e-4 → 1e-3".
+};
+
+/// One delivery from a training thread: new points of several keys of one run, plus new events.
+/// A plain value type, so it can be copied across threads (queued signal or invokeMethod).
+struct MetricBatch {
+  /// The points of one key, in step order.
+  struct KeyPoints {
+    QString key;                      ///< Metric key, e.g. "rollout/ep_return".
+    std::vector<MetricPoint> points;  ///< New points of that key.
+  };
+  QString runId;                      ///< The run the batch belongs to.
+  std::vector<KeyPoints> series;      ///< New points per key.
+  std::vector<EventMarker> events;    ///< Events since the previous batch.
 };
 
 /// All metric series of all runs shown in the studio, fed from the GUI thread.
@@ -66,6 +80,8 @@ public:
   std::size_t appendBatch(const QString& runId, const QString& key, const std::vector<MetricPoint>& points) {
     return appendBatch(runId, key, std::span<const MetricPoint>(points));
   }
+  /// Appends a whole batch (every key, then every event); same rules as the per-key overload.
+  void appendBatch(const MetricBatch& batch);
   /// Adds an event marker to a run (creating the run if needed).
   void addEvent(const QString& runId, const EventMarker& marker);
 
@@ -105,3 +121,5 @@ private:
 QColor defaultRunColour(int n);
 
 }  // namespace dojo::widgets
+
+Q_DECLARE_METATYPE(dojo::widgets::MetricBatch)

@@ -12,6 +12,7 @@ struct PlotSettings {
   XAxisMode xMode = XAxisMode::Steps;   ///< Unit of the horizontal axis.
   bool logY = false;                    ///< Logarithmic vertical axis (non-positive values are not drawn).
 
+  /// Field-wise equality.
   friend bool operator==(const PlotSettings&, const PlotSettings&) = default;
 };
 

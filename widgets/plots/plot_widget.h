@@ -98,7 +98,9 @@ signals:
   void activated(const QString& key);
 
 protected:
+  /// Hides the read-out when the cursor leaves the chart.
   bool eventFilter(QObject* watched, QEvent* event) override;
+  /// Draws a plot whose data changed while it was hidden.
   void showEvent(QShowEvent* event) override;
 
 private:

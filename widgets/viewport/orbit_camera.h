@@ -17,10 +17,12 @@ class OrbitCamera {
   static constexpr float kZoomPerStep = 0.88f;
   /// Pitch limit in radians, just short of straight up/down so the view never flips.
   static constexpr float kMaxPitch = 1.55f;
-  /// Closest and farthest allowed distance to the target, in metres.
+  /// Closest allowed distance to the target, in metres.
   static constexpr float kMinDistance = 0.05f;
+  /// Farthest allowed distance to the target, in metres.
   static constexpr float kMaxDistance = 2000.0f;
 
+  /// A camera at the default angles, 3 m from the origin, with a 1 × 1 pixel viewport.
   OrbitCamera();
 
   /// Places the camera at its default angles looking at `target` from `distance` metres.

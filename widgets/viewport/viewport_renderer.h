@@ -20,7 +20,9 @@ namespace dojo::widgets {
 /// Every call needs the context current; one renderer belongs to one context.
 class ViewportRenderer : protected QOpenGLExtraFunctions {
  public:
+  /// Creates a renderer holding no GL objects yet.
   ViewportRenderer();
+  /// Frees the wrappers; call releaseResources() first while the context is current.
   ~ViewportRenderer();
   ViewportRenderer(const ViewportRenderer&) = delete;
   ViewportRenderer& operator=(const ViewportRenderer&) = delete;

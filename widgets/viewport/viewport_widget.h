@@ -24,6 +24,7 @@ class ViewportWidget : public QOpenGLWidget {
  public:
   /// Requests an OpenGL 3.3 core profile context with depth buffer and 4× multisampling.
   explicit ViewportWidget(QWidget* parent = nullptr);
+  /// Frees the GL objects in the widget's context.
   ~ViewportWidget() override;
 
   /// Replaces the scene; clears the selection and follow mode and resets the view.

@@ -118,21 +118,13 @@ PpoAlgorithm::PpoAlgorithm(const PpoConfig& config, const BehaviourInfo& behavio
 std::vector<std::string> PpoAlgorithm::updateStatKeys() const { return m_statKeys; }
 
 void PpoAlgorithm::setParams(const ParamSet& params) {
-  // Only the Live keys change; everything else keeps its construction value.
-  const PpoConfig edited = core::configFrom<PpoConfig>(params);
-  m_config.learningRate = edited.learningRate;
-  m_config.lrSchedule = edited.lrSchedule;
-  m_config.nEpochs = edited.nEpochs;
-  m_config.gaeLambda = edited.gaeLambda;
-  m_config.clipRange = edited.clipRange;
-  m_config.clipRangeSchedule = edited.clipRangeSchedule;
-  m_config.normalizeAdvantage = edited.normalizeAdvantage;
-  m_config.entCoef = edited.entCoef;
-  m_config.vfCoef = edited.vfCoef;
-  m_config.maxGradNorm = edited.maxGradNorm;
-  m_config.targetKl = edited.targetKl;
+  // Only the keys PpoConfig marks Live change; everything else keeps its construction value.
+  ParamSet merged = core::paramSetOf(m_config);
+  for (const auto& spec : merged.specs())
+    if (spec.when == core::ApplyWhen::Live && params.has(spec.key)) merged.set(spec.key, params.value(spec.key));
+  m_config = core::configFrom<PpoConfig>(merged);
   rolloutSettings().gaeLambda = static_cast<float>(m_config.gaeLambda);
-  m_params = core::paramSetOf(m_config);
+  m_params = std::move(merged);
 }
 
 double PpoAlgorithm::learningRateAt(double remaining) const {

@@ -19,6 +19,7 @@ TEST(DqnCartPoleSlow, PresetBalancesThePole) {
     std::printf("dqn cartpole seed %llu (%.1f s train):", static_cast<unsigned long long>(seed), run.trainSeconds);
     for (const auto& [steps, mean] : run.evaluations) std::printf(" %lld:%.1f", steps, mean);
     std::printf("\n");
+    std::fflush(stdout);
     const double last = run.evaluations.back().second;
     solved += last >= 475.0 ? 1 : 0;
     best = std::max(best, last);

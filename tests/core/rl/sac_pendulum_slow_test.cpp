@@ -16,6 +16,7 @@ void print(const char* what, std::uint64_t seed, const offpolicy_testing::Preset
               run.trainSeconds, run.updates);
   for (const auto& [steps, mean] : run.evaluations) std::printf(" %lld:%.1f", steps, mean);
   std::printf("\n");
+  std::fflush(stdout);
 }
 
 TEST(SacPendulumSlow, SmallNetworkLearnsToSwingUp) {
