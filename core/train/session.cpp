@@ -103,6 +103,7 @@ Session::Session(ResumeTag, const CheckpointData& checkpoint, const std::filesys
   m_episodes = checkpoint.episodes;
   m_updates = checkpoint.updates;
   m_recentReturns.assign(checkpoint.recentReturns.begin(), checkpoint.recentReturns.end());
+  for (double r : m_recentReturns) m_recentReturnSum += r;
   m_lastEval = checkpoint.lastEval;
   m_bestEval = checkpoint.bestEval;
   m_wallTimeBase = checkpoint.wallTime;
@@ -171,7 +172,6 @@ Session::~Session() {
 void Session::buildRun() {
   // Registry entries of the scene and the algorithm.
   m_trainer = m_config.trainerConfig();
-  m_scene = &sceneRegistry().find(m_config.sceneId, {"", 0, 0, "scene.id"}, "scene");
   m_algorithmEntry = &rl::algorithmRegistry().find(m_config.algorithmId, {"", 0, 0, "algorithm.id"}, "algorithm");
 
   // The training env and its evaluation twin, with the run's reward weights.
@@ -310,18 +310,18 @@ void Session::workerMain() {
     auto lastTick = std::chrono::steady_clock::now();
     for (;;) {
       // Wait for work, then take the queued commands and edits (the safe point).
-      std::deque<Command> commands;
-      std::deque<Edit> edits;
+      m_takenCommands.clear();
+      m_takenEdits.clear();
       bool stopRequested = false;
       {
         std::unique_lock lock(m_mutex);
         m_wake.wait(lock, [&] { return m_running || m_stopRequested || !m_commands.empty() || !m_edits.empty(); });
-        commands.swap(m_commands);
-        edits.swap(m_edits);
+        m_takenCommands.swap(m_commands);
+        m_takenEdits.swap(m_edits);
         stopRequested = m_stopRequested;
       }
       const bool wasRunning = m_running;
-      for (const Command& command : commands) {
+      for (const Command& command : m_takenCommands) {
         switch (command.kind) {
           case CommandKind::Pause:
             if (m_running) emitEvent("pause", {});
@@ -348,7 +348,7 @@ void Session::workerMain() {
           case CommandKind::Stop: stopRequested = true; break;
         }
       }
-      applyEdits(edits);
+      applyEdits(m_takenEdits);
       if (stopRequested || m_steps >= m_trainer.steps) break;
       if (!m_running) {
         publishState();
@@ -376,7 +376,7 @@ void Session::workerMain() {
   finish(status, error);
 }
 
-void Session::applyEdits(std::deque<Edit>& edits) {
+void Session::applyEdits(const std::vector<Edit>& edits) {
   for (const Edit& edit : edits) {
     // Swap the value in, then push it to whoever uses that section.
     ParamSet& set = m_config.section(edit.section);
@@ -461,7 +461,11 @@ void Session::logEpisode(int behaviour, const EpisodeSummary& summary) {
   record.summary = summary;
   record.wallTime = wallTime();
   m_recentReturns.push_back(summary.episodeReturn);
-  if (m_recentReturns.size() > 100) m_recentReturns.pop_front();
+  m_recentReturnSum += summary.episodeReturn;
+  if (m_recentReturns.size() > 100) {
+    m_recentReturnSum -= m_recentReturns.front();
+    m_recentReturns.pop_front();
+  }
 
   // One metrics.csv row; term columns this behaviour lacks stay empty.
   std::string row = std::to_string(record.step) + "," + std::to_string(record.episode) + "," +
@@ -479,15 +483,9 @@ void Session::logEpisode(int behaviour, const EpisodeSummary& summary) {
 }
 
 void Session::runEvaluation() {
-  // Evaluate; a stop request aborts it and the partial result is dropped.
-  const int wanted = m_trainer.evalEpisodes * m_env->numBehaviours();
+  // Evaluate to the end even when a stop is pending, so a resumed run never lacks this row.
   EvalResult result = m_evaluator->evaluate(m_learnerPointers, m_trainer.evalEpisodes,
-                                            static_cast<std::uint64_t>(m_trainer.evalSeed), m_env.get(),
-                                            [this] {
-                                              std::lock_guard lock(m_mutex);
-                                              return m_stopRequested;
-                                            });
-  if (result.episodes < wanted) return;
+                                            static_cast<std::uint64_t>(m_trainer.evalSeed), m_env.get());
   result.step = m_steps;
   std::string row = std::to_string(result.step) + "," + formatNumber(result.meanReturn) + "," +
                     formatNumber(result.stdReturn) + "," + formatNumber(result.meanLength);
@@ -590,9 +588,7 @@ void Session::publishState() {
                            ? static_cast<double>(std::max(0LL, m_trainer.steps - m_steps)) / m_state.stepsPerSecond
                            : -1.0;
   m_state.recentEpisodes = static_cast<int>(m_recentReturns.size());
-  double sum = 0.0;
-  for (double r : m_recentReturns) sum += r;
-  m_state.meanReturn = m_recentReturns.empty() ? 0.0 : sum / static_cast<double>(m_recentReturns.size());
+  m_state.meanReturn = m_recentReturns.empty() ? 0.0 : m_recentReturnSum / static_cast<double>(m_recentReturns.size());
 }
 
 void Session::writeSummary(RunStatus status, const std::string& error) {

@@ -108,7 +108,7 @@ class Session {
 
   // The worker.
   void workerMain();
-  void applyEdits(std::deque<Edit>& edits);
+  void applyEdits(const std::vector<Edit>& edits);
   bool stepOnce();
   void logEpisode(int behaviour, const EpisodeSummary& summary);
   void runEvaluation();
@@ -126,7 +126,6 @@ class Session {
   RunConfig m_config;
   TrainerConfig m_trainer;
   RunDirectory m_run;
-  const SceneEntry* m_scene = nullptr;
   const rl::AlgorithmEntry* m_algorithmEntry = nullptr;
 
   // What is stepped and who learns.
@@ -148,6 +147,7 @@ class Session {
   long long m_updates = 0;
   long long m_lastCheckpointStep = -1;
   std::deque<double> m_recentReturns;
+  double m_recentReturnSum = 0.0;
   std::optional<EvalResult> m_lastEval;
   std::optional<EvalResult> m_bestEval;
   bool m_updatedThisStep = false;
@@ -162,13 +162,17 @@ class Session {
   mutable std::mutex m_mutex;
   std::condition_variable m_wake;
   std::condition_variable m_finishedSignal;
-  std::deque<Command> m_commands;
-  std::deque<Edit> m_edits;
+  std::vector<Command> m_commands;
+  std::vector<Edit> m_edits;
   RunConfig m_pendingConfig;
   SessionState m_state;
   bool m_started = false;
   bool m_finished = false;
   bool m_stopRequested = false;
+
+  // What the worker took from the queues at the last safe point (kept to reuse their storage).
+  std::vector<Command> m_takenCommands;
+  std::vector<Edit> m_takenEdits;
 
   // The worker's run mode (touched by the worker only; read under m_mutex by its wait).
   bool m_running = false;

@@ -224,7 +224,7 @@ void PlotWidget::syncRuns() {
     trace->info = m_model->runInfo(id);
     if (const MetricSeries* series = m_model->series(id, m_key)) trace->cache.sync(*series);
     styleTrace(*trace);
-    if (trace->events.size() != m_model->events(id).size()) rebuildMarkers(*trace);
+    rebuildMarkers(*trace);  // colours and visibility may have changed
     ordered.push_back(std::move(trace));
   }
   m_traces = std::move(ordered);

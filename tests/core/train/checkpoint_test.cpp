@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "core/base/atomic_file.h"
 #include "train_test_support.h"
 
@@ -53,17 +55,22 @@ TEST(Checkpoint, RoundTripsEveryField) {
   EXPECT_EQ(back.envState, "env state");
 }
 
+// Plain (not atomic) writes: the corruption test writes many files and needs no fsync.
+void writePlain(const std::filesystem::path& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+}
+
 TEST(Checkpoint, EveryFlippedByteAndEveryTruncationIsRefused) {
   ScratchDir dir;
   const std::string bytes = encodeCheckpoint(sampleCheckpoint());
-  for (std::size_t i = 0; i < bytes.size(); i += 7) {
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
     std::string bad = bytes;
     bad[i] = static_cast<char>(bad[i] ^ 0x5a);
-    writeFileAtomically(dir / "bad.ckpt", bad);
+    writePlain(dir / "bad.ckpt", bad);
     EXPECT_THROW(readCheckpoint(dir / "bad.ckpt"), InputError) << "flipped byte " << i;
   }
   for (std::size_t size : {std::size_t{0}, std::size_t{5}, std::size_t{27}, bytes.size() / 2, bytes.size() - 1}) {
-    writeFileAtomically(dir / "short.ckpt", bytes.substr(0, size));
+    writePlain(dir / "short.ckpt", bytes.substr(0, size));
     EXPECT_THROW(readCheckpoint(dir / "short.ckpt"), InputError) << "size " << size;
   }
   try {
