@@ -99,7 +99,9 @@ class TrainCommand final : public Command {
       std::cerr << "robodojo train: training failed: " << oneLine(state.error) << std::endl;
       return kExitInternal;
     }
-    if (const int signal = g_stopSignal.load(); signal != 0) return 128 + signal;
+    // 128 + signal when a signal cut the run short (a signal after the last step changes nothing).
+    if (const int signal = g_stopSignal.load(); signal != 0 && state.status == core::RunStatus::Interrupted)
+      return 128 + signal;
     return kExitOk;
   }
 

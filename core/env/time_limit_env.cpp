@@ -24,9 +24,10 @@ void TimeLimitEnv::step(const Eigen::VectorXf& action, StepResult& out) {
   // Weights set on the wrapper are what the scene must use (same size: no allocation).
   m_inner->setRewardWeights(m_rewardWeights);
   m_inner->step(action, out);
-  // The step that reaches the limit truncates, unless the MDP terminated on it.
+  // The step that reaches the limit truncates, as Gymnasium's TimeLimit: even when the MDP also
+  // terminated on it (learners give termination precedence when bootstrapping).
   ++m_elapsedSteps;
-  if (m_elapsedSteps >= m_maxEpisodeSteps && !out.terminated) out.truncated = true;
+  if (m_elapsedSteps >= m_maxEpisodeSteps) out.truncated = true;
 }
 
 void TimeLimitEnv::setParams(const ParamSet& params) {

@@ -25,8 +25,9 @@ struct CheckpointData {
   long long envSteps = 0;
   /// Env steps summed over all agents (the run's step counter).
   long long steps = 0;
-  /// Episodes and updates logged so far.
+  /// Episodes logged so far.
   long long episodes = 0;
+  /// Updates logged so far.
   long long updates = 0;
   /// Training wall time in seconds so far.
   double wallTime = 0.0;
@@ -36,8 +37,9 @@ struct CheckpointData {
   LogLineCounts logLines{};
   /// Returns of the most recent episodes (at most 100), oldest first, for the summary's mean.
   std::vector<double> recentReturns;
-  /// The latest and the best evaluation, when there were any.
+  /// The latest evaluation, if any.
   std::optional<EvalResult> lastEval;
+  /// The evaluation with the highest mean return so far, if any.
   std::optional<EvalResult> bestEval;
   /// Each behaviour's Algorithm::save() payload, in behaviour order.
   std::vector<std::string> algorithmStates;

@@ -66,6 +66,7 @@ struct RunConfig {
   /// The ParamSet of a section name ("scene", "algorithm", "reward", "trainer"); throws
   /// InputError at `where` with a "did you mean" for any other name.
   ParamSet& section(const std::string& name, const InputLocation& where = {});
+  /// Read-only section(), with the same errors.
   const ParamSet& section(const std::string& name, const InputLocation& where = {}) const;
   /// The trainer section as its config struct.
   TrainerConfig trainerConfig() const { return configFrom<TrainerConfig>(trainer); }

@@ -107,7 +107,6 @@ Session::Session(ResumeTag, const CheckpointData& checkpoint, const std::filesys
   m_lastEval = checkpoint.lastEval;
   m_bestEval = checkpoint.bestEval;
   m_wallTimeBase = checkpoint.wallTime;
-  m_lastCheckpointStep = checkpoint.steps;
   m_stepsAtStart = checkpoint.steps;
   m_startTime = std::chrono::steady_clock::now();
   m_pendingConfig = m_config;
@@ -183,8 +182,10 @@ void Session::buildRun() {
   Rng seeds(envSeed);
   m_learners.clear();
   m_learnerPointers.clear();
+  m_behaviours.clear();
   m_totalAgents = 0;
   for (int b = 0; b < m_env->numBehaviours(); ++b) {
+    m_behaviours.push_back(m_env->behaviour(b));
     m_learners.push_back(m_algorithmEntry->create(m_config.algorithm, m_env->behaviour(b), seeds.next()));
     m_learnerPointers.push_back(m_learners.back().get());
     m_totalAgents += m_env->behaviour(b).numAgents;
@@ -271,6 +272,11 @@ void Session::wait() {
   std::unique_lock lock(m_mutex);
   if (!m_started) return;
   m_finishedSignal.wait(lock, [&] { return m_finished; });
+}
+
+RunConfig Session::currentConfig() const {
+  std::lock_guard lock(m_mutex);
+  return m_pendingConfig;
 }
 
 SessionState Session::state() const {
@@ -535,7 +541,6 @@ void Session::writePeriodicCheckpoint() {
   const auto path = m_run.stepCheckpointPath(m_steps);
   writeCheckpoint(path, checkpointData());
   m_run.pruneCheckpoints(m_trainer.keepCheckpoints);
-  m_lastCheckpointStep = m_steps;
   writeSummary(RunStatus::Running);
   for (auto* callback : m_callbacks) callback->onCheckpoint(path.string(), m_steps);
 }
@@ -546,8 +551,9 @@ void Session::finish(RunStatus status, const std::string& error) {
     if (status == RunStatus::Failed) {
       emitEvent("error", [&](JsonObject& o) { o.string("message", error); });
     } else {
+      // Rewritten even when this step has one already, so its line counts include the closing event.
       emitEvent(status == RunStatus::Finished ? "finish" : "stop", {});
-      if (m_steps > m_lastCheckpointStep) writePeriodicCheckpoint();
+      writePeriodicCheckpoint();
     }
     writeSummary(status, error);
   } catch (const std::exception& e) {

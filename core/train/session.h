@@ -83,6 +83,10 @@ class Session {
 
   /// The config the run started with (or resumed from), before later edits.
   const RunConfig& initialConfig() const { return m_initialConfig; }
+  /// The config with every edit submitted so far (applied or still queued), for editors to show.
+  RunConfig currentConfig() const;
+  /// The behaviours of the env (names, spaces, agent counts), fixed for the session's lifetime.
+  const std::vector<BehaviourInfo>& behaviours() const { return m_behaviours; }
   /// The run folder.
   const RunDirectory& runDirectory() const { return m_run; }
 
@@ -132,6 +136,7 @@ class Session {
   std::unique_ptr<AgentBatchEnv> m_env;
   std::vector<std::unique_ptr<rl::Algorithm>> m_learners;
   std::vector<rl::Algorithm*> m_learnerPointers;
+  std::vector<BehaviourInfo> m_behaviours;
   std::unique_ptr<Evaluator> m_evaluator;
   Rng m_rng;
   int m_totalAgents = 0;
@@ -145,7 +150,6 @@ class Session {
   long long m_steps = 0;
   long long m_episodes = 0;
   long long m_updates = 0;
-  long long m_lastCheckpointStep = -1;
   std::deque<double> m_recentReturns;
   double m_recentReturnSum = 0.0;
   std::optional<EvalResult> m_lastEval;

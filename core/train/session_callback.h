@@ -15,8 +15,9 @@ struct EpisodeRecord {
   long long step = 0;
   /// 1-based index of the episode among all episodes of the run.
   long long episode = 0;
-  /// Behaviour index and name.
+  /// Behaviour index.
   int behaviour = 0;
+  /// Behaviour name, as in the metrics.csv `behaviour` column.
   std::string behaviourName;
   /// The episode itself (agent, return, length, success, term sums).
   EpisodeSummary summary;
@@ -26,13 +27,17 @@ struct EpisodeRecord {
 
 /// One update of one behaviour's learner as logged to train.csv.
 struct UpdateRecord {
+  /// Session step count (summed over all agents) when the update ran.
   long long step = 0;
   /// 1-based index of the update among all updates of the run.
   long long update = 0;
+  /// Behaviour index.
   int behaviour = 0;
+  /// Behaviour name.
   std::string behaviourName;
   /// The learner's statistics, keys from updateStatKeys().
   rl::UpdateStats stats;
+  /// Seconds of training wall time since the run began.
   double wallTime = 0.0;
 };
 
@@ -42,8 +47,9 @@ struct EvalResult {
   long long step = 0;
   /// Episodes evaluated.
   int episodes = 0;
-  /// Mean and population standard deviation of the undiscounted episode return.
+  /// Mean undiscounted episode return.
   double meanReturn = 0.0;
+  /// Population standard deviation of the episode return.
   double stdReturn = 0.0;
   /// Mean episode length in steps.
   double meanLength = 0.0;
@@ -70,15 +76,19 @@ const char* runStatusName(RunStatus status);
 
 /// A snapshot of where a session stands, safe to read from any thread.
 struct SessionState {
+  /// Idle: not started; Running; Paused (waiting for commands); Finished: the worker has exited.
   enum class Phase { Idle, Running, Paused, Finished };
   /// Idle before start(), Finished after the worker has exited.
   Phase phase = Phase::Idle;
   /// Final status once finished (Running until then).
   RunStatus status = RunStatus::Running;
-  /// Env steps so far summed over agents, and the configured total.
+  /// Env steps so far, summed over agents.
   long long steps = 0;
+  /// The configured total (trainer.steps).
   long long totalSteps = 0;
+  /// Episodes finished so far.
   long long episodes = 0;
+  /// Learner updates so far.
   long long updates = 0;
   /// Recent speed in env steps (summed over agents) per second of running time.
   double stepsPerSecond = 0.0;
@@ -86,6 +96,7 @@ struct SessionState {
   double etaSeconds = -1.0;
   /// Mean return of the last (up to) 100 episodes; valid when recentEpisodes > 0.
   double meanReturn = 0.0;
+  /// Episodes in that mean (0..100).
   int recentEpisodes = 0;
   /// Training wall time so far in seconds.
   double wallTime = 0.0;

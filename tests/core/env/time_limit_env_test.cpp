@@ -26,14 +26,14 @@ TEST(TimeLimitEnv, TruncatesOnTheStepThatReachesTheLimit) {
   EXPECT_EQ(env.elapsedSteps(), 1);
 }
 
-TEST(TimeLimitEnv, TerminationOnTheLastStepIsNotATruncation) {
+TEST(TimeLimitEnv, TerminationOnTheLastStepIsAlsoATruncationAsInGymnasium) {
   TimeLimitEnv env(std::make_unique<CountingEnv>(3), 3);
   Eigen::VectorXf obs;
   StepResult result;
   env.reset(1, obs);
   for (int step = 0; step < 3; ++step) env.step(Eigen::VectorXf::Zero(1), result);
   EXPECT_TRUE(result.terminated);
-  EXPECT_FALSE(result.truncated);
+  EXPECT_TRUE(result.truncated);
 }
 
 TEST(TimeLimitEnv, ForwardsSpacesTermsAndRewardWeights) {
