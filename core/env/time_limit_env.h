@@ -8,7 +8,7 @@
 namespace dojo::core {
 
 /// Decorates an Env so that an episode is truncated on the step that reaches `maxEpisodeSteps`
-/// (unless that step already terminated it); everything else is forwarded to the wrapped env.
+/// (also when that step terminated it, as Gymnasium); everything else is forwarded to the wrapped env.
 class TimeLimitEnv final : public Env {
  public:
   /// Wraps `inner` (not null); `maxEpisodeSteps` ≥ 1 steps per episode.
