@@ -7,3 +7,16 @@ target_compile_definitions(dojo_cli PUBLIC DOJO_RESOURCE_DIR="${PROJECT_SOURCE_D
 
 add_executable(robodojo main.cpp)
 target_link_libraries(robodojo PRIVATE dojo_cli dojo_warnings)
+
+# The studio (main window, docks, training controller): a library the executable links when the
+# GUI is built; main.cpp opens it when no subcommand is given.
+if(DOJO_BUILD_GUI)
+  file(GLOB studio_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/studio/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/studio/*.h)
+  if(studio_sources)
+    add_library(dojo_studio STATIC ${studio_sources})
+    set_target_properties(dojo_studio PROPERTIES AUTOMOC ON)
+    target_include_directories(dojo_studio PUBLIC ${PROJECT_SOURCE_DIR})
+    target_link_libraries(dojo_studio PUBLIC dojo_widgets dojo_train dojo_scenes PRIVATE dojo_warnings)
+    target_compile_definitions(dojo_studio PUBLIC DOJO_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")
+  endif()
+endif()

@@ -52,6 +52,7 @@ if(TARGET dojo_widgets)
     add_executable(${stem} ${source})
     set_target_properties(${stem} PROPERTIES AUTOMOC ON)
     target_link_libraries(${stem} PRIVATE dojo_widgets Qt6::Test dojo_warnings)
+    if(stem MATCHES "^studio_") target_link_libraries(${stem} PRIVATE dojo_studio) endif()
     target_compile_definitions(${stem} PRIVATE DOJO_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/testdata"
                                                DOJO_ARTIFACT_DIR="${CMAKE_BINARY_DIR}/artifacts")
     if(stem MATCHES "_gl_test$" AND XVFB_RUN)

@@ -177,9 +177,8 @@ void Session::buildRun() {
   m_env = makeRunEnv(m_config);
   m_evaluator = std::make_unique<Evaluator>([this] { return makeRunEnv(m_config); });
 
-  // One learner per behaviour, each seeded from the session stream (after the env's seed is drawn).
-  const std::uint64_t envSeed = m_rng.next();
-  Rng seeds(envSeed);
+  // One learner per behaviour, seeded from a stream split off the session's (whose next value seeds the env).
+  Rng seeds = m_rng.split();
   m_learners.clear();
   m_learnerPointers.clear();
   m_behaviours.clear();

@@ -1,0 +1,340 @@
+#include "app/studio/main_window.h"
+
+#include <cmath>
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFontDatabase>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QStatusBar>
+#include <QStyle>
+#include <QTime>
+#include <QTimer>
+#include <QToolBar>
+
+#include "app/studio/new_session_dialog.h"
+#include "widgets/params/param_panel.h"
+#include "widgets/plots/metric_series_model.h"
+#include "widgets/plots/plot_panel.h"
+#include "widgets/viewport/viewport_widget.h"
+
+namespace dojo::app {
+
+namespace {
+
+// Panel section titles and the config sections they edit, in display order.
+const std::vector<std::pair<QString, std::string>> kSections = {
+    {"Scene", "scene"}, {"Algorithm", "algorithm"}, {"Reward", "reward"}, {"Trainer", "trainer"}};
+
+// Viewport refreshes per second.
+constexpr int kPoseIntervalMs = 33;
+
+}  // namespace
+
+QString formatDuration(double seconds) {
+  if (seconds < 0.0 || !std::isfinite(seconds)) return QString::fromUtf8("—");
+  const long long total = static_cast<long long>(seconds + 0.5);
+  if (total >= 3600) return QString("%1h %2m").arg(total / 3600).arg((total / 60) % 60, 2, 10, QChar('0'));
+  if (total >= 60) return QString("%1m %2s").arg(total / 60).arg(total % 60, 2, 10, QChar('0'));
+  return QString("%1s").arg(total);
+}
+
+MainWindow::MainWindow(const QString& workspace, QWidget* parent) : QMainWindow(parent) {
+  setWindowTitle("RoboDojo Studio");
+  m_model = new widgets::MetricSeriesModel(this);
+  m_controller = new TrainingController(workspace, m_model, this);
+  m_viewport = new widgets::ViewportWidget(this);
+  setCentralWidget(m_viewport);
+  buildActions();
+  buildDocks();
+  buildStatusBar();
+
+  // Controller → window: log lines, phase, config and scene changes, state.
+  connect(m_controller, &TrainingController::message, this, &MainWindow::appendLog);
+  connect(m_controller, &TrainingController::phaseChanged, this, &MainWindow::updateActions);
+  connect(m_controller, &TrainingController::configChanged, this, &MainWindow::rebuildParams);
+  connect(m_controller, &TrainingController::sceneChanged, this, &MainWindow::showScene);
+  connect(m_controller, &TrainingController::stateUpdated, this, &MainWindow::updateStatus);
+  connect(m_params, &widgets::ParamPanel::paramEdited, this, &MainWindow::onParamEdited);
+
+  // The viewport takes the newest poses at 30 Hz.
+  m_poseTimer = new QTimer(this);
+  m_poseTimer->setInterval(kPoseIntervalMs);
+  connect(m_poseTimer, &QTimer::timeout, this, [this] {
+    core::PoseSnapshot poses;
+    if (m_controller->takeLatestPoses(poses)) m_viewport->setPoses(poses);
+  });
+  m_poseTimer->start();
+
+  // The default session: cartpole with the PPO preset, else the first scene with its default.
+  try {
+    setConfig(presetConfig("cartpole", "ppo"));
+  } catch (const std::exception& e) {
+    appendLog(QString("Cannot load the cartpole + PPO preset: %1").arg(e.what()), true);
+    for (const core::SceneEntry& scene : core::sceneRegistry().entries()) {
+      try {
+        setConfig(presetConfig(scene.id, ""));
+        break;
+      } catch (const std::exception&) {
+      }
+    }
+  }
+  updateActions();
+  appendLog(QString("Workspace: %1").arg(workspace), false);
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildActions() {
+  QStyle* s = style();
+  m_newAction = new QAction(s->standardIcon(QStyle::SP_FileIcon), "New session…", this);
+  m_newAction->setShortcut(QKeySequence::New);
+  m_openAction = new QAction(s->standardIcon(QStyle::SP_DialogOpenButton), "Open config…", this);
+  m_openAction->setShortcut(QKeySequence::Open);
+  m_trainAction = new QAction(s->standardIcon(QStyle::SP_MediaPlay), "Train", this);
+  m_trainAction->setToolTip("Start or continue training (Space)");
+  m_trainAction->setShortcut(Qt::Key_F5);
+  m_pauseAction = new QAction(s->standardIcon(QStyle::SP_MediaPause), "Pause", this);
+  m_pauseAction->setShortcut(Qt::Key_F6);
+  m_stepAction = new QAction(s->standardIcon(QStyle::SP_MediaSkipForward), "Step", this);
+  m_stepAction->setToolTip("Run one env step (every agent once), then pause");
+  m_stepAction->setShortcut(Qt::Key_F10);
+  m_stepUpdateAction = new QAction(s->standardIcon(QStyle::SP_MediaSeekForward), "Step update", this);
+  m_stepUpdateAction->setToolTip("Run until the next learner update, then pause");
+  m_stopAction = new QAction(s->standardIcon(QStyle::SP_MediaStop), "Stop", this);
+  m_stopAction->setToolTip("End the run (a checkpoint is written)");
+
+  connect(m_newAction, &QAction::triggered, this, &MainWindow::newSessionInteractively);
+  connect(m_openAction, &QAction::triggered, this, &MainWindow::openConfigInteractively);
+  connect(m_trainAction, &QAction::triggered, m_controller, &TrainingController::train);
+  connect(m_pauseAction, &QAction::triggered, m_controller, &TrainingController::pause);
+  connect(m_stepAction, &QAction::triggered, m_controller, &TrainingController::stepOnce);
+  connect(m_stepUpdateAction, &QAction::triggered, m_controller, &TrainingController::stepUpdate);
+  connect(m_stopAction, &QAction::triggered, m_controller, &TrainingController::stop);
+
+  // The speed combo: index order matches TrainingSpeed.
+  m_speed = new QComboBox(this);
+  m_speed->addItems({"Real time", QString::fromUtf8("×2"), QString::fromUtf8("×10"), "As fast as possible"});
+  m_speed->setCurrentIndex(static_cast<int>(TrainingSpeed::Fastest));
+  m_speed->setToolTip("Training speed relative to the scene's clock");
+  connect(m_speed, &QComboBox::currentIndexChanged, this,
+          [this](int index) { m_controller->setSpeed(static_cast<TrainingSpeed>(index)); });
+
+  auto* toolbar = addToolBar("Session");
+  toolbar->setObjectName("sessionToolbar");
+  toolbar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  toolbar->setMovable(false);
+  toolbar->addAction(m_newAction);
+  toolbar->addSeparator();
+  toolbar->addAction(m_trainAction);
+  toolbar->addAction(m_pauseAction);
+  toolbar->addAction(m_stepAction);
+  toolbar->addAction(m_stepUpdateAction);
+  toolbar->addAction(m_stopAction);
+  toolbar->addSeparator();
+  toolbar->addWidget(new QLabel(" Speed ", this));
+  toolbar->addWidget(m_speed);
+
+  QMenu* file = menuBar()->addMenu("&File");
+  file->addAction(m_newAction);
+  file->addAction(m_openAction);
+  file->addSeparator();
+  auto* quitAction = new QAction("Quit", this);
+  quitAction->setShortcut(QKeySequence::Quit);
+  connect(quitAction, &QAction::triggered, this, &QWidget::close);
+  file->addAction(quitAction);
+  QMenu* session = menuBar()->addMenu("&Session");
+  for (QAction* action : {m_trainAction, m_pauseAction, m_stepAction, m_stepUpdateAction, m_stopAction})
+    session->addAction(action);
+}
+
+void MainWindow::buildDocks() {
+  // Parameters on the left, plots on the right, the log along the bottom.
+  m_params = new widgets::ParamPanel(this);
+  auto* paramDock = new QDockWidget("Parameters", this);
+  paramDock->setObjectName("parametersDock");
+  paramDock->setWidget(m_params);
+  addDockWidget(Qt::LeftDockWidgetArea, paramDock);
+
+  m_plots = new widgets::PlotPanel(m_model, this);
+  m_plots->setColumns(1);
+  auto* plotDock = new QDockWidget("Plots", this);
+  plotDock->setObjectName("plotsDock");
+  plotDock->setWidget(m_plots);
+  addDockWidget(Qt::RightDockWidgetArea, plotDock);
+
+  m_log = new QPlainTextEdit(this);
+  m_log->setReadOnly(true);
+  m_log->setMaximumBlockCount(5000);
+  m_log->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+  auto* logDock = new QDockWidget("Log", this);
+  logDock->setObjectName("logDock");
+  logDock->setWidget(m_log);
+  addDockWidget(Qt::BottomDockWidgetArea, logDock);
+
+  resizeDocks({paramDock, plotDock}, {320, 460}, Qt::Horizontal);
+  resizeDocks({logDock}, {130}, Qt::Vertical);
+
+  QMenu* view = menuBar()->addMenu("&View");
+  for (QDockWidget* dock : {paramDock, plotDock, logDock}) view->addAction(dock->toggleViewAction());
+}
+
+void MainWindow::buildStatusBar() {
+  m_phaseLabel = new QLabel(this);
+  m_stepLabel = new QLabel(this);
+  m_episodeLabel = new QLabel(this);
+  m_returnLabel = new QLabel(this);
+  m_speedLabel = new QLabel(this);
+  m_etaLabel = new QLabel(this);
+  for (QLabel* label : {m_phaseLabel, m_stepLabel, m_episodeLabel, m_returnLabel, m_speedLabel, m_etaLabel}) {
+    label->setContentsMargins(6, 0, 6, 0);
+    statusBar()->addPermanentWidget(label);
+  }
+  updateStatus({});
+}
+
+void MainWindow::setConfig(const core::RunConfig& config) {
+  m_controller->setConfig(config);
+  setWindowTitle(QString("RoboDojo Studio — %1 / %2")
+                     .arg(QString::fromStdString(config.sceneId), QString::fromStdString(config.algorithmId)));
+}
+
+void MainWindow::rebuildParams() {
+  // One section per config section, from the controller's config.
+  const core::RunConfig& config = m_controller->config();
+  m_params->clear();
+  for (const auto& [title, section] : kSections) m_params->addSection(title, config.section(section));
+  m_params->setTrainingActive(m_controller->isSessionActive());
+}
+
+void MainWindow::showScene() {
+  m_viewport->setRenderDescription(m_controller->renderDescription());
+  core::PoseSnapshot poses;
+  if (m_controller->takeLatestPoses(poses)) m_viewport->setPoses(poses);
+}
+
+void MainWindow::onParamEdited(const QString& section, const QString& key, const core::ParamValue& newValue,
+                               const core::ParamValue& oldValue) {
+  // The panel's title names the config section; a refused edit goes back to the old value.
+  std::string name;
+  for (const auto& [title, sectionName] : kSections)
+    if (title == section) name = sectionName;
+  if (!m_controller->editParam(QString::fromStdString(name), key, newValue))
+    m_params->setValue(section, key, oldValue);
+}
+
+void MainWindow::updateActions() {
+  // Which commands make sense in each phase; Restart fields lock while a session is active.
+  const TrainingController::Phase phase = m_controller->phase();
+  const bool active = m_controller->isSessionActive();
+  const bool stopping = phase == TrainingController::Phase::Stopping;
+  m_trainAction->setEnabled(phase != TrainingController::Phase::Running && !stopping);
+  m_pauseAction->setEnabled(phase == TrainingController::Phase::Running);
+  m_stepAction->setEnabled(!stopping);
+  m_stepUpdateAction->setEnabled(!stopping);
+  m_stopAction->setEnabled(active && !stopping);
+  m_newAction->setEnabled(!stopping);
+  m_openAction->setEnabled(!stopping);
+  m_params->setTrainingActive(active);
+  static const char* kNames[] = {"Ready", "Training", "Paused", "Stopping…"};
+  m_phaseLabel->setText(QString("<b>%1</b>").arg(kNames[static_cast<int>(phase)]));
+}
+
+void MainWindow::updateStatus(const core::SessionState& state) {
+  // Before the first run the total comes from the config.
+  long long total = state.totalSteps;
+  const core::ParamSet& trainer = m_controller->config().trainer;
+  if (total <= 0 && trainer.has("steps")) total = static_cast<long long>(trainer.number("steps"));
+  m_stepLabel->setText(QString("Step %L1 / %L2").arg(state.steps).arg(total));
+  m_episodeLabel->setText(QString("Episode %L1").arg(state.episodes));
+  m_returnLabel->setText(state.recentEpisodes > 0 ? QString("Return %1").arg(state.meanReturn, 0, 'f', 1)
+                                                  : QString("Return —"));
+  m_speedLabel->setText(QString("%L1 steps/s").arg(state.stepsPerSecond, 0, 'f', 0));
+  m_etaLabel->setText("ETA " + formatDuration(m_controller->phase() == TrainingController::Phase::Running
+                                                  ? state.etaSeconds
+                                                  : -1.0));
+}
+
+void MainWindow::appendLog(const QString& text, bool error) {
+  const QString stamp = QTime::currentTime().toString("hh:mm:ss");
+  if (error)
+    m_log->appendHtml(QString("<span style='color:#c62828'>%1  %2</span>").arg(stamp, text.toHtmlEscaped()));
+  else
+    m_log->appendHtml(QString("<span>%1  %2</span>").arg(stamp, text.toHtmlEscaped()));
+}
+
+void MainWindow::showMessage(const QString& title, const QString& text) {
+  appendLog(title + ": " + text, true);
+  if (m_messageHook)
+    m_messageHook(title, text);
+  else
+    QMessageBox::warning(this, title, text);
+}
+
+bool MainWindow::openConfig(const QString& path) {
+  // Resolve with the presets underneath; any problem is shown and the current session stays.
+  core::RunConfigSources sources;
+  sources.file = path.toStdString();
+  sources.presetDir = DOJO_RESOURCE_DIR "/configs";
+  try {
+    core::RunConfig config = core::resolveRunConfig(sources);
+    setConfig(config);
+    appendLog(QString("Opened %1").arg(path), false);
+    return true;
+  } catch (const std::exception& e) {
+    showMessage("Cannot open config", QString("%1\n\n%2").arg(path, QString::fromUtf8(e.what())));
+    return false;
+  }
+}
+
+void MainWindow::openConfigInteractively() {
+  const QString path = QFileDialog::getOpenFileName(this, "Open run config", DOJO_RESOURCE_DIR "/configs",
+                                                    "Run configs (*.yaml *.yml);;All files (*)");
+  if (!path.isEmpty()) openConfig(path);
+}
+
+void MainWindow::newSessionInteractively() {
+  NewSessionDialog dialog(QString::fromStdString(m_controller->config().sceneId),
+                          QString::fromStdString(m_controller->config().algorithmId), this);
+  if (dialog.exec() != QDialog::Accepted) return;
+  try {
+    if (auto config = dialog.config()) setConfig(*config);
+  } catch (const std::exception& e) {
+    showMessage("Cannot create the session", QString::fromUtf8(e.what()));
+  }
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  // During a run: stop (checkpointing first) and close, or cancel the close.
+  if (m_controller->isSessionActive()) {
+    bool stop = false;
+    if (m_closeHook) {
+      stop = m_closeHook();
+    } else {
+      QMessageBox box(QMessageBox::Question, "Training in progress",
+                      "A run is in progress. Stop it (a checkpoint is written first) and close?",
+                      QMessageBox::NoButton, this);
+      QPushButton* stopButton = box.addButton("Stop and close", QMessageBox::AcceptRole);
+      box.addButton(QMessageBox::Cancel);
+      box.exec();
+      stop = box.clickedButton() == stopButton;
+    }
+    if (!stop) {
+      event->ignore();
+      return;
+    }
+    m_controller->stopAndWait();
+  }
+  event->accept();
+}
+
+}  // namespace dojo::app

@@ -1,0 +1,125 @@
+#pragma once
+// MainWindow: the studio — 3D view in the middle, parameters, plots and log in docks, and a
+// session toolbar (new, train, pause, step, step update, stop, speed).
+
+#include <functional>
+
+#include <QMainWindow>
+
+#include "app/studio/training_controller.h"
+
+class QAction;
+class QComboBox;
+class QLabel;
+class QPlainTextEdit;
+class QTimer;
+
+namespace dojo::widgets {
+class MetricSeriesModel;
+class ParamPanel;
+class PlotPanel;
+class ViewportWidget;
+}  // namespace dojo::widgets
+
+namespace dojo::app {
+
+/// The studio's main window over one TrainingController. It opens with the cartpole + PPO preset
+/// ready, so one click on Train starts learning. Parameter edits go to the session (Restart
+/// fields are locked while it runs); problems are reported through the message hook and the log.
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  /// Shows a problem to the user: a title and a text naming the file and what is wrong.
+  using MessageHook = std::function<void(const QString& title, const QString& text)>;
+  /// Asked when the window closes during a run: true to stop (checkpointing) and close.
+  using CloseQuestionHook = std::function<bool()>;
+
+  /// Builds the window with runs kept under `workspace` and the default session loaded.
+  explicit MainWindow(const QString& workspace, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  /// Loads a run config file; on bad input the message hook names the file and the problem and
+  /// the current session stays. True when it was loaded.
+  bool openConfig(const QString& path);
+  /// Replaces the session's config (a running session is stopped first).
+  void setConfig(const core::RunConfig& config);
+
+  /// Replaces the message dialog (tests intercept it; the default is a modal warning box).
+  void setMessageHook(MessageHook hook) { m_messageHook = std::move(hook); }
+  /// Replaces the close question (the default is a modal Stop / Cancel box).
+  void setCloseQuestionHook(CloseQuestionHook hook) { m_closeHook = std::move(hook); }
+
+  /// The controller of the session.
+  TrainingController* controller() const { return m_controller; }
+  /// The metric model behind the plots.
+  widgets::MetricSeriesModel* plotModel() const { return m_model; }
+  /// The parameter dock's panel.
+  widgets::ParamPanel* paramPanel() const { return m_params; }
+  /// The plot dock's panel.
+  widgets::PlotPanel* plotPanel() const { return m_plots; }
+  /// The central 3D view.
+  widgets::ViewportWidget* viewport() const { return m_viewport; }
+  /// The log dock's text.
+  QPlainTextEdit* logView() const { return m_log; }
+  /// The speed combo (real time, ×2, ×10, as fast as possible).
+  QComboBox* speedCombo() const { return m_speed; }
+
+  /// Toolbar actions, for menus and tests.
+  QAction* newSessionAction() const { return m_newAction; }
+  QAction* trainAction() const { return m_trainAction; }
+  QAction* pauseAction() const { return m_pauseAction; }
+  QAction* stepAction() const { return m_stepAction; }
+  QAction* stepUpdateAction() const { return m_stepUpdateAction; }
+  QAction* stopAction() const { return m_stopAction; }
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  void buildActions();
+  void buildDocks();
+  void buildStatusBar();
+  void rebuildParams();
+  void showScene();
+  void updateActions();
+  void updateStatus(const core::SessionState& state);
+  void appendLog(const QString& text, bool error);
+  void onParamEdited(const QString& section, const QString& key, const core::ParamValue& newValue,
+                     const core::ParamValue& oldValue);
+  void newSessionInteractively();
+  void openConfigInteractively();
+  void showMessage(const QString& title, const QString& text);
+
+  widgets::MetricSeriesModel* m_model = nullptr;
+  TrainingController* m_controller = nullptr;
+  widgets::ViewportWidget* m_viewport = nullptr;
+  widgets::ParamPanel* m_params = nullptr;
+  widgets::PlotPanel* m_plots = nullptr;
+  QPlainTextEdit* m_log = nullptr;
+  QComboBox* m_speed = nullptr;
+  QTimer* m_poseTimer = nullptr;
+
+  QAction* m_newAction = nullptr;
+  QAction* m_openAction = nullptr;
+  QAction* m_trainAction = nullptr;
+  QAction* m_pauseAction = nullptr;
+  QAction* m_stepAction = nullptr;
+  QAction* m_stepUpdateAction = nullptr;
+  QAction* m_stopAction = nullptr;
+
+  QLabel* m_phaseLabel = nullptr;
+  QLabel* m_stepLabel = nullptr;
+  QLabel* m_episodeLabel = nullptr;
+  QLabel* m_speedLabel = nullptr;
+  QLabel* m_etaLabel = nullptr;
+  QLabel* m_returnLabel = nullptr;
+
+  MessageHook m_messageHook;
+  CloseQuestionHook m_closeHook;
+};
+
+/// "1h 02m", "3m 20s", "45s", or "—" for a negative (unknown) number of seconds.
+QString formatDuration(double seconds);
+
+}  // namespace dojo::app

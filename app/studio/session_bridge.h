@@ -1,0 +1,57 @@
+#pragma once
+// SessionBridge: the SessionCallback that copies a session's reports for the GUI thread.
+
+#include <atomic>
+#include <map>
+#include <mutex>
+#include <vector>
+
+#include <QString>
+#include <QStringList>
+
+#include "core/train/session.h"
+#include "widgets/plots/metric_series_model.h"
+
+namespace dojo::app {
+
+/// Runs on the session's worker: appends each episode, update, evaluation and event to pending
+/// points, markers and log lines under a mutex; the GUI thread takes them all at once with take().
+class SessionBridge : public core::SessionCallback {
+ public:
+  /// What the GUI thread takes per tick.
+  struct Pending {
+    /// Points per metric key, in step order.
+    std::map<QString, std::vector<widgets::MetricPoint>> points;
+    /// Markers for applied parameter edits.
+    std::vector<widgets::EventMarker> markers;
+    /// Log lines, each with whether it reports an error.
+    std::vector<std::pair<QString, bool>> log;
+  };
+
+  /// Prepares metric keys for the session's behaviours (suffixed by name when there are several).
+  explicit SessionBridge(const std::vector<core::BehaviourInfo>& behaviours);
+
+  /// Moves everything collected since the last call into `out` (which is cleared first).
+  void take(Pending& out);
+
+  void onEpisode(const core::EpisodeRecord& record) override;
+  void onUpdate(const core::UpdateRecord& record) override;
+  void onEvaluation(const core::EvalResult& result, bool best) override;
+  void onEvent(const core::SessionEvent& event) override;
+  void onCheckpoint(const std::string& path, long long step) override;
+  void onFinished(const core::SessionState& state) override;
+
+ private:
+  QString keyFor(const QString& key, int behaviour) const;
+  void add(const QString& key, const widgets::MetricPoint& point);
+  void log(const QString& line, bool error);
+
+  std::vector<QString> m_suffixes;
+  std::vector<QStringList> m_termKeys;
+  std::atomic<long long> m_episodes{0};
+  std::atomic<double> m_wallTime{0.0};
+  std::mutex m_mutex;
+  Pending m_pending;
+};
+
+}  // namespace dojo::app

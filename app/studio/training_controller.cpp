@@ -1,0 +1,263 @@
+#include "app/studio/training_controller.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include <QDir>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include "app/studio/session_bridge.h"
+#include "app/studio/studio_workspace.h"
+#include "core/base/input_error.h"
+#include "core/train/run_env.h"
+
+namespace dojo::app {
+
+namespace {
+
+// Ticks per second of the GUI-side timer (metric batches, state, poses, pacing).
+constexpr int kTickIntervalMs = 33;
+
+// A JSON value as short text for a marker tooltip.
+QString jsonValueText(const QJsonValue& value) {
+  if (value.isDouble()) return QString::number(value.toDouble(), 'g', 6);
+  if (value.isBool()) return value.toBool() ? "true" : "false";
+  if (value.isString()) return value.toString();
+  if (value.isArray()) {
+    QStringList parts;
+    for (const QJsonValue& item : value.toArray()) parts << jsonValueText(item);
+    return "[" + parts.join(", ") + "]";
+  }
+  return "?";
+}
+
+// The speed factor of a pacing mode (0: unpaced).
+double speedFactor(TrainingSpeed speed) {
+  switch (speed) {
+    case TrainingSpeed::RealTime: return 1.0;
+    case TrainingSpeed::Times2: return 2.0;
+    case TrainingSpeed::Times10: return 10.0;
+    case TrainingSpeed::Fastest: return 0.0;
+  }
+  return 0.0;
+}
+
+}  // namespace
+
+std::optional<widgets::EventMarker> paramEventMarker(const std::string& json) {
+  // Only well-formed "param" objects with a key make a marker.
+  const QJsonDocument document = QJsonDocument::fromJson(QByteArray::fromStdString(json));
+  if (!document.isObject()) return std::nullopt;
+  const QJsonObject object = document.object();
+  if (object.value("type").toString() != "param" || !object.contains("key")) return std::nullopt;
+  widgets::EventMarker marker;
+  marker.step = std::max(0.0, object.value("step").toDouble());
+  marker.wallTime = std::max(0.0, object.value("wall_time").toDouble());
+  marker.label = object.value("key").toString();
+  marker.tooltip = marker.label + " " + jsonValueText(object.value("old")) + " → " + jsonValueText(object.value("new"));
+  return marker;
+}
+
+TrainingController::TrainingController(QString workspace, widgets::MetricSeriesModel* model, QObject* parent)
+    : QObject(parent), m_workspace(std::move(workspace)), m_model(model) {
+  m_tick.setInterval(kTickIntervalMs);
+  connect(&m_tick, &QTimer::timeout, this, &TrainingController::flush);
+}
+
+TrainingController::~TrainingController() {
+  // The session's destructor stops and joins the worker, which still calls the bridge.
+  m_session.reset();
+  m_bridge.reset();
+}
+
+void TrainingController::setConfig(const core::RunConfig& config) {
+  // A run in progress ends first (checkpointed); the next train() starts the new config.
+  if (isSessionActive()) stopAndWait();
+  m_config = config;
+  buildPreview();
+  emit configChanged();
+  emit sceneChanged();
+}
+
+void TrainingController::buildPreview() {
+  // One env of the config, reset, gives the scene's look and first poses.
+  m_renderDescription = {};
+  core::PoseSnapshot poses;
+  try {
+    std::unique_ptr<core::AgentBatchEnv> env = core::makeRunEnv(m_config);
+    env->reset(static_cast<std::uint64_t>(m_config.trainerConfig().seed));
+    m_renderDescription = env->renderDescription();
+    env->poses(poses);
+  } catch (const std::exception& e) {
+    emit message(QString("Cannot preview the scene: %1").arg(e.what()), true);
+  }
+  publishPoses(poses);
+}
+
+bool TrainingController::isSessionActive() const { return m_sessionActive; }
+
+QString TrainingController::runDirectory() const {
+  return m_session ? QString::fromStdString(m_session->runDirectory().root().string()) : QString();
+}
+
+bool TrainingController::ensureSession() {
+  // Reuse a live session; otherwise start a new run of the current config, paused.
+  if (m_session && m_sessionActive) return true;
+  const QString runDir = freshRunDirectory(m_workspace, QString::fromStdString(m_config.sceneId),
+                                           QString::fromStdString(m_config.algorithmId));
+  try {
+    QDir().mkpath(QFileInfo(runDir).absolutePath());
+    auto session = std::make_unique<core::Session>(m_config, std::filesystem::path(runDir.toStdString()));
+    m_session.reset();
+    m_bridge = std::make_unique<SessionBridge>(session->behaviours());
+    session->addCallback(m_bridge.get());
+    m_session = std::move(session);
+  } catch (const std::exception& e) {
+    emit message(QString("Cannot start a run in %1: %2").arg(runDir, e.what()), true);
+    return false;
+  }
+  // The run gets its own traces in the plots.
+  m_runId = QFileInfo(runDir).fileName();
+  m_model->addRun({m_runId, QString("%1 / %2").arg(QString::fromStdString(m_config.sceneId),
+                                                   QString::fromStdString(m_config.algorithmId)),
+                   QColor(), true});
+  m_session->start(true);
+  m_sessionActive = true;
+  m_lastState = m_session->state();
+  m_tick.start();
+  emit message(QString("New run in %1").arg(runDir), false);
+  return true;
+}
+
+void TrainingController::setPhase(Phase phase) {
+  m_phase = phase;
+  emit phaseChanged();
+}
+
+void TrainingController::train() {
+  if (m_phase == Phase::Stopping || !ensureSession()) return;
+  // Unpaced runs are resumed; paced ones are fed step commands by the tick.
+  m_paceClock.start();
+  m_paceCarry = 0.0;
+  if (speedFactor(m_speed) == 0.0) m_session->resume();
+  setPhase(Phase::Running);
+}
+
+void TrainingController::pause() {
+  if (!m_session || !m_sessionActive || m_phase == Phase::Stopping) return;
+  m_session->pause();
+  setPhase(Phase::Paused);
+}
+
+void TrainingController::stepOnce() {
+  if (m_phase == Phase::Stopping || !ensureSession()) return;
+  if (m_phase == Phase::Running) m_session->pause();
+  m_session->step(1);
+  setPhase(Phase::Paused);
+}
+
+void TrainingController::stepUpdate() {
+  if (m_phase == Phase::Stopping || !ensureSession()) return;
+  m_session->stepUpdate();
+  setPhase(Phase::Paused);
+}
+
+void TrainingController::stop() {
+  if (!m_session || !m_sessionActive || m_phase == Phase::Stopping) return;
+  m_session->stop();
+  setPhase(Phase::Stopping);
+}
+
+void TrainingController::stopAndWait() {
+  if (!m_session || !m_sessionActive) return;
+  m_session->stop();
+  m_session->wait();
+  flush();
+}
+
+void TrainingController::setSpeed(TrainingSpeed speed) {
+  const bool wasUnpaced = speedFactor(m_speed) == 0.0;
+  m_speed = speed;
+  if (m_phase != Phase::Running || !m_session) return;
+  // Switching between paced and unpaced while running: hand over between resume and step(n).
+  m_paceClock.start();
+  m_paceCarry = 0.0;
+  const bool unpaced = speedFactor(speed) == 0.0;
+  if (unpaced && !wasUnpaced) m_session->resume();
+  if (!unpaced && wasUnpaced) m_session->pause();
+}
+
+bool TrainingController::editParam(const QString& section, const QString& key, const core::ParamValue& value) {
+  const std::string sectionName = section.toStdString();
+  const std::string keyName = key.toStdString();
+  try {
+    // A live session validates and queues the edit; the config follows so later runs keep it.
+    if (m_session && m_sessionActive) m_session->submitValue(sectionName, keyName, value);
+    m_config.section(sectionName).set(keyName, value, {"", 0, 0, sectionName + "." + keyName});
+    if (sectionName == "scene" && !m_sessionActive) {
+      buildPreview();
+      emit sceneChanged();
+    }
+    return true;
+  } catch (const std::exception& e) {
+    emit message(QString("Edit refused: %1").arg(e.what()), true);
+    return false;
+  }
+}
+
+void TrainingController::pace() {
+  // At paced speeds, issue the env steps the clock owes since the last tick (fractions carry over).
+  const double factor = speedFactor(m_speed);
+  if (factor == 0.0 || m_phase != Phase::Running || !m_session) return;
+  const double seconds = static_cast<double>(m_paceClock.restart()) / 1000.0;
+  m_paceCarry += seconds * factor / kDefaultControlPeriod;
+  const double whole = std::floor(m_paceCarry);
+  if (whole < 1.0) return;
+  m_paceCarry -= whole;
+  m_session->step(static_cast<long long>(whole));
+}
+
+bool TrainingController::takeLatestPoses(core::PoseSnapshot& out) {
+  std::lock_guard lock(m_poseMutex);
+  if (m_poseVersionTaken == m_poseVersion) return false;
+  m_poseVersionTaken = m_poseVersion;
+  out = m_poses;
+  return true;
+}
+
+void TrainingController::publishPoses(const core::PoseSnapshot& snapshot) {
+  std::lock_guard lock(m_poseMutex);
+  m_poses = snapshot;
+  ++m_poseVersion;
+}
+
+void TrainingController::flush() {
+  if (!m_session || !m_bridge) return;
+  // One coalesced batch per tick: points per key, then the edit markers.
+  SessionBridge::Pending pending;
+  m_bridge->take(pending);
+  if (!pending.points.empty() || !pending.markers.empty()) {
+    widgets::MetricBatch batch;
+    batch.runId = m_runId;
+    for (auto& [key, points] : pending.points) batch.series.push_back({key, std::move(points)});
+    batch.events = std::move(pending.markers);
+    m_model->appendBatch(batch);
+  }
+  for (const auto& [line, error] : pending.log) emit message(line, error);
+
+  // The state for the status bar; a finished worker ends the run.
+  m_lastState = m_session->state();
+  emit stateUpdated(m_lastState);
+  if (m_sessionActive && m_lastState.phase == core::SessionState::Phase::Finished) {
+    m_sessionActive = false;
+    m_tick.stop();
+    setPhase(Phase::Ready);
+    return;
+  }
+  pace();
+}
+
+}  // namespace dojo::app

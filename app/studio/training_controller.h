@@ -1,0 +1,148 @@
+#pragma once
+// TrainingController: owns the studio's core::Session and carries its reports to the GUI thread.
+
+#include <memory>
+#include <mutex>
+#include <optional>
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QString>
+#include <QTimer>
+
+#include "core/env/render_description.h"
+#include "core/train/run_config.h"
+#include "core/train/session.h"
+#include "widgets/plots/metric_series_model.h"
+
+namespace dojo::app {
+
+class SessionBridge;
+
+/// How fast the studio trains: paced to the scene's clock (×1, ×2, ×10) or unpaced.
+enum class TrainingSpeed { RealTime, Times2, Times10, Fastest };
+
+/// Holds the run config being edited and, once training begins, the Session running it in a run
+/// folder under `<workspace>/runs`. A GUI-thread timer (30 Hz) moves the metric points, events and
+/// log lines the worker collected into the MetricSeriesModel (one coalesced batch per tick),
+/// reports the session state and, at paced speeds, issues step(n) commands matching the clock.
+/// Use from the GUI thread only (publishPoses excepted).
+class TrainingController : public QObject {
+  Q_OBJECT
+
+ public:
+  /// Where the controller stands, as the toolbar shows it.
+  enum class Phase {
+    Ready,     ///< A config, no session started yet (or the last one finished).
+    Running,   ///< Training (paced or unpaced).
+    Paused,    ///< Started and waiting for commands.
+    Stopping,  ///< Stop requested; the worker is checkpointing.
+  };
+
+  /// Creates a controller keeping runs under `workspace`, feeding `model` (which must outlive it).
+  TrainingController(QString workspace, widgets::MetricSeriesModel* model, QObject* parent = nullptr);
+  /// Stops a running session (checkpointing) and waits for its worker.
+  ~TrainingController() override;
+
+  /// Replaces the config; a session still running is stopped (checkpointed) first.
+  void setConfig(const core::RunConfig& config);
+  /// The config the next run starts with, including every edit made so far.
+  const core::RunConfig& config() const { return m_config; }
+
+  /// Starts (or resumes) training at the current speed.
+  void train();
+  /// Pauses training.
+  void pause();
+  /// Runs one vectorized env step, then pauses.
+  void stepOnce();
+  /// Runs until the next learner update, then pauses.
+  void stepUpdate();
+  /// Ends the run: the session checkpoints and finishes; the next train() starts a new run.
+  void stop();
+  /// Stops like stop() and waits for the worker to finish (used when the window closes).
+  void stopAndWait();
+  /// Sets the pacing; takes effect at the next tick.
+  void setSpeed(TrainingSpeed speed);
+  /// The pacing.
+  TrainingSpeed speed() const { return m_speed; }
+
+  /// Applies a user edit of `key` in section "scene", "algorithm", "reward" or "trainer": to the
+  /// running session (validated there) or, without one, to the config. False (and an error
+  /// message) when it was refused.
+  bool editParam(const QString& section, const QString& key, const core::ParamValue& value);
+
+  /// Where the controller stands.
+  Phase phase() const { return m_phase; }
+  /// True while a session has been started and has not finished (Restart fields stay locked).
+  bool isSessionActive() const;
+  /// The current session (nullptr before the first run).
+  core::Session* session() const { return m_session.get(); }
+  /// The run folder of the current session (empty before the first run).
+  QString runDirectory() const;
+  /// The id of the current run in the plot model (its folder name; empty before the first run).
+  QString runId() const { return m_runId; }
+  /// The latest session state (default before the first run).
+  const core::SessionState& lastState() const { return m_lastState; }
+  /// The workspace folder.
+  const QString& workspace() const { return m_workspace; }
+
+  /// The scene's look, from a preview env built from the config (empty when it cannot be built).
+  const core::RenderDescription& renderDescription() const { return m_renderDescription; }
+  /// Copies the newest pose snapshot into `out` when it changed since the last call; thread-safe.
+  bool takeLatestPoses(core::PoseSnapshot& out);
+  /// Publishes poses for the viewport; thread-safe, callable from the worker.
+  void publishPoses(const core::PoseSnapshot& snapshot);
+
+  /// Moves what the worker collected to the model and refreshes the state (the timer calls it).
+  void flush();
+
+ signals:
+  /// A line for the log panel; `error` for refusals and failures.
+  void message(const QString& text, bool error);
+  /// phase() or isSessionActive() changed.
+  void phaseChanged();
+  /// A new config was set (editors should be rebuilt).
+  void configChanged();
+  /// The scene to show changed (a new config).
+  void sceneChanged();
+  /// The session state after a tick.
+  void stateUpdated(const dojo::core::SessionState& state);
+
+ private:
+  bool ensureSession();
+  void setPhase(Phase phase);
+  void buildPreview();
+  void pace();
+
+  QString m_workspace;
+  widgets::MetricSeriesModel* m_model = nullptr;
+  core::RunConfig m_config;
+  std::unique_ptr<SessionBridge> m_bridge;
+  std::unique_ptr<core::Session> m_session;
+  QString m_runId;
+  Phase m_phase = Phase::Ready;
+  bool m_sessionActive = false;
+  core::SessionState m_lastState;
+  TrainingSpeed m_speed = TrainingSpeed::Fastest;
+  QTimer m_tick;
+
+  // Paced training: the clock since the last tick and the fraction of a step not yet issued.
+  QElapsedTimer m_paceClock;
+  double m_paceCarry = 0.0;
+
+  // The viewport's data: the look, and the newest poses under a mutex with a change counter.
+  core::RenderDescription m_renderDescription;
+  std::mutex m_poseMutex;
+  core::PoseSnapshot m_poses;
+  long long m_poseVersion = 0;
+  long long m_poseVersionTaken = 0;
+};
+
+/// Seconds of simulated time per env step used for real-time pacing (no scene reports its own yet).
+inline constexpr double kDefaultControlPeriod = 0.02;
+
+/// The marker for an applied parameter edit (an events.jsonl line of type "param"): label = key,
+/// tooltip "key old → new"; nothing for other events or malformed lines.
+std::optional<widgets::EventMarker> paramEventMarker(const std::string& json);
+
+}  // namespace dojo::app
