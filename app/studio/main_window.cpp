@@ -20,6 +20,8 @@
 #include <QTime>
 #include <QTimer>
 #include <QToolBar>
+#include <QToolButton>
+#include <QTreeWidget>
 
 #include "app/studio/new_session_dialog.h"
 #include "widgets/params/param_panel.h"
@@ -65,6 +67,11 @@ MainWindow::MainWindow(const QString& workspace, QWidget* parent) : QMainWindow(
   connect(m_controller, &TrainingController::sceneChanged, this, &MainWindow::showScene);
   connect(m_controller, &TrainingController::stateUpdated, this, &MainWindow::updateStatus);
   connect(m_params, &widgets::ParamPanel::paramEdited, this, &MainWindow::onParamEdited);
+  connect(m_controller, &TrainingController::paramChanged, this,
+          [this](const QString& section, const QString& key, const core::ParamValue& value) {
+            for (const auto& [title, sectionName] : kSections)
+              if (section.toStdString() == sectionName) m_params->setValue(title, key, value);
+          });
 
   // The viewport takes the newest poses at 30 Hz.
   m_poseTimer = new QTimer(this);
@@ -158,19 +165,28 @@ void MainWindow::buildActions() {
 }
 
 void MainWindow::buildDocks() {
-  // Parameters on the left, plots on the right, the log along the bottom.
+  // Parameters down the left side; plots and log side by side under the view.
   m_params = new widgets::ParamPanel(this);
-  auto* paramDock = new QDockWidget("Parameters", this);
+  auto* paramDock = m_paramDock = new QDockWidget("Parameters", this);
   paramDock->setObjectName("parametersDock");
   paramDock->setWidget(m_params);
   addDockWidget(Qt::LeftDockWidgetArea, paramDock);
 
   m_plots = new widgets::PlotPanel(m_model, this);
-  m_plots->setColumns(1);
-  auto* plotDock = new QDockWidget("Plots", this);
+  m_plots->setColumns(2);
+  // The key list starts folded away so the plots get the width (the Keys button shows it).
+  bool folded = false;
+  for (QToolButton* button : m_plots->findChildren<QToolButton*>()) {
+    if (button->isCheckable() && button->text() == m_plots->tr("Keys")) {
+      button->setChecked(false);
+      folded = true;
+    }
+  }
+  if (!folded) m_plots->keyTree()->hide();
+  auto* plotDock = m_plotDock = new QDockWidget("Plots", this);
   plotDock->setObjectName("plotsDock");
   plotDock->setWidget(m_plots);
-  addDockWidget(Qt::RightDockWidgetArea, plotDock);
+  addDockWidget(Qt::BottomDockWidgetArea, plotDock);
 
   m_log = new QPlainTextEdit(this);
   m_log->setReadOnly(true);
@@ -179,10 +195,11 @@ void MainWindow::buildDocks() {
   auto* logDock = new QDockWidget("Log", this);
   logDock->setObjectName("logDock");
   logDock->setWidget(m_log);
+  m_logDock = logDock;
   addDockWidget(Qt::BottomDockWidgetArea, logDock);
-
-  resizeDocks({paramDock, plotDock}, {320, 460}, Qt::Horizontal);
-  resizeDocks({logDock}, {130}, Qt::Vertical);
+  splitDockWidget(plotDock, logDock, Qt::Horizontal);
+  setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+  setCorner(Qt::TopLeftCorner, Qt::LeftDockWidgetArea);
 
   QMenu* view = menuBar()->addMenu("&View");
   for (QDockWidget* dock : {paramDock, plotDock, logDock}) view->addAction(dock->toggleViewAction());
@@ -195,8 +212,15 @@ void MainWindow::buildStatusBar() {
   m_returnLabel = new QLabel(this);
   m_speedLabel = new QLabel(this);
   m_etaLabel = new QLabel(this);
-  for (QLabel* label : {m_phaseLabel, m_stepLabel, m_episodeLabel, m_returnLabel, m_speedLabel, m_etaLabel}) {
+  // Each label is as wide as its longest usual text, so the bar does not jump or clip.
+  const std::pair<QLabel*, const char*> labels[] = {
+      {m_phaseLabel, "Stopping…"},         {m_stepLabel, "Step 10,000,000 / 10,000,000"},
+      {m_episodeLabel, "Episode 100,000"}, {m_returnLabel, "Return -10000.0"},
+      {m_speedLabel, "100,000 steps/s"},   {m_etaLabel, "ETA 10h 00m"}};
+  const QFontMetrics metrics(font());
+  for (const auto& [label, sample] : labels) {
     label->setContentsMargins(6, 0, 6, 0);
+    label->setMinimumWidth(metrics.horizontalAdvance(QString::fromUtf8(sample)) + 16);
     statusBar()->addPermanentWidget(label);
   }
   updateStatus({});
@@ -311,6 +335,17 @@ void MainWindow::newSessionInteractively() {
   } catch (const std::exception& e) {
     showMessage("Cannot create the session", QString::fromUtf8(e.what()));
   }
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+  // On the first show the docks take their share of the real window width; the view gets the rest.
+  QMainWindow::showEvent(event);
+  if (m_docksSized) return;
+  m_docksSized = true;
+  const int side = std::max(340, width() * 27 / 100);
+  const int rest = width() - side;
+  resizeDocks({m_paramDock, m_plotDock, m_logDock}, {side, rest * 66 / 100, rest * 34 / 100}, Qt::Horizontal);
+  resizeDocks({m_plotDock}, {height() * 46 / 100}, Qt::Vertical);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

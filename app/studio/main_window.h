@@ -10,6 +10,7 @@
 
 class QAction;
 class QComboBox;
+class QDockWidget;
 class QLabel;
 class QPlainTextEdit;
 class QTimer;
@@ -74,6 +75,7 @@ class MainWindow : public QMainWindow {
   QAction* stopAction() const { return m_stopAction; }
 
  protected:
+  void showEvent(QShowEvent* event) override;
   void closeEvent(QCloseEvent* event) override;
 
  private:
@@ -99,6 +101,10 @@ class MainWindow : public QMainWindow {
   QPlainTextEdit* m_log = nullptr;
   QComboBox* m_speed = nullptr;
   QTimer* m_poseTimer = nullptr;
+  QDockWidget* m_paramDock = nullptr;
+  QDockWidget* m_plotDock = nullptr;
+  QDockWidget* m_logDock = nullptr;
+  bool m_docksSized = false;
 
   QAction* m_newAction = nullptr;
   QAction* m_openAction = nullptr;

@@ -1,5 +1,7 @@
 #include "app/studio/session_bridge.h"
 
+#include <filesystem>
+
 #include "app/studio/training_controller.h"
 
 namespace dojo::app {
@@ -95,13 +97,16 @@ void SessionBridge::onEvent(const core::SessionEvent& event) {
     m_pending.log.emplace_back(QString("Step %1: %2").arg(event.step).arg(marker->tooltip), false);
     return;
   }
-  log(QString("Step %1: %2  %3").arg(event.step).arg(QString::fromStdString(event.type),
-                                                     QString::fromStdString(event.json)),
-      event.type == "error");
+  const bool error = event.type == "error";
+  QString line = QString("Step %1: %2").arg(event.step).arg(QString::fromStdString(event.type));
+  if (error) line += "  " + QString::fromStdString(event.json);
+  log(line, error);
 }
 
 void SessionBridge::onCheckpoint(const std::string& path, long long step) {
-  log(QString("Checkpoint at step %1: %2").arg(step).arg(QString::fromStdString(path)), false);
+  // The file name is enough; the run folder is logged when the run starts.
+  const QString name = QString::fromStdString(std::filesystem::path(path).filename().string());
+  log(QString("Checkpoint at step %1: %2").arg(step).arg(name), false);
 }
 
 void SessionBridge::onFinished(const core::SessionState& state) {

@@ -201,6 +201,7 @@ bool TrainingController::editParam(const QString& section, const QString& key, c
       buildPreview();
       emit sceneChanged();
     }
+    emit paramChanged(section, key, value);
     return true;
   } catch (const std::exception& e) {
     emit message(QString("Edit refused: %1").arg(e.what()), true);

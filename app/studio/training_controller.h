@@ -105,6 +105,8 @@ class TrainingController : public QObject {
   void configChanged();
   /// The scene to show changed (a new config).
   void sceneChanged();
+  /// An edit was accepted (by editParam, whoever called it), so editors can show the value.
+  void paramChanged(const QString& section, const QString& key, const dojo::core::ParamValue& value);
   /// The session state after a tick.
   void stateUpdated(const dojo::core::SessionState& state);
 

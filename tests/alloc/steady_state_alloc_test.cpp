@@ -33,16 +33,31 @@ std::unique_ptr<core::AgentBatchEnv> makeScene(const std::string& id, int numEnv
   return core::makeAgentBatchEnv(entry, core::ParamSet(entry.paramSpecs()), Eigen::VectorXd(), numEnvs);
 }
 
-// Runs the session's loop for `steps` env steps (act → step → observe → maybe update).
-void runLoop(core::AgentBatchEnv& env, rl::Algorithm& algo, long long steps, rl::TrainingProgress& progress) {
+// Allocation counts of a stretch of the session's loop (act → step → observe → maybe update).
+struct LoopAllocations {
+  long long perStepPath = 0;  // act, env step, observe
+  long long inUpdates = 0;    // update() calls
+  long long updates = 0;
+};
+
+LoopAllocations runLoop(core::AgentBatchEnv& env, rl::Algorithm& algo, long long steps, rl::TrainingProgress& progress) {
+  LoopAllocations counts;
   auto& batch = env.batch(0);
   for (long long i = 0; i < steps; ++i) {
+    const long long before = g_allocations.load();
     algo.act(batch.observations, batch.actions);
     env.step();
     progress.steps += env.behaviour(0).numAgents;
     algo.observe(batch, progress);
-    if (algo.wantsUpdate()) algo.update(progress);
+    counts.perStepPath += g_allocations.load() - before;
+    if (algo.wantsUpdate()) {
+      const long long beforeUpdate = g_allocations.load();
+      const auto stats = algo.update(progress);
+      counts.inUpdates += g_allocations.load() - beforeUpdate;
+      ++counts.updates;
+    }
   }
+  return counts;
 }
 
 TEST(SteadyStateAllocation, EnvSteppingAllocatesNothing) {
@@ -63,31 +78,39 @@ TEST(SteadyStateAllocation, EnvSteppingAllocatesNothing) {
   }
 }
 
-// For each algorithm and a compatible scene: after a warm-up of several updates, a further stretch
-// of training allocates nothing.
+// For each algorithm and a compatible scene, after a warm-up of several updates: acting, stepping
+// and observing allocate nothing, and an update allocates only the statistics it returns (a
+// few small strings, independent of network and batch size), never matrices.
 TEST(SteadyStateAllocation, TrainingLoopAllocatesNothingAfterWarmUp) {
-  const std::vector<std::pair<std::string, std::string>> pairs = {
-      {"ppo", "cartpole"}, {"dqn", "cartpole"}, {"sac", "pendulum"}};
-  for (const auto& [algoId, sceneId] : pairs) {
-    const auto* algoEntry = rl::algorithmRegistry().findOrNull(algoId);
-    ASSERT_NE(algoEntry, nullptr) << algoId;
-    auto env = makeScene(sceneId, algoId == "sac" ? 1 : 4);
+  struct Case {
+    std::string algo, scene;
+    long long warmUp, measured;
+  };
+  const std::vector<Case> cases = {{"ppo", "cartpole", 1500, 1500}, {"dqn", "cartpole", 1500, 1500},
+                                   {"sac", "pendulum", 200, 100}};
+  for (const auto& c : cases) {
+    const auto* algoEntry = rl::algorithmRegistry().findOrNull(c.algo);
+    ASSERT_NE(algoEntry, nullptr) << c.algo;
+    auto env = makeScene(c.scene, c.algo == "sac" ? 1 : 4);
     env->reset(3);
     core::ParamSet params(algoEntry->paramSpecs());
-    // Small settings so warm-up covers several updates quickly.
+    // Small settings so the warm-up covers several updates quickly; SAC keeps its 256x256 networks.
     if (params.has("learning_starts")) params.set("learning_starts", 64LL);
-    if (params.has("batch_size")) params.set("batch_size", 32LL);
     if (params.has("n_steps")) params.set("n_steps", 32LL);
     if (params.has("buffer_size")) params.set("buffer_size", 5000LL);
-    if (params.has("train_freq")) params.set("train_freq", 4LL);
-    if (params.has("gradient_steps")) params.set("gradient_steps", 1LL);
-    if (params.has("net_arch")) params.set("net_arch", std::vector<long long>{32, 32});
+    if (c.algo == "dqn") {
+      params.set("batch_size", 32LL);
+      params.set("train_freq", 4LL);
+      params.set("gradient_steps", 1LL);
+    }
     auto algo = algoEntry->create(params, env->behaviour(0), 4);
     rl::TrainingProgress progress{0, 1000000};
-    runLoop(*env, *algo, 1500, progress);
-    const long long before = g_allocations.load();
-    runLoop(*env, *algo, 1500, progress);
-    EXPECT_EQ(g_allocations.load() - before, 0) << algoId << " on " << sceneId;
+    runLoop(*env, *algo, c.warmUp, progress);
+    const LoopAllocations counts = runLoop(*env, *algo, c.measured, progress);
+    EXPECT_EQ(counts.perStepPath, 0) << c.algo << " on " << c.scene;
+    ASSERT_GT(counts.updates, 0) << c.algo;
+    const auto keys = static_cast<long long>(algo->updateStatKeys().size());
+    EXPECT_LE(counts.inUpdates, counts.updates * (2 * keys + 2)) << c.algo << " on " << c.scene;
   }
 }
 

@@ -120,6 +120,22 @@ class StudioMainWindowTest : public QObject {
     QVERIFY(m_window->logView()->toPlainText().contains("interrupted"));
   }
 
+  void pacedSpeedsFeedStepCommands() {
+    // Real time: the tick issues step(n) commands, so the session advances while "paused" in between.
+    TrainingController* controller = m_window->controller();
+    m_window->speedCombo()->setCurrentIndex(static_cast<int>(dojo::app::TrainingSpeed::RealTime));
+    QCOMPARE(controller->speed(), dojo::app::TrainingSpeed::RealTime);
+    m_window->trainAction()->trigger();
+    QCOMPARE(controller->phase(), Phase::Running);
+    QTRY_VERIFY_WITH_TIMEOUT(controller->lastState().steps >= 8, kWaitMs);
+    // Switching to unpaced hands over to resume(); the run keeps going and episodes arrive.
+    m_window->speedCombo()->setCurrentIndex(static_cast<int>(dojo::app::TrainingSpeed::Fastest));
+    QTRY_VERIFY_WITH_TIMEOUT(pointCount(*m_window, "rollout/ep_return") >= 3, kWaitMs);
+    QTRY_VERIFY_WITH_TIMEOUT(controller->session()->state().phase == dojo::core::SessionState::Phase::Running, kWaitMs);
+    m_window->stopAction()->trigger();
+    QTRY_COMPARE_WITH_TIMEOUT(controller->phase(), Phase::Ready, kWaitMs);
+  }
+
   void liveEditReachesEventsAndPlotMarkers() {
     m_window->trainAction()->trigger();
     QTRY_VERIFY_WITH_TIMEOUT(pointCount(*m_window, "rollout/ep_return") >= 1, kWaitMs);
@@ -143,6 +159,10 @@ class StudioMainWindowTest : public QObject {
     QCOMPARE(marker.label, QStringLiteral("learning_rate"));
     QVERIFY2(marker.tooltip.contains(QString::fromUtf8("0.001 → 0.0005")), qPrintable(marker.tooltip));
     QCOMPARE(std::get<double>(m_window->controller()->config().algorithm.value("learning_rate")), 5e-4);
+
+    // Edits made elsewhere show in the panel too.
+    QVERIFY(m_window->controller()->editParam("algorithm", "learning_rate", dojo::core::ParamValue(2e-4)));
+    QCOMPARE(std::get<double>(m_window->paramPanel()->params("Algorithm")->value("learning_rate")), 2e-4);
 
     // A Restart key is refused by the controller while training, with a message in the log.
     QVERIFY(!m_window->controller()->editParam("algorithm", "n_steps", dojo::core::ParamValue(64LL)));

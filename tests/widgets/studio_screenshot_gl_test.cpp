@@ -33,8 +33,21 @@ class StudioScreenshotTest : public QObject {
       const auto* series = window.plotModel()->series(runId, QString::fromLatin1(key));
       return series ? series->size() : std::size_t{0};
     };
-    QTRY_VERIFY_WITH_TIMEOUT(count("rollout/ep_return") >= 40 && count("train/value_loss") >= 3, 60000);
+    QTRY_VERIFY_WITH_TIMEOUT(count("rollout/ep_return") >= 20, 60000);
+    // A live learning-rate edit, so the plots show its marker.
+    QVERIFY(window.controller()->editParam("algorithm", "learning_rate", dojo::core::ParamValue(5e-4)));
+    QTRY_VERIFY_WITH_TIMEOUT(!window.plotModel()->events(runId).empty(), 60000);
+    QTRY_VERIFY_WITH_TIMEOUT(count("rollout/ep_return") >= 60 && count("train/value_loss") >= 3, 60000);
     QTest::qWait(300);
+
+    // The plotted episodes are the session's: never past its step count, counted by episode.
+    const auto* returns = window.plotModel()->series(runId, "rollout/ep_return");
+    const auto last = returns->point(returns->size() - 1);
+    const auto state = window.controller()->session()->state();
+    qInfo("plotted %zu episodes, last at step %.0f (episode %.0f); session at step %lld, episode %lld",
+          returns->size(), last.step, last.episode, state.steps, state.episodes);
+    QVERIFY(last.step <= static_cast<double>(state.steps));
+    QVERIFY(last.episode <= static_cast<double>(state.episodes));
 
     // Grab the whole window (the GL viewport included) and keep it as an artifact.
     const QImage image = window.grab().toImage();
