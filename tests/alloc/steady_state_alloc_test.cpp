@@ -9,6 +9,9 @@
 #include "core/env/env_factory.h"
 #include "core/rl/common/algorithm.h"
 
+// The replacements pair malloc with free on purpose; GCC cannot see that and warns.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 namespace {
 std::atomic<long long> g_allocations{0};
 }

@@ -24,7 +24,9 @@ TEST(DqnCartPoleSlow, PresetBalancesThePole) {
     solved += last >= 475.0 ? 1 : 0;
     best = std::max(best, last);
   }
-  if (seeds.size() >= 5) EXPECT_GE(solved * 5, 3 * static_cast<int>(seeds.size()));
+  if (seeds.size() >= 5) {
+    EXPECT_GE(solved * 5, 3 * static_cast<int>(seeds.size()));
+  }
   // One seed: well past random play (about 22) and a clear sign the preset learns.
   EXPECT_GE(best, 300.0);
 }
