@@ -1,4 +1,17 @@
-// robodojo: the headless command line (the studio will open when no subcommand is given).
-#include "app/cli/cli_app.h"
+// robodojo: the studio when no subcommand is given (or `robodojo studio`), else the headless
+// command line (train, eval, rollout, list).
+#include <string_view>
 
-int main(int argc, char** argv) { return dojo::app::runCli(argc, argv); }
+#include "app/cli/cli_app.h"
+#ifdef DOJO_HAS_STUDIO
+#include "app/studio/studio_main.h"
+#endif
+
+int main(int argc, char** argv) {
+#ifdef DOJO_HAS_STUDIO
+  // No subcommand, or only studio options: open the window.
+  if (argc == 1 || std::string_view(argv[1]).starts_with("--workspace")) return dojo::app::runStudio(argc, argv);
+  if (std::string_view(argv[1]) == "studio") return dojo::app::runStudio(argc - 1, argv + 1);
+#endif
+  return dojo::app::runCli(argc, argv);
+}

@@ -117,4 +117,14 @@ void SessionBridge::onFinished(const core::SessionState& state) {
   log(line, failed);
 }
 
+void SessionBridge::onStep(const core::AgentBatchEnv& env, long long) {
+  // Poses for the viewport, at most 30 times a second; the rest of the steps cost one clock read.
+  if (!m_poseSink) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (now - m_lastPoses < std::chrono::milliseconds(33)) return;
+  m_lastPoses = now;
+  env.poses(m_poses);
+  m_poseSink(m_poses);
+}
+
 }  // namespace dojo::app

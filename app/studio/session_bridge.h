@@ -2,6 +2,8 @@
 // SessionBridge: the SessionCallback that copies a session's reports for the GUI thread.
 
 #include <atomic>
+#include <chrono>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <vector>
@@ -31,9 +33,13 @@ class SessionBridge : public core::SessionCallback {
   /// Prepares metric keys for the session's behaviours (suffixed by name when there are several).
   explicit SessionBridge(const std::vector<core::BehaviourInfo>& behaviours);
 
+  /// Where pose snapshots go (called on the worker thread, at most 30 times a second).
+  void setPoseSink(std::function<void(const core::PoseSnapshot&)> sink) { m_poseSink = std::move(sink); }
+
   /// Moves everything collected since the last call into `out` (which is cleared first).
   void take(Pending& out);
 
+  void onStep(const core::AgentBatchEnv& env, long long step) override;
   void onEpisode(const core::EpisodeRecord& record) override;
   void onUpdate(const core::UpdateRecord& record) override;
   void onEvaluation(const core::EvalResult& result, bool best) override;
@@ -52,6 +58,9 @@ class SessionBridge : public core::SessionCallback {
   std::atomic<double> m_wallTime{0.0};
   std::mutex m_mutex;
   Pending m_pending;
+  std::function<void(const core::PoseSnapshot&)> m_poseSink;
+  std::chrono::steady_clock::time_point m_lastPoses{};
+  core::PoseSnapshot m_poses;
 };
 
 }  // namespace dojo::app

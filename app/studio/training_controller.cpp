@@ -113,6 +113,7 @@ bool TrainingController::ensureSession() {
     auto session = std::make_unique<core::Session>(m_config, std::filesystem::path(runDir.toStdString()));
     m_session.reset();
     m_bridge = std::make_unique<SessionBridge>(session->behaviours());
+    m_bridge->setPoseSink([this](const core::PoseSnapshot& poses) { publishPoses(poses); });
     session->addCallback(m_bridge.get());
     m_session = std::move(session);
   } catch (const std::exception& e) {

@@ -74,11 +74,18 @@ std::string describeNode(const YAML::Node& node) {
   return "nothing";
 }
 
+// A bound or value as the user would write it for this spec: integers without a fraction.
+std::string formatForSpec(const ParamSpec& spec, double x) {
+  const bool integral = spec.type == ParamType::Int || spec.type == ParamType::IntList;
+  if (integral && std::isfinite(x) && std::fabs(x) < 9.0e18) return std::to_string(static_cast<long long>(x));
+  return formatParamValue(x);
+}
+
 void checkRange(const ParamSpec& spec, double x, const InputLocation& where) {
   if (std::isnan(x)) throw InputError(where, "NaN is not allowed");
   if (x < spec.min || x > spec.max)
-    throw InputError(where, formatParamValue(x) + " is out of range [" + formatParamValue(spec.min) + ", " +
-                                formatParamValue(spec.max) + "]");
+    throw InputError(where, formatForSpec(spec, x) + " is out of range [" + formatForSpec(spec, spec.min) + ", " +
+                                formatForSpec(spec, spec.max) + "]");
 }
 
 }  // namespace

@@ -4,31 +4,32 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <string_view>
 
 namespace dojo::core {
 
 namespace {
 
-// The shortest %g text (fewest significant digits) that reads back to the same value.
+// The shortest text that reads back to the same value (std::to_chars' round-trip form:
+// "500", "0.0005", "1e-07"), so integral values print as integers.
 template <class T>
-std::string shortestText(T value, int maxDigits) {
+std::string shortestText(T value) {
   if (std::isnan(value)) return "nan";
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  char buffer[40];
-  for (int digits = 1; digits <= maxDigits; ++digits) {
-    std::snprintf(buffer, sizeof buffer, "%.*g", digits, static_cast<double>(value));
-    T back{};
-    std::from_chars(buffer, buffer + std::strlen(buffer), back);
-    if (back == value) break;
-  }
-  return buffer;
+  char buffer[64];
+  auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  // Moderate magnitudes read better in fixed notation ("0.0005", not "5e-04").
+  const double magnitude = std::fabs(static_cast<double>(value));
+  if (std::string_view(buffer, result.ptr).find('e') != std::string_view::npos && magnitude >= 1e-5 && magnitude < 1e15)
+    result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed);
+  return std::string(buffer, result.ptr);
 }
 
 }  // namespace
 
-std::string formatNumber(double value) { return shortestText(value, 17); }
+std::string formatNumber(double value) { return shortestText(value); }
 
-std::string formatFloat(float value) { return shortestText(value, 9); }
+std::string formatFloat(float value) { return shortestText(value); }
 
 std::string jsonNumber(double value) { return std::isfinite(value) ? formatNumber(value) : "null"; }
 

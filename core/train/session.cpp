@@ -424,6 +424,7 @@ bool Session::stepOnce() {
   const long long before = m_steps;
   ++m_envSteps;
   m_steps += m_totalAgents;
+  for (auto* callback : m_callbacks) callback->onStep(*m_env, m_steps);
   for (int b = 0; b < behaviours; ++b) {
     rl::Algorithm& learner = *m_learners[static_cast<std::size_t>(b)];
     const AgentBatch& batch = m_env->batch(b);

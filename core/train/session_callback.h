@@ -108,6 +108,9 @@ struct SessionState {
 class SessionCallback {
  public:
   virtual ~SessionCallback() = default;
+  /// After every env step, before learners observe it: the env's poses may be read (copy what is
+  /// needed; the viewport throttles itself). Must be cheap: it runs on the hot path.
+  virtual void onStep(const AgentBatchEnv& env, long long step) {}
   /// An episode ended (after it was appended to metrics.csv).
   virtual void onEpisode(const EpisodeRecord& record) {}
   /// A learner finished an update (after it was appended to train.csv).

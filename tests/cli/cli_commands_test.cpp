@@ -60,9 +60,10 @@ bool waitFor(const std::function<bool()>& done, int seconds = 30) {
   return false;
 }
 
-TEST(Cli, WithoutSubcommandPrintsHelp) {
+// Without arguments robodojo opens the studio; --help documents the headless subcommands.
+TEST(Cli, HelpListsTheSubcommands) {
   ScratchDir dir;
-  const ProcessResult result = runRobodojo({}, dir.path());
+  const ProcessResult result = runRobodojo({"--help"}, dir.path());
   EXPECT_EQ(result.exitCode, 0);
   for (const char* word : {"train", "eval", "rollout", "list"}) EXPECT_NE(result.out.find(word), std::string::npos) << word;
   EXPECT_TRUE(result.err.empty());
