@@ -120,6 +120,7 @@ class FloatEditor : public ParamEditor {
     if (!d) return;
     m_showing = true;
     m_edit->setText(formatValue(*d));
+    m_edit->setCursorPosition(0);  // long values show their leading digits
     if (m_slider) m_slider->setValue(toSlider(*d));
     m_showing = false;
   }
@@ -218,7 +219,10 @@ class TextEditor : public ParamEditor {
       else emit textEntered(m_edit->text());
     });
   }
-  void showValue(const ParamValue& value) override { m_edit->setText(formatValue(value)); }
+  void showValue(const ParamValue& value) override {
+    m_edit->setText(formatValue(value));
+    m_edit->setCursorPosition(0);
+  }
   QWidget* inputWidget() const override { return m_edit; }
 
  private:
