@@ -11,9 +11,10 @@ function(dojo_test_folder name folder labels)
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main dojo_warnings)
   target_compile_definitions(${name} PRIVATE DOJO_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/testdata"
                                              DOJO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  # Tests whose name contains "Slow" get the slow label, the rest the folder's labels.
+  # Tests whose name contains "Slow" get the slow label, the rest the folder's labels; DISABLED_
+  # tests (long checks run by hand) are left out.
   gtest_discover_tests(${name} TEST_FILTER "-*Slow*" PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
-  gtest_discover_tests(${name} TEST_FILTER "*Slow*" PROPERTIES LABELS "slow" TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} TEST_FILTER "*Slow*-*DISABLED_*" PROPERTIES LABELS "slow" TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 endfunction()
 
 dojo_test_folder(test_core_base core/base unit dojo_base)
