@@ -9,7 +9,7 @@ packages=(
   libqcustomplot-dev
   libbullet-dev libeigen3-dev libyaml-cpp-dev libcli11-dev libzstd-dev
   googletest libgtest-dev libgmock-dev
-  libgl-dev libgl1-mesa-dri libxkbcommon-dev xvfb xauth imagemagick
+  libgl-dev libgl1-mesa-dri libxkbcommon-dev fonts-dejavu-core xvfb xauth imagemagick
 )
 # Benchmarks compare against PyTorch on the CPU (Debian's build, run with /usr/bin/python3).
 if [ "${1:-}" = "--bench" ]; then
