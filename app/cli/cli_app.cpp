@@ -35,6 +35,7 @@ int runCli(int argc, char** argv) {
   commands.push_back(makeTrainCommand());
   commands.push_back(makeEvalCommand());
   commands.push_back(makeRolloutCommand());
+  commands.push_back(makeExportCommand());
   commands.push_back(makeListCommand());
   std::vector<CLI::App*> subcommands;
   try {

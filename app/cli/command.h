@@ -30,6 +30,8 @@ std::unique_ptr<Command> makeTrainCommand();
 std::unique_ptr<Command> makeEvalCommand();
 /// `robodojo rollout`: plays one episode from an actions file or a policy and prints every step as JSON.
 std::unique_ptr<Command> makeRolloutCommand();
+/// `robodojo export`: writes a checkpoint's policy as a portable JSON model.
+std::unique_ptr<Command> makeExportCommand();
 /// `robodojo list`: lists scenes, algorithms and parameters.
 std::unique_ptr<Command> makeListCommand();
 

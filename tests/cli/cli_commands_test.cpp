@@ -65,7 +65,7 @@ TEST(Cli, HelpListsTheSubcommands) {
   ScratchDir dir;
   const ProcessResult result = runRobodojo({"--help"}, dir.path());
   EXPECT_EQ(result.exitCode, 0);
-  for (const char* word : {"train", "eval", "rollout", "list"}) EXPECT_NE(result.out.find(word), std::string::npos) << word;
+  for (const char* word : {"train", "eval", "rollout", "export", "list"}) EXPECT_NE(result.out.find(word), std::string::npos) << word;
   EXPECT_TRUE(result.err.empty());
   EXPECT_EQ(runRobodojo({"train", "--help"}, dir.path()).exitCode, 0);
 }
@@ -139,6 +139,17 @@ TEST(Cli, TrainThenEvalThenRollout) {
   const ProcessResult piped = runRobodojo({"rollout", "--scene", "cartpole", "--seed", "5", "--actions", "-"}, dir.path(),
                                           dir / "actions.txt");
   EXPECT_EQ(piped.out, file.out);
+
+  // export: a JSON model from the run folder; an unknown format is bad input.
+  const ProcessResult exported = runRobodojo({"export", "run", "--format", "json", "--out", "model.json"}, dir.path());
+  ASSERT_EQ(exported.exitCode, 0) << exported.err;
+  const std::string model = readText(dir / "model.json");
+  EXPECT_EQ(model.rfind("{\"format\":\"robodojo-model\",\"version\":1,\"scene\":\"cartpole\",\"algorithm\":\"ppo\"", 0), 0u);
+  EXPECT_NE(model.find("\"action_rule\":\"argmax\""), std::string::npos);
+  const ProcessResult badFormat = runRobodojo({"export", "run", "--format", "onnx", "--out", "m.onnx"}, dir.path());
+  EXPECT_EQ(badFormat.exitCode, 2);
+  EXPECT_NE(badFormat.err.find("--format"), std::string::npos) << badFormat.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "m.onnx"));
 }
 
 TEST(Cli, TrainPicksADefaultFolderAndRefusesToReuseIt) {

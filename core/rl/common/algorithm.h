@@ -15,6 +15,7 @@
 #include "core/base/binary_io.h"
 #include "core/base/registry.h"
 #include "core/env/agent_batch_env.h"
+#include "core/nn/network.h"
 #include "core/params/param_set.h"
 
 namespace dojo::rl {
@@ -34,6 +35,18 @@ struct TrainingProgress {
   long long totalSteps = 1;
   /// 1 at the start, 0 at the end: SB3's progress_remaining.
   double remaining() const { return 1.0 - static_cast<double>(steps) / static_cast<double>(totalSteps); }
+};
+
+/// What a deployable policy is made of, for model export: the network that maps (normalized)
+/// observations to action outputs and the rule that turns those outputs into an action.
+struct PolicyExport {
+  /// "argmax": the action is the index of the largest output (logits or Q-values);
+  /// "multi_argmax": one argmax per MultiDiscrete branch over consecutive output slices;
+  /// "clip": the outputs are the action, clipped to the Box bounds;
+  /// "tanh_rescale": the first A outputs u give low + (tanh(u) + 1) / 2 · (high − low).
+  std::string actionRule;
+  /// The policy network (not owned; valid while the algorithm lives).
+  const nn::Network* network = nullptr;
 };
 
 /// A reinforcement-learning algorithm instance bound to one behaviour's spaces and agent count.
@@ -62,6 +75,10 @@ class Algorithm {
   virtual const ParamSet& params() const = 0;
   /// Values worth plotting beside the curves (current ε, learning rate, σ, entropy coefficient).
   virtual UpdateStats scheduleValues() const { return {}; }
+
+  /// The deterministic policy as a network and an action rule (what predict() computes); an
+  /// empty rule means the algorithm cannot be exported.
+  virtual PolicyExport exportPolicy() const { return {}; }
 
   /// The complete learning state for an exact resume: weights, optimizer moments, buffers,
   /// random streams, counters. load() throws core::InputError on malformed data.

@@ -212,6 +212,11 @@ void DqnAlgorithm::loadModel(core::BinaryReader& in) {
   m_actingQ.copyFrom(m_q);
 }
 
+PolicyExport DqnAlgorithm::exportPolicy() const {
+  // predict() is the greedy action of the acting copy of the Q-network.
+  return {"argmax", &m_actingQ};
+}
+
 void registerDqn(AlgorithmRegistry& registry) {
   registry.add({
       .id = "dqn",

@@ -153,6 +153,7 @@ class DqnAlgorithm final : public OffPolicyAlgorithm {
   std::vector<std::string> updateStatKeys() const override;
   void setParams(const ParamSet& params) override;
   const ParamSet& params() const override { return m_params; }
+  PolicyExport exportPolicy() const override;
   UpdateStats scheduleValues() const override;
 
   /// The current ε.

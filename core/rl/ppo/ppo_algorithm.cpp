@@ -152,6 +152,15 @@ void PpoAlgorithm::policyMode(const Eigen::MatrixXf& observations, Eigen::Matrix
   m_policy.mode(observations, actions);
 }
 
+PolicyExport PpoAlgorithm::exportPolicy() const {
+  // The actor's outputs are logits (argmax per branch) or the Gaussian mean (clipped to the bounds).
+  const auto kind = behaviour().actionSpace.kind;
+  const char* rule = kind == core::Space::Kind::Discrete        ? "argmax"
+                     : kind == core::Space::Kind::MultiDiscrete ? "multi_argmax"
+                                                                : "clip";
+  return {rule, &m_policy.actor()};
+}
+
 void PpoAlgorithm::policyValues(const Eigen::MatrixXf& observations, Eigen::VectorXf& values) {
   m_policy.predictValues(observations, values);
 }

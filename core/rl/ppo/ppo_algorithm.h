@@ -27,6 +27,7 @@ class PpoAlgorithm : public OnPolicyAlgorithm {
   void setParams(const ParamSet& params) override;
   /// The hyperparameters in effect, as a ParamSet of PpoConfig's specs.
   const ParamSet& params() const override { return m_params; }
+  PolicyExport exportPolicy() const override;
   /// Current learning rate, clip range, entropy coefficient and (Box actions) mean σ.
   UpdateStats scheduleValues() const override;
 

@@ -229,6 +229,11 @@ void SacAlgorithm::loadModel(core::BinaryReader& in) {
   m_actingActor.copyFrom(m_actor);
 }
 
+PolicyExport SacAlgorithm::exportPolicy() const {
+  // predict() is tanh of the mean (the first half of the actor's outputs), rescaled to the bounds.
+  return {"tanh_rescale", &m_actingActor};
+}
+
 void registerSac(AlgorithmRegistry& registry) {
   registry.add({
       .id = "sac",

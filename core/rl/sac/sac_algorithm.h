@@ -105,6 +105,7 @@ class SacAlgorithm final : public OffPolicyAlgorithm {
   std::vector<std::string> updateStatKeys() const override;
   void setParams(const ParamSet& params) override;
   const ParamSet& params() const override { return m_params; }
+  PolicyExport exportPolicy() const override;
   UpdateStats scheduleValues() const override;
 
   /// The current entropy coefficient α.

@@ -1,0 +1,16 @@
+#pragma once
+// Model export: a run's deterministic policy as a self-contained JSON document that a small
+// reader in any language can evaluate (format "robodojo-model", documented in core/train/README.md).
+
+#include <string>
+
+#include "core/train/restored_run.h"
+
+namespace dojo::core {
+
+/// The JSON text of a restored run's policies: per behaviour its spaces, observation
+/// normalization statistics, action rule and network (layers with their weights). Throws
+/// InputError when a learner or a layer cannot be exported.
+std::string exportModelJson(const RestoredRun& run);
+
+}  // namespace dojo::core
