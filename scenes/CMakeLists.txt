@@ -3,7 +3,5 @@ file(GLOB scene_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CM
 add_library(dojo_scenes STATIC ${scene_sources})
 target_include_directories(dojo_scenes PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dojo_scenes PUBLIC dojo_env dojo_sim PRIVATE dojo_warnings)
-# Scenes find their default scene files under resources/.
-target_compile_definitions(dojo_scenes PRIVATE DOJO_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")
 # Dynamics must round like numpy's float64 code: never fuse a*b+c into one FMA instruction.
 target_compile_options(dojo_scenes PRIVATE -ffp-contract=off)

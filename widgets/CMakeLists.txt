@@ -8,7 +8,7 @@ if(widget_sources)
   add_library(dojo_widgets STATIC ${widget_sources})
   target_include_directories(dojo_widgets PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(dojo_widgets
-    PUBLIC dojo_env dojo_params dojo_train Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::PrintSupport Qt6::Svg
+    PUBLIC dojo_env dojo_params dojo_train dojo_sim Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::PrintSupport Qt6::Svg
            QCustomPlotQt6::QCustomPlotQt6
     PRIVATE dojo_warnings)
 endif()

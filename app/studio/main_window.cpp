@@ -12,7 +12,6 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFontDatabase>
-#include <QSaveFile>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -26,22 +25,16 @@
 #include <QToolButton>
 #include <QTreeWidget>
 
-#include "app/studio/fork_run_dialog.h"
 #include "app/studio/new_session_dialog.h"
+#include "app/studio/maze_editor_widget.h"
 #include "app/studio/replay_window.h"
-#include "core/train/checkpoint.h"
-#include "core/train/model_export.h"
-#include "core/train/restored_run.h"
-#include "core/train/run_fork.h"
+#include "app/studio/study_window.h"
 #include "widgets/params/param_panel.h"
 #include "widgets/plots/metric_series_model.h"
 #include "widgets/plots/plot_panel.h"
 #include "widgets/plots/plot_widget.h"
+#include "widgets/editor/scene_editor_widget.h"
 #include "widgets/runs/run_browser_widget.h"
-#include "widgets/runs/run_details_widget.h"
-#include "widgets/runs/run_metrics_loader.h"
-#include "widgets/runs/run_record.h"
-#include "widgets/runs/run_report_writer.h"
 #include "widgets/viewport/viewport_widget.h"
 
 namespace dojo::app {
@@ -70,7 +63,7 @@ MainWindow::MainWindow(const QString& workspace, QWidget* parent) : QMainWindow(
   m_model = new widgets::MetricSeriesModel(this);
   m_controller = new TrainingController(workspace, m_model, this);
   m_viewport = new widgets::ViewportWidget(this);
-  setCentralWidget(m_viewport);
+  buildCentralTabs();
   buildActions();
   buildDocks();
   buildExportMenu();
@@ -121,6 +114,9 @@ MainWindow::MainWindow(const QString& workspace, QWidget* parent) : QMainWindow(
   // The run browser lists <workspace>/runs; runs a crash interrupted are offered for resuming.
   m_runs->setFolder(runsFolder());
   flagInterruptedRuns();
+
+  // The scene editor follows the session's scene file and offers a crash's unsaved edits.
+  connectSceneEditor();
 }
 
 MainWindow::~MainWindow() = default;
@@ -184,6 +180,8 @@ void MainWindow::buildActions() {
                                                       "Replays (*.dreplay);;All files (*)");
     if (!path.isEmpty()) showReplayWindow(path, this);
   });
+  // A study folder (robodojo study --out DIR) opens its aggregate table and curves.
+  file->addAction(QString::fromUtf8("Open study…"), this, [this] { showStudyWindow(this); });
   file->addSeparator();
   auto* quitAction = new QAction("Quit", this);
   quitAction->setShortcut(QKeySequence::Quit);
@@ -192,6 +190,14 @@ void MainWindow::buildActions() {
   QMenu* session = menuBar()->addMenu("&Session");
   for (QAction* action : {m_trainAction, m_pauseAction, m_stepAction, m_stepUpdateAction, m_stopAction})
     session->addAction(action);
+
+  // Tools with windows of their own: the maze editor (with value heatmaps) and steps-to-goal plots.
+  QMenu* tools = menuBar()->addMenu("&Tools");
+  tools->addAction(QString::fromUtf8("Maze editor…"), this, [this] { showMazeEditor(this); });
+  tools->addAction(QString::fromUtf8("Steps to goal of a maze run…"), this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, "Maze run folder", m_controller->workspace() + "/runs");
+    if (!dir.isEmpty()) showRunStepsToGoal(this, dir);
+  });
 }
 
 void MainWindow::buildDocks() {
@@ -386,282 +392,6 @@ void MainWindow::newSessionInteractively() {
   }
 }
 
-void MainWindow::buildExportMenu() {
-  // Plots (current view or all at once), a report folder, and the model of the subject run.
-  QMenu* menu = menuBar()->addMenu("E&xport");
-  const std::pair<const char*, widgets::ImageFormat> images[] = {
-      {"Plot as PNG…", widgets::ImageFormat::Png}, {"Plot as PDF…", widgets::ImageFormat::Pdf}, {"Plot as SVG…", widgets::ImageFormat::Svg}};
-  for (const auto& [label, format] : images) {
-    menu->addAction(QString::fromUtf8(label), this, [this, format = format] {
-      const QString suffix = widgets::imageFormatSuffix(format);
-      const QString path = QFileDialog::getSaveFileName(this, "Export plot", "plot." + suffix,
-                                                        QString("%1 (*.%2)").arg(suffix.toUpper(), suffix));
-      if (!path.isEmpty()) exportCurrentPlot(path, format);
-    });
-  }
-  menu->addAction(QString::fromUtf8("Plot data as CSV…"), this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, "Export plot data", "plot.csv", "CSV (*.csv)");
-    if (!path.isEmpty()) exportCurrentPlotCsv(path);
-  });
-  menu->addAction(QString::fromUtf8("All plots (PNG, PDF, SVG, CSV)…"), this, [this] {
-    const QString folder = QFileDialog::getExistingDirectory(this, "Export all plots into");
-    if (!folder.isEmpty()) exportAllPlots(folder);
-  });
-  menu->addAction(QString::fromUtf8("Report…"), this, [this] {
-    const QString folder = QFileDialog::getExistingDirectory(this, "Write the report into");
-    if (!folder.isEmpty()) exportReport(folder);
-  });
-  menu->addSeparator();
-  menu->addAction(QString::fromUtf8("Model as JSON…"), this, [this] {
-    const QString source = subjectRunDirectory();
-    if (source.isEmpty()) return showMessage("Cannot export the model", "No run is selected and no run has started.");
-    const QString path = QFileDialog::getSaveFileName(this, "Export model", QFileInfo(source).fileName() + ".json", "JSON (*.json)");
-    if (!path.isEmpty()) exportModel(source, path);
-  });
-  menu->addAction(QString::fromUtf8("Checkpoint file…"), this, [this] {
-    const QString source = subjectRunDirectory();
-    if (source.isEmpty()) return showMessage("Cannot export the checkpoint", "No run is selected and no run has started.");
-    const QString path = QFileDialog::getSaveFileName(this, "Export checkpoint", QFileInfo(source).fileName() + ".ckpt",
-                                                      "Checkpoints (*.ckpt)");
-    if (!path.isEmpty()) exportCheckpoint(source, path);
-  });
-}
-
-QString MainWindow::subjectRunDirectory() const {
-  const QString current = m_runs->currentRunPath();
-  return current.isEmpty() ? m_controller->runDirectory() : current;
-}
-
-bool MainWindow::exportCurrentPlot(const QString& path, widgets::ImageFormat format) {
-  QString error;
-  if (!m_plots->currentPlot()) error = "There is no plot to export yet.";
-  else if (m_plots->exportCurrent(path, format, QSize(900, 560), &error)) return true;
-  showMessage("Cannot export the plot", QString("%1\n\n%2").arg(path, error));
-  return false;
-}
-
-bool MainWindow::exportCurrentPlotCsv(const QString& path) {
-  QString error;
-  widgets::PlotWidget* plot = m_plots->currentPlot();
-  if (!plot) error = "There is no plot to export yet.";
-  else if (plot->saveCsv(path, &error)) return true;
-  showMessage("Cannot export the plot data", QString("%1\n\n%2").arg(path, error));
-  return false;
-}
-
-bool MainWindow::exportAllPlots(const QString& folder) {
-  const widgets::PlotExportReport report = m_plots->exportAll(folder);
-  if (report.ok) {
-    appendLog(QString("Exported %1 files into %2").arg(report.files.size()).arg(folder), false);
-    return true;
-  }
-  showMessage("Cannot export every plot", report.errors.join("\n"));
-  return false;
-}
-
-bool MainWindow::exportReport(const QString& folder) {
-  // The runs in the plots that have a folder in the workspace (the live one included).
-  QStringList runDirs;
-  for (const QString& id : m_model->runIds()) {
-    const QString dir = QDir(runsFolder()).filePath(id);
-    if (QFileInfo(dir).isDir()) runDirs << dir;
-  }
-  const widgets::RunReport report = widgets::writeRunReport(*m_plots, runDirs, folder);
-  if (report.ok) {
-    appendLog(QString("Report with %1 files written to %2").arg(report.files.size()).arg(folder), false);
-    return true;
-  }
-  showMessage("Cannot write the report", report.errors.join("\n"));
-  return false;
-}
-
-bool MainWindow::exportModel(const QString& source, const QString& path) {
-  // The checkpoint chosen in the browser wins over the run folder's newest one.
-  QString from = source;
-  if (source == m_runs->currentRunPath() && !m_runs->details()->selectedCheckpoint().isEmpty())
-    from = m_runs->details()->selectedCheckpoint();
-  try {
-    const core::RestoredRun run = core::restoreRun(from.toStdString());
-    const std::string json = core::exportModelJson(run);
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly) || file.write(json.data(), static_cast<qint64>(json.size())) < 0 || !file.commit())
-      throw std::runtime_error(file.errorString().toStdString());
-    appendLog(QString("Model of %1 (step %2) written to %3").arg(from).arg(run.checkpoint.steps).arg(path), false);
-    return true;
-  } catch (const std::exception& e) {
-    showMessage("Cannot export the model", QString("%1\n\n%2").arg(from, QString::fromUtf8(e.what())));
-    return false;
-  }
-}
-
-bool MainWindow::exportCheckpoint(const QString& source, const QString& path) {
-  try {
-    // A run folder gives its newest checkpoint that reads back intact.
-    std::filesystem::path checkpoint = source.toStdString();
-    if (source == m_runs->currentRunPath() && !m_runs->details()->selectedCheckpoint().isEmpty())
-      checkpoint = m_runs->details()->selectedCheckpoint().toStdString();
-    if (std::filesystem::is_directory(checkpoint))
-      checkpoint = core::readNewestValidCheckpoint(core::RunDirectory(checkpoint)).second;
-    else
-      core::readCheckpoint(checkpoint);
-    QFile::remove(path);
-    if (!QFile::copy(QString::fromStdString(checkpoint.string()), path))
-      throw std::runtime_error("cannot write " + path.toStdString());
-    appendLog(QString("Checkpoint %1 copied to %2").arg(QString::fromStdString(checkpoint.string()), path), false);
-    return true;
-  } catch (const std::exception& e) {
-    showMessage("Cannot export the checkpoint", QString("%1\n\n%2").arg(source, QString::fromUtf8(e.what())));
-    return false;
-  }
-}
-
-QString MainWindow::runsFolder() const { return QDir(m_controller->workspace()).filePath("runs"); }
-
-bool MainWindow::ask(const QString& title, const QString& text) {
-  if (m_questionHook) return m_questionHook(title, text);
-  return QMessageBox::question(this, title, text) == QMessageBox::Yes;
-}
-
-void MainWindow::flagInterruptedRuns() {
-  // Crash recovery: name each interrupted run in the log and bring the browser forward.
-  const std::vector<widgets::RunRecord> interrupted = m_runs->interruptedRuns();
-  for (const widgets::RunRecord& run : interrupted)
-    appendLog(QString("Run %1 was interrupted at step %2; select it under Runs and press Resume")
-                  .arg(run.id)
-                  .arg(run.steps),
-              true);
-  if (!interrupted.empty()) {
-    m_runsDock->raise();
-    m_runs->selectRuns({interrupted.front().path});
-  }
-}
-
-bool MainWindow::openRunPlots(const QStringList& runDirs) {
-  // Runs loaded before (not the session's own) make way for the new selection.
-  const QString live = m_controller->runId();
-  QStringList wanted;
-  for (const QString& dir : runDirs) wanted << widgets::runDisplayName(dir);
-  for (const QString& id : m_model->runIds())
-    if (id != live && !wanted.contains(id)) m_model->removeRun(id);
-  bool ok = true;
-  for (const QString& dir : runDirs) {
-    const QString id = widgets::runDisplayName(dir);
-    if (id == live) {
-      m_model->setRunVisible(id, true);
-      continue;
-    }
-    QString error;
-    if (!widgets::openRunInModel(*m_model, dir, id, &error)) {
-      showMessage("Cannot open the run", error);
-      ok = false;
-    }
-  }
-  m_plotDock->raise();
-  return ok;
-}
-
-bool MainWindow::continueRun(const QString& runDir, const QString& checkpoint) {
-  const widgets::RunRecord record = widgets::readRunRecord(runDir);
-  if (record.status == widgets::RunStatus::Unreadable) {
-    showMessage("Cannot continue the run", QString("%1\n\n%2").arg(runDir, record.problem));
-    return false;
-  }
-  if (record.status == widgets::RunStatus::Running) {
-    showMessage("Cannot continue the run", QString("%1\n\nThe run is still running.").arg(runDir));
-    return false;
-  }
-  // An older checkpoint gives up the newer ones; a finished run needs more steps to do.
-  if (!checkpoint.isEmpty()) {
-    long long chosenStep = 0;
-    try {
-      chosenStep = core::readCheckpoint(checkpoint.toStdString()).steps;
-    } catch (const std::exception& e) {
-      showMessage("Cannot continue the run", QString("%1\n\n%2").arg(checkpoint, QString::fromUtf8(e.what())));
-      return false;
-    }
-    int newer = 0;
-    for (const widgets::CheckpointEntry& c : record.checkpoints) newer += c.step > chosenStep;
-    if (newer > 0 && !ask("Continue from an older checkpoint",
-                          QString("Continuing %1 from %2 deletes its %3 newer checkpoint(s) and the log lines after it. "
-                                  "Fork instead to keep them. Continue?")
-                              .arg(record.id, QFileInfo(checkpoint).fileName())
-                              .arg(newer)))
-      return false;
-  }
-  std::vector<core::ConfigOverride> overrides;
-  if (record.status == widgets::RunStatus::Finished && record.totalSteps > 0)
-    overrides.push_back({"trainer.steps", std::to_string(record.totalSteps * 2), "continue"});
-  if (m_controller->isSessionActive() &&
-      !ask("Stop the current run", "A run is in progress. Stop it (a checkpoint is written first) and continue " + record.id + "?"))
-    return false;
-  m_controller->stopAndWait();
-  try {
-    std::unique_ptr<core::Session> session =
-        core::continueRun(runDir.toStdString(), checkpoint.toStdString(), overrides);
-    if (!m_controller->adoptSession(std::move(session))) return false;
-  } catch (const std::exception& e) {
-    showMessage("Cannot continue the run", QString("%1\n\n%2").arg(runDir, QString::fromUtf8(e.what())));
-    return false;
-  }
-  setWindowTitle(QString("RoboDojo Studio — %1").arg(record.id));
-  m_controller->train();
-  m_runs->refresh();
-  m_plotDock->raise();
-  return true;
-}
-
-QString MainWindow::freshForkDirectory(const QString& parentDir) const {
-  const QString stem = QFileInfo(parentDir).fileName() + "-fork";
-  const QDir runs(runsFolder());
-  QString candidate = runs.filePath(stem);
-  for (int n = 2; QFileInfo::exists(candidate); ++n) candidate = runs.filePath(stem + "-" + QString::number(n));
-  return candidate;
-}
-
-bool MainWindow::forkRunInteractively(const QString& runDir, const QString& checkpoint) {
-  // The checkpoint's own config is the starting point of the edits.
-  core::RunConfig base;
-  try {
-    base = core::checkpointConfig(checkpoint.toStdString());
-  } catch (const std::exception& e) {
-    showMessage("Cannot fork the run", QString("%1\n\n%2").arg(checkpoint, QString::fromUtf8(e.what())));
-    return false;
-  }
-  const QString title = QString("Fork of <b>%1</b> from <b>%2</b>").arg(QFileInfo(runDir).fileName(), QFileInfo(checkpoint).fileName());
-  std::optional<core::RunConfig> edited;
-  if (m_forkHook) {
-    edited = m_forkHook(base, title);
-  } else {
-    ForkRunDialog dialog(base, title, this);
-    if (dialog.exec() == QDialog::Accepted) edited = dialog.config();
-  }
-  return edited && forkRun(runDir, checkpoint, *edited);
-}
-
-bool MainWindow::forkRun(const QString& runDir, const QString& checkpoint, const core::RunConfig& config) {
-  if (m_controller->isSessionActive() &&
-      !ask("Stop the current run", "A run is in progress. Stop it (a checkpoint is written first) and start the fork?"))
-    return false;
-  m_controller->stopAndWait();
-  const QString forkDir = freshForkDirectory(runDir);
-  try {
-    QDir().mkpath(runsFolder());
-    std::unique_ptr<core::Session> session =
-        core::forkRun(runDir.toStdString(), checkpoint.toStdString(), config, forkDir.toStdString());
-    if (!m_controller->adoptSession(std::move(session))) return false;
-  } catch (const std::exception& e) {
-    showMessage("Cannot fork the run", QString("%1\n\n%2").arg(checkpoint, QString::fromUtf8(e.what())));
-    return false;
-  }
-  appendLog(QString("Forked %1 from %2 into %3").arg(QFileInfo(runDir).fileName(), QFileInfo(checkpoint).fileName(), forkDir), false);
-  setWindowTitle(QString("RoboDojo Studio — %1").arg(QFileInfo(forkDir).fileName()));
-  m_controller->train();
-  m_runs->refresh();
-  m_runs->selectRuns({QFileInfo(forkDir).absoluteFilePath()});
-  m_plotDock->raise();
-  return true;
-}
-
 void MainWindow::showEvent(QShowEvent* event) {
   // On the first show the docks take their share of the real window width; the view gets the rest.
   QMainWindow::showEvent(event);
@@ -674,6 +404,11 @@ void MainWindow::showEvent(QShowEvent* event) {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+  // Unsaved scene edits: save, discard or keep the window open.
+  if (!m_sceneEditor->confirmClose()) {
+    event->ignore();
+    return;
+  }
   // During a run: stop (checkpointing first) and close, or cancel the close.
   if (m_controller->isSessionActive()) {
     bool stop = false;

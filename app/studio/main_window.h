@@ -15,6 +15,7 @@ class QComboBox;
 class QDockWidget;
 class QLabel;
 class QPlainTextEdit;
+class QTabWidget;
 class QTimer;
 
 namespace dojo::widgets {
@@ -22,12 +23,13 @@ class MetricSeriesModel;
 class ParamPanel;
 class PlotPanel;
 class RunBrowserWidget;
+class SceneEditorWidget;
 class ViewportWidget;
 }  // namespace dojo::widgets
 
 namespace dojo::app {
 
-/// The studio's main window over one TrainingController. It opens with the cartpole + PPO preset
+/// The studio's main window over one TrainingController. It opens with the two-arm reach + CACLA preset
 /// ready, so one click on Train starts learning. Parameter edits go to the session (Restart
 /// fields are locked while it runs); problems are reported through the message hook and the log.
 class MainWindow : public QMainWindow {
@@ -102,8 +104,15 @@ class MainWindow : public QMainWindow {
   widgets::PlotPanel* plotPanel() const { return m_plots; }
   /// The run browser dock's widget.
   widgets::RunBrowserWidget* runBrowser() const { return m_runs; }
-  /// The central 3D view.
+  /// The central 3D view (the Train tab).
   widgets::ViewportWidget* viewport() const { return m_viewport; }
+  /// The scene editor (the Edit scene tab).
+  widgets::SceneEditorWidget* sceneEditor() const { return m_sceneEditor; }
+  /// The central tabs: Train (the 3D view of the session) and Edit scene.
+  QTabWidget* centralTabs() const { return m_centralTabs; }
+  /// The scene file the session's scene reads (its `scene_file` parameter, or the scene's default
+  /// file in resources/scenes/), or empty for scenes not built from a scene file.
+  QString sessionSceneFile() const;
   /// The log dock's text.
   QPlainTextEdit* logView() const { return m_log; }
   /// The speed combo (real time, ×2, ×10, as fast as possible).
@@ -127,6 +136,10 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildActions();
+  void buildCentralTabs();
+  void connectSceneEditor();
+  void followSessionScene();
+  void useSavedScene(const QString& path);
   void buildDocks();
   void buildStatusBar();
   void rebuildParams();
@@ -148,6 +161,8 @@ class MainWindow : public QMainWindow {
   widgets::MetricSeriesModel* m_model = nullptr;
   TrainingController* m_controller = nullptr;
   widgets::ViewportWidget* m_viewport = nullptr;
+  widgets::SceneEditorWidget* m_sceneEditor = nullptr;
+  QTabWidget* m_centralTabs = nullptr;
   widgets::ParamPanel* m_params = nullptr;
   widgets::PlotPanel* m_plots = nullptr;
   QPlainTextEdit* m_log = nullptr;

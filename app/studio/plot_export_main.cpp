@@ -10,6 +10,7 @@
 #include <QTemporaryDir>
 
 #include "app/studio/main_window.h"
+#include "app/studio/study_steps_to_goal_export.h"
 #include "widgets/plots/plot_panel.h"
 #include "widgets/plots/plot_settings.h"
 
@@ -18,7 +19,11 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: robodojo plots RUN_DIR... --out DIR [--smoothing W]\n"
-    "  W: the EMA weight of the smoothed traces, 0 (raw) to 0.999 (default: the studio's 0.6)\n";
+    "       robodojo plots --steps-to-goal STUDY_DIR|RUN_DIR... --out DIR [--window N] [--cells A,B]\n"
+    "  W: the EMA weight of the smoothed traces, 0 (raw) to 0.999 (default: the studio's 0.6)\n"
+    "  --steps-to-goal: the maze figure (steps per goal reach, running median over N reaches,\n"
+    "    default 100, median over seeds, task boundaries dashed) as steps_to_goal.png/.pdf/.svg/.csv;\n"
+    "    a study folder gives one curve per maze cell (--cells picks some), a run folder one curve\n";
 
 // One stderr line and the bad-input exit code.
 int fail(const std::string& message) {
@@ -33,6 +38,9 @@ int runPlotExport(int argc, char** argv) {
   QStringList runs;
   QString out;
   double smoothing = -1.0;
+  bool stepsToGoal = false;
+  int reachWindow = 100;
+  QStringList cells;
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--help" || arg == "-h") {
@@ -48,6 +56,15 @@ int runPlotExport(int argc, char** argv) {
       smoothing = QString::fromLocal8Bit(argv[++i]).toDouble(&ok);
       if (!ok || !(smoothing >= 0.0 && smoothing <= widgets::kMaxSmoothing))
         return fail(std::string("--smoothing: '") + argv[i] + "' is not a weight in [0, 0.999]");
+    } else if (arg == "--steps-to-goal") {
+      stepsToGoal = true;
+    } else if (arg == "--window") {
+      bool ok = false;
+      reachWindow = i + 1 < argc ? QString::fromLocal8Bit(argv[++i]).toInt(&ok) : 0;
+      if (!ok || reachWindow < 1 || reachWindow > 100000) return fail("--window: expected a reach count in [1, 100000]");
+    } else if (arg == "--cells") {
+      if (i + 1 >= argc) return fail("--cells: expected cell names separated by commas");
+      cells = QString::fromLocal8Bit(argv[++i]).split(',', Qt::SkipEmptyParts);
     } else if (arg.starts_with("--")) {
       return fail(arg + ": unknown option (robodojo plots RUN_DIR... --out DIR)");
     } else {
@@ -64,6 +81,7 @@ int runPlotExport(int argc, char** argv) {
     qputenv("QT_QPA_PLATFORM", "offscreen");
   int qtArgc = 1;
   QApplication application(qtArgc, argv);
+  if (stepsToGoal) return exportStepsToGoal(runs, cells, reachWindow, out);
   QTemporaryDir workspace;  // the window's own session never trains here
   MainWindow window(workspace.path());
   std::string problem;

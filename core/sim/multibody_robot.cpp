@@ -215,11 +215,8 @@ Eigen::Vector3f MultiBodyRobot::linkPointToWorld(int link, const Eigen::Vector3f
 
 std::vector<core::BodyVisual> MultiBodyRobot::visuals() const {
   std::vector<core::BodyVisual> out;
-  out.push_back({.name = m_spec.name + "/base", .shape = visualShape(m_spec.baseShape.kind), .size = m_spec.baseShape.size,
-                 .color = m_spec.baseColor});
-  for (const LinkSpec& link : m_spec.links)
-    out.push_back({.name = m_spec.name + "/" + link.name, .shape = visualShape(link.shape.kind), .size = link.shape.size,
-                   .color = link.color});
+  out.push_back(shapeVisual(m_spec.baseShape, m_spec.name + "/base", m_spec.baseColor));
+  for (const LinkSpec& link : m_spec.links) out.push_back(shapeVisual(link.shape, m_spec.name + "/" + link.name, link.color));
   return out;
 }
 

@@ -114,6 +114,9 @@ class MultiBodyRobot {
   /// A point given in a link's frame, in world coordinates (m).
   Eigen::Vector3f linkPointToWorld(int link, const Eigen::Vector3f& local) const;
 
+  /// The collider of link `link` (−1: the base), for collision queries.
+  const btMultiBodyLinkCollider& collider(int link) const { return *m_colliders[static_cast<std::size_t>(link + 1)]; }
+
   /// Shapes in drawing order: base, then the links.
   std::vector<core::BodyVisual> visuals() const;
   /// Appends the poses in the order of visuals().

@@ -5,7 +5,9 @@
 // 2. Each entry's keys are checked against the known ones (with a "did you mean").
 // 3. Numbers must be finite; sizes non-negative and of the length the shape needs; a body gives
 //    either a positive mass or `static: true`; rotations are roll-pitch-yaw in degrees (applied
-//    about x, then y, then z) or a non-zero quaternion [w, x, y, z], normalised.
+//    about x, then y, then z) or a non-zero quaternion [w, x, y, z], normalised unless it is
+//    already unit to float rounding (then kept as written, so saved files read back exactly).
+//    A convex_mesh lists 4 to 1000 vertices that are not all coplanar instead of a size.
 // 4. Names are unique across bodies, robots and markers.
 // 5. Robots name a builder of the registry; their parameters are validated against its ParamSpecs
 //    and the robot is built once on the spot, so inconsistent values fail on load, not later.
@@ -18,10 +20,13 @@
 #include <sstream>
 
 #include "core/base/text_match.h"
+#include "core/sim/convex_hull.h"
 #include "core/sim/robot_builder.h"
 
 namespace dojo::sim {
 namespace {
+
+constexpr std::size_t kMaxHullPoints = 1000;
 
 using core::InputError;
 using core::InputLocation;
@@ -105,7 +110,9 @@ class Parser {
     Eigen::Quaternionf quat(static_cast<float>(q[0]), static_cast<float>(q[1]), static_cast<float>(q[2]),
                             static_cast<float>(q[3]));
     if (quat.norm() < 1e-6f) throw InputError(at(node["quaternion"], key + ".quaternion"), "must not be zero");
-    return quat.normalized();
+    // Unit quaternions (to float rounding) are kept bit for bit, so written files read back exactly.
+    if (std::abs(quat.squaredNorm() - 1.0f) > 1e-6f) quat.normalize();
+    return quat;
   }
 
   Pose pose(const YAML::Node& entry, const std::string& prefix) const {
@@ -133,11 +140,11 @@ class Parser {
 
 ShapeKind shapeFrom(const Parser& p, const YAML::Node& node, const std::string& key) {
   const std::string name = p.text(node, key);
-  const std::vector<std::string> names{"box", "sphere", "cylinder", "capsule", "plane"};
+  const std::vector<std::string> names{"box", "sphere", "cylinder", "capsule", "plane", "convex_mesh"};
   for (std::size_t i = 0; i < names.size(); ++i)
     if (names[i] == name) return static_cast<ShapeKind>(i);
   throw InputError(p.at(node, key), "unknown shape '" + name + "'" + core::didYouMean(name, names) +
-                                        "; known: box, sphere, cylinder, capsule, plane");
+                                        "; known: box, sphere, cylinder, capsule, plane, convex_mesh");
 }
 
 // The size list of a shape: box [x, y, z], sphere [r] or r, cylinder/capsule [r, length], plane [x, y].
@@ -157,16 +164,37 @@ Eigen::Vector3f sizeFrom(const Parser& p, const YAML::Node& node, const std::str
   return size;
 }
 
+// The points of a convex mesh: 4 to 1000 finite [x, y, z] that are not all in one plane.
+Eigen::Matrix3Xf verticesFrom(const Parser& p, const YAML::Node& node, const std::string& key) {
+  if (!node.IsSequence() || node.size() < 4 || node.size() > kMaxHullPoints)
+    throw InputError(p.at(node, key), "expected a list of 4 to " + std::to_string(kMaxHullPoints) + " points [x, y, z]");
+  Eigen::Matrix3Xf vertices(3, static_cast<Eigen::Index>(node.size()));
+  for (std::size_t i = 0; i < node.size(); ++i)
+    vertices.col(static_cast<Eigen::Index>(i)) = p.vec3(node[i], key + "[" + std::to_string(i) + "]");
+  if (!pointsSpanVolume(vertices)) throw InputError(p.at(node, key), "the points are all in one plane; a convex mesh needs volume");
+  return vertices;
+}
+
 BodySpec bodyFrom(Parser& p, const YAML::Node& entry, const std::string& prefix) {
   if (!entry.IsMap()) throw InputError(p.at(entry, prefix), "expected a mapping");
   p.checkKeys(entry, prefix,
-              {"name", "shape", "size", "mass", "static", "friction", "restitution", "color", "position", "rotation"});
+              {"name", "shape", "size", "vertices", "mass", "static", "friction", "restitution", "color", "position",
+               "rotation"});
   BodySpec body;
   body.name = p.uniqueName(entry, prefix);
   if (!entry["shape"]) throw InputError(p.at(entry, prefix + "shape"), "missing shape");
   body.shape.kind = shapeFrom(p, entry["shape"], prefix + "shape");
-  if (!entry["size"]) throw InputError(p.at(entry, prefix + "size"), "missing size");
-  body.shape.size = sizeFrom(p, entry["size"], prefix + "size", body.shape.kind);
+  // A convex mesh gives its points (its size becomes their bounding box); every other shape a size.
+  if (body.shape.kind == ShapeKind::ConvexMesh) {
+    if (entry["size"]) throw InputError(p.at(entry["size"], prefix + "size"), "a convex_mesh takes vertices, not a size");
+    if (!entry["vertices"]) throw InputError(p.at(entry, prefix + "vertices"), "missing vertices");
+    body.shape.vertices = verticesFrom(p, entry["vertices"], prefix + "vertices");
+    body.shape.size = body.shape.vertices.rowwise().maxCoeff() - body.shape.vertices.rowwise().minCoeff();
+  } else {
+    if (entry["vertices"]) throw InputError(p.at(entry["vertices"], prefix + "vertices"), "only a convex_mesh has vertices");
+    if (!entry["size"]) throw InputError(p.at(entry, prefix + "size"), "missing size");
+    body.shape.size = sizeFrom(p, entry["size"], prefix + "size", body.shape.kind);
+  }
 
   // Mass or static, exactly one.
   const bool isStatic = entry["static"] && p.flag(entry["static"], prefix + "static");

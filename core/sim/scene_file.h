@@ -10,6 +10,8 @@
 //        color: [0.5, 0.35, 0.2, 1], position: [0.3, 0, 0.68], rotation: {rpy_deg: [0, 0, 0]}}
 //     - {name: box, shape: box, size: [0.1, 0.2, 0.1], mass: 0.3, position: [0.25, 0, 0.75],
 //        rotation: {quaternion: [1, 0, 0, 0]}}          # w, x, y, z
+//     - {name: wedge, shape: convex_mesh, mass: 0.1, position: [0.3, 0.2, 0.75],   # hull of 4..1000 points
+//        vertices: [[0, 0, 0], [0.1, 0, 0], [0, 0.1, 0], [0, 0, 0.05]]}
 //   robots:
 //     - {name: icub, builder: humanoid_upper_body, params: {forearm_length: 0.14}, position: [0, 0, 0.8]}
 //   markers:

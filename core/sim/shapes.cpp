@@ -1,5 +1,7 @@
 #include "core/sim/shapes.h"
 
+#include "core/sim/convex_hull.h"
+
 namespace dojo::sim {
 
 core::BodyVisual::Shape visualShape(ShapeKind kind) {
@@ -10,6 +12,7 @@ core::BodyVisual::Shape visualShape(ShapeKind kind) {
     case ShapeKind::Cylinder: return Shape::Cylinder;
     case ShapeKind::Capsule: return Shape::Capsule;
     case ShapeKind::Plane: return Shape::Plane;
+    case ShapeKind::ConvexMesh: return Shape::Mesh;
   }
   return Shape::Box;
 }
@@ -21,8 +24,21 @@ const char* shapeName(ShapeKind kind) {
     case ShapeKind::Cylinder: return "cylinder";
     case ShapeKind::Capsule: return "capsule";
     case ShapeKind::Plane: return "plane";
+    case ShapeKind::ConvexMesh: return "convex_mesh";
   }
   return "box";
+}
+
+core::BodyVisual shapeVisual(const ShapeSpec& shape, const std::string& name, const Eigen::Vector4f& color) {
+  core::BodyVisual visual{.name = name, .shape = visualShape(shape.kind), .size = shape.size, .color = color};
+  // A hull is drawn as its triangles; its size is the bounding box of its points.
+  if (shape.kind == ShapeKind::ConvexMesh) {
+    HullMesh mesh = convexHullMesh(shape.vertices);
+    if (mesh.vertices.cols() > 0) visual.size = mesh.vertices.rowwise().maxCoeff() - mesh.vertices.rowwise().minCoeff();
+    visual.meshVertices = std::move(mesh.vertices);
+    visual.meshTriangles = std::move(mesh.triangles);
+  }
+  return visual;
 }
 
 }  // namespace dojo::sim

@@ -9,15 +9,19 @@
 //    restores keep contacts out of their snapshots' reach, see the scene READMEs).
 #include "core/sim/world.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <btBulletDynamicsCommon.h>
 
 #include "core/base/input_error.h"
 #include "core/sim/bullet_convert.h"
+#include "core/sim/convex_hull.h"
 
 namespace dojo::sim {
 
@@ -66,6 +70,9 @@ std::unique_ptr<btCollisionShape> makeCollisionShape(const ShapeSpec& shape) {
     case ShapeKind::Cylinder: return std::make_unique<btCylinderShapeZ>(btVector3(s.x(), s.x(), s.y() / 2));
     case ShapeKind::Capsule: return std::make_unique<btCapsuleShapeZ>(s.x(), s.y());
     case ShapeKind::Plane: return std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0f);
+    case ShapeKind::ConvexMesh:
+      if (!pointsSpanVolume(shape.vertices)) throw std::invalid_argument("a convex mesh needs at least 4 points that are not coplanar");
+      return makeConvexHullShape(shape.vertices);
   }
   throw std::invalid_argument("unknown shape");
 }
@@ -149,8 +156,7 @@ void World::step() {
 std::vector<core::BodyVisual> World::visuals() const {
   std::vector<core::BodyVisual> out;
   for (const Body& body : m_bodies)
-    out.push_back({.name = body.spec.name, .shape = visualShape(body.spec.shape.kind), .size = body.spec.shape.size,
-                   .color = body.spec.color});
+    out.push_back(shapeVisual(body.spec.shape, body.spec.name, body.spec.color));
   for (const auto& robot : m_robots)
     for (auto& visual : robot->visuals()) out.push_back(std::move(visual));
   return out;
@@ -199,6 +205,48 @@ void World::loadState(core::BinaryReader& in) {
   for (auto& robot : m_robots) robot->loadState(in);
   m_time = time;
   clearContactCache();
+}
+
+namespace {
+// Keeps the deepest point of one pair's closest-point query.
+struct DeepestPoint : btCollisionWorld::ContactResultCallback {
+  float distance = std::numeric_limits<float>::infinity();
+  btScalar addSingleResult(btManifoldPoint& point, const btCollisionObjectWrapper*, int, int, const btCollisionObjectWrapper*,
+                           int, int) override {
+    distance = std::min(distance, static_cast<float>(point.getDistance()));
+    return 0;
+  }
+};
+}  // namespace
+
+std::vector<ContactPair> World::contactPairs(float margin) const {
+  // Every collider in order: bodies, then each robot's base and links.
+  std::vector<std::pair<ColliderRef, btCollisionObject*>> colliders;
+  for (int b = 0; b < numBodies(); ++b) colliders.push_back({{.body = b}, m_bodies[static_cast<std::size_t>(b)].body.get()});
+  for (int r = 0; r < numRobots(); ++r)
+    for (int link = -1; link < robot(r).numJoints(); ++link)
+      colliders.push_back({{.robot = r, .link = link}, const_cast<btMultiBodyLinkCollider*>(&robot(r).collider(link))});
+
+  // A closest-point query per pair whose bounding boxes, grown by the margin, meet.
+  std::vector<ContactPair> out;
+  for (std::size_t i = 0; i < colliders.size(); ++i) {
+    btVector3 minA, maxA;
+    colliders[i].second->getCollisionShape()->getAabb(colliders[i].second->getWorldTransform(), minA, maxA);
+    for (std::size_t j = i + 1; j < colliders.size(); ++j) {
+      const ColliderRef& a = colliders[i].first;
+      const ColliderRef& b = colliders[j].first;
+      if (a.robot >= 0 && a.robot == b.robot) continue;
+      btVector3 minB, maxB;
+      colliders[j].second->getCollisionShape()->getAabb(colliders[j].second->getWorldTransform(), minB, maxB);
+      const btVector3 grow(margin, margin, margin);
+      if (!TestAabbAgainstAabb2(minA - grow, maxA + grow, minB, maxB)) continue;
+      DeepestPoint deepest;
+      deepest.m_closestDistanceThreshold = margin;
+      m_world->contactPairTest(colliders[i].second, colliders[j].second, deepest);
+      if (deepest.distance <= margin) out.push_back({.a = a, .b = b, .penetration = -deepest.distance});
+    }
+  }
+  return out;
 }
 
 void World::clearContactCache() {

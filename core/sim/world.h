@@ -61,6 +61,24 @@ struct BodySpec {
   int collisionMask = collision::kAll;
 };
 
+/// One collider of a world: a rigid body, or a robot's link.
+struct ColliderRef {
+  /// Body index, or −1 for a robot part.
+  int body = -1;
+  /// Robot index, or −1 for a body.
+  int robot = -1;
+  /// Link index within the robot, −1 for its base (unused for bodies).
+  int link = -1;
+};
+
+/// Two colliders that touch, overlap or are closer than a margin.
+struct ContactPair {
+  ColliderRef a;
+  ColliderRef b;
+  /// Deepest penetration between the two, m: positive when they overlap, ≤ 0 for a gap of that size.
+  float penetration = 0.0f;
+};
+
 /// A Bullet world. Not copyable; one owner (one env copy) steps it.
 class World {
  public:
@@ -112,6 +130,10 @@ class World {
   void saveState(core::BinaryWriter& out) const;
   /// Reads saveState() of a world built the same way; throws InputError on a mismatch.
   void loadState(core::BinaryReader& in);
+  /// Every pair of colliders whose surfaces are closer than `margin` m (≥ 0) at the current poses,
+  /// ignoring collision filters, except a robot's parts against each other; `a` comes before `b`
+  /// in collider order (bodies, then each robot's base and links), pairs in that order.
+  std::vector<ContactPair> contactPairs(float margin) const;
   /// Drops cached contact points so that the next step starts without warm-start data.
   void clearContactCache();
 

@@ -25,6 +25,7 @@
 #include <sstream>
 
 #include "core/base/atomic_file.h"
+#include "core/base/resource_dir.h"
 #include "core/env/vec_normalize.h"
 #include "core/train/run_env.h"
 #include "core/train/json_text.h"
@@ -71,6 +72,17 @@ std::string readParentJson(const std::filesystem::path& runDir) {
   return json.size() >= 2 && json.front() == '{' && json.back() == '}' ? json : std::string();
 }
 
+// The scene file a run's scene params name (`scene_file`), resolved and absolute; empty when none.
+std::filesystem::path sceneFileOf(const RunConfig& config) {
+  const ParamSpec* spec = config.scene.spec("scene_file");
+  if (!spec || spec->type != ParamType::String) return {};
+  const std::string file = std::get<std::string>(config.scene.value("scene_file"));
+  if (file.empty()) return {};
+  std::error_code error;
+  const std::filesystem::path absolute = std::filesystem::absolute(resolveDataPath(file), error);
+  return error ? std::filesystem::path(file) : absolute.lexically_normal();
+}
+
 }  // namespace
 
 const char* runStatusName(RunStatus status) {
@@ -95,6 +107,9 @@ Session::Session(RunConfig config, std::filesystem::path runDir)
   // The run folder: resolved config, log headers, first summary and the start event.
   m_run.create(logHeaders());
   writeFileAtomically(m_run.configPath(), m_config.toYaml());
+  // A scene built from a file keeps a copy of it, so the run folder alone reproduces the run.
+  if (const auto sceneFile = sceneFileOf(m_config); !sceneFile.empty())
+    writeFileAtomically(m_run.root() / "scene.yaml", readWholeFile(sceneFile));
   m_pendingConfig = m_config;
   m_startTime = std::chrono::steady_clock::now();
   emitEvent("start", {});
@@ -707,6 +722,7 @@ void Session::writeSummary(RunStatus status, const std::string& error) {
   o.raw("latest_checkpoint", checkpoints.empty() ? "null"
                                                  : jsonString("checkpoints/" + checkpoints.front().second.filename().string()));
   if (status == RunStatus::Failed) o.string("error", error);
+  if (const auto sceneFile = sceneFileOf(m_config); !sceneFile.empty()) o.string("scene_file", sceneFile.string());
   // A forked run names its parent (parent.json, written by forkRun) in its summary too.
   if (const std::string parent = readParentJson(m_run.root()); !parent.empty()) o.raw("parent", parent);
   writeFileAtomically(m_run.summaryPath(), o.str() + "\n");

@@ -7,11 +7,8 @@
 #include "scenes/bimanual_reach/bimanual_world.h"
 
 #include "core/base/input_error.h"
+#include "core/base/resource_dir.h"
 #include "core/sim/humanoid_upper_body.h"
-
-#ifndef DOJO_RESOURCE_DIR
-#define DOJO_RESOURCE_DIR "resources"
-#endif
 
 namespace dojo::scenes {
 namespace {
@@ -35,7 +32,7 @@ sim::SceneDescription adapted(const sim::SceneDescription& scene, WorldMode mode
 }  // namespace
 
 sim::SceneDescription loadBimanualScene(const std::string& sceneFile) {
-  return sim::loadSceneFile(sceneFile.empty() ? std::string(DOJO_RESOURCE_DIR) + "/scenes/bimanual_reach.yaml" : sceneFile);
+  return sim::loadSceneFile(sceneFile.empty() ? core::resourceDir() / "scenes/bimanual_reach.yaml" : core::resolveDataPath(sceneFile));
 }
 
 BimanualWorld::BimanualWorld(const sim::SceneDescription& scene, WorldMode mode)

@@ -108,6 +108,58 @@ TriangleMesh PrimitiveMeshes::cylinder(int segments) {
   return mesh;
 }
 
+TriangleMesh PrimitiveMeshes::cone(int segments) {
+  segments = std::max(segments, 3);
+  TriangleMesh mesh;
+  // The side: one (base, apex) vertex pair per segment edge; normals tilt up by the 45° slope.
+  for (int s = 0; s <= segments; ++s) {
+    const float phi = 2.0f * kPi * static_cast<float>(s) / static_cast<float>(segments);
+    const Eigen::Vector3f radial(std::cos(phi), std::sin(phi), 0.0f);
+    const Eigen::Vector3f n = (radial + Eigen::Vector3f::UnitZ()).normalized();
+    addVertex(mesh, radial, n);
+    addVertex(mesh, Eigen::Vector3f::UnitZ(), n);
+  }
+  for (int s = 0; s < segments; ++s) {
+    const auto b0 = static_cast<std::uint32_t>(2 * s);
+    addTriangle(mesh, b0, b0 + 2, b0 + 1);
+  }
+  // The base: a fan facing −z.
+  const Eigen::Vector3f down = -Eigen::Vector3f::UnitZ();
+  const std::uint32_t centre = addVertex(mesh, Eigen::Vector3f::Zero(), down);
+  for (int s = 0; s <= segments; ++s) {
+    const float phi = 2.0f * kPi * static_cast<float>(s) / static_cast<float>(segments);
+    addVertex(mesh, Eigen::Vector3f(std::cos(phi), std::sin(phi), 0.0f), down);
+  }
+  for (int s = 0; s < segments; ++s) {
+    const std::uint32_t a = centre + 1 + static_cast<std::uint32_t>(s);
+    addTriangle(mesh, centre, a + 1, a);
+  }
+  return mesh;
+}
+
+TriangleMesh PrimitiveMeshes::torus(float minorRadius, int segments, int tubeSegments) {
+  segments = std::max(segments, 3);
+  tubeSegments = std::max(tubeSegments, 3);
+  TriangleMesh mesh;
+  // A grid of (around z) × (around the tube) vertices; the normal points from the tube's centre line.
+  for (int s = 0; s <= segments; ++s) {
+    const float phi = 2.0f * kPi * static_cast<float>(s) / static_cast<float>(segments);
+    const Eigen::Vector3f radial(std::cos(phi), std::sin(phi), 0.0f);
+    for (int t = 0; t <= tubeSegments; ++t) {
+      const float theta = 2.0f * kPi * static_cast<float>(t) / static_cast<float>(tubeSegments);
+      const Eigen::Vector3f n = std::cos(theta) * radial + std::sin(theta) * Eigen::Vector3f::UnitZ();
+      addVertex(mesh, radial + minorRadius * n, n);
+    }
+  }
+  const auto at = [&](int s, int t) { return static_cast<std::uint32_t>(s * (tubeSegments + 1) + t); };
+  for (int s = 0; s < segments; ++s)
+    for (int t = 0; t < tubeSegments; ++t) {
+      addTriangle(mesh, at(s, t), at(s + 1, t), at(s + 1, t + 1));
+      addTriangle(mesh, at(s, t), at(s + 1, t + 1), at(s, t + 1));
+    }
+  return mesh;
+}
+
 TriangleMesh PrimitiveMeshes::plane() {
   TriangleMesh mesh;
   const Eigen::Vector3f n = Eigen::Vector3f::UnitZ();

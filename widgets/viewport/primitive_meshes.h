@@ -50,6 +50,10 @@ class PrimitiveMeshes {
   static TriangleMesh sphere(int segments = kSegments, int rings = kRings);
   /// A closed cylinder of radius 1 along z from −0.5 to 0.5, with flat caps.
   static TriangleMesh cylinder(int segments = kSegments);
+  /// A closed cone of base radius 1 along z, base at z = 0 and apex at z = 1 (gizmo arrow tips).
+  static TriangleMesh cone(int segments = kSegments);
+  /// A torus around z with major radius 1 and tube radius `minorRadius` (the gizmo's yaw ring).
+  static TriangleMesh torus(float minorRadius = 0.03f, int segments = 64, int tubeSegments = 8);
   /// A square of side 1 in the xy plane, centred, normal +z: 4 vertices, 2 triangles.
   static TriangleMesh plane();
   /// A flat-shaded mesh from 3 × V vertices and 3 × T triangle indices; triangles with an index out of

@@ -33,6 +33,12 @@ void SceneDrawList::setDescription(const core::RenderDescription& description) {
   rebuildItems();
 }
 
+void SceneDrawList::replaceDescription(const core::RenderDescription& description) {
+  if (description.bodies.size() != m_description.bodies.size()) return setDescription(description);
+  m_description = description;
+  rebuildItems();
+}
+
 void SceneDrawList::setPoses(const core::PoseSnapshot& snapshot) {
   const std::size_t n = std::min(snapshot.poses.size(), m_poses.size());
   for (std::size_t i = 0; i < n; ++i) {

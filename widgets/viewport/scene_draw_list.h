@@ -9,8 +9,8 @@
 
 namespace dojo::widgets {
 
-/// Which shared unit mesh a draw item uses (Custom: the body's own mesh).
-enum class MeshKind { Box, Sphere, Cylinder, Plane, Custom };
+/// Which shared unit mesh a draw item uses (Custom: the body's own mesh; Cone and Torus only for the edit gizmo).
+enum class MeshKind { Box, Sphere, Cylinder, Plane, Custom, Cone, Torus };
 
 /// One mesh to draw with one model matrix; a body makes one item, a capsule three.
 struct DrawItem {
@@ -33,6 +33,8 @@ class SceneDrawList {
  public:
   /// Replaces the scene; every body starts at the identity pose.
   void setDescription(const core::RenderDescription& description);
+  /// Replaces the scene but keeps the current poses when the body count is unchanged (else as setDescription).
+  void replaceDescription(const core::RenderDescription& description);
   /// Updates the poses; a snapshot with fewer poses leaves the rest unchanged, extra poses are ignored.
   void setPoses(const core::PoseSnapshot& snapshot);
 

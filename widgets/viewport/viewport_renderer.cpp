@@ -1,5 +1,7 @@
 #include "widgets/viewport/viewport_renderer.h"
 
+#include <algorithm>
+
 #include "widgets/viewport/viewport_shaders.h"
 
 namespace dojo::widgets {
@@ -9,7 +11,15 @@ namespace {
 constexpr float kBackground[3] = {0.15f, 0.16f, 0.18f};
 const Eigen::Vector3f kLightDirection = Eigen::Vector3f(0.45f, -0.35f, 1.0f).normalized();
 constexpr float kSelectedHighlight = 0.35f;
+const Eigen::Vector3f kSelectionColor(1.0f, 0.82f, 0.25f);
 const Eigen::Vector3f kSelectionEdgeColor(1.0f, 0.85f, 0.2f);
+// Warning look (overlaps, outside the arena, ...): a red tint and red box edges.
+constexpr float kWarningHighlight = 0.45f;
+const Eigen::Vector3f kWarningColor(1.0f, 0.2f, 0.15f);
+// On-top items (the gizmo) are mostly unlit so their colours read clearly.
+constexpr float kOnTopFlat = 0.6f;
+// Per-body flag bits.
+constexpr unsigned char kSelectedFlag = 1, kWarningFlag = 2;
 
 // Links a program from two sources, appending any log to `error`.
 bool buildProgram(QOpenGLShaderProgram& program, const char* vertex, const char* fragment, QString* error) {
@@ -37,6 +47,8 @@ bool ViewportRenderer::initialize(QString* error) {
   m_surface.eye = m_surfaceProgram.uniformLocation("uEye");
   m_surface.lightDirection = m_surfaceProgram.uniformLocation("uLightDirection");
   m_surface.highlight = m_surfaceProgram.uniformLocation("uHighlight");
+  m_surface.highlightColor = m_surfaceProgram.uniformLocation("uHighlightColor");
+  m_surface.flat = m_surfaceProgram.uniformLocation("uFlat");
   m_line.viewProjection = m_lineProgram.uniformLocation("uViewProjection");
   m_line.model = m_lineProgram.uniformLocation("uModel");
 
@@ -45,10 +57,14 @@ bool ViewportRenderer::initialize(QString* error) {
   m_sphere = upload(PrimitiveMeshes::sphere());
   m_cylinder = upload(PrimitiveMeshes::cylinder());
   m_plane = upload(PrimitiveMeshes::plane());
+  m_cone = upload(PrimitiveMeshes::cone());
+  m_torus = upload(PrimitiveMeshes::torus());
   m_grid = upload(PrimitiveMeshes::grid());
   m_axes = upload(PrimitiveMeshes::axes());
   m_unitBoxEdges = upload(PrimitiveMeshes::boxEdges(Eigen::Vector3f::Constant(-0.5f), Eigen::Vector3f::Constant(0.5f),
                                                     kSelectionEdgeColor));
+  m_warningBoxEdges = upload(PrimitiveMeshes::boxEdges(Eigen::Vector3f::Constant(-0.5f), Eigen::Vector3f::Constant(0.5f),
+                                                       kWarningColor));
   m_initialized = true;
   return true;
 }
@@ -59,9 +75,12 @@ void ViewportRenderer::releaseResources() {
   m_sphere.reset();
   m_cylinder.reset();
   m_plane.reset();
+  m_cone.reset();
+  m_torus.reset();
   m_grid.reset();
   m_axes.reset();
   m_unitBoxEdges.reset();
+  m_warningBoxEdges.reset();
   m_custom.clear();
   m_surfaceProgram.removeAllShaders();
   m_lineProgram.removeAllShaders();
@@ -148,6 +167,8 @@ ViewportRenderer::GpuMesh* ViewportRenderer::meshFor(const DrawItem& item) {
     case MeshKind::Sphere: return m_sphere.get();
     case MeshKind::Cylinder: return m_cylinder.get();
     case MeshKind::Plane: return m_plane.get();
+    case MeshKind::Cone: return m_cone.get();
+    case MeshKind::Torus: return m_torus.get();
     case MeshKind::Custom:
       return static_cast<std::size_t>(item.body) < m_custom.size() ? m_custom[static_cast<std::size_t>(item.body)].get()
                                                                     : nullptr;
@@ -156,6 +177,37 @@ ViewportRenderer::GpuMesh* ViewportRenderer::meshFor(const DrawItem& item) {
 }
 
 void ViewportRenderer::render(const SceneDrawList& scene, const OrbitCamera& camera, int selectedBody,
+                              int framebufferWidth, int framebufferHeight) {
+  ViewportOverlay overlay;
+  if (selectedBody >= 0) overlay.selectedBodies.push_back(selectedBody);
+  render(scene, camera, overlay, framebufferWidth, framebufferHeight);
+}
+
+void ViewportRenderer::drawSurface(const DrawItem& item) {
+  GpuMesh* mesh = meshFor(item);
+  if (!mesh) return;
+  // Warnings outrank the selection tint; the selection still gets its box.
+  const unsigned char flags =
+      item.body >= 0 && static_cast<std::size_t>(item.body) < m_bodyFlags.size() ? m_bodyFlags[static_cast<std::size_t>(item.body)] : 0;
+  const bool warning = flags & kWarningFlag, selected = flags & kSelectedFlag;
+  glUniformMatrix4fv(m_surface.model, 1, GL_FALSE, item.model.data());
+  glUniformMatrix3fv(m_surface.normalMatrix, 1, GL_FALSE, item.normalMatrix.data());
+  glUniform4fv(m_surface.color, 1, item.color.data());
+  glUniform1f(m_surface.highlight, warning ? kWarningHighlight : selected ? kSelectedHighlight : 0.0f);
+  glUniform3fv(m_surface.highlightColor, 1, (warning ? kWarningColor : kSelectionColor).data());
+  drawMesh(*mesh);
+}
+
+void ViewportRenderer::drawBoundsBox(const SceneDrawList& scene, int body, GpuMesh& edges) {
+  if (body < 0 || body >= scene.bodyCount()) return;
+  const Eigen::AlignedBox3f box = scene.localBounds(body);
+  // Slightly larger than the body so the edges are not hidden by its faces.
+  const Eigen::Vector3f extent = box.sizes().cwiseMax(1e-3f) * 1.04f;
+  const Eigen::Affine3f model = scene.bodyTransform(body) * Eigen::Translation3f(box.center()) * Eigen::Scaling(extent);
+  drawLines(edges, model.matrix());
+}
+
+void ViewportRenderer::render(const SceneDrawList& scene, const OrbitCamera& camera, const ViewportOverlay& overlay,
                               int framebufferWidth, int framebufferHeight) {
   // Frame state: set fully every frame, since QPainter overlays change it between frames.
   glViewport(0, 0, framebufferWidth, framebufferHeight);
@@ -169,7 +221,14 @@ void ViewportRenderer::render(const SceneDrawList& scene, const OrbitCamera& cam
   glDisable(GL_BLEND);
   const Eigen::Matrix4f viewProjection = camera.projectionMatrix() * camera.viewMatrix();
 
-  // Surfaces, pushed back a little so grid lines on a ground plane stay visible.
+  // Per-body selection and warning flags for this frame.
+  m_bodyFlags.assign(static_cast<std::size_t>(scene.bodyCount()), 0);
+  for (int b : overlay.selectedBodies)
+    if (b >= 0 && b < scene.bodyCount()) m_bodyFlags[static_cast<std::size_t>(b)] |= kSelectedFlag;
+  for (int b : overlay.highlightedBodies)
+    if (b >= 0 && b < scene.bodyCount()) m_bodyFlags[static_cast<std::size_t>(b)] |= kWarningFlag;
+
+  // Opaque surfaces, pushed back a little so grid lines on a ground plane stay visible.
   glEnable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(1.0f, 1.0f);
   m_surfaceProgram.bind();
@@ -177,32 +236,58 @@ void ViewportRenderer::render(const SceneDrawList& scene, const OrbitCamera& cam
   glUniformMatrix4fv(m_surface.viewProjection, 1, GL_FALSE, viewProjection.data());
   glUniform3fv(m_surface.eye, 1, eye.data());
   glUniform3fv(m_surface.lightDirection, 1, kLightDirection.data());
-  for (const DrawItem& item : scene.items()) {
-    GpuMesh* mesh = meshFor(item);
-    if (!mesh) continue;
-    glUniformMatrix4fv(m_surface.model, 1, GL_FALSE, item.model.data());
-    glUniformMatrix3fv(m_surface.normalMatrix, 1, GL_FALSE, item.normalMatrix.data());
-    glUniform4fv(m_surface.color, 1, item.color.data());
-    glUniform1f(m_surface.highlight, item.body == selectedBody ? kSelectedHighlight : 0.0f);
-    drawMesh(*mesh);
-  }
+  glUniform1f(m_surface.flat, 0.0f);
+  for (const DrawItem& item : scene.items())
+    if (item.color.w() >= 1.0f) drawSurface(item);
   m_surfaceProgram.release();
   glDisable(GL_POLYGON_OFFSET_FILL);
 
-  // Grid and axes, then the selected body's bounding box.
+  // Grid and axes, then the selected and warned bodies' bounding boxes.
   m_lineProgram.bind();
   glUniformMatrix4fv(m_line.viewProjection, 1, GL_FALSE, viewProjection.data());
   drawLines(*m_grid, Eigen::Matrix4f::Identity());
   drawLines(*m_axes, Eigen::Matrix4f::Identity());
-  if (selectedBody >= 0 && selectedBody < scene.bodyCount()) {
-    const Eigen::AlignedBox3f box = scene.localBounds(selectedBody);
-    // Slightly larger than the body so the edges are not hidden by its faces.
-    const Eigen::Vector3f extent = box.sizes().cwiseMax(1e-3f) * 1.04f;
-    const Eigen::Affine3f model = scene.bodyTransform(selectedBody) * Eigen::Translation3f(box.center()) *
-                                  Eigen::Scaling(extent);
-    drawLines(*m_unitBoxEdges, model.matrix());
-  }
+  for (int b : overlay.selectedBodies) drawBoundsBox(scene, b, *m_unitBoxEdges);
+  for (int b : overlay.highlightedBodies) drawBoundsBox(scene, b, *m_warningBoxEdges);
   m_lineProgram.release();
+
+  // Translucent surfaces, farthest first, blended over what is drawn without writing depth.
+  m_translucent.clear();
+  for (const DrawItem& item : scene.items())
+    if (item.color.w() < 1.0f)
+      m_translucent.emplace_back((item.model.block<3, 1>(0, 3) - eye).squaredNorm(), &item);
+  if (!m_translucent.empty()) {
+    std::sort(m_translucent.begin(), m_translucent.end(),
+              [](const auto& a, const auto& b) { return a.first > b.first; });
+    glEnable(GL_BLEND);
+    // Colour blends by alpha; the framebuffer's own alpha stays opaque.
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    glDepthMask(GL_FALSE);
+    // Each item's inside (back faces) before its outside, so a closed shape blends in order.
+    glEnable(GL_CULL_FACE);
+    m_surfaceProgram.bind();
+    for (const auto& entry : m_translucent) {
+      glCullFace(GL_FRONT);
+      drawSurface(*entry.second);
+      glCullFace(GL_BACK);
+      drawSurface(*entry.second);
+    }
+    m_surfaceProgram.release();
+    glDisable(GL_CULL_FACE);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+  }
+
+  // On-top items: a fresh depth buffer so they hide each other but nothing in the scene hides them.
+  if (!overlay.onTop.empty()) {
+    glClear(GL_DEPTH_BUFFER_BIT);
+    m_surfaceProgram.bind();
+    glUniform1f(m_surface.flat, kOnTopFlat);
+    m_bodyFlags.clear();
+    for (const DrawItem& item : overlay.onTop) drawSurface(item);
+    glUniform1f(m_surface.flat, 0.0f);
+    m_surfaceProgram.release();
+  }
 }
 
 }  // namespace dojo::widgets

@@ -21,7 +21,8 @@ void main() {
 )";
 
 /// Surfaces: Blinn–Phong with one sun, a weak headlight and a sky/ground ambient; both faces lit;
-/// `uHighlight` blends towards the selection colour.
+/// `uFlat` blends towards the unlit colour (gizmo handles), `uHighlight` towards `uHighlightColor`
+/// (selection or warning tint); alpha is the colour's own (blended only in the translucent pass).
 inline constexpr const char* kSurfaceFragment = R"(#version 330 core
 in vec3 vWorldPosition;
 in vec3 vNormal;
@@ -29,6 +30,8 @@ uniform vec4 uColor;
 uniform vec3 uEye;
 uniform vec3 uLightDirection;
 uniform float uHighlight;
+uniform vec3 uHighlightColor;
+uniform float uFlat;
 out vec4 fragColor;
 void main() {
   vec3 n = normalize(vNormal);
@@ -40,8 +43,9 @@ void main() {
   float specular = diffuse > 0.0 ? pow(max(dot(n, normalize(l + v)), 0.0), 48.0) : 0.0;
   float ambient = 0.16 + 0.10 * (0.5 + 0.5 * n.z);
   vec3 color = uColor.rgb * (ambient + 0.62 * diffuse + 0.22 * headlight) + vec3(0.35) * specular;
-  color = mix(color, vec3(1.0, 0.82, 0.25), uHighlight);
-  fragColor = vec4(color, 1.0);
+  color = mix(color, uColor.rgb, uFlat);
+  color = mix(color, uHighlightColor, uHighlight);
+  fragColor = vec4(color, uColor.a);
 }
 )";
 

@@ -13,6 +13,7 @@
 #include <QtDebug>
 
 #include "widgets/viewport/body_picker.h"
+#include "widgets/viewport/edit_gizmo.h"
 
 namespace dojo::widgets {
 namespace {
@@ -21,6 +22,11 @@ namespace {
 constexpr int kClickSlop = 4;
 // Right-drag zoom: wheel steps per pixel of vertical motion.
 constexpr float kZoomStepsPerPixel = 0.02f;
+
+// The centre of the pixel under a mouse position, as the edit controller and the camera count pixels.
+Eigen::Vector2f editPixel(const QPointF& position) {
+  return Eigen::Vector2f(static_cast<float>(position.x()) + 0.5f, static_cast<float>(position.y()) + 0.5f);
+}
 
 }  // namespace
 
@@ -34,6 +40,15 @@ ViewportWidget::ViewportWidget(QWidget* parent) : QOpenGLWidget(parent) {
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(160, 120);
   m_camera.reset(Eigen::Vector3f::Zero(), 3.0f);
+  // Edit-mode reports become signals.
+  ViewportEditController::Callbacks callbacks;
+  callbacks.selected = [this](int index) { emit editTargetSelected(index); };
+  callbacks.dragged = [this](int index, const core::Pose& pose) { emit editTargetDragged(index, pose); };
+  callbacks.finished = [this](int index, const core::Pose& before, const core::Pose& after) {
+    emit editTargetDragFinished(index, before, after);
+  };
+  callbacks.cancelled = [this](int index) { emit editTargetDragCancelled(index); };
+  m_edit.setCallbacks(std::move(callbacks));
 }
 
 ViewportWidget::~ViewportWidget() { releaseGl(); }
@@ -46,6 +61,15 @@ void ViewportWidget::setRenderDescription(const core::RenderDescription& descrip
   m_followBody = -1;
   selectBody(-1);
   resetView();
+}
+
+void ViewportWidget::replaceRenderDescription(const core::RenderDescription& description) {
+  // Same camera; selection and follow survive while their body still exists.
+  m_scene.replaceDescription(description);
+  m_customMeshesDirty = true;
+  if (m_followBody >= m_scene.bodyCount()) m_followBody = -1;
+  if (m_selectedBody >= m_scene.bodyCount()) selectBody(-1);
+  update();
 }
 
 void ViewportWidget::setPoses(const core::PoseSnapshot& snapshot) {
@@ -111,10 +135,49 @@ QString ViewportWidget::selectedBodyInfo() const {
       .arg(rpy.z(), 0, 'f', 1);
 }
 
-int ViewportWidget::bodyAt(const QPoint& position) const {
+void ViewportWidget::setEditMode(bool on) {
+  if (on == m_editMode) return;
+  // Leaving edit mode drops a running drag (back to its start) and the hover highlight.
+  if (!on && m_edit.cancel(m_scene)) m_edit.release();
+  m_editMode = on;
+  if (m_editGesture) m_dragButton = Qt::NoButton;
+  m_editGesture = false;
+  setMouseTracking(on);
+  update();
+}
+
+bool ViewportWidget::editMode() const { return m_editMode; }
+
+void ViewportWidget::setEditTargets(const std::vector<EditTarget>& targets) {
+  m_edit.setTargets(targets);
+  update();
+}
+
+void ViewportWidget::selectEditTarget(int index) {
+  m_edit.select(index);
+  update();
+}
+
+int ViewportWidget::selectedEditTarget() const { return m_edit.selected(); }
+
+void ViewportWidget::setSnapStep(float metres) { m_edit.setSnapStep(metres); }
+
+float ViewportWidget::snapStep() const { return m_edit.snapStep(); }
+
+void ViewportWidget::setHighlightedBodies(const std::vector<int>& bodies) {
+  m_highlightedBodies = bodies;
+  update();
+}
+
+OrbitCamera ViewportWidget::sizedCamera() const {
   // The camera works in widget (logical) pixels, like mouse events.
   OrbitCamera camera = m_camera;
   camera.setViewportSize(width(), height());
+  return camera;
+}
+
+int ViewportWidget::bodyAt(const QPoint& position) const {
+  const OrbitCamera camera = sizedCamera();
   return BodyPicker::pick(m_scene, camera.rayThroughPixel(static_cast<float>(position.x()) + 0.5f,
                                                           static_cast<float>(position.y()) + 0.5f));
 }
@@ -150,7 +213,16 @@ void ViewportWidget::paintGL() {
   }
   m_camera.setViewportSize(width(), height());
   const qreal ratio = devicePixelRatioF();
-  m_renderer.render(m_scene, m_camera, m_selectedBody, static_cast<int>(std::lround(width() * ratio)),
+  // Selection, warnings and, in edit mode, the selected target and its gizmo.
+  ViewportOverlay overlay;
+  if (m_selectedBody >= 0) overlay.selectedBodies.push_back(m_selectedBody);
+  overlay.highlightedBodies = m_highlightedBodies;
+  if (m_editMode) {
+    const std::vector<int> bodies = m_edit.selectedBodies();
+    overlay.selectedBodies.insert(overlay.selectedBodies.end(), bodies.begin(), bodies.end());
+    if (const std::optional<GizmoView> gizmo = m_edit.gizmo(m_camera)) overlay.onTop = EditGizmo::drawItems(*gizmo);
+  }
+  m_renderer.render(m_scene, m_camera, overlay, static_cast<int>(std::lround(width() * ratio)),
                     static_cast<int>(std::lround(height() * ratio)));
   countFrame();
   if (m_showFps || m_followBody >= 0) paintOverlay();
@@ -183,21 +255,40 @@ void ViewportWidget::paintOverlay() {
 }
 
 void ViewportWidget::mousePressEvent(QMouseEvent* event) {
+  // Other buttons are ignored while an edit drag holds the left one.
+  event->accept();
+  if (m_editGesture) return;
   m_dragButton = event->button();
   m_pressPosition = m_lastPosition = event->position().toPoint();
   m_dragged = false;
-  event->accept();
+  m_pressHitTarget = false;
+  // In edit mode a left press goes to the controller first; what it does not take moves the camera.
+  if (m_editMode && m_dragButton == Qt::LeftButton) {
+    const ViewportEditController::Press press = m_edit.press(editPixel(event->position()), sizedCamera(), m_scene);
+    m_editGesture = press == ViewportEditController::Press::Grabbed;
+    m_pressHitTarget = press != ViewportEditController::Press::None;
+    update();
+  }
 }
 
 void ViewportWidget::mouseMoveEvent(QMouseEvent* event) {
-  if (m_dragButton == Qt::NoButton) return;
+  const bool shift = event->modifiers() & Qt::ShiftModifier;
+  if (m_editGesture) {
+    if (m_edit.move(editPixel(event->position()), shift, sizedCamera(), m_scene)) update();
+    event->accept();
+    return;
+  }
+  if (m_dragButton == Qt::NoButton) {
+    // Hovering in edit mode highlights the gizmo handle under the cursor.
+    if (m_editMode && m_edit.hover(editPixel(event->position()), sizedCamera())) update();
+    return;
+  }
   const QPoint position = event->position().toPoint();
   const QPoint delta = position - m_lastPosition;
   m_lastPosition = position;
   if ((position - m_pressPosition).manhattanLength() > kClickSlop) m_dragged = true;
   if (!m_dragged) return;
   // The button (and shift) chooses the camera motion.
-  const bool shift = event->modifiers() & Qt::ShiftModifier;
   if (m_dragButton == Qt::MiddleButton || (m_dragButton == Qt::LeftButton && shift))
     m_camera.pan(static_cast<float>(delta.x()), static_cast<float>(delta.y()));
   else if (m_dragButton == Qt::LeftButton)
@@ -209,11 +300,31 @@ void ViewportWidget::mouseMoveEvent(QMouseEvent* event) {
 }
 
 void ViewportWidget::mouseReleaseEvent(QMouseEvent* event) {
-  // A left click without dragging picks.
-  if (event->button() == m_dragButton && m_dragButton == Qt::LeftButton && !m_dragged)
-    selectBody(bodyAt(event->position().toPoint()));
+  // An edit drag ends with its button.
+  if (m_editGesture) {
+    if (event->button() == m_dragButton) {
+      m_editGesture = false;
+      m_dragButton = Qt::NoButton;
+      m_edit.release();
+      update();
+    }
+    event->accept();
+    return;
+  }
+  // A left click without dragging picks (in edit mode: a click on empty space clears the edit selection).
+  if (event->button() == m_dragButton && m_dragButton == Qt::LeftButton && !m_dragged) {
+    if (!m_editMode) selectBody(bodyAt(event->position().toPoint()));
+    else if (!m_pressHitTarget) m_edit.clickEmpty();
+    update();
+  }
   if (event->button() == m_dragButton) m_dragButton = Qt::NoButton;
   event->accept();
+}
+
+void ViewportWidget::leaveEvent(QEvent* event) {
+  // A handle stays highlighted only while the cursor is over it.
+  if (m_edit.clearHover()) update();
+  QOpenGLWidget::leaveEvent(event);
 }
 
 void ViewportWidget::wheelEvent(QWheelEvent* event) {
@@ -226,6 +337,14 @@ void ViewportWidget::keyPressEvent(QKeyEvent* event) {
   switch (event->key()) {
     case Qt::Key_R: resetView(); break;
     case Qt::Key_F: setFollowBody(m_followBody >= 0 ? -1 : m_selectedBody); break;
+    case Qt::Key_Escape:
+      // Escape cancels an edit drag; otherwise it is not ours.
+      if (m_editMode && m_edit.cancel(m_scene)) {
+        update();
+        break;
+      }
+      QOpenGLWidget::keyPressEvent(event);
+      return;
     default: QOpenGLWidget::keyPressEvent(event); return;
   }
   event->accept();

@@ -8,8 +8,10 @@
 #include <QPoint>
 
 #include "core/env/render_description.h"
+#include "widgets/viewport/edit_target.h"
 #include "widgets/viewport/orbit_camera.h"
 #include "widgets/viewport/scene_draw_list.h"
+#include "widgets/viewport/viewport_edit_controller.h"
 #include "widgets/viewport/viewport_renderer.h"
 
 namespace dojo::widgets {
@@ -17,7 +19,9 @@ namespace dojo::widgets {
 /// Shows a RenderDescription at the latest PoseSnapshot, z up, in metres, over a ground grid with
 /// XYZ axes. Mouse: left drag orbits, middle drag or shift + left drag pans, right drag or the wheel
 /// zooms, a left click selects the body under the cursor (empty space clears). Keys: R resets the
-/// view, F follows the selected body (again: stop following). Call everything from the GUI thread.
+/// view, F follows the selected body (again: stop following). Edit mode (setEditMode) adds selecting
+/// and dragging EditTargets with the left button (see ViewportEditController); Escape cancels a drag.
+/// Call everything from the GUI thread.
 class ViewportWidget : public QOpenGLWidget {
   Q_OBJECT
 
@@ -29,6 +33,8 @@ class ViewportWidget : public QOpenGLWidget {
 
   /// Replaces the scene; clears the selection and follow mode and resets the view.
   void setRenderDescription(const core::RenderDescription& description);
+  /// Replaces the scene like setRenderDescription but keeps the camera, selection and follow mode (for editors that rebuild the scene after every edit).
+  void replaceRenderDescription(const core::RenderDescription& description);
   /// Updates the poses (a copy, at most ~30 Hz) and schedules a repaint.
   void setPoses(const core::PoseSnapshot& snapshot);
   /// The scene data as drawn.
@@ -67,6 +73,23 @@ class ViewportWidget : public QOpenGLWidget {
   /// Renders the current frame and writes it as PNG; false when it could not be written.
   bool screenshot(const QString& path);
 
+  /// Turns the editing interactions on or off (off: the viewer behaves exactly as today).
+  void setEditMode(bool on);
+  /// True while edit mode is on.
+  bool editMode() const;
+  /// The things that can be selected and dragged in edit mode; clears the edit selection when the count changes.
+  void setEditTargets(const std::vector<EditTarget>& targets);
+  /// Selects target `index` (−1 clears) without emitting editTargetSelected.
+  void selectEditTarget(int index);
+  /// The selected edit target, or −1.
+  int selectedEditTarget() const;
+  /// Grid step for dragging, m (0 = off; default 0.05); rotation snaps to 15° steps. Holding Shift while dragging disables snapping.
+  void setSnapStep(float metres);
+  /// The grid step in metres (0 = off).
+  float snapStep() const;
+  /// Bodies drawn with a warning tint and outline (for overlap / outside / mass-ratio warnings).
+  void setHighlightedBodies(const std::vector<int>& bodies);
+
   /// 640 × 480.
   QSize sizeHint() const override;
   /// True when initializeGL compiled the shaders (false before the first show or on a bad context).
@@ -77,6 +100,14 @@ class ViewportWidget : public QOpenGLWidget {
   void bodySelected(int index, const QString& name);
   /// New poses arrived while a body is selected (read selectedPose() or selectedBodyInfo()).
   void selectedPoseChanged();
+  /// The user clicked a target (or empty space: −1).
+  void editTargetSelected(int index);
+  /// Live while dragging: the proposed pose of target `index` (already snapped).
+  void editTargetDragged(int index, const dojo::core::Pose& pose);
+  /// Drag released: the pose before and after (not emitted when nothing moved or on Escape, which restores the start pose and emits editTargetDragCancelled).
+  void editTargetDragFinished(int index, const dojo::core::Pose& before, const dojo::core::Pose& after);
+  /// A drag was cancelled with Escape; the target is back at its start pose.
+  void editTargetDragCancelled(int index);
 
  protected:
   void initializeGL() override;
@@ -87,9 +118,11 @@ class ViewportWidget : public QOpenGLWidget {
   void mouseReleaseEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
   void keyPressEvent(QKeyEvent* event) override;
+  void leaveEvent(QEvent* event) override;
 
  private:
   void releaseGl();
+  OrbitCamera sizedCamera() const;
   void paintOverlay();
   void countFrame();
 
@@ -105,6 +138,13 @@ class ViewportWidget : public QOpenGLWidget {
   QPoint m_pressPosition;
   QPoint m_lastPosition;
   bool m_dragged = false;
+
+  // Edit mode: the controller owns edit selection and drags; the widget forwards left-button gestures.
+  ViewportEditController m_edit;
+  bool m_editMode = false;
+  bool m_editGesture = false;
+  bool m_pressHitTarget = false;
+  std::vector<int> m_highlightedBodies;
 
   // FPS counter.
   bool m_showFps = false;

@@ -8,8 +8,12 @@
 //     default (equation 36); the target r + γV(s′) is held fixed.
 //  4. δ_t is stored with the step; when the env ends an agent's episode (goal or time limit) the
 //     actor takes one step on L = −Σ_t δ_t log π(a_t|s_t) over that episode (equation 37).
+//  5. Learning happens in observe(); update() only reports the means over the last log_interval
+//     steps (critic loss and δ per step, policy loss and entropy per actor step), so train.csv
+//     gets one row per interval.
 #include "core/rl/a2c/a2c_algorithm.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/env/rng_state_io.h"
@@ -91,11 +95,10 @@ void A2cAlgorithm::observe(const AgentBatch& batch, const TrainingProgress&) {
     m_notTerminated[col] = batch.terminated[i] ? 0.0f : 1.0f;
     m_ended[i] = ended ? 1 : 0;
   }
-  m_stepPending = true;
+  learn();
 }
 
-UpdateStats A2cAlgorithm::update(const TrainingProgress&) {
-  m_stepPending = false;
+void A2cAlgorithm::learn() {
   m_actor.setLearningRate(m_config.learningRate);
   m_criticOptimizer.setLearningRate(m_config.learningRate);
   const auto gamma = static_cast<float>(m_config.gamma);
@@ -142,14 +145,34 @@ UpdateStats A2cAlgorithm::update(const TrainingProgress&) {
     m_lastPolicyLoss = m_actor.step(t.observations.leftCols(t.length), t.actions.head(t.length),
                                     t.deltas.head(t.length), m_lastEntropy);
     ++m_actorUpdates;
+    ++m_actorUpdatesSinceReport;
+    m_policyLossSum += m_lastPolicyLoss;
+    m_entropySum += m_lastEntropy;
     t.length = 0;
   }
-  return {{"train/value_loss", lossSum / static_cast<double>(agents)},
-          {"train/td_error", deltaSum / static_cast<double>(agents)},
-          {"train/policy_loss", m_lastPolicyLoss},
-          {"train/entropy", m_lastEntropy},
-          {"train/n_updates", static_cast<double>(m_criticUpdates)},
-          {"train/actor_updates", static_cast<double>(m_actorUpdates)}};
+
+  // Add this step to the interval's sums.
+  m_valueLossSum += lossSum / static_cast<double>(agents);
+  m_deltaSum += deltaSum / static_cast<double>(agents);
+  ++m_stepsSinceReport;
+}
+
+UpdateStats A2cAlgorithm::update(const TrainingProgress&) {
+  // Means over the interval; policy loss and entropy over its actor steps (the last ones when it had none).
+  const double steps = static_cast<double>(std::max<long long>(1, m_stepsSinceReport));
+  const bool actorMoved = m_actorUpdatesSinceReport > 0;
+  const double actorSteps = static_cast<double>(std::max<long long>(1, m_actorUpdatesSinceReport));
+  UpdateStats stats = {{"train/value_loss", m_valueLossSum / steps},
+                       {"train/td_error", m_deltaSum / steps},
+                       {"train/policy_loss", actorMoved ? m_policyLossSum / actorSteps : m_lastPolicyLoss},
+                       {"train/entropy", actorMoved ? m_entropySum / actorSteps : m_lastEntropy},
+                       {"train/n_updates", static_cast<double>(m_criticUpdates)},
+                       {"train/actor_updates", static_cast<double>(m_actorUpdates)}};
+  // Start the next interval.
+  m_stepsSinceReport = 0;
+  m_actorUpdatesSinceReport = 0;
+  m_valueLossSum = m_deltaSum = m_policyLossSum = m_entropySum = 0.0;
+  return stats;
 }
 
 std::vector<std::string> A2cAlgorithm::updateStatKeys() const {
@@ -163,11 +186,12 @@ void A2cAlgorithm::setParams(const ParamSet& params) {
   m_config.learningRate = edited.learningRate;
   m_config.gamma = edited.gamma;
   m_config.valueLoss = edited.valueLoss;
+  m_config.logInterval = edited.logInterval;
   m_params = core::paramSetOf(m_config);
 }
 
 void A2cAlgorithm::save(core::BinaryWriter& out) const {
-  out.writeString("a2c");
+  out.writeString("a2c/2");
   core::writeRngState(out, m_rng);
   m_actor.save(out);
   m_critic.save(out);
@@ -176,7 +200,12 @@ void A2cAlgorithm::save(core::BinaryWriter& out) const {
   out.write<std::int64_t>(m_actorUpdates);
   out.write<double>(m_lastPolicyLoss);
   out.write<double>(m_lastEntropy);
-  out.write<std::uint8_t>(m_stepPending ? 1 : 0);
+  out.write<std::int64_t>(m_stepsSinceReport);
+  out.write<std::int64_t>(m_actorUpdatesSinceReport);
+  out.write<double>(m_valueLossSum);
+  out.write<double>(m_deltaSum);
+  out.write<double>(m_policyLossSum);
+  out.write<double>(m_entropySum);
   out.writeMatrix(m_observations);
   out.writeMatrix(m_nextObservations);
   out.writeMatrix(m_rewards);
@@ -191,7 +220,7 @@ void A2cAlgorithm::save(core::BinaryWriter& out) const {
 }
 
 void A2cAlgorithm::load(core::BinaryReader& in) {
-  if (in.readString() != "a2c") in.corrupt("not an A2C learner state");
+  if (in.readString() != "a2c/2") in.corrupt("not an A2C learner state");
   core::Rng rng;
   core::readRngState(in, rng);
   m_actor.load(in);
@@ -201,14 +230,21 @@ void A2cAlgorithm::load(core::BinaryReader& in) {
   const auto actorUpdates = in.read<std::int64_t>();
   const double policyLoss = in.read<double>();
   const double entropy = in.read<double>();
-  const auto pending = in.read<std::uint8_t>();
+  const auto stepsSinceReport = in.read<std::int64_t>();
+  const auto actorUpdatesSinceReport = in.read<std::int64_t>();
+  const double valueLossSum = in.read<double>();
+  const double deltaSum = in.read<double>();
+  const double policyLossSum = in.read<double>();
+  const double entropySum = in.read<double>();
   const Eigen::Index features = m_observations.rows(), agents = m_observations.cols();
   Eigen::MatrixXf observations = in.readMatrix<Eigen::MatrixXf>(features, agents);
   Eigen::MatrixXf nextObservations = in.readMatrix<Eigen::MatrixXf>(features, agents);
   Eigen::VectorXf rewards = in.readMatrix<Eigen::VectorXf>(agents, 1);
   Eigen::VectorXf notTerminated = in.readMatrix<Eigen::VectorXf>(agents, 1);
   std::vector<std::uint8_t> ended = in.readVector<std::uint8_t>(static_cast<std::uint64_t>(agents));
-  if (criticUpdates < 0 || actorUpdates < 0 || pending > 1 || ended.size() != m_ended.size()) in.corrupt("A2C counters");
+  if (criticUpdates < 0 || actorUpdates < 0 || stepsSinceReport < 0 || actorUpdatesSinceReport < 0 ||
+      ended.size() != m_ended.size())
+    in.corrupt("A2C counters");
   const int actionCount = m_behaviour.actionSpace.nvec.at(0);
   for (Trajectory& t : m_trajectories) {
     const auto length = in.read<std::int32_t>();
@@ -231,7 +267,12 @@ void A2cAlgorithm::load(core::BinaryReader& in) {
   m_actorUpdates = actorUpdates;
   m_lastPolicyLoss = policyLoss;
   m_lastEntropy = entropy;
-  m_stepPending = pending == 1;
+  m_stepsSinceReport = stepsSinceReport;
+  m_actorUpdatesSinceReport = actorUpdatesSinceReport;
+  m_valueLossSum = valueLossSum;
+  m_deltaSum = deltaSum;
+  m_policyLossSum = policyLossSum;
+  m_entropySum = entropySum;
   m_observations = observations;
   m_nextObservations = nextObservations;
   m_rewards = rewards;

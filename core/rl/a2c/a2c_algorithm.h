@@ -35,6 +35,9 @@ struct A2cConfig {
   nn::Activation activationFn = nn::Activation::Relu;
   /// The critic's loss (value_loss).
   ValueLoss valueLoss = ValueLoss::L1;
+  /// Env steps (observe() calls) summarized in one train.csv row; learning still happens every step
+  /// (log_interval, ≥ 1).
+  int logInterval = 100;
 
   template <class Binder>
   void describe(Binder& b);
@@ -42,7 +45,8 @@ struct A2cConfig {
 
 /// Advantage actor-critic with separate actor and critic MLPs. Every step: δ = r + γ(1 − done)·V(s′)
 /// − V(s) and one critic step on its loss; at the end of an episode one actor step on
-/// L = −Σ_t δ_t log π(a_t|s_t) with the δ_t stored during the episode.
+/// L = −Σ_t δ_t log π(a_t|s_t) with the δ_t stored during the episode. Learning happens in
+/// observe(); update() reports the means of the last log_interval steps.
 class A2cAlgorithm final : public Algorithm {
  public:
   /// Builds actor and critic for a Discrete-action behaviour; `seed` drives initialization and sampling.
@@ -51,8 +55,9 @@ class A2cAlgorithm final : public Algorithm {
   void act(const Eigen::MatrixXf& observations, Eigen::MatrixXf& actions) override;
   void predict(const Eigen::MatrixXf& observations, Eigen::MatrixXf& actions) override;
   void observe(const AgentBatch& batch, const TrainingProgress& progress) override;
-  /// True after every observed step (the critic learns online).
-  bool wantsUpdate() const override { return m_stepPending; }
+  /// True once log_interval observe() calls have passed since the last report.
+  bool wantsUpdate() const override { return m_stepsSinceReport >= m_config.logInterval; }
+  /// The mean statistics of the steps since the last report; learns nothing itself.
   UpdateStats update(const TrainingProgress& progress) override;
   std::vector<std::string> updateStatKeys() const override;
   void setParams(const ParamSet& params) override;
@@ -91,12 +96,22 @@ class A2cAlgorithm final : public Algorithm {
   Eigen::VectorXf m_rewards;
   Eigen::VectorXf m_notTerminated;
   std::vector<std::uint8_t> m_ended;
-  bool m_stepPending = false;
+
+  /// One critic step on the pending transition and the actor steps of ended episodes.
+  void learn();
 
   long long m_criticUpdates = 0;
   long long m_actorUpdates = 0;
   double m_lastPolicyLoss = 0.0;
   double m_lastEntropy = 0.0;
+
+  // Sums since the last report (train.csv row).
+  long long m_stepsSinceReport = 0;
+  long long m_actorUpdatesSinceReport = 0;
+  double m_valueLossSum = 0.0;
+  double m_deltaSum = 0.0;
+  double m_policyLossSum = 0.0;
+  double m_entropySum = 0.0;
   Eigen::VectorXf m_nextValues;
   Eigen::MatrixXf m_valueGrad;
 };
@@ -126,6 +141,10 @@ void A2cConfig::describe(Binder& b) {
                           .help = "Critic loss on the TD error: l1 |δ| (the paper's), huber, or mse ½δ².",
                           .group = "Targets", .when = ApplyWhen::Live},
               {{"l1", ValueLoss::L1}, {"huber", ValueLoss::Huber}, {"mse", ValueLoss::Mse}});
+  b.field(logInterval, {.key = "log_interval", .label = "Log interval",
+                        .help = "Steps summarized in one train.csv row (means over the interval); learning itself "
+                                "happens every step.",
+                        .min = 1, .max = 1e7, .unit = "steps", .group = "Logging", .when = ApplyWhen::Live});
 }
 
 }  // namespace dojo::rl

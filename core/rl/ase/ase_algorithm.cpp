@@ -19,8 +19,11 @@
 //  8. Options for the original code's variant (off by default): trace_rule = action (the trace
 //     gains x for the chosen neuron, no Oja term), random_action_prob (ε-random actions) and
 //     bipolar_inputs (x → 2x − 1).
+//  9. Learning happens in observe(); update() only reports the means over the last log_interval
+//     steps, so train.csv gets one row per interval.
 #include "core/rl/ase/ase_algorithm.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/env/rng_state_io.h"
@@ -102,11 +105,10 @@ void AseAlgorithm::observe(const AgentBatch& batch, const TrainingProgress&) {
     m_rewards[col] = batch.rewards[col];
     m_terminated[i] = batch.terminated[i];
   }
-  m_stepPending = true;
+  learn();
 }
 
-UpdateStats AseAlgorithm::update(const TrainingProgress&) {
-  m_stepPending = false;
+void AseAlgorithm::learn() {
   const auto alpha = static_cast<float>(m_config.learningRate);
   const auto delta = static_cast<float>(m_config.eligibilityDecay);
   const auto lambda = static_cast<float>(m_config.inputTraceDecay);
@@ -148,12 +150,25 @@ UpdateStats AseAlgorithm::update(const TrainingProgress&) {
       m_inputTraces[i].setZero();
     }
   }
+  // Add this step's means over agents to the interval's sums.
   ++m_updates;
+  ++m_stepsSinceReport;
   const double agents = static_cast<double>(m_eligibility.size());
-  return {{"train/reinforcement", reinforcementSum / agents},
-          {"train/value", valueSum / agents},
-          {"train/weight_norm", static_cast<double>(m_weights.norm())},
-          {"train/n_updates", static_cast<double>(m_updates)}};
+  m_reinforcementSum += reinforcementSum / agents;
+  m_valueSum += valueSum / agents;
+}
+
+UpdateStats AseAlgorithm::update(const TrainingProgress&) {
+  // Means over the interval's steps; the weight norm as it is now.
+  const double steps = static_cast<double>(std::max<long long>(1, m_stepsSinceReport));
+  UpdateStats stats = {{"train/reinforcement", m_reinforcementSum / steps},
+                       {"train/value", m_valueSum / steps},
+                       {"train/weight_norm", static_cast<double>(m_weights.norm())},
+                       {"train/n_updates", static_cast<double>(m_updates)}};
+  // Start the next interval.
+  m_stepsSinceReport = 0;
+  m_reinforcementSum = m_valueSum = 0.0;
+  return stats;
 }
 
 std::vector<std::string> AseAlgorithm::updateStatKeys() const {
@@ -169,11 +184,12 @@ void AseAlgorithm::setParams(const ParamSet& params) {
   m_config.gamma = edited.gamma;
   m_config.inputTraceDecay = edited.inputTraceDecay;
   m_config.randomActionProb = edited.randomActionProb;
+  m_config.logInterval = edited.logInterval;
   m_params = core::paramSetOf(m_config);
 }
 
 void AseAlgorithm::save(core::BinaryWriter& out) const {
-  out.writeString("ase");
+  out.writeString("ase/2");
   core::writeRngState(out, m_rng);
   out.writeMatrix(m_weights);
   out.writeMatrix(m_criticWeights);
@@ -186,12 +202,14 @@ void AseAlgorithm::save(core::BinaryWriter& out) const {
   out.writeMatrix(m_chosenOutputs);
   out.writeMatrix(m_rewards);
   out.writeVector(m_terminated);
-  out.write<std::uint8_t>(m_stepPending ? 1 : 0);
   out.write<std::int64_t>(m_updates);
+  out.write<std::int64_t>(m_stepsSinceReport);
+  out.write<double>(m_reinforcementSum);
+  out.write<double>(m_valueSum);
 }
 
 void AseAlgorithm::load(core::BinaryReader& in) {
-  if (in.readString() != "ase") in.corrupt("not an ASE learner state");
+  if (in.readString() != "ase/2") in.corrupt("not an ASE learner state");
   core::Rng rng;
   core::readRngState(in, rng);
   const Eigen::Index inputs = m_weights.cols(), agents = m_observations.cols();
@@ -208,9 +226,11 @@ void AseAlgorithm::load(core::BinaryReader& in) {
   Eigen::VectorXf chosen = in.readMatrix<Eigen::VectorXf>(agents, 1);
   Eigen::VectorXf rewards = in.readMatrix<Eigen::VectorXf>(agents, 1);
   std::vector<std::uint8_t> terminated = in.readVector<std::uint8_t>(static_cast<std::uint64_t>(agents));
-  const auto pending = in.read<std::uint8_t>();
   const auto updates = in.read<std::int64_t>();
-  if (terminated.size() != m_terminated.size() || pending > 1 || updates < 0) in.corrupt("ASE counters");
+  const auto stepsSinceReport = in.read<std::int64_t>();
+  const double reinforcementSum = in.read<double>();
+  const double valueSum = in.read<double>();
+  if (terminated.size() != m_terminated.size() || updates < 0 || stepsSinceReport < 0) in.corrupt("ASE counters");
   if (agents > 0 && (actions.minCoeff() < 0 || actions.maxCoeff() >= m_actionCount)) in.corrupt("ASE actions");
   if (!weights.allFinite() || !criticWeights.allFinite()) in.corrupt("ASE weights");
   m_rng = rng;
@@ -225,8 +245,10 @@ void AseAlgorithm::load(core::BinaryReader& in) {
   m_chosenOutputs = std::move(chosen);
   m_rewards = std::move(rewards);
   m_terminated = std::move(terminated);
-  m_stepPending = pending == 1;
   m_updates = updates;
+  m_stepsSinceReport = stepsSinceReport;
+  m_reinforcementSum = reinforcementSum;
+  m_valueSum = valueSum;
 }
 
 void registerAse(AlgorithmRegistry& registry) {

@@ -40,6 +40,9 @@ struct AseConfig {
   double randomActionProb = 0.0;
   /// Feed 2·x − 1 instead of x, so 0/1 inputs become ±1 as in the original code (bipolar_inputs).
   bool bipolarInputs = false;
+  /// Env steps (observe() calls) summarized in one train.csv row; learning still happens every step
+  /// (log_interval, ≥ 1).
+  int logInterval = 100;
 
   template <class Binder>
   void describe(Binder& b);
@@ -47,7 +50,8 @@ struct AseConfig {
 
 /// One linear layer of action neurons, y = W·x + ξ, acting by argmax y. The chosen neuron's
 /// eligibility trace accumulates y·x − y²·W (Oja); W moves by α·R·e. With the adaptive critic,
-/// r = W_ACE·x estimates value, and R is replaced by r̂ = R + γ·r(t+1) − r(t).
+/// r = W_ACE·x estimates value, and R is replaced by r̂ = R + γ·r(t+1) − r(t). Learning happens in
+/// observe(); update() reports the means of the last log_interval steps.
 class AseAlgorithm final : public Algorithm {
  public:
   /// Draws the initial weights for a Discrete-action behaviour; `seed` drives them and the noise.
@@ -57,8 +61,9 @@ class AseAlgorithm final : public Algorithm {
   /// argmax W·x without noise.
   void predict(const Eigen::MatrixXf& observations, Eigen::MatrixXf& actions) override;
   void observe(const AgentBatch& batch, const TrainingProgress& progress) override;
-  /// True after every observed step (the rule is online).
-  bool wantsUpdate() const override { return m_stepPending; }
+  /// True once log_interval observe() calls have passed since the last report.
+  bool wantsUpdate() const override { return m_stepsSinceReport >= m_config.logInterval; }
+  /// The mean statistics of the steps since the last report; learns nothing itself.
   UpdateStats update(const TrainingProgress& progress) override;
   std::vector<std::string> updateStatKeys() const override;
   void setParams(const ParamSet& params) override;
@@ -82,6 +87,8 @@ class AseAlgorithm final : public Algorithm {
  private:
   /// The inputs the elements see: the observations, or 2x − 1 with bipolar_inputs.
   void encode(const Eigen::MatrixXf& observations, Eigen::MatrixXf& inputs) const;
+  /// The trace, critic and weight updates of the observed step.
+  void learn();
 
   AseConfig m_config;
   ParamSet m_params;
@@ -100,8 +107,12 @@ class AseAlgorithm final : public Algorithm {
   Eigen::VectorXf m_chosenOutputs;
   Eigen::VectorXf m_rewards;
   std::vector<std::uint8_t> m_terminated;
-  bool m_stepPending = false;
   long long m_updates = 0;
+
+  // Sums since the last report (train.csv row).
+  long long m_stepsSinceReport = 0;
+  double m_reinforcementSum = 0.0;
+  double m_valueSum = 0.0;
 };
 
 /// Registers "ase" (env reward) and "ase_ace" (the same learner with adaptive_critic on).
@@ -141,6 +152,10 @@ void AseConfig::describe(Binder& b) {
   b.field(bipolarInputs, {.key = "bipolar_inputs", .label = "Bipolar inputs",
                           .help = "Map each input x to 2x − 1 (0/1 readings become ±1) before both elements.",
                           .group = "Learning"});
+  b.field(logInterval, {.key = "log_interval", .label = "Log interval",
+                        .help = "Steps summarized in one train.csv row (means over the interval); learning itself "
+                                "happens every step.",
+                        .min = 1, .max = 1e7, .unit = "steps", .group = "Logging", .when = ApplyWhen::Live});
 }
 
 }  // namespace dojo::rl

@@ -7,7 +7,7 @@ scene:
   params: {maze_file: resources/mazes/maze1.txt, frame_stack: 6, steps_per_task: 100000, task: battery, max_episode_steps: 500}
 algorithm:
   id: a2c
-  params: {learning_rate: 1.0e-3, weight_decay: 0.01, gamma: 0.99, net_arch: [100], normalization: layer_norm, activation_fn: relu, value_loss: l1}
+  params: {learning_rate: 1.0e-3, weight_decay: 0.01, gamma: 0.99, net_arch: [100], normalization: layer_norm, activation_fn: relu, value_loss: l1, log_interval: 100}
 reward:
   weights: {goal_task1: 1.0, goal_task2: 1.0, goal_task3: 1.0, steps_to_goal: 0.0}
 trainer:

@@ -7,7 +7,7 @@ scene:
   params: {maze_file: resources/mazes/maze1.txt, frame_stack: 8, steps_per_task: 100000, task: battery, max_episode_steps: 1000}
 algorithm:
   id: a2c
-  params: {learning_rate: 0.01, weight_decay: 0.01, gamma: 0.99, net_arch: [], normalization: none, value_loss: l1}
+  params: {learning_rate: 0.01, weight_decay: 0.01, gamma: 0.99, net_arch: [], normalization: none, value_loss: l1, log_interval: 100}
 reward:
   weights: {goal_task1: 1.0, goal_task2: 1.0, goal_task3: 1.0, steps_to_goal: 0.0}
 trainer:

@@ -7,7 +7,7 @@ scene:
   params: {maze_file: resources/mazes/maze1.txt, frame_stack: 32, steps_per_task: 100000, task: battery, max_episode_steps: 100000}
 algorithm:
   id: ase
-  params: {learning_rate: 0.001, eligibility_decay: 0.9, noise_std: 0.5, adaptive_critic: false}
+  params: {learning_rate: 0.001, eligibility_decay: 0.9, noise_std: 0.5, adaptive_critic: false, log_interval: 100}
 reward:
   weights: {goal_task1: 1.0, goal_task2: 1.0, goal_task3: 1.0, steps_to_goal: 0.0}
 trainer:

@@ -18,6 +18,7 @@ TEST(Ase, OneStepMatchesHandComputedTraceAndWeights) {
   AseConfig config;
   config.noiseStd = 0.0;  // deterministic outputs
   config.learningRate = 0.5;
+  config.logInterval = 1;
   config.eligibilityDecay = 0.9;
   AseAlgorithm ase(config, tinyBehaviour(), 1);
   ase.weights() << 0.2f, 0.4f,   // action 0
@@ -59,6 +60,7 @@ TEST(Ase, OriginalCodeVariantTracesTheActionOnBipolarInputs) {
   config.learningRate = 0.5;
   config.traceRule = AseTraceRule::Action;
   config.bipolarInputs = true;
+  config.logInterval = 1;
   AseAlgorithm ase(config, tinyBehaviour(), 1);
   ase.weights() << 0.2f, 0.4f, 0.1f, 0.3f;
   Eigen::MatrixXf obs(2, 1), actions;
@@ -89,6 +91,7 @@ TEST(AseAce, OneStepMatchesHandComputedCriticAndInternalReward) {
   config.noiseStd = 0.0;
   config.learningRate = 0.5;
   config.adaptiveCritic = true;
+  config.logInterval = 1;
   config.gamma = 0.9;
   config.inputTraceDecay = 0.7;
   AseAlgorithm ase(config, tinyBehaviour(), 1);
@@ -156,8 +159,47 @@ TEST(Ase, ResumesExactlyAndRefusesTruncatedState) {
           config.adaptiveCritic = critic;
           return std::make_unique<AseAlgorithm>(config, lMazeBehaviour(2), 11);
         },
-        2, 500, 500);
+        2, 550, 500);
   }
+}
+
+TEST(Ase, ReportsIntervalMeansOfThePerStepStatistics) {
+  // The same learner reporting every step and every 4 steps: learning is identical, and each
+  // 4-step row holds the means of the four 1-step rows.
+  AseConfig config;
+  config.learningRate = 0.05;
+  config.adaptiveCritic = true;
+  config.logInterval = 1;
+  AseAlgorithm every(config, lMazeBehaviour(2), 8);
+  config.logInterval = 4;
+  AseAlgorithm fourth(config, lMazeBehaviour(2), 8);
+  auto envA = makeLMaze(2), envB = makeLMaze(2);
+  double reinforcement = 0.0, value = 0.0;
+  int rows = 0;
+  for (long long s = 1; s <= 400; ++s) {
+    every.act(envA->batch(0).observations, envA->batch(0).actions);
+    fourth.act(envB->batch(0).observations, envB->batch(0).actions);
+    ASSERT_EQ(envA->batch(0).actions, envB->batch(0).actions);
+    envA->step();
+    envB->step();
+    every.observe(envA->batch(0), {s, 400});
+    fourth.observe(envB->batch(0), {s, 400});
+    ASSERT_TRUE(every.wantsUpdate());
+    const UpdateStats one = every.update({s, 400});
+    reinforcement += one[0].second;
+    value += one[1].second;
+    ASSERT_EQ(fourth.wantsUpdate(), s % 4 == 0) << s;
+    if (s % 4 != 0) continue;
+    const UpdateStats four = fourth.update({s, 400});
+    EXPECT_NEAR(four[0].second, reinforcement / 4.0, 1e-9);
+    EXPECT_NEAR(four[1].second, value / 4.0, 1e-9);
+    EXPECT_EQ(four[2].second, one[2].second);  // weight norm now
+    EXPECT_EQ(four[3].second, static_cast<double>(s));
+    reinforcement = value = 0.0;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 100);
+  EXPECT_EQ(every.weights(), fourth.weights());
 }
 
 TEST(Ase, RegisteredWithThePapersDefaults) {
@@ -171,6 +213,7 @@ TEST(Ase, RegisteredWithThePapersDefaults) {
   EXPECT_DOUBLE_EQ(aseParams.number("noise_std"), 0.5);
   EXPECT_DOUBLE_EQ(aceParams.number("gamma"), 0.99);
   EXPECT_DOUBLE_EQ(aceParams.number("input_trace_decay"), 0.7);
+  EXPECT_DOUBLE_EQ(aceParams.number("log_interval"), 100);
   for (const auto& spec : ace.paramSpecs()) EXPECT_FALSE(spec.help.empty()) << spec.key;
 }
 

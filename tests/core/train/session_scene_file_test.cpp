@@ -1,0 +1,45 @@
+// Runs of scenes built from a scene file keep a copy of it (scene.yaml) and name the original in
+// summary.json; runs without one write neither.
+#include <gtest/gtest.h>
+
+#include "core/train/session.h"
+#include "train_test_support.h"
+
+namespace dojo::core {
+namespace {
+
+using testing::ScratchDir;
+
+void runToEnd(const RunConfig& config, const std::filesystem::path& dir) {
+  Session session(config, dir);
+  session.start();
+  session.wait();
+  ASSERT_EQ(session.state().status, RunStatus::Finished) << session.state().error;
+}
+
+TEST(SessionSceneFile, TheRunFolderHoldsACopyOfTheSceneFile) {
+  ScratchDir dir;
+  // A scene file outside the resources, with a comment that only an exact copy keeps.
+  const auto sceneFile = dir / "my_scene.yaml";
+  const std::string text =
+      readWholeFile(std::string(DOJO_SOURCE_DIR) + "/resources/scenes/bimanual_reach.yaml") + "# my copy\n";
+  writeFileAtomically(sceneFile, text);
+  const RunConfig config = testing::configFromText(
+      "scene:\n  id: bimanual_reach\n  params: {scene_file: '" + sceneFile.string() + "', action_substeps: 4}\n"
+      "algorithm:\n  id: cacla\n"
+      "trainer:\n  seed: 3\n  steps: 300\n  n_envs: 1\n  eval_every: 0\n  checkpoint_every: 0\n  log_every: 0\n");
+  runToEnd(config, dir / "run");
+  EXPECT_EQ(readWholeFile(dir / "run" / "scene.yaml"), text);
+  const std::string summary = readWholeFile(dir / "run" / "summary.json");
+  EXPECT_NE(summary.find("\"scene_file\":\"" + sceneFile.string() + "\""), std::string::npos) << summary;
+}
+
+TEST(SessionSceneFile, RunsWithoutASceneFileWriteNoCopy) {
+  ScratchDir dir;
+  runToEnd(testing::configFromText(testing::smallRunYaml(200)), dir / "run");
+  EXPECT_FALSE(std::filesystem::exists(dir / "run" / "scene.yaml"));
+  EXPECT_EQ(readWholeFile(dir / "run" / "summary.json").find("scene_file"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace dojo::core
