@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <optional>
+#include <vector>
 
 #include <QMainWindow>
 
@@ -163,6 +164,7 @@ class MainWindow : public QMainWindow {
   widgets::ViewportWidget* m_viewport = nullptr;
   widgets::SceneEditorWidget* m_sceneEditor = nullptr;
   QTabWidget* m_centralTabs = nullptr;
+  std::vector<QDockWidget*> m_docksBeforeEditing;
   widgets::ParamPanel* m_params = nullptr;
   widgets::PlotPanel* m_plots = nullptr;
   QPlainTextEdit* m_log = nullptr;

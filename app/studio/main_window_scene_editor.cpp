@@ -4,8 +4,8 @@
 
 #include <QAction>
 #include <QDir>
+#include <QDockWidget>
 #include <QFileInfo>
-#include <QStatusBar>
 #include <QTabWidget>
 #include <QTimer>
 
@@ -34,6 +34,23 @@ void MainWindow::buildCentralTabs() {
   m_sceneEditor = new widgets::SceneEditorWidget(this);
   m_centralTabs->addTab(m_sceneEditor, "Edit scene");
   setCentralWidget(m_centralTabs);
+
+  // The editor gets the whole window: the training docks step aside while it is shown and come
+  // back as they were on the Train tab.
+  connect(m_centralTabs, &QTabWidget::currentChanged, this, [this](int index) {
+    const std::vector<QDockWidget*> docks = {m_paramDock, m_plotDock, m_logDock, m_runsDock};
+    if (index == kEditTab) {
+      m_docksBeforeEditing.clear();
+      for (QDockWidget* dock : docks)
+        if (dock && dock->isVisible()) {
+          m_docksBeforeEditing.push_back(dock);
+          dock->hide();
+        }
+    } else {
+      for (QDockWidget* dock : m_docksBeforeEditing) dock->show();
+      m_docksBeforeEditing.clear();
+    }
+  });
 }
 
 QString MainWindow::sessionSceneFile() const {
@@ -51,8 +68,6 @@ void MainWindow::connectSceneEditor() {
   m_sceneEditor->document()->setAutosaveDir(QDir(m_controller->workspace()).filePath("autosave"));
   auto updateTabTitle = [this] { m_centralTabs->setTabText(kEditTab, "Edit scene — " + m_sceneEditor->title()); };
   connect(m_sceneEditor, &widgets::SceneEditorWidget::titleChanged, this, updateTabTitle);
-  connect(m_sceneEditor, &widgets::SceneEditorWidget::statusMessage, this,
-          [this](const QString& text) { statusBar()->showMessage(text, 5000); });
   connect(m_sceneEditor, &widgets::SceneEditorWidget::saved, this, &MainWindow::useSavedScene);
 
   // Edits are locked while a run trains; a new config brings its scene file.

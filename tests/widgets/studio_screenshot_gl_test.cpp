@@ -9,10 +9,14 @@
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QDir>
+#include <QFile>
 #include <QImage>
 #include <QTemporaryDir>
 
 #include "app/studio/main_window.h"
+#include "core/base/resource_dir.h"
+#include "widgets/editor/scene_document.h"
+#include "widgets/editor/scene_editor_widget.h"
 #include "app/studio/new_session_dialog.h"
 #include "core/train/session.h"
 #include "widgets/plots/metric_series_model.h"
@@ -177,6 +181,55 @@ class StudioScreenshotTest : public QObject {
     const QString path = QDir(DOJO_ARTIFACT_DIR).filePath("run_browser.png");
     QVERIFY(image.save(path));
     QVERIFY(QFileInfo(path).size() > 10000);
+  }
+  void editedSceneTrainsInTheStudio() {
+    // The Edit scene tab opens the session's scene file; a saved edit becomes the session's
+    // scene_file, the editor locks while the run trains, and the run keeps a copy of the file.
+    QTemporaryDir workspace;
+    QVERIFY(workspace.isValid());
+    dojo::app::MainWindow window(workspace.path());
+    window.setCloseQuestionHook([] { return true; });
+    window.resize(1280, 800);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    const QString shipped = QString::fromStdString((dojo::core::resourceDir() / "scenes" / "bimanual_reach.yaml").string());
+    QCOMPARE(QFileInfo(window.sceneEditor()->currentFile()), QFileInfo(shipped));
+    QVERIFY(window.centralTabs()->tabText(1).contains("bimanual_reach.yaml"));
+
+    // Edit a copy: one more box, saved from the editor's own Save action.
+    const QString copy = QDir(workspace.path()).filePath("my_reach.yaml");
+    QVERIFY(QFile::copy(shipped, copy));
+    QVERIFY(window.sceneEditor()->openFile(copy));
+    window.centralTabs()->setCurrentIndex(1);
+    QVERIFY(window.sceneEditor()->addItem(dojo::widgets::PaletteKind::Box));
+    const auto* document = window.sceneEditor()->document();
+    const std::string boxName = dojo::widgets::sceneItemName(document->scene(), document->selection());
+    QVERIFY(!boxName.empty());
+    QVERIFY(window.centralTabs()->tabText(1).endsWith("*"));
+    window.sceneEditor()->action("save")->trigger();
+    QVERIFY(!window.sceneEditor()->document()->isDirty());
+    const auto& sceneParams = window.controller()->config().section("scene");
+    QCOMPARE(QFileInfo(QString::fromStdString(std::get<std::string>(sceneParams.value("scene_file")))), QFileInfo(copy));
+    QTest::qWait(300);
+    auto* plotDock = window.findChild<QDockWidget*>("plotsDock");
+    QVERIFY(plotDock && !plotDock->isVisible());  // the editor has the window to itself
+    const QImage image = window.grab().toImage();
+    QVERIFY(QDir().mkpath(DOJO_ARTIFACT_DIR));
+    QVERIFY(image.save(QDir(DOJO_ARTIFACT_DIR).filePath("studio_scene_editor.png")));
+    window.centralTabs()->setCurrentIndex(0);
+    QVERIFY(plotDock->isVisible());
+
+    // Train on it: edits lock, and the run folder records the scene file it used.
+    window.speedCombo()->setCurrentIndex(window.speedCombo()->count() - 1);
+    window.trainAction()->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(window.controller()->isSessionActive(), 30000);
+    QVERIFY(window.sceneEditor()->isReadOnly());
+    QFile used(QDir(window.controller()->runDirectory()).filePath("scene.yaml"));
+    QTRY_VERIFY_WITH_TIMEOUT(used.exists(), 30000);
+    QVERIFY(used.open(QIODevice::ReadOnly));
+    QVERIFY(QString::fromUtf8(used.readAll()).contains(QString::fromStdString(boxName)));
+    window.controller()->stopAndWait();
+    QTRY_VERIFY_WITH_TIMEOUT(!window.sceneEditor()->isReadOnly(), 30000);
   }
 };
 
