@@ -19,15 +19,12 @@
 #include "core/train/restored_run.h"
 #include "scenes/maze/maze_run_value_map.h"
 #include "widgets/viewport/viewport_widget.h"
+#include "widgets/common/fail_with.h"
 
 namespace dojo::app {
 
-namespace {
-bool failWith(QString* error, const QString& text) {
-  if (error) *error = text;
-  return false;
-}
-}  // namespace
+using widgets::failWith;
+
 
 bool MazeEditorWidget::openFile(const QString& path) {
   // Unreadable: a message. Readable but invalid: opened, with the parser's line and column shown.

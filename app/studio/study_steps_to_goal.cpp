@@ -1,4 +1,5 @@
 #include "app/studio/study_steps_to_goal.h"
+#include "widgets/common/fail_with.h"
 
 #include <QDir>
 #include <QFile>
@@ -11,12 +12,8 @@
 
 namespace dojo::app {
 
-namespace {
-bool failWith(QString* error, const QString& message) {
-  if (error) *error = message;
-  return false;
-}
-}  // namespace
+using widgets::failWith;
+
 
 bool readGoalReaches(const QString& runDir, GoalReachSeries& out, QString* error) {
   out = GoalReachSeries{};

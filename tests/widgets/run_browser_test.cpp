@@ -22,6 +22,7 @@
 #include "widgets/runs/run_browser_widget.h"
 #include "widgets/runs/run_details_widget.h"
 #include "widgets/runs/run_record.h"
+#include "test_files.h"
 
 #include <qcustomplot.h>
 
@@ -45,12 +46,6 @@ dojo::core::RunConfig shortConfig(long long steps) {
 QString readText(const QString& path) {
   QFile file(path);
   return file.open(QIODevice::ReadOnly) ? QString::fromUtf8(file.readAll()) : QString();
-}
-
-void writeText(const QString& path, const QByteArray& text) {
-  QFile file(path);
-  QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Truncate));
-  file.write(text);
 }
 
 // The rows of a CSV log as header → value maps.

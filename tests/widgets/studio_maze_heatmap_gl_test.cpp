@@ -21,15 +21,9 @@
 #include "core/train/session.h"
 #include "widgets/study/study_browser_widget.h"
 #include "widgets/viewport/viewport_widget.h"
+#include "test_files.h"
 
 namespace {
-
-void writeText(const QString& path, const QByteArray& text) {
-  QDir().mkpath(QFileInfo(path).absolutePath());
-  QFile file(path);
-  QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Truncate));
-  file.write(text);
-}
 
 // A DQN run on maze 1 short enough for a test, with one checkpoint at its end.
 void trainTinyMazeRun(const QString& runDir) {

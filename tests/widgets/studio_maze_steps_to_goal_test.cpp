@@ -15,17 +15,11 @@
 #include "app/studio/study_steps_to_goal_panel.h"
 #include "app/studio/study_window.h"
 #include "widgets/study/study_browser_widget.h"
+#include "test_files.h"
 
 using namespace dojo::app;
 
 namespace {
-
-void writeText(const QString& path, const QByteArray& text) {
-  QDir().mkpath(QFileInfo(path).absolutePath());
-  QFile file(path);
-  QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Truncate));
-  file.write(text);
-}
 
 // A maze run of 300 steps, 100 per task, whose reaches take the given steps (one episode each;
 // a truncated episode without a reach in between).

@@ -18,17 +18,11 @@
 #include "widgets/study/curve_plot_widget.h"
 #include "widgets/study/study_browser_widget.h"
 #include "widgets/study/study_table_model.h"
+#include "test_files.h"
 
 using dojo::widgets::StudyBrowserWidget;
 
 namespace {
-
-void writeText(const QString& path, const QByteArray& text) {
-  QDir().mkpath(QFileInfo(path).absolutePath());
-  QFile file(path);
-  QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Truncate));
-  file.write(text);
-}
 
 // A finished study of 2 cells × 2 seeds with one metric, as the study runner writes it.
 void writeTinyStudy(const QString& dir) {

@@ -12,15 +12,9 @@
 #include <exception>
 
 #include "core/base/input_error.h"
+#include "widgets/common/fail_with.h"
 
 namespace dojo::widgets {
-
-namespace {
-bool failWith(QString* error, const QString& message) {
-  if (error) *error = message;
-  return false;
-}
-}  // namespace
 
 bool isStudyFolder(const QString& dir) { return QFileInfo(QDir(dir).filePath("study.json")).isFile(); }
 
