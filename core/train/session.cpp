@@ -24,6 +24,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <yaml-cpp/yaml.h>
+
 #include "core/base/atomic_file.h"
 #include "core/base/resource_dir.h"
 #include "core/env/vec_normalize.h"
@@ -81,6 +83,21 @@ std::filesystem::path sceneFileOf(const RunConfig& config) {
   std::error_code error;
   const std::filesystem::path absolute = std::filesystem::absolute(resolveDataPath(file), error);
   return error ? std::filesystem::path(file) : absolute.lexically_normal();
+}
+
+// A stored run config with its scene.params.scene_file replaced (when it has one); other text as is.
+std::string withSceneFile(const std::string& configYaml, const std::filesystem::path& sceneFile) {
+  try {
+    YAML::Node root = YAML::Load(configYaml);
+    YAML::Node params = root["scene"]["params"];
+    if (!params.IsMap() || !params["scene_file"]) return configYaml;
+    params["scene_file"] = sceneFile.string();
+    YAML::Emitter out;
+    out << root;
+    return out.c_str();
+  } catch (const YAML::Exception&) {
+    return configYaml;  // resolveRunConfig reports the bad text with its line
+  }
 }
 
 }  // namespace
@@ -158,12 +175,16 @@ std::unique_ptr<Session> Session::resumeRun(const std::filesystem::path& runDir,
   std::filesystem::path used;
   CheckpointData data;
   std::string reasons;
+  // A run that kept a copy of its scene file (only those with a scene_file do) is rebuilt from the
+  // copy, so edits or removal of the original since the run started cannot change the run.
+  const std::filesystem::path sceneCopy = std::filesystem::absolute(runDir / "scene.yaml", error).lexically_normal();
+  const bool hasSceneCopy = std::filesystem::is_regular_file(sceneCopy, error);
   for (const auto& [step, path] : run.stepCheckpoints()) {
     RunConfig config;
     try {
       data = readCheckpoint(path);
       RunConfigSources sources;
-      sources.text = data.configYaml;
+      sources.text = hasSceneCopy ? withSceneFile(data.configYaml, sceneCopy) : data.configYaml;
       sources.textName = path.string() + " (stored config)";
       config = resolveRunConfig(sources);
     } catch (const InputError& e) {
@@ -722,6 +743,7 @@ void Session::writeSummary(RunStatus status, const std::string& error) {
   o.raw("latest_checkpoint", checkpoints.empty() ? "null"
                                                  : jsonString("checkpoints/" + checkpoints.front().second.filename().string()));
   if (status == RunStatus::Failed) o.string("error", error);
+  // The scene file the run is built from (a resumed run: its scene.yaml copy).
   if (const auto sceneFile = sceneFileOf(m_config); !sceneFile.empty()) o.string("scene_file", sceneFile.string());
   // A forked run names its parent (parent.json, written by forkRun) in its summary too.
   if (const std::string parent = readParentJson(m_run.root()); !parent.empty()) o.raw("parent", parent);

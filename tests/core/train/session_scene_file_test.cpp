@@ -34,6 +34,27 @@ TEST(SessionSceneFile, TheRunFolderHoldsACopyOfTheSceneFile) {
   EXPECT_NE(summary.find("\"scene_file\":\"" + sceneFile.string() + "\""), std::string::npos) << summary;
 }
 
+TEST(SessionSceneFile, AResumedRunBuildsFromItsCopyWhenTheOriginalIsGone) {
+  ScratchDir dir;
+  const auto sceneFile = dir / "my_scene.yaml";
+  writeFileAtomically(sceneFile, readWholeFile(std::string(DOJO_SOURCE_DIR) + "/resources/scenes/bimanual_reach.yaml"));
+  const RunConfig config = testing::configFromText(
+      "scene:\n  id: bimanual_reach\n  params: {scene_file: '" + sceneFile.string() + "', action_substeps: 4}\n"
+      "algorithm:\n  id: cacla\n"
+      "trainer:\n  seed: 3\n  steps: 300\n  n_envs: 1\n  eval_every: 0\n  checkpoint_every: 150\n  log_every: 0\n");
+  runToEnd(config, dir / "run");
+  // The original goes away; the run folder alone continues the run.
+  std::filesystem::remove(sceneFile);
+  std::unique_ptr<Session> resumed = Session::resumeRun(dir / "run", {{"trainer.steps", "600", "--steps"}});
+  resumed->start();
+  resumed->wait();
+  EXPECT_EQ(resumed->state().status, RunStatus::Finished) << resumed->state().error;
+  EXPECT_EQ(resumed->state().steps, 600);
+  const std::string summary = readWholeFile(dir / "run" / "summary.json");
+  const std::string copy = std::filesystem::absolute(dir / "run" / "scene.yaml").lexically_normal().string();
+  EXPECT_NE(summary.find("\"scene_file\":\"" + copy + "\""), std::string::npos) << summary;
+}
+
 TEST(SessionSceneFile, RunsWithoutASceneFileWriteNoCopy) {
   ScratchDir dir;
   runToEnd(testing::configFromText(testing::smallRunYaml(200)), dir / "run");
