@@ -532,8 +532,12 @@ bool Session::stepOnce() {
     if (!learner.wantsUpdate()) continue;
     UpdateRecord record;
     record.stats = learner.update(p);
+    ++m_updates;
+    m_updatedThisStep = true;
+    // A learner that averages its reports (log_interval) returns nothing between them: no row.
+    if (record.stats.empty()) continue;
     record.step = m_steps;
-    record.update = ++m_updates;
+    record.update = m_updates;
     record.behaviour = b;
     record.behaviourName = m_env->behaviour(b).name;
     record.wallTime = wallTime();
@@ -542,7 +546,6 @@ bool Session::stepOnce() {
     for (const auto& [key, value] : record.stats) row += "," + formatNumber(value);
     m_run.append(RunLog::Train, row);
     for (auto* callback : m_callbacks) callback->onUpdate(record);
-    m_updatedThisStep = true;
   }
 
   // What is due at this step: progress, then evaluation, then a checkpoint.

@@ -12,7 +12,7 @@
 
 namespace dojo::rl {
 namespace {
-constexpr std::uint32_t kStateVersion = 1;
+constexpr std::uint32_t kStateVersion = 2;  // 2 added the report being averaged
 }
 
 const std::vector<std::pair<std::string, nn::Activation>>& activationChoices() {
@@ -86,7 +86,22 @@ UpdateStats OffPolicyAlgorithm::update(const TrainingProgress& progress) {
   m_updateDue = false;
   m_dueGradientSteps = 0;
   if (m_buffer->size() == 0) steps = 0;
-  return train(steps, progress);
+  UpdateStats stats = train(steps, progress);
+  if (m_settings.logInterval <= 1 && m_phasesSinceReport == 0) return stats;
+
+  // Sum the phase's statistics; every log_interval phases report their means (counters: the last
+  // value) and start over.
+  if (m_phasesSinceReport == 0 || m_reportSums.size() != stats.size()) {
+    m_reportSums.assign(stats.size(), 0.0);
+    m_phasesSinceReport = 0;
+  }
+  for (std::size_t k = 0; k < stats.size(); ++k) m_reportSums[k] += stats[k].second;
+  if (++m_phasesSinceReport < m_settings.logInterval) return {};
+  const double phases = static_cast<double>(m_phasesSinceReport);
+  for (std::size_t k = 0; k < stats.size(); ++k)
+    if (stats[k].first != "train/n_updates") stats[k].second = m_reportSums[k] / phases;
+  m_phasesSinceReport = 0;
+  return stats;
 }
 
 void OffPolicyAlgorithm::randomBufferActions(Eigen::MatrixXf& bufferActions) {
@@ -129,6 +144,9 @@ void OffPolicyAlgorithm::save(core::BinaryWriter& out) const {
   out.write<std::int64_t>(m_envStepsSinceTrain);
   out.write<std::int64_t>(m_dueGradientSteps);
   out.write<std::uint8_t>(m_updateDue ? 1 : 0);
+  out.write<std::int64_t>(m_phasesSinceReport);
+  out.write<std::int64_t>(static_cast<std::int64_t>(m_reportSums.size()));
+  for (double sum : m_reportSums) out.write<double>(sum);
   const core::Rng::State state = m_rng.state();
   for (std::uint64_t word : state.words) out.write<std::uint64_t>(word);
   out.write<double>(state.spareNormal);
@@ -142,7 +160,8 @@ void OffPolicyAlgorithm::save(core::BinaryWriter& out) const {
 
 void OffPolicyAlgorithm::load(core::BinaryReader& in) {
   if (in.readString() != "off_policy") in.corrupt("not an off-policy learner state");
-  if (in.read<std::uint32_t>() != kStateVersion) in.corrupt("off-policy state version");
+  const auto version = in.read<std::uint32_t>();
+  if (version != 1 && version != kStateVersion) in.corrupt("off-policy state version");
   if (in.read<std::int64_t>() != m_observationSize || in.read<std::int64_t>() != m_actionSize)
     in.corrupt("observation or action size differs from this learner");
   const auto numTimesteps = in.read<std::int64_t>();
@@ -151,6 +170,16 @@ void OffPolicyAlgorithm::load(core::BinaryReader& in) {
   const auto envStepsSinceTrain = in.read<std::int64_t>();
   const auto dueGradientSteps = in.read<std::int64_t>();
   const auto updateDue = in.read<std::uint8_t>();
+  // Version 1 states had no averaged report in progress.
+  long long phasesSinceReport = 0;
+  std::vector<double> reportSums;
+  if (version >= 2) {
+    phasesSinceReport = in.read<std::int64_t>();
+    const auto count = in.read<std::int64_t>();
+    if (phasesSinceReport < 0 || count < 0 || count > 1024) in.corrupt("off-policy report state");
+    reportSums.resize(static_cast<std::size_t>(count));
+    for (double& sum : reportSums) sum = in.read<double>();
+  }
   if (numTimesteps < 0 || numUpdates < 0 || stepsSinceTrain < 0 || envStepsSinceTrain < 0 || dueGradientSteps < 0 ||
       dueGradientSteps > (1 << 30) || updateDue > 1)
     in.corrupt("off-policy counters");
@@ -170,6 +199,8 @@ void OffPolicyAlgorithm::load(core::BinaryReader& in) {
   m_envStepsSinceTrain = envStepsSinceTrain;
   m_dueGradientSteps = static_cast<int>(dueGradientSteps);
   m_updateDue = updateDue == 1;
+  m_phasesSinceReport = phasesSinceReport;
+  m_reportSums = std::move(reportSums);
   m_rng.setState(state);
   m_hasPendingStep = hasPendingStep;
   m_lastObservations = std::move(lastObservations);

@@ -27,6 +27,8 @@ struct OffPolicySettings {
   int trainFreq = 1;
   /// Gradient steps per update phase (gradient_steps); −1 means as many as env steps were collected.
   int gradientSteps = 1;
+  /// Update phases averaged into one report (one train.csv row), log_interval ≥ 1; 1 reports every phase.
+  int logInterval = 1;
 };
 
 /// The names of nn::Activation for the activation_fn parameter.
@@ -45,7 +47,8 @@ class OffPolicyAlgorithm : public Algorithm {
   void observe(const AgentBatch& batch, const TrainingProgress& progress) final;
   /// True once train_freq vector steps have passed since the last phase and learning has started.
   bool wantsUpdate() const final { return m_updateDue; }
-  /// Runs train() for the due number of gradient steps.
+  /// Runs train() for the due number of gradient steps. With log_interval N > 1 it returns the
+  /// mean of the last N phases' statistics on every N-th phase and nothing in between.
   UpdateStats update(const TrainingProgress& progress) final;
 
   /// Writes the loop state (counters, random stream, replay buffer), then saveModel().
@@ -111,6 +114,9 @@ class OffPolicyAlgorithm : public Algorithm {
   long long m_envStepsSinceTrain = 0;  // env steps since the last phase (for gradient_steps = −1)
   int m_dueGradientSteps = 0;
   bool m_updateDue = false;
+  // The report being averaged over log_interval phases: statistic sums and phases so far.
+  std::vector<double> m_reportSums;
+  long long m_phasesSinceReport = 0;
 };
 
 }  // namespace dojo::rl

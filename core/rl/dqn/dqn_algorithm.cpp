@@ -190,6 +190,7 @@ void DqnAlgorithm::setParams(const ParamSet& params) {
   m_config.tau = edited.tau;
   m_config.trainFreq = edited.trainFreq;
   m_config.gradientSteps = edited.gradientSteps;
+  m_config.logInterval = edited.logInterval;
   m_config.targetUpdateInterval = edited.targetUpdateInterval;
   m_config.explorationFraction = edited.explorationFraction;
   m_config.explorationSteps = edited.explorationSteps;

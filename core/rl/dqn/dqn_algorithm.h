@@ -31,6 +31,8 @@ struct DqnConfig {
   int trainFreq = 4;
   /// Gradient steps per phase; −1 means one per env step collected (gradient_steps).
   int gradientSteps = 1;
+  /// Update phases averaged into one train.csv row (log_interval, ≥ 1; 1 = every phase).
+  int logInterval = 1;
   /// Env steps (summed over agents) between target-network updates (target_update_interval, ≥ 1).
   int targetUpdateInterval = 10000;
   /// Fraction of the run over which ε falls from its initial to its final value (exploration_fraction, in [0, 1]).
@@ -66,7 +68,9 @@ struct DqnConfig {
   double prioritizedReplayEps = 1e-6;
 
   /// The loop settings the base class uses.
-  OffPolicySettings loopSettings() const { return {bufferSize, learningStarts, batchSize, trainFreq, gradientSteps}; }
+  OffPolicySettings loopSettings() const {
+    return {bufferSize, learningStarts, batchSize, trainFreq, gradientSteps, logInterval};
+  }
 
   template <class Binder>
   void describe(Binder& b) {
@@ -92,6 +96,9 @@ struct DqnConfig {
     b.field(gradientSteps, {.key = "gradient_steps", .label = "Gradient steps",
                             .help = "Gradient steps per update phase; -1 takes one per env step collected.",
                             .min = -1, .max = 1e6, .group = "Schedule", .when = ApplyWhen::Live});
+    b.field(logInterval, {.key = "log_interval", .label = "Log interval",
+                          .help = "Update phases averaged into one train.csv row (1 writes every phase).",
+                          .min = 1, .max = 1e6, .unit = "updates", .group = "Schedule", .when = ApplyWhen::Live});
     b.field(targetUpdateInterval, {.key = "target_update_interval", .label = "Target interval",
                                    .help = "Env steps between target-network updates.", .min = 1, .max = 1e9,
                                    .unit = "steps", .group = "Targets", .when = ApplyWhen::Live});

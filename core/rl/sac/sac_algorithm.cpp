@@ -188,6 +188,7 @@ void SacAlgorithm::setParams(const ParamSet& params) {
   m_config.tau = edited.tau;
   m_config.trainFreq = edited.trainFreq;
   m_config.gradientSteps = edited.gradientSteps;
+  m_config.logInterval = edited.logInterval;
   m_config.targetUpdateInterval = edited.targetUpdateInterval;
   if (!m_config.entCoefAuto) m_config.entCoef = edited.entCoef;
   setLoopSettings(m_config.loopSettings());

@@ -31,6 +31,8 @@ struct SacConfig {
   int trainFreq = 1;
   /// Gradient steps per phase; −1 means one per env step collected (gradient_steps).
   int gradientSteps = 1;
+  /// Update phases averaged into one train.csv row (log_interval, ≥ 1; 1 = every phase).
+  int logInterval = 1;
   /// Learn the entropy coefficient α by dual gradient descent toward the target entropy (ent_coef_auto).
   bool entCoefAuto = true;
   /// The fixed α, or α's initial value when it is learned (ent_coef, > 0).
@@ -45,7 +47,9 @@ struct SacConfig {
   nn::Activation activationFn = nn::Activation::Relu;
 
   /// The loop settings the base class uses.
-  OffPolicySettings loopSettings() const { return {bufferSize, learningStarts, batchSize, trainFreq, gradientSteps}; }
+  OffPolicySettings loopSettings() const {
+    return {bufferSize, learningStarts, batchSize, trainFreq, gradientSteps, logInterval};
+  }
 
   template <class Binder>
   void describe(Binder& b) {
@@ -72,6 +76,9 @@ struct SacConfig {
     b.field(gradientSteps, {.key = "gradient_steps", .label = "Gradient steps",
                             .help = "Gradient steps per update phase; -1 takes one per env step collected.",
                             .min = -1, .max = 1e6, .group = "Schedule", .when = ApplyWhen::Live});
+    b.field(logInterval, {.key = "log_interval", .label = "Log interval",
+                          .help = "Update phases averaged into one train.csv row (1 writes every phase).",
+                          .min = 1, .max = 1e6, .unit = "updates", .group = "Schedule", .when = ApplyWhen::Live});
     b.field(entCoefAuto, {.key = "ent_coef_auto", .label = "Learn α",
                           .help = "Learn the entropy coefficient toward the target entropy (SB3's ent_coef='auto').",
                           .group = "Entropy"});

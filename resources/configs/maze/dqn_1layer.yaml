@@ -24,6 +24,7 @@ algorithm:
     exploration_final_eps: 0.05
     exploration_steps: 100000
     max_grad_norm: 0
+    log_interval: 100            # one train.csv row per 100 update phases (means); learning is unchanged
     double_q: false
 reward:
   weights: {goal_task1: 1.0, goal_task2: 1.0, goal_task3: 1.0, steps_to_goal: 0.0}

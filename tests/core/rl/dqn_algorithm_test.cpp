@@ -173,6 +173,38 @@ TEST(DqnAlgorithm, SaveLoadResumesExactly) {
   }
 }
 
+TEST(DqnAlgorithm, LogIntervalReportsTheMeanOfItsPhases) {
+  // Every phase reported, and the same learning reported every 4th phase as the mean of four.
+  DqnConfig config = chainConfig();
+  TinyLoop<ChainEnv> loopEach(ChainEnv{}, 2, 4);
+  TinyLoop<ChainEnv> loopGrouped = loopEach;
+  DqnAlgorithm each(config, loopEach.behaviour(), 9);
+  config.logInterval = 4;
+  DqnAlgorithm grouped(config, loopGrouped.behaviour(), 9);
+  std::vector<UpdateStats> statsEach, statsGrouped;
+  std::vector<float> actionsEach, actionsGrouped;
+  loopEach.train(each, 300, 1000, &statsEach, &actionsEach);
+  loopGrouped.train(grouped, 300, 1000, &statsGrouped, &actionsGrouped);
+  EXPECT_EQ(actionsEach, actionsGrouped);  // logging never changes learning
+  ASSERT_EQ(statsEach.size(), statsGrouped.size());
+  ASSERT_GE(statsEach.size(), 8u);
+  for (std::size_t i = 0; i + 4 <= statsEach.size(); i += 4) {
+    for (std::size_t j = i; j < i + 3; ++j) EXPECT_TRUE(statsGrouped[j].empty()) << j;
+    const UpdateStats& report = statsGrouped[i + 3];
+    ASSERT_EQ(report.size(), statsEach[i].size());
+    for (std::size_t k = 0; k < report.size(); ++k) {
+      double mean = 0.0;
+      for (std::size_t j = i; j < i + 4; ++j) mean += statsEach[j][k].second / 4.0;
+      const double expected = report[k].first == "train/n_updates" ? statsEach[i + 3][k].second : mean;
+      EXPECT_NEAR(report[k].second, expected, 1e-9 * (1.0 + std::abs(expected))) << report[k].first;
+    }
+  }
+  // A state saved mid-interval resumes the interval exactly.
+  DqnAlgorithm resumed(config, loopGrouped.behaviour(), 1);
+  offpolicy_testing::loadState(resumed, offpolicy_testing::saveState(grouped));
+  EXPECT_EQ(offpolicy_testing::saveState(grouped), offpolicy_testing::saveState(resumed));
+}
+
 TEST(DqnAlgorithm, LiveEditsApply) {
   TinyLoop<ChainEnv> loop(ChainEnv{}, 1, 4);
   DqnAlgorithm algo(chainConfig(), loop.behaviour(), 9);
