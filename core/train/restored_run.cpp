@@ -1,6 +1,7 @@
 #include "core/train/restored_run.h"
 
 #include "core/train/run_env.h"
+#include "core/train/stored_config.h"
 
 namespace dojo::core {
 
@@ -15,10 +16,7 @@ RestoredRun restoreCheckpoint(const std::filesystem::path& checkpointPath) {
   RestoredRun run;
   run.checkpointPath = checkpointPath;
   run.checkpoint = readCheckpoint(checkpointPath);
-  RunConfigSources sources;
-  sources.text = run.checkpoint.configYaml;
-  sources.textName = checkpointPath.string() + " (stored config)";
-  run.config = resolveRunConfig(sources);
+  run.config = resolveStoredConfig(run.checkpoint, checkpointPath);
 
   // Then a fresh env and learners, overwritten with the stored states.
   run.env = makeRunEnv(run.config);

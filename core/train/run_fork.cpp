@@ -17,6 +17,7 @@
 #include "core/base/input_error.h"
 #include "core/train/checkpoint.h"
 #include "core/train/json_text.h"
+#include "core/train/stored_config.h"
 
 namespace dojo::core {
 namespace {
@@ -43,10 +44,7 @@ std::string firstLines(const std::filesystem::path& path, std::uint64_t lines) {
 
 // The config stored in an already read checkpoint.
 RunConfig storedConfig(const CheckpointData& data, const std::filesystem::path& path) {
-  RunConfigSources sources;
-  sources.text = data.configYaml;
-  sources.textName = path.string() + " (stored config)";
-  return resolveRunConfig(sources);
+  return resolveStoredConfig(data, path);
 }
 
 // The JSON array of the edits for parent.json.
@@ -128,6 +126,9 @@ std::unique_ptr<Session> forkRun(const std::filesystem::path& parentDir, const s
     p.string("checkpoint", relativeCheckpoint.string()).integer("step", data.steps);
     p.raw("edits", editsJson(edits));
     writeFileAtomically(forkDir / kParentFileName, p.str() + "\n");
+    // A parent built from a scene file passes its copy on: the fork folder alone reproduces the fork.
+    if (std::filesystem::is_regular_file(parentDir / "scene.yaml", error))
+      writeFileAtomically(forkDir / "scene.yaml", readWholeFile(parentDir / "scene.yaml"));
 
     // Resume it and queue the edits; the worker applies them before its first step.
     std::unique_ptr<Session> session = Session::resumeRun(forkDir);

@@ -24,13 +24,12 @@
 #include <fstream>
 #include <sstream>
 
-#include <yaml-cpp/yaml.h>
-
 #include "core/base/atomic_file.h"
 #include "core/base/resource_dir.h"
 #include "core/env/vec_normalize.h"
-#include "core/train/run_env.h"
 #include "core/train/json_text.h"
+#include "core/train/run_env.h"
+#include "core/train/stored_config.h"
 
 namespace dojo::core {
 namespace {
@@ -83,21 +82,6 @@ std::filesystem::path sceneFileOf(const RunConfig& config) {
   std::error_code error;
   const std::filesystem::path absolute = std::filesystem::absolute(resolveDataPath(file), error);
   return error ? std::filesystem::path(file) : absolute.lexically_normal();
-}
-
-// A stored run config with its scene.params.scene_file replaced (when it has one); other text as is.
-std::string withSceneFile(const std::string& configYaml, const std::filesystem::path& sceneFile) {
-  try {
-    YAML::Node root = YAML::Load(configYaml);
-    YAML::Node params = root["scene"]["params"];
-    if (!params.IsMap() || !params["scene_file"]) return configYaml;
-    params["scene_file"] = sceneFile.string();
-    YAML::Emitter out;
-    out << root;
-    return out.c_str();
-  } catch (const YAML::Exception&) {
-    return configYaml;  // resolveRunConfig reports the bad text with its line
-  }
 }
 
 }  // namespace
@@ -175,18 +159,12 @@ std::unique_ptr<Session> Session::resumeRun(const std::filesystem::path& runDir,
   std::filesystem::path used;
   CheckpointData data;
   std::string reasons;
-  // A run that kept a copy of its scene file (only those with a scene_file do) is rebuilt from the
-  // copy, so edits or removal of the original since the run started cannot change the run.
-  const std::filesystem::path sceneCopy = std::filesystem::absolute(runDir / "scene.yaml", error).lexically_normal();
-  const bool hasSceneCopy = std::filesystem::is_regular_file(sceneCopy, error);
   for (const auto& [step, path] : run.stepCheckpoints()) {
     RunConfig config;
     try {
+      // A run that kept its scene file as scene.yaml is rebuilt from that copy.
       data = readCheckpoint(path);
-      RunConfigSources sources;
-      sources.text = hasSceneCopy ? withSceneFile(data.configYaml, sceneCopy) : data.configYaml;
-      sources.textName = path.string() + " (stored config)";
-      config = resolveRunConfig(sources);
+      config = resolveStoredConfig(data, path);
     } catch (const InputError& e) {
       reasons += (reasons.empty() ? "" : "; ") + std::string(e.what());
       continue;

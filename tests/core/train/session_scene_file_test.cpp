@@ -2,6 +2,9 @@
 // summary.json; runs without one write neither.
 #include <gtest/gtest.h>
 
+#include "core/train/checkpoint.h"
+#include "core/train/restored_run.h"
+#include "core/train/run_fork.h"
 #include "core/train/session.h"
 #include "train_test_support.h"
 
@@ -53,6 +56,18 @@ TEST(SessionSceneFile, AResumedRunBuildsFromItsCopyWhenTheOriginalIsGone) {
   const std::string summary = readWholeFile(dir / "run" / "summary.json");
   const std::string copy = std::filesystem::absolute(dir / "run" / "scene.yaml").lexically_normal().string();
   EXPECT_NE(summary.find("\"scene_file\":\"" + copy + "\""), std::string::npos) << summary;
+
+  // Forks and evaluations of its checkpoints read the copy too.
+  const auto checkpoint = RunDirectory(dir / "run").stepCheckpoints().back().second;  // the oldest: stored before the resume
+  ASSERT_NE(readCheckpoint(checkpoint).configYaml.find(sceneFile.string()), std::string::npos);  // names the gone file
+  const RunConfig forkConfig = checkpointConfig(checkpoint);
+  EXPECT_EQ(std::get<std::string>(forkConfig.scene.value("scene_file")), copy);
+  std::unique_ptr<Session> fork = forkRun(dir / "run", checkpoint, forkConfig, dir / "fork");
+  fork->start();
+  fork->wait();
+  EXPECT_EQ(fork->state().status, RunStatus::Finished) << fork->state().error;
+  EXPECT_EQ(readWholeFile(dir / "fork" / "scene.yaml"), readWholeFile(dir / "run" / "scene.yaml"));
+  EXPECT_NO_THROW(restoreCheckpoint(checkpoint));
 }
 
 TEST(SessionSceneFile, RunsWithoutASceneFileWriteNoCopy) {
