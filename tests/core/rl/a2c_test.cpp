@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "core/rl/a2c/a2c_algorithm.h"
-#include "core/rl/random/random_algorithm.h"
 #include "tests/core/rl/maze_learning.h"
 
 namespace dojo::rl {
@@ -82,9 +81,7 @@ A2cConfig mazeConfig() {
 }
 
 TEST(A2c, LearnsTheLMazeBetterThanRandom) {
-  auto randomEnv = makeLMaze(1);
-  RandomAlgorithm random(randomEnv->behaviour(0), 6);
-  const long long randomReaches = trainAndCountReaches(*randomEnv, random, 30000, 10000);
+  const long long randomReaches = maze_testing::randomLMazeReaches(6);
   auto env = makeLMaze(1);
   A2cAlgorithm algo(mazeConfig(), env->behaviour(0), 6);
   const long long reaches = trainAndCountReaches(*env, algo, 30000, 10000);

@@ -2,7 +2,6 @@
 #include <gtest/gtest.h>
 
 #include "core/rl/ase/ase_algorithm.h"
-#include "core/rl/random/random_algorithm.h"
 #include "tests/core/rl/maze_learning.h"
 
 namespace dojo::rl {
@@ -126,9 +125,7 @@ TEST(AseAce, OneStepMatchesHandComputedCriticAndInternalReward) {
 }
 
 TEST(Ase, LearnsTheLMazeBetterThanRandom) {
-  auto randomEnv = makeLMaze(1);
-  RandomAlgorithm random(randomEnv->behaviour(0), 3);
-  const long long randomReaches = trainAndCountReaches(*randomEnv, random, 30000, 10000);
+  const long long randomReaches = maze_testing::randomLMazeReaches(3);
   AseConfig config;
   config.learningRate = 0.05;
   auto env = makeLMaze(1);
@@ -138,9 +135,7 @@ TEST(Ase, LearnsTheLMazeBetterThanRandom) {
 }
 
 TEST(AseAce, LearnsTheLMazeBetterThanRandom) {
-  auto randomEnv = makeLMaze(1);
-  RandomAlgorithm random(randomEnv->behaviour(0), 4);
-  const long long randomReaches = trainAndCountReaches(*randomEnv, random, 30000, 10000);
+  const long long randomReaches = maze_testing::randomLMazeReaches(4);
   AseConfig config;
   config.learningRate = 0.05;
   config.adaptiveCritic = true;

@@ -11,6 +11,7 @@
 #include "core/base/binary_io.h"
 #include "core/env/vec_env.h"
 #include "core/rl/common/algorithm.h"
+#include "core/rl/random/random_algorithm.h"
 #include "scenes/maze/maze_env.h"
 
 namespace dojo::rl::maze_testing {
@@ -59,6 +60,14 @@ inline long long trainAndCountReaches(core::AgentBatchEnv& env, Algorithm& learn
     if (s > steps - countLast && batch.terminated[0]) ++reaches;
   }
   return reaches;
+}
+
+/// The baseline the maze learners must beat: goal reaches of random actions (seeded with `seed`)
+/// on a fresh L maze in the last 10,000 of 30,000 steps, the window the learning tests count.
+inline long long randomLMazeReaches(std::uint64_t seed) {
+  auto env = makeLMaze(1);
+  RandomAlgorithm random(env->behaviour(0), seed);
+  return trainAndCountReaches(*env, random, 30000, 10000);
 }
 
 /// Trains a learner for `before` steps, saves it and the env, loads both into fresh copies and

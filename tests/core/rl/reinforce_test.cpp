@@ -3,7 +3,6 @@
 
 #include <cmath>
 
-#include "core/rl/random/random_algorithm.h"
 #include "core/rl/reinforce/reinforce_algorithm.h"
 #include "tests/core/rl/maze_learning.h"
 
@@ -107,9 +106,7 @@ ReinforceConfig mazeConfig() {
 }
 
 TEST(Reinforce, LearnsTheLMazeBetterThanRandom) {
-  auto randomEnv = makeLMaze(1);
-  RandomAlgorithm random(randomEnv->behaviour(0), 5);
-  const long long randomReaches = trainAndCountReaches(*randomEnv, random, 30000, 10000);
+  const long long randomReaches = maze_testing::randomLMazeReaches(5);
   auto env = makeLMaze(1);
   ReinforceAlgorithm algo(mazeConfig(), env->behaviour(0), 5);
   const long long reaches = trainAndCountReaches(*env, algo, 30000, 10000);
