@@ -18,7 +18,8 @@ int main(int argc, char** argv) {
   // `robodojo plots RUN_DIR... --out DIR` exports the studio's plots of finished runs.
   if (std::string_view(argv[1]) == "plots") return dojo::app::runPlotExport(argc, argv);
   // `robodojo replay FILE` opens the player window.
-  dojo::app::setReplayWindowOpener([argc, argv](const std::string& path) { return dojo::app::runReplayWindow(path, argc, argv); });
+  dojo::app::setReplayWindowOpener(
+      [argc, argv](const std::string& path) { return dojo::app::runReplayWindow(path, argc, argv); });
 #endif
   return dojo::app::runCli(argc, argv);
 }

@@ -23,9 +23,11 @@ long long parseIntegerFlag(const std::string& text, const std::string& flag, lon
   } catch (const std::exception&) {
     used = 0;
   }
-  if (text.empty() || used != text.size()) throw core::InputError({"", 0, 0, flag}, "expected an integer, got '" + text + "'");
+  if (text.empty() || used != text.size())
+    throw core::InputError({"", 0, 0, flag}, "expected an integer, got '" + text + "'");
   if (value < min || value > max)
-    throw core::InputError({"", 0, 0, flag}, text + " is out of range [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+    throw core::InputError({"", 0, 0, flag},
+                           text + " is out of range [" + std::to_string(min) + ", " + std::to_string(max) + "]");
   return value;
 }
 

@@ -36,9 +36,9 @@ class EvalCommand final : public Command {
     core::RestoredRun run = core::restoreRun(m_target);
     const core::TrainerConfig trainer = run.config.trainerConfig();
     core::Evaluator evaluator([&] { return core::makeRunEnv(run.config); });
-    const core::EvalResult result = evaluator.evaluate(
-        run.learnerPointers(), static_cast<int>(episodes > 0 ? episodes : trainer.evalEpisodes),
-        static_cast<std::uint64_t>(seed >= 0 ? seed : trainer.evalSeed), run.env.get());
+    const core::EvalResult result =
+        evaluator.evaluate(run.learnerPointers(), static_cast<int>(episodes > 0 ? episodes : trainer.evalEpisodes),
+                           static_cast<std::uint64_t>(seed >= 0 ? seed : trainer.evalSeed), run.env.get());
 
     if (m_json) {
       core::JsonObject o;

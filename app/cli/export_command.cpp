@@ -22,7 +22,8 @@ class ExportCommand final : public Command {
 
   int run() override {
     // The format first, then the checkpoint, then one atomic write.
-    if (m_format != "json") throw core::InputError({"", 0, 0, "--format"}, "unknown format '" + m_format + "' (known: json)");
+    if (m_format != "json")
+      throw core::InputError({"", 0, 0, "--format"}, "unknown format '" + m_format + "' (known: json)");
     const core::RestoredRun run = core::restoreRun(m_target);
     const std::string text = core::exportModelJson(run);
     try {

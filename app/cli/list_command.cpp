@@ -76,10 +76,12 @@ class ListCommand final : public Command {
     if (m_scenes->parsed()) {
       rows.push_back({"id", "name", "default algo", "description"});
       for (const auto& scene : core::sceneRegistry().entries())
-        rows.push_back({scene.id, scene.displayName, scene.defaultAlgorithm.empty() ? "-" : scene.defaultAlgorithm, scene.description});
+        rows.push_back({scene.id, scene.displayName, scene.defaultAlgorithm.empty() ? "-" : scene.defaultAlgorithm,
+                        scene.description});
     } else if (m_algos->parsed()) {
       rows.push_back({"id", "name", "description"});
-      for (const auto& algo : rl::algorithmRegistry().entries()) rows.push_back({algo.id, algo.displayName, algo.description});
+      for (const auto& algo : rl::algorithmRegistry().entries())
+        rows.push_back({algo.id, algo.displayName, algo.description});
     } else {
       rows.push_back({"key", "type", "default", "range", "when", "help"});
       appendParams(rows);
@@ -105,8 +107,9 @@ class ListCommand final : public Command {
     names.push_back("trainer");
     std::string known;
     for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-    throw core::InputError({"", 0, 0, "list params"}, "unknown name '" + m_name + "'" + core::didYouMean(m_name, names) +
-                                                          "; expected one of: " + known);
+    throw core::InputError(
+        {"", 0, 0, "list params"},
+        "unknown name '" + m_name + "'" + core::didYouMean(m_name, names) + "; expected one of: " + known);
   }
 
   CLI::App* m_sub = nullptr;

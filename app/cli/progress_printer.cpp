@@ -19,7 +19,8 @@ std::string meanReturnText(const core::SessionState& state) {
 }
 
 double fraction(const core::SessionState& state) {
-  return state.totalSteps > 0 ? std::min(1.0, static_cast<double>(state.steps) / static_cast<double>(state.totalSteps)) : 0.0;
+  return state.totalSteps > 0 ? std::min(1.0, static_cast<double>(state.steps) / static_cast<double>(state.totalSteps))
+                              : 0.0;
 }
 
 }  // namespace
@@ -62,8 +63,8 @@ void ProgressPrinter::printFinal(const core::SessionState& state, const std::str
   std::lock_guard lock(m_mutex);
   clearBar();
   m_out << core::runStatusName(state.status) << ": " << state.steps << " steps, " << state.episodes
-        << " episodes, mean return " << meanReturnText(state) << " (last " << state.recentEpisodes
-        << " episodes), " << fixed(state.wallTime, 1) << " s; run folder " << runDir << std::endl;
+        << " episodes, mean return " << meanReturnText(state) << " (last " << state.recentEpisodes << " episodes), "
+        << fixed(state.wallTime, 1) << " s; run folder " << runDir << std::endl;
 }
 
 void ProgressPrinter::clearBar() {

@@ -61,29 +61,34 @@ void printInfo(const std::string& path, const core::ReplayEpisode& e) {
   // Header summary.
   const core::ReplayHeader& h = e.header;
   std::cout << "replay: " << path << "\n";
-  std::cout << "scene: " << h.sceneId << "  algorithm: " << h.algorithmId << "  run: " << (h.runId.empty() ? "?" : h.runId)
-            << "  seed: " << h.seed << "\n";
+  std::cout << "scene: " << h.sceneId << "  algorithm: " << h.algorithmId
+            << "  run: " << (h.runId.empty() ? "?" : h.runId) << "  seed: " << h.seed << "\n";
   if (h.source == core::ReplaySource::Evaluation)
     std::cout << "evaluation episode at step " << h.runStep;
   else
     std::cout << "training episode " << h.episode << " (ended at step " << h.runStep << ")";
-  std::cout << ", behaviour " << h.behaviourName << ", agent " << h.agent << ", kept as: " << (h.reasons.empty() ? "-" : h.reasons)
+  std::cout << ", behaviour " << h.behaviourName << ", agent " << h.agent
+            << ", kept as: " << (h.reasons.empty() ? "-" : h.reasons) << "\n";
+  std::cout << "steps: " << e.steps() << " (" << num(e.steps() * h.timeStepSeconds) << " s at "
+            << num(h.timeStepSeconds) << " s/step), ended by " << (h.truncated ? "truncation" : "termination")
+            << (h.success ? ", success" : "") << "\n";
+  std::cout << "return: " << num(h.recordedReturn) << (h.weightsChanged ? " (weights edited during the episode)" : "")
             << "\n";
-  std::cout << "steps: " << e.steps() << " (" << num(e.steps() * h.timeStepSeconds) << " s at " << num(h.timeStepSeconds)
-            << " s/step), ended by " << (h.truncated ? "truncation" : "termination") << (h.success ? ", success" : "") << "\n";
-  std::cout << "return: " << num(h.recordedReturn) << (h.weightsChanged ? " (weights edited during the episode)" : "") << "\n";
-  std::cout << "observation: " << e.observations.rows() << " values (" << (h.observationsNormalized ? "normalized" : "raw")
-            << "), action: " << e.actions.rows() << " values, bodies: " << e.bodies() << "\n";
+  std::cout << "observation: " << e.observations.rows() << " values ("
+            << (h.observationsNormalized ? "normalized" : "raw") << "), action: " << e.actions.rows()
+            << " values, bodies: " << e.bodies() << "\n";
   std::cout << "reward terms:";
   for (const auto& term : h.terms) std::cout << " " << term.key << " (weight " << num(term.weight) << ")";
   std::cout << (h.terms.empty() ? " none\n" : "\n");
 
   // Per-step statistics.
-  std::cout << "\n" << padded("per step", 22) << padded("min", 14) << padded("mean", 14) << padded("max", 14) << "sum\n";
+  std::cout << "\n"
+            << padded("per step", 22) << padded("min", 14) << padded("mean", 14) << padded("max", 14) << "sum\n";
   printStatsRow("reward", e.rewards);
   for (std::size_t k = 0; k < h.terms.size(); ++k)
     printStatsRow("reward/" + h.terms[k].key, e.termValues.row(static_cast<Eigen::Index>(k)));
-  for (Eigen::Index i = 0; i < e.actions.rows(); ++i) printStatsRow("action[" + std::to_string(i) + "]", e.actions.row(i));
+  for (Eigen::Index i = 0; i < e.actions.rows(); ++i)
+    printStatsRow("action[" + std::to_string(i) + "]", e.actions.row(i));
   for (Eigen::Index i = 0; i < e.observations.rows(); ++i)
     printStatsRow("observation[" + std::to_string(i) + "]", e.observations.row(i));
 }
@@ -108,10 +113,12 @@ void printRescore(const core::ReplayEpisode& e, const std::map<std::string, doub
 class ReplayCommand final : public Command {
  public:
   CLI::App* declare(CLI::App& parent) override {
-    CLI::App* sub = parent.add_subcommand("replay", "Open a recorded episode (.dreplay) in the player, or summarize it.");
+    CLI::App* sub =
+        parent.add_subcommand("replay", "Open a recorded episode (.dreplay) in the player, or summarize it.");
     sub->add_option("file", m_file, "The replay file (a run's replays/*.dreplay).")->required();
     sub->add_flag("--info", m_info, "Print the header and per-step statistics instead of opening the player.");
-    sub->add_option("--rescore", m_rescore, "Re-score with changed weights, e.g. alive=2,angle=-0.5: prints old and new return.");
+    sub->add_option("--rescore", m_rescore,
+                    "Re-score with changed weights, e.g. alive=2,angle=-0.5: prints old and new return.");
     return sub;
   }
 

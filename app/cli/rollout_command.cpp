@@ -45,10 +45,13 @@ std::string actionJson(const core::Space& space, const Eigen::Ref<const Eigen::V
 // Reads actions one per line ("1", "[0.5, -0.2]" or "0.5 -0.2"); blank lines and # comments are skipped.
 class ActionReader {
  public:
-  ActionReader(const std::string& path, const core::Space& space) : m_name(path == "-" ? "<stdin>" : path), m_space(space) {
+  ActionReader(const std::string& path, const core::Space& space)
+      : m_name(path == "-" ? "<stdin>" : path), m_space(space) {
     if (path != "-") {
       m_file.open(path);
-      if (!m_file) throw core::InputError({path, 0, 0, "--actions"}, std::filesystem::exists(path) ? "cannot read file" : "no such file");
+      if (!m_file)
+        throw core::InputError({path, 0, 0, "--actions"},
+                               std::filesystem::exists(path) ? "cannot read file" : "no such file");
     }
     m_action = Eigen::VectorXf::Zero(space.flatSize());
   }
@@ -69,7 +72,9 @@ class ActionReader {
   }
 
  private:
-  [[noreturn]] void fail(const std::string& message) const { throw core::InputError({m_name, m_line, 0, "action"}, message); }
+  [[noreturn]] void fail(const std::string& message) const {
+    throw core::InputError({m_name, m_line, 0, "action"}, message);
+  }
 
   void parse(std::string line) {
     // A bare list of numbers is read as a flow sequence.
@@ -122,7 +127,10 @@ class RolloutCommand final : public Command {
   CLI::App* declare(CLI::App& parent) override {
     CLI::App* sub = parent.add_subcommand("rollout", "Play one episode and print every step as a JSON line.");
     sub->add_option("--scene", m_scene, "Scene id (required with --actions; must match the policy's scene).");
-    sub->add_option("--set", m_sets, "Override a scene or reward parameter: key=value.")->expected(1)->allow_extra_args(false)->take_all();
+    sub->add_option("--set", m_sets, "Override a scene or reward parameter: key=value.")
+        ->expected(1)
+        ->allow_extra_args(false)
+        ->take_all();
     sub->add_option("--seed", m_seed, "Seed of the episode.")->required();
     sub->add_option("--actions", m_actions, "File with one action per line, or - for standard input.");
     sub->add_option("--policy", m_policy, "Checkpoint (or run folder) whose deterministic policy acts.");
@@ -133,9 +141,11 @@ class RolloutCommand final : public Command {
   int run() override {
     // Exactly one action source, a valid seed and step limit.
     if (m_actions.empty() == m_policy.empty())
-      throw core::InputError({"", 0, 0, "--actions/--policy"}, "give exactly one of --actions FILE and --policy CHECKPOINT");
+      throw core::InputError({"", 0, 0, "--actions/--policy"},
+                             "give exactly one of --actions FILE and --policy CHECKPOINT");
     const auto seed = static_cast<std::uint64_t>(parseIntegerFlag(m_seed, "--seed", 0, 4611686018427387904LL));
-    const long long maxSteps = m_maxSteps.empty() ? 100000 : parseIntegerFlag(m_maxSteps, "--max-steps", 1, 1000000000LL);
+    const long long maxSteps =
+        m_maxSteps.empty() ? 100000 : parseIntegerFlag(m_maxSteps, "--max-steps", 1, 1000000000LL);
     std::vector<core::ConfigOverride> overrides;
     for (const auto& text : m_sets) overrides.push_back(core::parseOverride(text, "--set"));
 
@@ -162,7 +172,8 @@ class RolloutCommand final : public Command {
                                     config.scene, {}, 1);
       core::applyRewardWeights(*env, config.reward);
       if (env->numBehaviours() != 1)
-        throw core::InputError({"", 0, 0, "--actions"}, "scene '" + config.sceneId + "' has several behaviours; use --policy");
+        throw core::InputError({"", 0, 0, "--actions"},
+                               "scene '" + config.sceneId + "' has several behaviours; use --policy");
     }
 
     // What is printed comes from the unnormalized batch; what the policy sees from the outer one.
@@ -188,7 +199,8 @@ class RolloutCommand final : public Command {
       const bool terminated = raw.terminated[0] != 0, truncated = raw.truncated[0] != 0;
       const auto observation = terminated || truncated ? raw.finalObservations.col(0) : raw.observations.col(0);
       const float reward = raw.rawRewards[0];
-      printStep(t, observation, action, std::isfinite(reward) ? core::formatFloat(reward) : "null", terminated, truncated);
+      printStep(t, observation, action, std::isfinite(reward) ? core::formatFloat(reward) : "null", terminated,
+                truncated);
       if (terminated || truncated) break;
     }
     std::cout << std::flush;

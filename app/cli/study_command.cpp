@@ -49,12 +49,16 @@ std::string seconds1(double seconds) {
 class StudyCommand final : public Command {
  public:
   CLI::App* declare(CLI::App& parent) override {
-    CLI::App* sub = parent.add_subcommand("study", "Run a study: a grid of cells (scene, algorithm, parameter variants) x seeds, then aggregate.");
-    sub->add_option("study", m_studyFile, "Study YAML (base config, axes of named variants, seeds, metrics).")->required();
-    sub->add_option("--jobs", m_jobs, "Runs in parallel (default: the study's jobs, else the machine's hardware threads).");
+    CLI::App* sub = parent.add_subcommand(
+        "study", "Run a study: a grid of cells (scene, algorithm, parameter variants) x seeds, then aggregate.");
+    sub->add_option("study", m_studyFile, "Study YAML (base config, axes of named variants, seeds, metrics).")
+        ->required();
+    sub->add_option("--jobs", m_jobs,
+                    "Runs in parallel (default: the study's jobs, else the machine's hardware threads).");
     sub->add_option("--out", m_out, "Study folder (default studies/<name>); re-running with the same folder resumes.");
     sub->add_flag("--dry-run", m_dryRun, "Validate the study and print its grid without running anything.");
-    sub->add_flag("--aggregate-only", m_aggregateOnly, "Only rewrite aggregate.csv/md and curves/ from the finished runs.");
+    sub->add_flag("--aggregate-only", m_aggregateOnly,
+                  "Only rewrite aggregate.csv/md and curves/ from the finished runs.");
     return sub;
   }
 
@@ -66,7 +70,8 @@ class StudyCommand final : public Command {
     options.presetDir = presetDir();
     options.buildCheck = !m_aggregateOnly;
     const core::StudyPlan plan = core::planStudy(file, options);
-    const std::filesystem::path studyDir = m_out.empty() ? std::filesystem::path("studies") / file.name : std::filesystem::path(m_out);
+    const std::filesystem::path studyDir =
+        m_out.empty() ? std::filesystem::path("studies") / file.name : std::filesystem::path(m_out);
     const int jobs = jobsFlag > 0 ? jobsFlag : file.jobs;
 
     if (m_dryRun) {
@@ -76,7 +81,8 @@ class StudyCommand final : public Command {
     if (m_aggregateOnly) {
       std::error_code error;
       if (!std::filesystem::is_directory(studyDir / "runs", error))
-        throw core::InputError({studyDir.string(), 0, 0, "--aggregate-only"}, "no study folder with runs/ here; run the study first");
+        throw core::InputError({studyDir.string(), 0, 0, "--aggregate-only"},
+                               "no study folder with runs/ here; run the study first");
       return printResults(plan, studyDir);
     }
     return runStudy(plan, studyDir, jobs);
@@ -85,20 +91,22 @@ class StudyCommand final : public Command {
  private:
   static void printGrid(const core::StudyPlan& plan, const std::filesystem::path& studyDir, int jobs) {
     const core::StudyFile& f = plan.file;
-    std::cout << "study " << f.name << ": " << plan.cells.size() << " cell(s) x " << f.seeds.size() << " seed(s) = "
-              << plan.runs.size() << " runs in " << studyDir.string() << " ("
+    std::cout << "study " << f.name << ": " << plan.cells.size() << " cell(s) x " << f.seeds.size()
+              << " seed(s) = " << plan.runs.size() << " runs in " << studyDir.string() << " ("
               << (jobs > 0 ? std::to_string(jobs) + " jobs" : "jobs: hardware threads") << ")\n";
     for (const auto& cell : plan.cells) {
       const core::TrainerConfig trainer = cell.config.trainerConfig();
       std::cout << "  " << cell.name << ": scene " << cell.config.sceneId << ", algorithm " << cell.config.algorithmId
                 << ", " << trainer.steps << " steps, " << trainer.nEnvs << " env(s)";
-      for (std::size_t a = 0; a < f.axes.size(); ++a) std::cout << (a == 0 ? " [" : ", ") << f.axes[a].name << "=" << cell.levels[a];
+      for (std::size_t a = 0; a < f.axes.size(); ++a)
+        std::cout << (a == 0 ? " [" : ", ") << f.axes[a].name << "=" << cell.levels[a];
       std::cout << (f.axes.empty() ? "" : "]") << "\n";
     }
     std::cout << "  seeds:";
     for (long long s : f.seeds) std::cout << " " << s;
     std::cout << "\n  metrics:";
-    for (const auto& m : f.metrics) std::cout << " " << m.name << " (" << core::metricSourceName(m.source) << " " << m.column << ")";
+    for (const auto& m : f.metrics)
+      std::cout << " " << m.name << " (" << core::metricSourceName(m.source) << " " << m.column << ")";
     std::cout << std::endl;
   }
 
@@ -113,8 +121,8 @@ class StudyCommand final : public Command {
   static int runStudy(const core::StudyPlan& plan, const std::filesystem::path& studyDir, int jobs) {
     core::StudyRunner runner(plan, studyDir, jobs);
     const core::StudyProgress before = runner.progress();
-    std::cout << "study " << plan.file.name << ": " << before.total << " runs (" << before.finished << " finished already) on "
-              << runner.jobs() << " job(s) in " << studyDir.string() << std::endl;
+    std::cout << "study " << plan.file.name << ": " << before.total << " runs (" << before.finished
+              << " finished already) on " << runner.jobs() << " job(s) in " << studyDir.string() << std::endl;
 
     // One line per run as it ends (the callback runs on worker threads, one at a time).
     runner.setRunCallback([](const core::StudyRunReport& r) {

@@ -46,7 +46,8 @@ std::filesystem::path defaultRunFolder(const core::RunConfig& config) {
   localtime_r(&now, &local);
   char stamp[32];
   std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
-  const std::filesystem::path base = std::filesystem::path("runs") / (config.sceneId + "_" + config.algorithmId + "_" + stamp);
+  const std::filesystem::path base =
+      std::filesystem::path("runs") / (config.sceneId + "_" + config.algorithmId + "_" + stamp);
   std::filesystem::path candidate = base;
   for (int n = 2; std::filesystem::exists(candidate); ++n) candidate = base.string() + "-" + std::to_string(n);
   return candidate;
@@ -59,12 +60,17 @@ class TrainCommand final : public Command {
     sub->add_option("config", m_configFile, "Run config YAML (sections scene, algorithm, reward, trainer).");
     sub->add_option("--scene", m_scene, "Scene id (see robodojo list scenes); overrides the file's scene.id.");
     sub->add_option("--algo", m_algorithm, "Algorithm id (see robodojo list algos); default: the scene's preset.");
-    sub->add_option("--set", m_sets, "Override one parameter: key=value, key qualified (algorithm.learning_rate) or bare when unambiguous.")
-        ->expected(1)->allow_extra_args(false)->take_all();
+    sub->add_option(
+           "--set", m_sets,
+           "Override one parameter: key=value, key qualified (algorithm.learning_rate) or bare when unambiguous.")
+        ->expected(1)
+        ->allow_extra_args(false)
+        ->take_all();
     sub->add_option("--scene-file", m_sceneFile, "Scene file (YAML) for scenes built from one (scene.scene_file).");
     sub->add_option("--steps", m_steps, "Total env steps (trainer.steps).");
     sub->add_option("--seed", m_seed, "Master seed (trainer.seed).");
-    sub->add_option("--out", m_out, "Run folder to create (default runs/<scene>_<algo>_<date-time>); must be new or empty.");
+    sub->add_option("--out", m_out,
+                    "Run folder to create (default runs/<scene>_<algo>_<date-time>); must be new or empty.");
     sub->add_option("--resume", m_resume, "Continue the run in this folder from its newest valid checkpoint.");
     return sub;
   }
@@ -115,13 +121,16 @@ class TrainCommand final : public Command {
     // The scene file as an absolute path, so the run's config.yaml reproduces it from anywhere.
     if (!m_sceneFile.empty()) {
       std::string quoted = "'";
-      for (char c : std::filesystem::absolute(m_sceneFile).lexically_normal().string()) quoted += c == '\'' ? "''" : std::string(1, c);
+      for (char c : std::filesystem::absolute(m_sceneFile).lexically_normal().string())
+        quoted += c == '\'' ? "''" : std::string(1, c);
       out.push_back({"scene.scene_file", quoted + "'", "--scene-file"});
     }
     if (!m_steps.empty())
-      out.push_back({"trainer.steps", std::to_string(parseIntegerFlag(m_steps, "--steps", 1, 1000000000000LL)), "--steps"});
+      out.push_back(
+          {"trainer.steps", std::to_string(parseIntegerFlag(m_steps, "--steps", 1, 1000000000000LL)), "--steps"});
     if (!m_seed.empty())
-      out.push_back({"trainer.seed", std::to_string(parseIntegerFlag(m_seed, "--seed", 0, 4611686018427387904LL)), "--seed"});
+      out.push_back(
+          {"trainer.seed", std::to_string(parseIntegerFlag(m_seed, "--seed", 0, 4611686018427387904LL)), "--seed"});
     return out;
   }
 
@@ -139,16 +148,17 @@ class TrainCommand final : public Command {
 
   std::unique_ptr<core::Session> resumeRun() const {
     // A resumed run keeps its stored config; only the length of the run may change.
-    const char* conflicting = !m_configFile.empty() ? "CONFIG"
-                              : !m_scene.empty()    ? "--scene"
+    const char* conflicting = !m_configFile.empty()  ? "CONFIG"
+                              : !m_scene.empty()     ? "--scene"
                               : !m_algorithm.empty() ? "--algo"
-                              : !m_sets.empty()     ? "--set"
-                              : !m_seed.empty()     ? "--seed"
-                              : !m_out.empty()      ? "--out"
-                                                    : nullptr;
+                              : !m_sets.empty()      ? "--set"
+                              : !m_seed.empty()      ? "--seed"
+                              : !m_out.empty()       ? "--out"
+                                                     : nullptr;
     if (conflicting)
-      throw core::InputError({"", 0, 0, "--resume"}, std::string("continues a run with the config stored in its checkpoint; ") +
-                                                         conflicting + " cannot be combined with it (only --steps can)");
+      throw core::InputError({"", 0, 0, "--resume"},
+                             std::string("continues a run with the config stored in its checkpoint; ") + conflicting +
+                                 " cannot be combined with it (only --steps can)");
     return core::Session::resumeRun(m_resume, overrides(false));
   }
 

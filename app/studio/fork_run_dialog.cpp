@@ -1,8 +1,8 @@
 #include "app/studio/fork_run_dialog.h"
 
 #include <QDialogButtonBox>
-#include <QPushButton>
 #include <QLabel>
+#include <QPushButton>
 #include <QVBoxLayout>
 
 #include "widgets/params/param_panel.h"
@@ -20,9 +20,10 @@ ForkRunDialog::ForkRunDialog(const core::RunConfig& base, const QString& title, 
   setWindowTitle("Fork run");
   auto* heading = new QLabel(title, this);
   heading->setWordWrap(true);
-  auto* note = new QLabel("The fork continues from the checkpoint with these values; each change is applied at "
-                          "its first step and logged as an edit. Locked fields need a new run.",
-                          this);
+  auto* note = new QLabel(
+      "The fork continues from the checkpoint with these values; each change is applied at "
+      "its first step and logged as an edit. Locked fields need a new run.",
+      this);
   note->setWordWrap(true);
 
   // One section per config section; Restart fields locked as during training.

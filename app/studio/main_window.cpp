@@ -7,8 +7,8 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
-#include <QDockWidget>
 #include <QDir>
+#include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFontDatabase>
@@ -25,15 +25,15 @@
 #include <QToolButton>
 #include <QTreeWidget>
 
-#include "app/studio/new_session_dialog.h"
 #include "app/studio/maze_editor_widget.h"
+#include "app/studio/new_session_dialog.h"
 #include "app/studio/replay_window.h"
 #include "app/studio/study_window.h"
+#include "widgets/editor/scene_editor_widget.h"
 #include "widgets/params/param_panel.h"
 #include "widgets/plots/metric_series_model.h"
 #include "widgets/plots/plot_panel.h"
 #include "widgets/plots/plot_widget.h"
-#include "widgets/editor/scene_editor_widget.h"
 #include "widgets/runs/run_browser_widget.h"
 #include "widgets/viewport/viewport_widget.h"
 
@@ -307,8 +307,7 @@ void MainWindow::onParamEdited(const QString& section, const QString& key, const
   std::string name;
   for (const auto& [title, sectionName] : kSections)
     if (title == section) name = sectionName;
-  if (!m_controller->editParam(QString::fromStdString(name), key, newValue))
-    m_params->setValue(section, key, oldValue);
+  if (!m_controller->editParam(QString::fromStdString(name), key, newValue)) m_params->setValue(section, key, oldValue);
 }
 
 void MainWindow::updateActions() {
@@ -338,9 +337,8 @@ void MainWindow::updateStatus(const core::SessionState& state) {
   m_returnLabel->setText(state.recentEpisodes > 0 ? QString("Return %1").arg(state.meanReturn, 0, 'f', 1)
                                                   : QString("Return —"));
   m_speedLabel->setText(QString("%L1 steps/s").arg(state.stepsPerSecond, 0, 'f', 0));
-  m_etaLabel->setText("ETA " + formatDuration(m_controller->phase() == TrainingController::Phase::Running
-                                                  ? state.etaSeconds
-                                                  : -1.0));
+  m_etaLabel->setText(
+      "ETA " + formatDuration(m_controller->phase() == TrainingController::Phase::Running ? state.etaSeconds : -1.0));
 }
 
 void MainWindow::appendLog(const QString& text, bool error) {
@@ -416,8 +414,8 @@ void MainWindow::closeEvent(QCloseEvent* event) {
       stop = m_closeHook();
     } else {
       QMessageBox box(QMessageBox::Question, "Training in progress",
-                      "A run is in progress. Stop it (a checkpoint is written first) and close?",
-                      QMessageBox::NoButton, this);
+                      "A run is in progress. Stop it (a checkpoint is written first) and close?", QMessageBox::NoButton,
+                      this);
       QPushButton* stopButton = box.addButton("Stop and close", QMessageBox::AcceptRole);
       box.addButton(QMessageBox::Cancel);
       box.exec();

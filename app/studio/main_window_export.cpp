@@ -23,8 +23,9 @@ namespace dojo::app {
 void MainWindow::buildExportMenu() {
   // Plots (current view or all at once), a report folder, and the model of the subject run.
   QMenu* menu = menuBar()->addMenu("E&xport");
-  const std::pair<const char*, widgets::ImageFormat> images[] = {
-      {"Plot as PNG…", widgets::ImageFormat::Png}, {"Plot as PDF…", widgets::ImageFormat::Pdf}, {"Plot as SVG…", widgets::ImageFormat::Svg}};
+  const std::pair<const char*, widgets::ImageFormat> images[] = {{"Plot as PNG…", widgets::ImageFormat::Png},
+                                                                 {"Plot as PDF…", widgets::ImageFormat::Pdf},
+                                                                 {"Plot as SVG…", widgets::ImageFormat::Svg}};
   for (const auto& [label, format] : images) {
     menu->addAction(QString::fromUtf8(label), this, [this, format = format] {
       const QString suffix = widgets::imageFormatSuffix(format);
@@ -49,12 +50,14 @@ void MainWindow::buildExportMenu() {
   menu->addAction(QString::fromUtf8("Model as JSON…"), this, [this] {
     const QString source = subjectRunDirectory();
     if (source.isEmpty()) return showMessage("Cannot export the model", "No run is selected and no run has started.");
-    const QString path = QFileDialog::getSaveFileName(this, "Export model", QFileInfo(source).fileName() + ".json", "JSON (*.json)");
+    const QString path =
+        QFileDialog::getSaveFileName(this, "Export model", QFileInfo(source).fileName() + ".json", "JSON (*.json)");
     if (!path.isEmpty()) exportModel(source, path);
   });
   menu->addAction(QString::fromUtf8("Checkpoint file…"), this, [this] {
     const QString source = subjectRunDirectory();
-    if (source.isEmpty()) return showMessage("Cannot export the checkpoint", "No run is selected and no run has started.");
+    if (source.isEmpty())
+      return showMessage("Cannot export the checkpoint", "No run is selected and no run has started.");
     const QString path = QFileDialog::getSaveFileName(this, "Export checkpoint", QFileInfo(source).fileName() + ".ckpt",
                                                       "Checkpoints (*.ckpt)");
     if (!path.isEmpty()) exportCheckpoint(source, path);
@@ -68,8 +71,10 @@ QString MainWindow::subjectRunDirectory() const {
 
 bool MainWindow::exportCurrentPlot(const QString& path, widgets::ImageFormat format) {
   QString error;
-  if (!m_plots->currentPlot()) error = "There is no plot to export yet.";
-  else if (m_plots->exportCurrent(path, format, QSize(900, 560), &error)) return true;
+  if (!m_plots->currentPlot())
+    error = "There is no plot to export yet.";
+  else if (m_plots->exportCurrent(path, format, QSize(900, 560), &error))
+    return true;
   showMessage("Cannot export the plot", QString("%1\n\n%2").arg(path, error));
   return false;
 }
@@ -77,8 +82,10 @@ bool MainWindow::exportCurrentPlot(const QString& path, widgets::ImageFormat for
 bool MainWindow::exportCurrentPlotCsv(const QString& path) {
   QString error;
   widgets::PlotWidget* plot = m_plots->currentPlot();
-  if (!plot) error = "There is no plot to export yet.";
-  else if (plot->saveCsv(path, &error)) return true;
+  if (!plot)
+    error = "There is no plot to export yet.";
+  else if (plot->saveCsv(path, &error))
+    return true;
   showMessage("Cannot export the plot data", QString("%1\n\n%2").arg(path, error));
   return false;
 }
@@ -118,7 +125,8 @@ bool MainWindow::exportModel(const QString& source, const QString& path) {
     const core::RestoredRun run = core::restoreRun(from.toStdString());
     const std::string json = core::exportModelJson(run);
     QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly) || file.write(json.data(), static_cast<qint64>(json.size())) < 0 || !file.commit())
+    if (!file.open(QIODevice::WriteOnly) || file.write(json.data(), static_cast<qint64>(json.size())) < 0 ||
+        !file.commit())
       throw std::runtime_error(file.errorString().toStdString());
     appendLog(QString("Model of %1 (step %2) written to %3").arg(from).arg(run.checkpoint.steps).arg(path), false);
     return true;

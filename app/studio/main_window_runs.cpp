@@ -26,10 +26,9 @@ void MainWindow::flagInterruptedRuns() {
   // Crash recovery: name each interrupted run in the log and bring the browser forward.
   const std::vector<widgets::RunRecord> interrupted = m_runs->interruptedRuns();
   for (const widgets::RunRecord& run : interrupted)
-    appendLog(QString("Run %1 was interrupted at step %2; select it under Runs and press Resume")
-                  .arg(run.id)
-                  .arg(run.steps),
-              true);
+    appendLog(
+        QString("Run %1 was interrupted at step %2; select it under Runs and press Resume").arg(run.id).arg(run.steps),
+        true);
   if (!interrupted.empty()) {
     m_runsDock->raise();
     m_runs->selectRuns({interrupted.front().path});
@@ -81,18 +80,20 @@ bool MainWindow::continueRun(const QString& runDir, const QString& checkpoint) {
     }
     int newer = 0;
     for (const widgets::CheckpointEntry& c : record.checkpoints) newer += c.step > chosenStep;
-    if (newer > 0 && !ask("Continue from an older checkpoint",
-                          QString("Continuing %1 from %2 deletes its %3 newer checkpoint(s) and the log lines after it. "
-                                  "Fork instead to keep them. Continue?")
-                              .arg(record.id, QFileInfo(checkpoint).fileName())
-                              .arg(newer)))
+    if (newer > 0 &&
+        !ask("Continue from an older checkpoint",
+             QString("Continuing %1 from %2 deletes its %3 newer checkpoint(s) and the log lines after it. "
+                     "Fork instead to keep them. Continue?")
+                 .arg(record.id, QFileInfo(checkpoint).fileName())
+                 .arg(newer)))
       return false;
   }
   std::vector<core::ConfigOverride> overrides;
   if (record.status == widgets::RunStatus::Finished && record.totalSteps > 0)
     overrides.push_back({"trainer.steps", std::to_string(record.totalSteps * 2), "continue"});
   if (m_controller->isSessionActive() &&
-      !ask("Stop the current run", "A run is in progress. Stop it (a checkpoint is written first) and continue " + record.id + "?"))
+      !ask("Stop the current run",
+           "A run is in progress. Stop it (a checkpoint is written first) and continue " + record.id + "?"))
     return false;
   m_controller->stopAndWait();
   try {
@@ -127,7 +128,8 @@ bool MainWindow::forkRunInteractively(const QString& runDir, const QString& chec
     showMessage("Cannot fork the run", QString("%1\n\n%2").arg(checkpoint, QString::fromUtf8(e.what())));
     return false;
   }
-  const QString title = QString("Fork of <b>%1</b> from <b>%2</b>").arg(QFileInfo(runDir).fileName(), QFileInfo(checkpoint).fileName());
+  const QString title =
+      QString("Fork of <b>%1</b> from <b>%2</b>").arg(QFileInfo(runDir).fileName(), QFileInfo(checkpoint).fileName());
   std::optional<core::RunConfig> edited;
   if (m_forkHook) {
     edited = m_forkHook(base, title);
@@ -153,7 +155,9 @@ bool MainWindow::forkRun(const QString& runDir, const QString& checkpoint, const
     showMessage("Cannot fork the run", QString("%1\n\n%2").arg(checkpoint, QString::fromUtf8(e.what())));
     return false;
   }
-  appendLog(QString("Forked %1 from %2 into %3").arg(QFileInfo(runDir).fileName(), QFileInfo(checkpoint).fileName(), forkDir), false);
+  appendLog(
+      QString("Forked %1 from %2 into %3").arg(QFileInfo(runDir).fileName(), QFileInfo(checkpoint).fileName(), forkDir),
+      false);
   setWindowTitle(QString("RoboDojo Studio — %1").arg(QFileInfo(forkDir).fileName()));
   m_controller->train();
   m_runs->refresh();

@@ -75,7 +75,8 @@ void MainWindow::connectSceneEditor() {
           [this] { m_sceneEditor->setReadOnly(m_controller->isSessionActive()); });
   connect(m_controller, &TrainingController::configChanged, this, &MainWindow::followSessionScene);
   connect(m_trainAction, &QAction::triggered, this, [this] {
-    if (m_sceneEditor->document()->isDirty() && QFileInfo(m_sceneEditor->currentFile()) == QFileInfo(sessionSceneFile()))
+    if (m_sceneEditor->document()->isDirty() &&
+        QFileInfo(m_sceneEditor->currentFile()) == QFileInfo(sessionSceneFile()))
       appendLog("The scene editor has unsaved edits; this run uses the file as last saved", true);
   });
   followSessionScene();

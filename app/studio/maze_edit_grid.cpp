@@ -93,10 +93,10 @@ std::string validateMazeText(const std::string& text, const std::string& source)
 Eigen::Vector4f heatColour(double t) {
   // Piecewise-linear through five stops of a perceptually ordered map.
   static constexpr std::array<std::array<float, 3>, 5> kStops{{{0.27f, 0.00f, 0.33f},
-                                                                {0.23f, 0.32f, 0.55f},
-                                                                {0.13f, 0.57f, 0.55f},
-                                                                {0.37f, 0.79f, 0.38f},
-                                                                {0.99f, 0.91f, 0.14f}}};
+                                                               {0.23f, 0.32f, 0.55f},
+                                                               {0.13f, 0.57f, 0.55f},
+                                                               {0.37f, 0.79f, 0.38f},
+                                                               {0.99f, 0.91f, 0.14f}}};
   if (!std::isfinite(t)) t = 0.0;
   const double x = std::clamp(t, 0.0, 1.0) * (kStops.size() - 1);
   const std::size_t i = std::min(static_cast<std::size_t>(x), kStops.size() - 2);
@@ -157,11 +157,11 @@ MazeEditScene buildMazeEditScene(const MazeEditGrid& grid, const scenes::MazeVal
       const char ch = grid.at(r, c);
       const std::string cell = std::to_string(r) + "_" + std::to_string(c);
       if (ch == 'S' || ch == 's')
-        add("start_" + cell, {marker, marker, kMarkerHeight}, {0.2f, 0.7f, 0.3f, 1.0f}, {MazeBodyRole::Kind::Start, r, c},
-            kTileHeight + 0.5f * kMarkerHeight);
+        add("start_" + cell, {marker, marker, kMarkerHeight}, {0.2f, 0.7f, 0.3f, 1.0f},
+            {MazeBodyRole::Kind::Start, r, c}, kTileHeight + 0.5f * kMarkerHeight);
       else if (ch == 'G' || ch == 'g')
-        add("goal_" + cell, {marker, marker, kMarkerHeight}, {0.9f, 0.75f, 0.2f, 1.0f}, {MazeBodyRole::Kind::Goal, r, c},
-            kTileHeight + 0.5f * kMarkerHeight);
+        add("goal_" + cell, {marker, marker, kMarkerHeight}, {0.9f, 0.75f, 0.2f, 1.0f},
+            {MazeBodyRole::Kind::Goal, r, c}, kTileHeight + 0.5f * kMarkerHeight);
     }
   scene.description.cameraTarget = Eigen::Vector3f(0.5f * static_cast<float>(w), 0.5f * static_cast<float>(h), 0.0f);
   scene.description.cameraDistance = 1.3f * static_cast<float>(std::max(std::max(w, h), 1));

@@ -2,12 +2,12 @@
 
 #include <QApplication>
 #include <QCloseEvent>
-#include <QMessageBox>
-#include <QFileDialog>
 #include <QFile>
+#include <QFileDialog>
 #include <QFileInfo>
 #include <QImage>
 #include <QLabel>
+#include <QMessageBox>
 #include <QPainter>
 #include <QSaveFile>
 #include <QTemporaryDir>
@@ -18,13 +18,12 @@
 #include "app/studio/maze_editor_widget.h"
 #include "core/train/restored_run.h"
 #include "scenes/maze/maze_run_value_map.h"
-#include "widgets/viewport/viewport_widget.h"
 #include "widgets/common/fail_with.h"
+#include "widgets/viewport/viewport_widget.h"
 
 namespace dojo::app {
 
 using widgets::failWith;
-
 
 bool MazeEditorWidget::openFile(const QString& path) {
   // Unreadable: a message. Readable but invalid: opened, with the parser's line and column shown.

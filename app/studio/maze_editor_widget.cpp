@@ -1,15 +1,15 @@
 #include "app/studio/maze_editor_widget.h"
 
+#include <QAction>
 #include <QFileDialog>
 #include <QHBoxLayout>
-#include <QAction>
 #include <QInputDialog>
 #include <QLabel>
 #include <QLinearGradient>
 #include <QMessageBox>
 #include <QMouseEvent>
-#include <QPixmap>
 #include <QPainter>
+#include <QPixmap>
 #include <QToolBar>
 #include <QUndoCommand>
 #include <QUndoStack>
@@ -69,7 +69,8 @@ void MazeEditorWidget::buildToolbar() {
     if (ok) newMaze(size, size);
   });
   bar->addAction(tr("Open…"), this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open maze"), m_filePath, tr("Mazes (*.txt);;All files (*)"));
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Open maze"), m_filePath, tr("Mazes (*.txt);;All files (*)"));
     if (!path.isEmpty()) openFile(path);
   });
   bar->addAction(tr("Save"), this, [this] { save(); });
@@ -120,7 +121,9 @@ void MazeEditorWidget::setText(const QString& text, const QString& filePath) {
   rebuildScene(false);
 }
 
-void MazeEditorWidget::newMaze(int height, int width) { setText(QString::fromStdString(MazeEditGrid::blank(height, width).text())); }
+void MazeEditorWidget::newMaze(int height, int width) {
+  setText(QString::fromStdString(MazeEditGrid::blank(height, width).text()));
+}
 
 void MazeEditorWidget::applyGrid(const MazeEditGrid& grid) {
   // A layout change makes a shown heatmap stale unless the size still fits (undo back to it).
@@ -137,7 +140,8 @@ void MazeEditorWidget::pushEdit(const MazeEditGrid& next, const QString& label) 
 
 void MazeEditorWidget::cellClicked(int row, int col) {
   if (const auto next = m_grid.toggledWall(row, col))
-    pushEdit(*next, m_grid.at(row, col) == '#' ? tr("Free cell %1,%2").arg(row).arg(col) : tr("Wall at %1,%2").arg(row).arg(col));
+    pushEdit(*next, m_grid.at(row, col) == '#' ? tr("Free cell %1,%2").arg(row).arg(col)
+                                               : tr("Wall at %1,%2").arg(row).arg(col));
 }
 
 void MazeEditorWidget::moveMarker(int row, int col, int toRow, int toCol) {
@@ -168,7 +172,8 @@ void MazeEditorWidget::rebuildScene(bool keepCamera) {
     }
     painter.end();
     m_legend->setPixmap(bar);
-    m_legend->setToolTip(tr("value %1 (left) to %2 (right)").arg(m_scene.heatMin, 0, 'g', 4).arg(m_scene.heatMax, 0, 'g', 4));
+    m_legend->setToolTip(
+        tr("value %1 (left) to %2 (right)").arg(m_scene.heatMin, 0, 'g', 4).arg(m_scene.heatMax, 0, 'g', 4));
   }
 }
 
@@ -203,7 +208,8 @@ std::optional<MazeBodyRole> MazeEditorWidget::roleAt(const QPoint& position) con
 }
 
 bool MazeEditorWidget::eventFilter(QObject* watched, QEvent* event) {
-  if (watched != m_viewport || (event->type() != QEvent::MouseButtonPress && event->type() != QEvent::MouseButtonRelease))
+  if (watched != m_viewport ||
+      (event->type() != QEvent::MouseButtonPress && event->type() != QEvent::MouseButtonRelease))
     return QWidget::eventFilter(watched, event);
   auto* mouse = static_cast<QMouseEvent*>(event);
   if (mouse->button() != Qt::LeftButton || (mouse->modifiers() & Qt::ShiftModifier)) return false;
@@ -226,7 +232,8 @@ bool MazeEditorWidget::eventFilter(QObject* watched, QEvent* event) {
   if (m_dragFrom) {
     const MazeBodyRole from = *m_dragFrom;
     m_dragFrom.reset();
-    if (const auto to = roleAt(position); to && to->kind == Kind::Floor) moveMarker(from.row, from.col, to->row, to->col);
+    if (const auto to = roleAt(position); to && to->kind == Kind::Floor)
+      moveMarker(from.row, from.col, to->row, to->col);
     return true;
   }
   if (m_clickOn && (position - m_pressPosition).manhattanLength() <= 4) {

@@ -61,7 +61,8 @@ int runPlotExport(int argc, char** argv) {
     } else if (arg == "--window") {
       bool ok = false;
       reachWindow = i + 1 < argc ? QString::fromLocal8Bit(argv[++i]).toInt(&ok) : 0;
-      if (!ok || reachWindow < 1 || reachWindow > 100000) return fail("--window: expected a reach count in [1, 100000]");
+      if (!ok || reachWindow < 1 || reachWindow > 100000)
+        return fail("--window: expected a reach count in [1, 100000]");
     } else if (arg == "--cells") {
       if (i + 1 >= argc) return fail("--cells: expected cell names separated by commas");
       cells = QString::fromLocal8Bit(argv[++i]).split(',', Qt::SkipEmptyParts);

@@ -40,8 +40,8 @@ void SessionBridge::onEpisode(const core::EpisodeRecord& record) {
   // Return, length and each reward term's episode sum, at the step the episode ended.
   m_episodes = record.episode;
   m_wallTime = record.wallTime;
-  widgets::MetricPoint point{static_cast<double>(record.step), static_cast<double>(record.episode),
-                             record.wallTime, record.summary.episodeReturn};
+  widgets::MetricPoint point{static_cast<double>(record.step), static_cast<double>(record.episode), record.wallTime,
+                             record.summary.episodeReturn};
   std::lock_guard lock(m_mutex);
   add(keyFor("rollout/ep_return", record.behaviour), point);
   point.value = static_cast<double>(record.summary.length);
@@ -58,8 +58,8 @@ void SessionBridge::onEpisode(const core::EpisodeRecord& record) {
 void SessionBridge::onUpdate(const core::UpdateRecord& record) {
   // Every statistic of the update, under train/ unless the learner namespaced it already.
   m_wallTime = record.wallTime;
-  widgets::MetricPoint point{static_cast<double>(record.step), static_cast<double>(m_episodes.load()),
-                             record.wallTime, 0.0};
+  widgets::MetricPoint point{static_cast<double>(record.step), static_cast<double>(m_episodes.load()), record.wallTime,
+                             0.0};
   std::lock_guard lock(m_mutex);
   for (const auto& [key, value] : record.stats) {
     point.value = value;

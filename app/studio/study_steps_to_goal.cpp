@@ -14,7 +14,6 @@ namespace dojo::app {
 
 using widgets::failWith;
 
-
 bool readGoalReaches(const QString& runDir, GoalReachSeries& out, QString* error) {
   out = GoalReachSeries{};
   const QString path = QDir(runDir).filePath("metrics.csv");
@@ -38,7 +37,8 @@ bool readGoalReaches(const QString& runDir, GoalReachSeries& out, QString* error
     if (raw.trimmed().isEmpty()) continue;
     if (fields.size() != header.size()) {
       if (lastLine) break;
-      return failWith(error, path + ":" + QString::number(line) + ": expected " + QString::number(header.size()) + " fields");
+      return failWith(error,
+                      path + ":" + QString::number(line) + ": expected " + QString::number(header.size()) + " fields");
     }
     bool stepOk = false, reachOk = false;
     const double step = fields[stepColumn].toDouble(&stepOk);
@@ -121,7 +121,8 @@ bool computeStepsToGoal(const std::vector<StepsToGoalGroup>& groups, const Steps
   // Task 2 and task 3 begin after one and two task lengths.
   if (battery && stepsPerTask > 0)
     for (int k = 1; k <= 2; ++k)
-      if (static_cast<double>(k * stepsPerTask) < maxX) out.taskBoundaries.push_back(static_cast<double>(k * stepsPerTask));
+      if (static_cast<double>(k * stepsPerTask) < maxX)
+        out.taskBoundaries.push_back(static_cast<double>(k * stepsPerTask));
   return true;
 }
 

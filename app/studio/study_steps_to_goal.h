@@ -41,8 +41,8 @@ struct StepsToGoalGroup {
 
 /// How the figure is computed.
 struct StepsToGoalOptions {
-  int window = 100;                                                    ///< Reaches per running median, ≥ 1.
-  int gridPoints = 300;                                                ///< Common x grid size, ≥ 2.
+  int window = 100;                                                   ///< Reaches per running median, ≥ 1.
+  int gridPoints = 300;                                               ///< Common x grid size, ≥ 2.
   widgets::SeedReduction reduction = widgets::SeedReduction::Median;  ///< Over seeds.
 };
 

@@ -51,9 +51,11 @@ int exportStepsToGoal(const QStringList& folders, const QStringList& cells, int 
   // PNG, PDF, SVG and the data.
   if (!QDir().mkpath(out)) return fail(out + ": cannot create the folder");
   const QDir dir(out);
-  for (const auto& [suffix, format] : {std::pair{"png", widgets::ImageFormat::Png}, std::pair{"pdf", widgets::ImageFormat::Pdf},
-                                       std::pair{"svg", widgets::ImageFormat::Svg}})
-    if (!plot.saveImage(dir.filePath(QString("steps_to_goal.") + suffix), format, 1000, 600, &error)) return fail(error);
+  for (const auto& [suffix, format] :
+       {std::pair{"png", widgets::ImageFormat::Png}, std::pair{"pdf", widgets::ImageFormat::Pdf},
+        std::pair{"svg", widgets::ImageFormat::Svg}})
+    if (!plot.saveImage(dir.filePath(QString("steps_to_goal.") + suffix), format, 1000, 600, &error))
+      return fail(error);
   if (!plot.saveCsv(dir.filePath("steps_to_goal.csv"), &error)) return fail(error);
   std::printf("wrote steps_to_goal.png/.pdf/.svg/.csv (%zu curve(s), window %d) to %s\n", figure.curves.size(), window,
               QDir(out).absolutePath().toLocal8Bit().constData());

@@ -38,10 +38,14 @@ QString jsonValueText(const QJsonValue& value) {
 // The speed factor of a pacing mode (0: unpaced).
 double speedFactor(TrainingSpeed speed) {
   switch (speed) {
-    case TrainingSpeed::RealTime: return 1.0;
-    case TrainingSpeed::Times2: return 2.0;
-    case TrainingSpeed::Times10: return 10.0;
-    case TrainingSpeed::Fastest: return 0.0;
+    case TrainingSpeed::RealTime:
+      return 1.0;
+    case TrainingSpeed::Times2:
+      return 2.0;
+    case TrainingSpeed::Times10:
+      return 10.0;
+    case TrainingSpeed::Fastest:
+      return 0.0;
   }
   return 0.0;
 }

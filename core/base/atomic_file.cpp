@@ -74,8 +74,7 @@ LineAppender::~LineAppender() {
   if (m_file) std::fclose(m_file);
 }
 
-LineAppender::LineAppender(LineAppender&& other) noexcept
-    : m_file(other.m_file), m_path(std::move(other.m_path)) {
+LineAppender::LineAppender(LineAppender&& other) noexcept : m_file(other.m_file), m_path(std::move(other.m_path)) {
   other.m_file = nullptr;
 }
 

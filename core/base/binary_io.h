@@ -103,7 +103,8 @@ class BinaryReader {
     if (rows < 0 || cols < 0 || (expectRows >= 0 && rows != expectRows) || (expectCols >= 0 && cols != expectCols))
       corrupt("matrix shape " + std::to_string(rows) + "x" + std::to_string(cols));
     const auto bytes = static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols) * sizeof(Scalar);
-    if (cols != 0 && bytes / static_cast<std::size_t>(cols) / sizeof(Scalar) != static_cast<std::size_t>(rows)) corrupt("matrix size");
+    if (cols != 0 && bytes / static_cast<std::size_t>(cols) / sizeof(Scalar) != static_cast<std::size_t>(rows))
+      corrupt("matrix size");
     need(bytes);
     MatrixType m(rows, cols);
     if (bytes > 0) std::memcpy(m.data(), m_payload.data() + m_position, bytes);

@@ -33,8 +33,7 @@ class Registry {
   /// The entry with this id; throws InputError naming `where` with a "did you mean" otherwise.
   const Entry& find(const std::string& id, const InputLocation& where, const std::string& what) const {
     if (const Entry* entry = findOrNull(id)) return *entry;
-    throw InputError(where, "unknown " + what + " '" + id + "'" + didYouMean(id, ids()) +
-                                "; known: " + joinedIds());
+    throw InputError(where, "unknown " + what + " '" + id + "'" + didYouMean(id, ids()) + "; known: " + joinedIds());
   }
 
   /// All entries in registration order.

@@ -52,8 +52,8 @@ Space Space::box(const Eigen::VectorXf& low, const Eigen::VectorXf& high, std::v
     elements *= extent;
   }
   if (elements != low.size())
-    throw InputError({.key = "space"}, "Box shape " + formatShape(shape) + " does not hold " +
-                                           std::to_string(low.size()) + " elements");
+    throw InputError({.key = "space"},
+                     "Box shape " + formatShape(shape) + " does not hold " + std::to_string(low.size()) + " elements");
   for (Eigen::Index i = 0; i < low.size(); ++i)
     if (std::isnan(low[i]) || std::isnan(high[i]) || low[i] > high[i])
       throw InputError({.key = "space"}, "Box bound " + std::to_string(i) + " is empty or NaN");
@@ -85,9 +85,12 @@ Space Space::multiDiscrete(std::vector<int> nvec) {
 
 int Space::flatSize() const {
   switch (kind) {
-    case Kind::Box: return static_cast<int>(low.size());
-    case Kind::Discrete: return 1;
-    case Kind::MultiDiscrete: return static_cast<int>(nvec.size());
+    case Kind::Box:
+      return static_cast<int>(low.size());
+    case Kind::Discrete:
+      return 1;
+    case Kind::MultiDiscrete:
+      return static_cast<int>(nvec.size());
   }
   return 0;
 }
@@ -119,10 +122,14 @@ Eigen::VectorXf Space::sample(Rng& rng) const {
       for (Eigen::Index i = 0; i < value.size(); ++i) {
         const bool hasLow = std::isfinite(low[i]), hasHigh = std::isfinite(high[i]);
         double x;
-        if (hasLow && hasHigh) x = rng.uniform(low[i], high[i]);
-        else if (hasLow) x = low[i] - std::log1p(-rng.uniform());
-        else if (hasHigh) x = high[i] + std::log1p(-rng.uniform());
-        else x = rng.normal();
+        if (hasLow && hasHigh)
+          x = rng.uniform(low[i], high[i]);
+        else if (hasLow)
+          x = low[i] - std::log1p(-rng.uniform());
+        else if (hasHigh)
+          x = high[i] + std::log1p(-rng.uniform());
+        else
+          x = rng.normal();
         // Rounding to float may step just past a bound; keep the sample inside.
         value[i] = std::clamp(static_cast<float>(x), low[i], high[i]);
       }

@@ -41,12 +41,16 @@ VecNormalize::VecNormalize(std::unique_ptr<AgentBatchEnv> inner, NormalizeOption
                        "behaviour '" + inner.name + "' has a " + inner.observationSpace.describe() +
                            " observation space; only Box observations can be normalized");
     const int dim = inner.observationSpace.flatSize();
-    Behaviour behaviour{inner, m_inner->batch(b), RunningMeanStd(std::max(dim, 1)), RunningMeanStd(1),
-                        Eigen::MatrixXd::Zero(1, inner.numAgents), Eigen::VectorXd()};
+    Behaviour behaviour{inner,
+                        m_inner->batch(b),
+                        RunningMeanStd(std::max(dim, 1)),
+                        RunningMeanStd(1),
+                        Eigen::MatrixXd::Zero(1, inner.numAgents),
+                        Eigen::VectorXd()};
     if (options.observation)
-      behaviour.info.observationSpace = Space::box(Eigen::VectorXf::Constant(dim, static_cast<float>(-options.clipObs)),
-                                                   Eigen::VectorXf::Constant(dim, static_cast<float>(options.clipObs)),
-                                                   inner.observationSpace.shape);
+      behaviour.info.observationSpace =
+          Space::box(Eigen::VectorXf::Constant(dim, static_cast<float>(-options.clipObs)),
+                     Eigen::VectorXf::Constant(dim, static_cast<float>(options.clipObs)), inner.observationSpace.shape);
     behaviour.batch.finishedEpisodes.clear();
     behaviour.batch.finishedEpisodes.reserve(static_cast<std::size_t>(inner.numAgents));
     refreshStd(behaviour);
@@ -138,8 +142,8 @@ void VecNormalize::takeStep(Behaviour& behaviour, AgentBatch& inner) {
   const double returnStd = std::sqrt(behaviour.returnRms.var()[0] + m_options.epsilon);
   const double clip = m_options.clipReward;
   for (Eigen::Index i = 0; i < inner.rewards.size(); ++i)
-    outer.rewards[i] = m_options.reward ? static_cast<float>(std::clamp(inner.rewards[i] / returnStd, -clip, clip))
-                                        : inner.rewards[i];
+    outer.rewards[i] =
+        m_options.reward ? static_cast<float>(std::clamp(inner.rewards[i] / returnStd, -clip, clip)) : inner.rewards[i];
 
   // Finished agents: normalized final observation, return restarts.
   for (Eigen::Index i = 0; i < inner.rewards.size(); ++i) {

@@ -23,7 +23,8 @@ BatchNormLayer::BatchNormLayer(int features, float momentum)
       m_sumGrad(features > 0 ? features : 0),
       m_sumGradNormalized(features > 0 ? features : 0) {
   if (features <= 0) throw std::invalid_argument("BatchNormLayer: feature count must be positive");
-  if (!(momentum >= 0.0f && momentum <= 1.0f)) throw std::invalid_argument("BatchNormLayer: momentum must be in [0, 1]");
+  if (!(momentum >= 0.0f && momentum <= 1.0f))
+    throw std::invalid_argument("BatchNormLayer: momentum must be in [0, 1]");
 }
 
 void BatchNormLayer::bindParameters(float* values, float* gradients) {
@@ -108,7 +109,8 @@ void BatchNormLayer::loadState(core::BinaryReader& in) {
   Vector variance = in.readMatrix<Vector>(m_features, 1);
   const auto momentum = in.read<float>();
   if (!mean.allFinite()) in.corrupt("batch norm running mean is not finite");
-  if (!variance.allFinite() || (variance.array() < 0.0f).any()) in.corrupt("batch norm running variance is negative or not finite");
+  if (!variance.allFinite() || (variance.array() < 0.0f).any())
+    in.corrupt("batch norm running variance is negative or not finite");
   if (!(momentum >= 0.0f && momentum <= 1.0f)) in.corrupt("batch norm momentum outside [0, 1]");
   m_runningMean = mean;
   m_runningVariance = variance;

@@ -53,12 +53,12 @@ class BatchNormLayer final : public Layer {
   Eigen::Map<Vector> m_gammaGradient{nullptr, 0};
   Eigen::Map<Vector> m_betaGradient{nullptr, 0};
   bool m_lastTraining = false;
-  Vector m_mean;            // statistics of the last forward (batch or running)
-  Vector m_inverseStd;      // 1 / √(var + ε) per feature
-  Vector m_scale;           // γ / σ per feature
-  Vector m_sumGrad;         // Σ_batch ∂L/∂x̂ per feature
+  Vector m_mean;               // statistics of the last forward (batch or running)
+  Vector m_inverseStd;         // 1 / √(var + ε) per feature
+  Vector m_scale;              // γ / σ per feature
+  Vector m_sumGrad;            // Σ_batch ∂L/∂x̂ per feature
   Vector m_sumGradNormalized;  // Σ_batch ∂L/∂x̂ · x̂ per feature
-  Matrix m_normalized;      // x̂, features × batch
+  Matrix m_normalized;         // x̂, features × batch
   Matrix m_output;
   Matrix m_gradInput;
 };

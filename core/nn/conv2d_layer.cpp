@@ -127,7 +127,8 @@ void Conv2dLayer::saveState(core::BinaryWriter& out) const {
 
 void Conv2dLayer::loadState(core::BinaryReader& in) {
   const Conv2dShape& s = m_shape;
-  const char* names[] = {"input channels", "input height", "input width", "output channels", "kernel", "stride", "padding"};
+  const char* names[] = {"input channels", "input height", "input width", "output channels",
+                         "kernel",         "stride",       "padding"};
   const int expected[] = {s.inChannels, s.inHeight, s.inWidth, s.outChannels, s.kernel, s.stride, s.padding};
   for (int i = 0; i < 7; ++i) {
     const auto value = in.read<std::int32_t>();

@@ -74,7 +74,7 @@ class Conv2dLayer final : public Layer {
   Eigen::Map<Vector> m_bias{nullptr, 0};
   Eigen::Map<Matrix> m_weightGradient{nullptr, 0, 0};
   Eigen::Map<Vector> m_biasGradient{nullptr, 0};
-  Matrix m_patches;       // positions × (patchSize · batch): one im2col block per sample
+  Matrix m_patches;        // positions × (patchSize · batch): one im2col block per sample
   Matrix m_patchGradient;  // positions × patchSize, reused per sample
   Matrix m_output;
   Matrix m_gradInput;

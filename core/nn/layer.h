@@ -17,9 +17,9 @@ using Vector = Eigen::VectorXf;
 
 /// Weight initialization schemes.
 enum class Init {
-  TorchDefault,  ///< PyTorch nn.Linear default: U(±1/√fan_in) for weights and biases
-  XavierUniform, ///< Glorot uniform weights, zero biases
-  Orthogonal     ///< orthogonal weights scaled by a gain, zero biases (SB3's PPO / CleanRL)
+  TorchDefault,   ///< PyTorch nn.Linear default: U(±1/√fan_in) for weights and biases
+  XavierUniform,  ///< Glorot uniform weights, zero biases
+  Orthogonal      ///< orthogonal weights scaled by a gain, zero biases (SB3's PPO / CleanRL)
 };
 
 /// Base class of every layer. A layer keeps its forward outputs and backward results in member

@@ -65,8 +65,9 @@ const Matrix& LayerNormLayer::backward(const Matrix& gradOutput) {
   m_sumGrad.noalias() = m_gradInput.colwise().sum();
   m_sumGradNormalized.noalias() = (m_gradInput.array() * m_normalized.array()).matrix().colwise().sum();
   for (Eigen::Index c = 0; c < batch; ++c) {
-    m_gradInput.col(c).array() = m_inverseStd(c) * (m_gradInput.col(c).array() - inverseCount * m_sumGrad(c) -
-                                                     m_normalized.col(c).array() * (inverseCount * m_sumGradNormalized(c)));
+    m_gradInput.col(c).array() =
+        m_inverseStd(c) * (m_gradInput.col(c).array() - inverseCount * m_sumGrad(c) -
+                           m_normalized.col(c).array() * (inverseCount * m_sumGradNormalized(c)));
   }
   return m_gradInput;
 }

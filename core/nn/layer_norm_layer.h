@@ -33,9 +33,9 @@ class LayerNormLayer final : public Layer {
   Eigen::Map<Vector> m_bias{nullptr, 0};
   Eigen::Map<Vector> m_gainGradient{nullptr, 0};
   Eigen::Map<Vector> m_biasGradient{nullptr, 0};
-  Matrix m_normalized;                 // x̂, features × batch
-  Eigen::RowVectorXf m_inverseStd;     // 1 / √(var + ε) per sample
-  Eigen::RowVectorXf m_sumGrad;        // Σ_features ∂L/∂x̂ per sample
+  Matrix m_normalized;                     // x̂, features × batch
+  Eigen::RowVectorXf m_inverseStd;         // 1 / √(var + ε) per sample
+  Eigen::RowVectorXf m_sumGrad;            // Σ_features ∂L/∂x̂ per sample
   Eigen::RowVectorXf m_sumGradNormalized;  // Σ_features ∂L/∂x̂ · x̂ per sample
   Matrix m_output;
   Matrix m_gradInput;

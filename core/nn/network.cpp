@@ -26,10 +26,14 @@ constexpr std::uint32_t kFormatVersion = 1;
 // The layer for an activation, or nullptr for identity (an MLP leaves it out).
 std::unique_ptr<Layer> makeActivation(Activation activation, int features) {
   switch (activation) {
-    case Activation::Identity: return nullptr;
-    case Activation::Tanh: return std::make_unique<TanhLayer>(features);
-    case Activation::Relu: return std::make_unique<ReluLayer>(features);
-    case Activation::Sigmoid: return std::make_unique<SigmoidLayer>(features);
+    case Activation::Identity:
+      return nullptr;
+    case Activation::Tanh:
+      return std::make_unique<TanhLayer>(features);
+    case Activation::Relu:
+      return std::make_unique<ReluLayer>(features);
+    case Activation::Sigmoid:
+      return std::make_unique<SigmoidLayer>(features);
   }
   return nullptr;
 }
@@ -42,10 +46,13 @@ std::string describe(const std::string& kind, int inputs, int outputs) {
 
 Network::Network(const MlpSpec& spec, core::Rng& rng) : m_spec(spec) {
   // Validate the shape first so a bad config names its field.
-  if (spec.inputSize <= 0) throw core::InputError({"", 0, 0, "input_size"}, "must be positive, got " + std::to_string(spec.inputSize));
-  if (spec.outputSize <= 0) throw core::InputError({"", 0, 0, "output_size"}, "must be positive, got " + std::to_string(spec.outputSize));
+  if (spec.inputSize <= 0)
+    throw core::InputError({"", 0, 0, "input_size"}, "must be positive, got " + std::to_string(spec.inputSize));
+  if (spec.outputSize <= 0)
+    throw core::InputError({"", 0, 0, "output_size"}, "must be positive, got " + std::to_string(spec.outputSize));
   for (int width : spec.hidden)
-    if (width <= 0) throw core::InputError({"", 0, 0, "hidden"}, "layer widths must be positive, got " + std::to_string(width));
+    if (width <= 0)
+      throw core::InputError({"", 0, 0, "hidden"}, "layer widths must be positive, got " + std::to_string(width));
 
   // Hidden blocks, then the output block.
   std::vector<LinearLayer*> linears;
@@ -216,7 +223,8 @@ void Network::load(core::BinaryReader& in) {
     } catch (const core::InputError& error) {
       throw core::InputError({file, 0, 0, "layer " + std::to_string(i)}, error.message());
     }
-    if (!blob.atEnd()) throw core::InputError({file, 0, 0, "layer " + std::to_string(i)}, "unexpected bytes after the layer state");
+    if (!blob.atEnd())
+      throw core::InputError({file, 0, 0, "layer " + std::to_string(i)}, "unexpected bytes after the layer state");
     states.push_back(std::move(state));
   }
 

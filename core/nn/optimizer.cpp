@@ -84,8 +84,9 @@ void Optimizer::load(core::BinaryReader& in) {
   Vector second;
   if (m_options.kind != OptimizerOptions::Kind::Sgd) second = in.readMatrix<Vector>(-1, 1);
   if (first.size() != m_first.size() || second.size() != m_second.size())
-    throw core::InputError({in.source()}, "optimizer mismatch: the file has moments for " + std::to_string(first.size()) +
-                                              " parameters, this optimizer has " + std::to_string(m_first.size()));
+    throw core::InputError({in.source()}, "optimizer mismatch: the file has moments for " +
+                                              std::to_string(first.size()) + " parameters, this optimizer has " +
+                                              std::to_string(m_first.size()));
   if ((second.array() < 0.0f).any()) in.corrupt("negative second moment");
   m_steps = steps;
   m_first = first;

@@ -26,34 +26,51 @@ namespace detail {
 // Maps a C++ field type to its ParamType and ParamValue representation.
 template <class T>
 constexpr ParamType paramTypeOf() {
-  if constexpr (std::is_same_v<T, bool>) return ParamType::Bool;
-  else if constexpr (std::is_integral_v<T>) return ParamType::Int;
-  else if constexpr (std::is_floating_point_v<T>) return ParamType::Float;
-  else if constexpr (std::is_same_v<T, std::string>) return ParamType::String;
-  else if constexpr (std::is_same_v<T, std::array<double, 3>>) return ParamType::Vec3;
-  else if constexpr (std::is_same_v<T, std::vector<int>>) return ParamType::IntList;
-  else if constexpr (std::is_same_v<T, std::vector<double>>) return ParamType::FloatList;
-  else static_assert(sizeof(T) == 0, "unsupported parameter field type");
+  if constexpr (std::is_same_v<T, bool>)
+    return ParamType::Bool;
+  else if constexpr (std::is_integral_v<T>)
+    return ParamType::Int;
+  else if constexpr (std::is_floating_point_v<T>)
+    return ParamType::Float;
+  else if constexpr (std::is_same_v<T, std::string>)
+    return ParamType::String;
+  else if constexpr (std::is_same_v<T, std::array<double, 3>>)
+    return ParamType::Vec3;
+  else if constexpr (std::is_same_v<T, std::vector<int>>)
+    return ParamType::IntList;
+  else if constexpr (std::is_same_v<T, std::vector<double>>)
+    return ParamType::FloatList;
+  else
+    static_assert(sizeof(T) == 0, "unsupported parameter field type");
 }
 
 template <class T>
 ParamValue toParamValue(const T& field) {
-  if constexpr (std::is_same_v<T, bool>) return field;
-  else if constexpr (std::is_integral_v<T>) return static_cast<long long>(field);
-  else if constexpr (std::is_floating_point_v<T>) return static_cast<double>(field);
-  else if constexpr (std::is_same_v<T, std::vector<int>>) return std::vector<long long>(field.begin(), field.end());
-  else return field;
+  if constexpr (std::is_same_v<T, bool>)
+    return field;
+  else if constexpr (std::is_integral_v<T>)
+    return static_cast<long long>(field);
+  else if constexpr (std::is_floating_point_v<T>)
+    return static_cast<double>(field);
+  else if constexpr (std::is_same_v<T, std::vector<int>>)
+    return std::vector<long long>(field.begin(), field.end());
+  else
+    return field;
 }
 
 template <class T>
 void fromParamValue(const ParamValue& value, T& field) {
-  if constexpr (std::is_same_v<T, bool>) field = std::get<bool>(value);
-  else if constexpr (std::is_integral_v<T>) field = static_cast<T>(std::get<long long>(value));
-  else if constexpr (std::is_floating_point_v<T>) field = static_cast<T>(std::get<double>(value));
+  if constexpr (std::is_same_v<T, bool>)
+    field = std::get<bool>(value);
+  else if constexpr (std::is_integral_v<T>)
+    field = static_cast<T>(std::get<long long>(value));
+  else if constexpr (std::is_floating_point_v<T>)
+    field = static_cast<T>(std::get<double>(value));
   else if constexpr (std::is_same_v<T, std::vector<int>>) {
     const auto& list = std::get<std::vector<long long>>(value);
     field.assign(list.begin(), list.end());
-  } else field = std::get<T>(value);
+  } else
+    field = std::get<T>(value);
 }
 
 }  // namespace detail

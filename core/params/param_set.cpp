@@ -161,7 +161,8 @@ void ParamSet::writeYaml(YAML::Node& mapping) const {
     std::visit(
         [&](const auto& x) {
           using T = std::decay_t<decltype(x)>;
-          if constexpr (std::is_same_v<T, double>) mapping[s.key] = YAML::Load(formatParamValue(x));
+          if constexpr (std::is_same_v<T, double>)
+            mapping[s.key] = YAML::Load(formatParamValue(x));
           else if constexpr (std::is_same_v<T, std::array<double, 3>> || std::is_same_v<T, std::vector<double>>) {
             YAML::Node list = YAML::Load(formatParamValue(x));
             list.SetStyle(YAML::EmitterStyle::Flow);
@@ -171,7 +172,8 @@ void ParamSet::writeYaml(YAML::Node& mapping) const {
             for (long long e : x) list.push_back(e);
             list.SetStyle(YAML::EmitterStyle::Flow);
             mapping[s.key] = list;
-          } else mapping[s.key] = x;
+          } else
+            mapping[s.key] = x;
         },
         v);
   }
@@ -207,14 +209,16 @@ ParamValue ParamSet::valueFromYaml(const ParamSpec& spec, const YAML::Node& node
     }
     case ParamType::Vec3: {
       std::array<double, 3> v{};
-      if (!node.IsSequence() || node.size() != 3) throw InputError(where, "expected a list of 3 numbers, got " + describeNode(node));
+      if (!node.IsSequence() || node.size() != 3)
+        throw InputError(where, "expected a list of 3 numbers, got " + describeNode(node));
       for (std::size_t k = 0; k < 3; ++k)
         if (!parseFloat(node[k], v[k])) throw InputError(where, "element " + std::to_string(k) + " is not a number");
       value = v;
       break;
     }
     case ParamType::IntList: {
-      if (!node.IsSequence()) throw InputError(where, "expected a list of ints such as [64, 64], got " + describeNode(node));
+      if (!node.IsSequence())
+        throw InputError(where, "expected a list of ints such as [64, 64], got " + describeNode(node));
       std::vector<long long> v(node.size());
       for (std::size_t k = 0; k < node.size(); ++k)
         if (!parseInt(node[k], v[k])) throw InputError(where, "element " + std::to_string(k) + " is not an int");
@@ -240,14 +244,21 @@ void ParamSet::validate(const ParamSpec& spec, const ParamValue& value, const In
       [&](const auto& x) {
         using T = std::decay_t<decltype(x)>;
         switch (spec.type) {
-          case ParamType::Bool: return std::is_same_v<T, bool>;
-          case ParamType::Int: return std::is_same_v<T, long long>;
-          case ParamType::Float: return std::is_same_v<T, double>;
+          case ParamType::Bool:
+            return std::is_same_v<T, bool>;
+          case ParamType::Int:
+            return std::is_same_v<T, long long>;
+          case ParamType::Float:
+            return std::is_same_v<T, double>;
           case ParamType::Enum:
-          case ParamType::String: return std::is_same_v<T, std::string>;
-          case ParamType::Vec3: return std::is_same_v<T, std::array<double, 3>>;
-          case ParamType::IntList: return std::is_same_v<T, std::vector<long long>>;
-          case ParamType::FloatList: return std::is_same_v<T, std::vector<double>>;
+          case ParamType::String:
+            return std::is_same_v<T, std::string>;
+          case ParamType::Vec3:
+            return std::is_same_v<T, std::array<double, 3>>;
+          case ParamType::IntList:
+            return std::is_same_v<T, std::vector<long long>>;
+          case ParamType::FloatList:
+            return std::is_same_v<T, std::vector<double>>;
         }
         return false;
       },

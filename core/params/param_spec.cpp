@@ -22,23 +22,34 @@ std::string formatDouble(double x) {
 
 const char* paramTypeName(ParamType type) {
   switch (type) {
-    case ParamType::Bool: return "bool";
-    case ParamType::Int: return "int";
-    case ParamType::Float: return "float";
-    case ParamType::Enum: return "enum";
-    case ParamType::Vec3: return "vec3";
-    case ParamType::String: return "string";
-    case ParamType::IntList: return "int list";
-    case ParamType::FloatList: return "float list";
+    case ParamType::Bool:
+      return "bool";
+    case ParamType::Int:
+      return "int";
+    case ParamType::Float:
+      return "float";
+    case ParamType::Enum:
+      return "enum";
+    case ParamType::Vec3:
+      return "vec3";
+    case ParamType::String:
+      return "string";
+    case ParamType::IntList:
+      return "int list";
+    case ParamType::FloatList:
+      return "float list";
   }
   return "?";
 }
 
 const char* applyWhenName(ApplyWhen when) {
   switch (when) {
-    case ApplyWhen::Live: return "live";
-    case ApplyWhen::NextEpisode: return "next_episode";
-    case ApplyWhen::Restart: return "restart";
+    case ApplyWhen::Live:
+      return "live";
+    case ApplyWhen::NextEpisode:
+      return "next_episode";
+    case ApplyWhen::Restart:
+      return "restart";
   }
   return "?";
 }

@@ -20,8 +20,8 @@ enum class ApplyWhen {
 };
 
 /// A tunable's value. Ints are stored as long long, floats as double, enums as their key string.
-using ParamValue = std::variant<bool, long long, double, std::string, std::array<double, 3>,
-                                std::vector<long long>, std::vector<double>>;
+using ParamValue = std::variant<bool, long long, double, std::string, std::array<double, 3>, std::vector<long long>,
+                                std::vector<double>>;
 
 /// Describes one tunable. The key is the YAML key and never changes; the label is free text.
 struct ParamSpec {

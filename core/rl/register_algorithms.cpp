@@ -1,8 +1,8 @@
 // Every algorithm of this build, one line each. This is the only list of algorithms.
-#include "core/rl/cacla/cacla_algorithm.h"
-#include "core/rl/common/algorithm.h"
 #include "core/rl/a2c/a2c_algorithm.h"
 #include "core/rl/ase/ase_algorithm.h"
+#include "core/rl/cacla/cacla_algorithm.h"
+#include "core/rl/common/algorithm.h"
 #include "core/rl/dqn/dqn_algorithm.h"
 #include "core/rl/ppo/ppo_algorithm.h"
 #include "core/rl/random/random_algorithm.h"

@@ -16,7 +16,9 @@ inline btQuaternion toBt(const Eigen::Quaternionf& q) { return btQuaternion(q.x(
 /// Bullet quaternion to Eigen.
 inline Eigen::Quaternionf fromBt(const btQuaternion& q) { return Eigen::Quaternionf(q.w(), q.x(), q.y(), q.z()); }
 /// Pose to Bullet transform.
-inline btTransform toBt(const Pose& pose) { return btTransform(toBt(pose.orientation.normalized()), toBt(pose.position)); }
+inline btTransform toBt(const Pose& pose) {
+  return btTransform(toBt(pose.orientation.normalized()), toBt(pose.position));
+}
 /// Bullet transform to pose.
 inline Pose fromBt(const btTransform& t) {
   Pose pose;

@@ -13,9 +13,9 @@
 
 #include <vector>
 
-#include <Eigen/Eigenvalues>
 #include <LinearMath/btConvexHullComputer.h>
 #include <btBulletCollisionCommon.h>
+#include <Eigen/Eigenvalues>
 
 namespace dojo::sim {
 namespace {
@@ -83,7 +83,8 @@ std::unique_ptr<btCollisionShape> makeConvexHullShape(const Eigen::Matrix3Xf& po
     shape->setMargin(shrink);
   } else {
     // Too thin to shrink: the raw points with a small margin.
-    for (Eigen::Index i = 0; i < points.cols(); ++i) shape->addPoint(btVector3(points(0, i), points(1, i), points(2, i)), false);
+    for (Eigen::Index i = 0; i < points.cols(); ++i)
+      shape->addPoint(btVector3(points(0, i), points(1, i), points(2, i)), false);
     shape->setMargin(0.001f);
   }
   shape->recalcLocalAabb();

@@ -68,37 +68,54 @@ RobotSpec buildHumanoidUpperBody(const HumanoidUpperBodyConfig& c, const Pose& p
       link.material = armMaterial;
       spec.links.push_back(std::move(link));
     };
-    motorised({.name = prefix + "shoulder_pitch", .parent = -1,
-               .shape = {ShapeKind::Sphere, Eigen::Vector3f(kShoulderRadius, 0, 0)}, .mass = kShoulderMass,
-               .color = joint, .axis = Eigen::Vector3f::UnitY(),
+    motorised({.name = prefix + "shoulder_pitch",
+               .parent = -1,
+               .shape = {ShapeKind::Sphere, Eigen::Vector3f(kShoulderRadius, 0, 0)},
+               .mass = kShoulderMass,
+               .color = joint,
+               .axis = Eigen::Vector3f::UnitY(),
                .parentToJoint = Eigen::Vector3f(0.0f, s * 0.5f * static_cast<float>(c.shoulderWidth),
                                                 0.5f * torso.z() - kShoulderRadius)},
               pitch);
-    motorised({.name = prefix + "shoulder_roll", .parent = first,
-               .shape = {ShapeKind::Sphere, Eigen::Vector3f(0.8f * kShoulderRadius, 0, 0)}, .mass = kShoulderMass,
-               .color = joint, .axis = Eigen::Vector3f(s, 0.0f, 0.0f)},
+    motorised({.name = prefix + "shoulder_roll",
+               .parent = first,
+               .shape = {ShapeKind::Sphere, Eigen::Vector3f(0.8f * kShoulderRadius, 0, 0)},
+               .mass = kShoulderMass,
+               .color = joint,
+               .axis = Eigen::Vector3f(s, 0.0f, 0.0f)},
               roll);
-    motorised({.name = prefix + "upper_arm", .parent = first + 1,
-               .shape = {ShapeKind::Capsule, Eigen::Vector3f(kUpperArmRadius, std::max(0.0f, L1 - 2 * kUpperArmRadius), 0)},
-               .mass = static_cast<float>(c.linkMasses[0]), .color = skin, .axis = Eigen::Vector3f(0.0f, 0.0f, -s),
-               .jointToCenter = Eigen::Vector3f(0.0f, 0.0f, -0.5f * L1)},
-              yaw);
-    motorised({.name = prefix + "forearm", .parent = first + 2,
-               .shape = {ShapeKind::Capsule, Eigen::Vector3f(kForearmRadius, std::max(0.0f, L2 - 2 * kForearmRadius), 0)},
-               .mass = static_cast<float>(c.linkMasses[1]), .color = skin, .axis = -Eigen::Vector3f::UnitY(),
-               .parentToJoint = Eigen::Vector3f(0.0f, 0.0f, -0.5f * L1),
-               .jointToCenter = Eigen::Vector3f(0.0f, 0.0f, -0.5f * L2)},
-              elbow);
+    motorised(
+        {.name = prefix + "upper_arm",
+         .parent = first + 1,
+         .shape = {ShapeKind::Capsule, Eigen::Vector3f(kUpperArmRadius, std::max(0.0f, L1 - 2 * kUpperArmRadius), 0)},
+         .mass = static_cast<float>(c.linkMasses[0]),
+         .color = skin,
+         .axis = Eigen::Vector3f(0.0f, 0.0f, -s),
+         .jointToCenter = Eigen::Vector3f(0.0f, 0.0f, -0.5f * L1)},
+        yaw);
+    motorised(
+        {.name = prefix + "forearm",
+         .parent = first + 2,
+         .shape = {ShapeKind::Capsule, Eigen::Vector3f(kForearmRadius, std::max(0.0f, L2 - 2 * kForearmRadius), 0)},
+         .mass = static_cast<float>(c.linkMasses[1]),
+         .color = skin,
+         .axis = -Eigen::Vector3f::UnitY(),
+         .parentToJoint = Eigen::Vector3f(0.0f, 0.0f, -0.5f * L1),
+         .jointToCenter = Eigen::Vector3f(0.0f, 0.0f, -0.5f * L2)},
+        elbow);
     // The flat palm, rigidly on the forearm: thin along y so its face looks at the midline, and
     // shifted towards the midline so that its face, not the thicker forearm, touches what it grasps.
     const float palmInset = std::max(0.0f, kForearmRadius - 0.5f * static_cast<float>(c.palmThickness) + 0.003f);
-    spec.links.push_back({.name = prefix + "palm", .parent = first + 3,
+    spec.links.push_back({.name = prefix + "palm",
+                          .parent = first + 3,
                           .shape = {ShapeKind::Box, Eigen::Vector3f(static_cast<float>(c.palmWidth),
                                                                     static_cast<float>(c.palmThickness), palmLength)},
-                          .material = armMaterial, .mass = static_cast<float>(c.linkMasses[2]),
+                          .material = armMaterial,
+                          .mass = static_cast<float>(c.linkMasses[2]),
                           .color = Eigen::Vector4f(0.9f, 0.7f, 0.55f, 1.0f),
                           .parentToJoint = Eigen::Vector3f(0.0f, 0.0f, -0.5f * L2),
-                          .jointToCenter = Eigen::Vector3f(0.0f, -s * palmInset, -0.5f * palmLength), .fixed = true});
+                          .jointToCenter = Eigen::Vector3f(0.0f, -s * palmInset, -0.5f * palmLength),
+                          .fixed = true});
   }
   return spec;
 }
@@ -109,9 +126,10 @@ void registerHumanoidUpperBody(RobotBuilderRegistry& registry) {
                 .description = "An iCub-like torso on a fixed base with two arms of four position-controlled joints "
                                "(shoulder pitch, roll, yaw, elbow) and flat palms.",
                 .paramSpecs = [] { return core::paramSpecsOf<HumanoidUpperBodyConfig>(); },
-                .build = [](const core::ParamSet& params, const Pose& pose, const std::string& name) {
-                  return buildHumanoidUpperBody(core::configFrom<HumanoidUpperBodyConfig>(params), pose, name);
-                }});
+                .build =
+                    [](const core::ParamSet& params, const Pose& pose, const std::string& name) {
+                      return buildHumanoidUpperBody(core::configFrom<HumanoidUpperBodyConfig>(params), pose, name);
+                    }});
 }
 
 }  // namespace dojo::sim

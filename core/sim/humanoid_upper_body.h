@@ -50,46 +50,132 @@ struct HumanoidUpperBodyConfig {
   void describe(Binder& b) {
     using core::ApplyWhen;
     const auto R = ApplyWhen::Restart;
-    b.field(upperArmLength, {.key = "upper_arm_length", .label = "Upper arm", .help = "Shoulder to elbow in m.",
-                             .min = 0.05, .max = 1.0, .unit = "m", .group = "Body", .when = R});
-    b.field(forearmLength, {.key = "forearm_length", .label = "Forearm", .help = "Elbow to wrist in m.", .min = 0.05,
-                            .max = 1.0, .unit = "m", .group = "Body", .when = R});
-    b.field(palmLength, {.key = "palm_length", .label = "Palm length", .help = "Wrist to finger tips in m.",
-                         .min = 0.02, .max = 0.3, .unit = "m", .group = "Body", .when = R});
-    b.field(palmWidth, {.key = "palm_width", .label = "Palm width", .help = "Palm width in m.", .min = 0.02, .max = 0.3,
-                        .unit = "m", .group = "Body", .when = R});
-    b.field(palmThickness, {.key = "palm_thickness", .label = "Palm thickness", .help = "Palm thickness in m.",
-                            .min = 0.005, .max = 0.1, .unit = "m", .group = "Body", .when = R});
-    b.field(shoulderWidth, {.key = "shoulder_width", .label = "Shoulder width",
-                            .help = "Distance between the two shoulder joints in m.", .min = 0.05, .max = 1.0,
-                            .unit = "m", .group = "Body", .when = R});
-    b.field(torsoSize, {.key = "torso_size", .label = "Torso", .help = "Torso extents (depth, width, height) in m.",
-                        .min = 0.02, .max = 2.0, .unit = "m", .group = "Body", .when = R});
-    b.field(linkMasses, {.key = "link_masses", .label = "Link masses",
-                         .help = "Masses of upper arm, forearm and palm in kg.", .min = 0.01, .max = 10.0, .unit = "kg",
-                         .group = "Body", .when = R});
-    b.field(shoulderPitchLimitsDeg, {.key = "shoulder_pitch_limits", .label = "Shoulder pitch limits",
+    b.field(upperArmLength, {.key = "upper_arm_length",
+                             .label = "Upper arm",
+                             .help = "Shoulder to elbow in m.",
+                             .min = 0.05,
+                             .max = 1.0,
+                             .unit = "m",
+                             .group = "Body",
+                             .when = R});
+    b.field(forearmLength, {.key = "forearm_length",
+                            .label = "Forearm",
+                            .help = "Elbow to wrist in m.",
+                            .min = 0.05,
+                            .max = 1.0,
+                            .unit = "m",
+                            .group = "Body",
+                            .when = R});
+    b.field(palmLength, {.key = "palm_length",
+                         .label = "Palm length",
+                         .help = "Wrist to finger tips in m.",
+                         .min = 0.02,
+                         .max = 0.3,
+                         .unit = "m",
+                         .group = "Body",
+                         .when = R});
+    b.field(palmWidth, {.key = "palm_width",
+                        .label = "Palm width",
+                        .help = "Palm width in m.",
+                        .min = 0.02,
+                        .max = 0.3,
+                        .unit = "m",
+                        .group = "Body",
+                        .when = R});
+    b.field(palmThickness, {.key = "palm_thickness",
+                            .label = "Palm thickness",
+                            .help = "Palm thickness in m.",
+                            .min = 0.005,
+                            .max = 0.1,
+                            .unit = "m",
+                            .group = "Body",
+                            .when = R});
+    b.field(shoulderWidth, {.key = "shoulder_width",
+                            .label = "Shoulder width",
+                            .help = "Distance between the two shoulder joints in m.",
+                            .min = 0.05,
+                            .max = 1.0,
+                            .unit = "m",
+                            .group = "Body",
+                            .when = R});
+    b.field(torsoSize, {.key = "torso_size",
+                        .label = "Torso",
+                        .help = "Torso extents (depth, width, height) in m.",
+                        .min = 0.02,
+                        .max = 2.0,
+                        .unit = "m",
+                        .group = "Body",
+                        .when = R});
+    b.field(linkMasses, {.key = "link_masses",
+                         .label = "Link masses",
+                         .help = "Masses of upper arm, forearm and palm in kg.",
+                         .min = 0.01,
+                         .max = 10.0,
+                         .unit = "kg",
+                         .group = "Body",
+                         .when = R});
+    b.field(shoulderPitchLimitsDeg, {.key = "shoulder_pitch_limits",
+                                     .label = "Shoulder pitch limits",
                                      .help = "Lower and upper shoulder pitch in degrees (negative raises forward).",
-                                     .min = -180.0, .max = 180.0, .unit = "deg", .group = "Joints", .when = R});
-    b.field(shoulderRollLimitsDeg, {.key = "shoulder_roll_limits", .label = "Shoulder roll limits",
+                                     .min = -180.0,
+                                     .max = 180.0,
+                                     .unit = "deg",
+                                     .group = "Joints",
+                                     .when = R});
+    b.field(shoulderRollLimitsDeg, {.key = "shoulder_roll_limits",
+                                    .label = "Shoulder roll limits",
                                     .help = "Lower and upper shoulder roll in degrees (positive moves outwards).",
-                                    .min = -180.0, .max = 180.0, .unit = "deg", .group = "Joints", .when = R});
-    b.field(shoulderYawLimitsDeg, {.key = "shoulder_yaw_limits", .label = "Shoulder yaw limits",
+                                    .min = -180.0,
+                                    .max = 180.0,
+                                    .unit = "deg",
+                                    .group = "Joints",
+                                    .when = R});
+    b.field(shoulderYawLimitsDeg, {.key = "shoulder_yaw_limits",
+                                   .label = "Shoulder yaw limits",
                                    .help = "Lower and upper shoulder yaw in degrees (positive turns inwards).",
-                                   .min = -180.0, .max = 180.0, .unit = "deg", .group = "Joints", .when = R});
-    b.field(elbowLimitsDeg, {.key = "elbow_limits", .label = "Elbow limits",
-                             .help = "Lower and upper elbow flexion in degrees.", .min = -180.0, .max = 180.0,
-                             .unit = "deg", .group = "Joints", .when = R});
-    b.field(maxTorque, {.key = "max_torque", .label = "Motor torque", .help = "Largest torque of each joint motor in N·m.",
-                        .min = 0.01, .max = 1000.0, .unit = "N·m", .group = "Motors", .when = R});
-    b.field(maxSpeedDeg, {.key = "max_speed", .label = "Motor speed", .help = "Largest joint speed in deg/s.",
-                          .min = 1.0, .max = 2000.0, .unit = "deg/s", .group = "Motors", .when = R});
-    b.field(positionGain, {.key = "position_gain", .label = "Position gain",
-                           .help = "Fraction of the angle error a motor removes per physics step.", .min = 0.01,
-                           .max = 1.0, .group = "Motors", .when = R});
-    b.field(palmFriction, {.key = "palm_friction", .label = "Palm friction",
-                           .help = "Coulomb friction coefficient of the palms and forearms.", .min = 0.0, .max = 10.0,
-                           .group = "Body", .when = R});
+                                   .min = -180.0,
+                                   .max = 180.0,
+                                   .unit = "deg",
+                                   .group = "Joints",
+                                   .when = R});
+    b.field(elbowLimitsDeg, {.key = "elbow_limits",
+                             .label = "Elbow limits",
+                             .help = "Lower and upper elbow flexion in degrees.",
+                             .min = -180.0,
+                             .max = 180.0,
+                             .unit = "deg",
+                             .group = "Joints",
+                             .when = R});
+    b.field(maxTorque, {.key = "max_torque",
+                        .label = "Motor torque",
+                        .help = "Largest torque of each joint motor in N·m.",
+                        .min = 0.01,
+                        .max = 1000.0,
+                        .unit = "N·m",
+                        .group = "Motors",
+                        .when = R});
+    b.field(maxSpeedDeg, {.key = "max_speed",
+                          .label = "Motor speed",
+                          .help = "Largest joint speed in deg/s.",
+                          .min = 1.0,
+                          .max = 2000.0,
+                          .unit = "deg/s",
+                          .group = "Motors",
+                          .when = R});
+    b.field(positionGain, {.key = "position_gain",
+                           .label = "Position gain",
+                           .help = "Fraction of the angle error a motor removes per physics step.",
+                           .min = 0.01,
+                           .max = 1.0,
+                           .group = "Motors",
+                           .when = R});
+    b.field(palmFriction, {.key = "palm_friction",
+                           .label = "Palm friction",
+                           .help = "Coulomb friction coefficient of the palms and forearms.",
+                           .min = 0.0,
+                           .max = 10.0,
+                           .group = "Body",
+                           .when = R});
   }
 };
 

@@ -36,7 +36,8 @@ MultiBodyRobot::MultiBodyRobot(const RobotSpec& spec, btMultiBodyDynamicsWorld& 
   const int n = numJoints();
   for (int i = 0; i < n; ++i) {
     const LinkSpec& link = m_spec.links[static_cast<std::size_t>(i)];
-    if (link.parent < -1 || link.parent >= i) throw std::invalid_argument("link '" + link.name + "': parent must come first");
+    if (link.parent < -1 || link.parent >= i)
+      throw std::invalid_argument("link '" + link.name + "': parent must come first");
     if (!(link.lower <= link.upper)) throw std::invalid_argument("link '" + link.name + "': lower limit above upper");
     if (!(link.mass > 0.0f) || !(link.maxForce > 0.0) || !(link.maxSpeed > 0.0))
       throw std::invalid_argument("link '" + link.name + "': mass, force and speed must be positive");
@@ -70,11 +71,12 @@ MultiBodyRobot::MultiBodyRobot(const RobotSpec& spec, btMultiBodyDynamicsWorld& 
   m_body->setLinearDamping(0.0f);
   m_body->setAngularDamping(0.0f);
   m_body->setUseGyroTerm(true);
-  m_body->setMaxCoordinateVelocity(std::max(1.0, 4.0 * [&] {
-    double fastest = 0.0;
-    for (const auto& link : m_spec.links) fastest = std::max(fastest, link.maxSpeed);
-    return fastest;
-  }()));
+  m_body->setMaxCoordinateVelocity(std::max(
+      1.0, 4.0 * [&] {
+        double fastest = 0.0;
+        for (const auto& link : m_spec.links) fastest = std::max(fastest, link.maxSpeed);
+        return fastest;
+      }()));
   m_world.addMultiBody(m_body.get());
 
   // Colliders: the base first, then one per link, each with its own filter.
@@ -189,8 +191,10 @@ void MultiBodyRobot::setCollisionMask(int link, int mask) {
   const int group = link >= 0 ? m_spec.links[static_cast<std::size_t>(link)].collisionGroup : m_spec.baseCollisionGroup;
   m_world.removeCollisionObject(&collider);
   m_world.addCollisionObject(&collider, group, mask);
-  if (link >= 0) m_spec.links[static_cast<std::size_t>(link)].collisionMask = mask;
-  else m_spec.baseCollisionMask = mask;
+  if (link >= 0)
+    m_spec.links[static_cast<std::size_t>(link)].collisionMask = mask;
+  else
+    m_spec.baseCollisionMask = mask;
 }
 
 Eigen::Vector3f MultiBodyRobot::jointPivot(int joint) const {
@@ -216,7 +220,8 @@ Eigen::Vector3f MultiBodyRobot::linkPointToWorld(int link, const Eigen::Vector3f
 std::vector<core::BodyVisual> MultiBodyRobot::visuals() const {
   std::vector<core::BodyVisual> out;
   out.push_back(shapeVisual(m_spec.baseShape, m_spec.name + "/base", m_spec.baseColor));
-  for (const LinkSpec& link : m_spec.links) out.push_back(shapeVisual(link.shape, m_spec.name + "/" + link.name, link.color));
+  for (const LinkSpec& link : m_spec.links)
+    out.push_back(shapeVisual(link.shape, m_spec.name + "/" + link.name, link.color));
   return out;
 }
 

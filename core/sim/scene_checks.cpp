@@ -55,7 +55,8 @@ Part describe(const SceneDescription& scene, const World& world, const ColliderR
   } else {
     const RobotSpec& spec = world.robot(ref.robot).spec();
     const bool base = ref.link < 0;
-    part = {.owner = static_cast<int>(scene.bodies.size()) + ref.robot, .name = scene.robots[static_cast<std::size_t>(ref.robot)].name,
+    part = {.owner = static_cast<int>(scene.bodies.size()) + ref.robot,
+            .name = scene.robots[static_cast<std::size_t>(ref.robot)].name,
             .link = base ? "base" : spec.links[static_cast<std::size_t>(ref.link)].name,
             .mass = base ? spec.baseMass : spec.links[static_cast<std::size_t>(ref.link)].mass,
             .isStatic = base && spec.baseMass <= 0.0f};
@@ -101,8 +102,8 @@ std::vector<SceneWarning> checkScene(const SceneDescription& scene, const SceneC
   for (const auto& [key, worst] : overlaps)
     out.push_back({.kind = SceneWarning::Kind::Overlap,
                    .names = {worst.a.name, worst.b.name},
-                   .message = partLabel(worst.a) + " and " + partLabel(worst.b) + " overlap by " + millimetres(worst.value) +
-                              " at the start"});
+                   .message = partLabel(worst.a) + " and " + partLabel(worst.b) + " overlap by " +
+                              millimetres(worst.value) + " at the start"});
 
   // Centres outside the workspace box (planes excepted).
   Eigen::Vector3f low = options.workspaceMin;
@@ -132,9 +133,9 @@ std::vector<SceneWarning> checkScene(const SceneDescription& scene, const SceneC
                    .names = {worst.a.name, worst.b.name},
                    .message = format("%s (%g kg) and %s (%g kg) touch with a mass ratio of %.0f (limit %.0f); the "
                                      "contact may jitter or sink",
-                                     partLabel(heavy).c_str(), static_cast<double>(heavy.mass), partLabel(light).c_str(),
-                                     static_cast<double>(light.mass), static_cast<double>(worst.value),
-                                     static_cast<double>(options.maxMassRatio))});
+                                     partLabel(heavy).c_str(), static_cast<double>(heavy.mass),
+                                     partLabel(light).c_str(), static_cast<double>(light.mass),
+                                     static_cast<double>(worst.value), static_cast<double>(options.maxMassRatio))});
   }
   return out;
 }

@@ -23,7 +23,8 @@ struct SceneWarning {
 
 /// Limits for checkScene.
 struct SceneCheckOptions {
-  /// Bodies whose centre lies outside this box are flagged, m. A marker named "workspace" (kind area) in the scene overrides it.
+  /// Bodies whose centre lies outside this box are flagged, m. A marker named "workspace" (kind area) in the scene
+  /// overrides it.
   Eigen::Vector3f workspaceMin = Eigen::Vector3f(-5, -5, -1);
   /// Upper corner of the workspace box, m.
   Eigen::Vector3f workspaceMax = Eigen::Vector3f(5, 5, 5);
@@ -33,9 +34,10 @@ struct SceneCheckOptions {
   float maxMassRatio = 100.0f;
 };
 
-/// Overlapping bodies at the start pose, bodies outside the workspace, and mass ratios above the limit between bodies in contact (touching within a small margin), in a stable order.
-/// Throws what buildWorld throws for a scene it cannot build (InputError for robot parameters,
-/// std::invalid_argument for a body World refuses, such as a convex mesh without volume).
+/// Overlapping bodies at the start pose, bodies outside the workspace, and mass ratios above the limit between bodies
+/// in contact (touching within a small margin), in a stable order. Throws what buildWorld throws for a scene it cannot
+/// build (InputError for robot parameters, std::invalid_argument for a body World refuses, such as a convex mesh
+/// without volume).
 std::vector<SceneWarning> checkScene(const SceneDescription& scene, const SceneCheckOptions& options = {});
 
 }  // namespace dojo::sim

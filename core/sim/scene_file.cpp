@@ -127,7 +127,8 @@ class Parser {
     if (!entry["name"]) throw InputError(at(entry, prefix + "name"), "missing name");
     const std::string name = text(entry["name"], prefix + "name");
     if (name.empty()) throw InputError(at(entry["name"], prefix + "name"), "must not be empty");
-    if (!m_names.insert(name).second) throw InputError(at(entry["name"], prefix + "name"), "duplicate name '" + name + "'");
+    if (!m_names.insert(name).second)
+      throw InputError(at(entry["name"], prefix + "name"), "duplicate name '" + name + "'");
     return name;
   }
 
@@ -150,7 +151,8 @@ ShapeKind shapeFrom(const Parser& p, const YAML::Node& node, const std::string& 
 // The size list of a shape: box [x, y, z], sphere [r] or r, cylinder/capsule [r, length], plane [x, y].
 Eigen::Vector3f sizeFrom(const Parser& p, const YAML::Node& node, const std::string& key, ShapeKind kind) {
   std::vector<double> v;
-  if (kind == ShapeKind::Sphere && node.IsScalar()) v = {p.number(node, key)};
+  if (kind == ShapeKind::Sphere && node.IsScalar())
+    v = {p.number(node, key)};
   else {
     const std::size_t count = kind == ShapeKind::Box ? 3 : kind == ShapeKind::Sphere ? 1 : 2;
     v = p.numbers(node, key, count);
@@ -167,11 +169,13 @@ Eigen::Vector3f sizeFrom(const Parser& p, const YAML::Node& node, const std::str
 // The points of a convex mesh: 4 to 1000 finite [x, y, z] that are not all in one plane.
 Eigen::Matrix3Xf verticesFrom(const Parser& p, const YAML::Node& node, const std::string& key) {
   if (!node.IsSequence() || node.size() < 4 || node.size() > kMaxHullPoints)
-    throw InputError(p.at(node, key), "expected a list of 4 to " + std::to_string(kMaxHullPoints) + " points [x, y, z]");
+    throw InputError(p.at(node, key),
+                     "expected a list of 4 to " + std::to_string(kMaxHullPoints) + " points [x, y, z]");
   Eigen::Matrix3Xf vertices(3, static_cast<Eigen::Index>(node.size()));
   for (std::size_t i = 0; i < node.size(); ++i)
     vertices.col(static_cast<Eigen::Index>(i)) = p.vec3(node[i], key + "[" + std::to_string(i) + "]");
-  if (!pointsSpanVolume(vertices)) throw InputError(p.at(node, key), "the points are all in one plane; a convex mesh needs volume");
+  if (!pointsSpanVolume(vertices))
+    throw InputError(p.at(node, key), "the points are all in one plane; a convex mesh needs volume");
   return vertices;
 }
 
@@ -186,12 +190,14 @@ BodySpec bodyFrom(Parser& p, const YAML::Node& entry, const std::string& prefix)
   body.shape.kind = shapeFrom(p, entry["shape"], prefix + "shape");
   // A convex mesh gives its points (its size becomes their bounding box); every other shape a size.
   if (body.shape.kind == ShapeKind::ConvexMesh) {
-    if (entry["size"]) throw InputError(p.at(entry["size"], prefix + "size"), "a convex_mesh takes vertices, not a size");
+    if (entry["size"])
+      throw InputError(p.at(entry["size"], prefix + "size"), "a convex_mesh takes vertices, not a size");
     if (!entry["vertices"]) throw InputError(p.at(entry, prefix + "vertices"), "missing vertices");
     body.shape.vertices = verticesFrom(p, entry["vertices"], prefix + "vertices");
     body.shape.size = body.shape.vertices.rowwise().maxCoeff() - body.shape.vertices.rowwise().minCoeff();
   } else {
-    if (entry["vertices"]) throw InputError(p.at(entry["vertices"], prefix + "vertices"), "only a convex_mesh has vertices");
+    if (entry["vertices"])
+      throw InputError(p.at(entry["vertices"], prefix + "vertices"), "only a convex_mesh has vertices");
     if (!entry["size"]) throw InputError(p.at(entry, prefix + "size"), "missing size");
     body.shape.size = sizeFrom(p, entry["size"], prefix + "size", body.shape.kind);
   }
@@ -242,7 +248,8 @@ SceneRobot robotFrom(Parser& p, const YAML::Node& entry, const std::string& pref
   robot.line = p.at(entry, "").line;
   if (!entry["builder"]) throw InputError(p.at(entry, prefix + "builder"), "missing builder");
   robot.builder = p.text(entry["builder"], prefix + "builder");
-  const RobotBuilderEntry& builder = robotBuilderRegistry().find(robot.builder, p.at(entry["builder"], prefix + "builder"), "robot builder");
+  const RobotBuilderEntry& builder =
+      robotBuilderRegistry().find(robot.builder, p.at(entry["builder"], prefix + "builder"), "robot builder");
   robot.params = core::ParamSet(builder.paramSpecs());
   robot.params.setFromYaml(entry["params"], p.file(), prefix + "params.");
   robot.pose = p.pose(entry, prefix);
@@ -264,7 +271,8 @@ SceneMarker markerFrom(Parser& p, const YAML::Node& entry, const std::string& pr
   marker.name = p.uniqueName(entry, prefix);
   marker.line = p.at(entry, "").line;
   const std::string kind = entry["kind"] ? p.text(entry["kind"], prefix + "kind") : "point";
-  if (kind == "area") marker.kind = SceneMarker::Kind::Area;
+  if (kind == "area")
+    marker.kind = SceneMarker::Kind::Area;
   else if (kind != "point")
     throw InputError(p.at(entry["kind"], prefix + "kind"), "unknown marker kind '" + kind + "'; known: point, area");
   if (!entry["position"]) throw InputError(p.at(entry, prefix + "position"), "missing position");
@@ -272,7 +280,8 @@ SceneMarker markerFrom(Parser& p, const YAML::Node& entry, const std::string& pr
   if (marker.kind == SceneMarker::Kind::Area) {
     if (!entry["size"]) throw InputError(p.at(entry, prefix + "size"), "an area needs a size");
     marker.size = p.vec3(entry["size"], prefix + "size");
-    if ((marker.size.array() < 0.0f).any()) throw InputError(p.at(entry["size"], prefix + "size"), "sizes must not be negative");
+    if ((marker.size.array() < 0.0f).any())
+      throw InputError(p.at(entry["size"], prefix + "size"), "sizes must not be negative");
   } else if (entry["size"]) {
     throw InputError(p.at(entry["size"], prefix + "size"), "a point has no size (use kind: area)");
   }
@@ -336,9 +345,11 @@ const SceneMarker* SceneDescription::findMarker(const std::string& name) const {
 const SceneMarker& SceneDescription::requireMarker(const std::string& name, SceneMarker::Kind kind) const {
   const SceneMarker* marker = findMarker(name);
   const char* kindName = kind == SceneMarker::Kind::Area ? "area" : "point";
-  if (!marker) throw InputError({.file = file, .key = "markers"}, "the scene needs a marker '" + name + "' (" + kindName + ")");
+  if (!marker)
+    throw InputError({.file = file, .key = "markers"}, "the scene needs a marker '" + name + "' (" + kindName + ")");
   if (marker->kind != kind)
-    throw InputError({.file = file, .line = marker->line, .key = "markers." + name}, std::string("must be of kind ") + kindName);
+    throw InputError({.file = file, .line = marker->line, .key = "markers." + name},
+                     std::string("must be of kind ") + kindName);
   return *marker;
 }
 
@@ -360,7 +371,8 @@ SceneDescription parseSceneText(const std::string& text, const std::string& sour
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError({.file = source, .line = e.mark.line >= 0 ? e.mark.line + 1 : 0,
+    throw InputError({.file = source,
+                      .line = e.mark.line >= 0 ? e.mark.line + 1 : 0,
                       .column = e.mark.column >= 0 ? e.mark.column + 1 : 0},
                      "not valid YAML: " + e.msg);
   }
@@ -390,7 +402,8 @@ void applySceneParams(const SceneDescription& scene, core::ParamSet& params) {
 void buildWorld(const SceneDescription& scene, World& world, const std::function<void(RobotSpec&)>& adjust) {
   for (const BodySpec& body : scene.bodies) world.addBody(body);
   for (const SceneRobot& robot : scene.robots) {
-    RobotSpec spec = robotBuilderRegistry().find(robot.builder, {.file = scene.file, .line = robot.line}, "robot builder")
+    RobotSpec spec = robotBuilderRegistry()
+                         .find(robot.builder, {.file = scene.file, .line = robot.line}, "robot builder")
                          .build(robot.params, robot.pose, robot.name);
     if (adjust) adjust(spec);
     world.addRobot(spec);

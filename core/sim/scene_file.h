@@ -95,7 +95,6 @@ void applySceneParams(const SceneDescription& scene, core::ParamSet& params);
 
 /// Adds every body and robot of the scene to a world. `adjust` may edit each robot's spec (for
 /// example its collision filters) before it is built.
-void buildWorld(const SceneDescription& scene, World& world,
-                const std::function<void(RobotSpec&)>& adjust = {});
+void buildWorld(const SceneDescription& scene, World& world, const std::function<void(RobotSpec&)>& adjust = {});
 
 }  // namespace dojo::sim

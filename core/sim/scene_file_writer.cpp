@@ -55,7 +55,8 @@ void emitPose(YAML::Emitter& out, const Pose& pose) {
   Eigen::Quaternionf q = pose.orientation;
   if (std::abs(q.squaredNorm() - 1.0f) > 1e-6f && q.norm() > 0.0f) q.normalize();
   if (q.coeffs() != Eigen::Quaternionf::Identity().coeffs()) {
-    out << YAML::Key << "rotation" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "quaternion" << YAML::Value;
+    out << YAML::Key << "rotation" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "quaternion"
+        << YAML::Value;
     emitFloats(out, Eigen::Vector4f(q.w(), q.x(), q.y(), q.z()), 4);
     out << YAML::EndMap;
   }
@@ -65,11 +66,19 @@ void emitPose(YAML::Emitter& out, const Pose& pose) {
 void emitShape(YAML::Emitter& out, const ShapeSpec& shape) {
   out << YAML::Key << "shape" << YAML::Value << shapeName(shape.kind);
   switch (shape.kind) {
-    case ShapeKind::Box: out << YAML::Key << "size" << YAML::Value; emitFloats(out, shape.size, 3); break;
-    case ShapeKind::Sphere: out << YAML::Key << "size" << YAML::Value << floatText(shape.size.x()); break;
+    case ShapeKind::Box:
+      out << YAML::Key << "size" << YAML::Value;
+      emitFloats(out, shape.size, 3);
+      break;
+    case ShapeKind::Sphere:
+      out << YAML::Key << "size" << YAML::Value << floatText(shape.size.x());
+      break;
     case ShapeKind::Cylinder:
     case ShapeKind::Capsule:
-    case ShapeKind::Plane: out << YAML::Key << "size" << YAML::Value; emitFloats(out, shape.size, 2); break;
+    case ShapeKind::Plane:
+      out << YAML::Key << "size" << YAML::Value;
+      emitFloats(out, shape.size, 2);
+      break;
     case ShapeKind::ConvexMesh:
       out << YAML::Key << "vertices" << YAML::Value << YAML::Flow << YAML::BeginSeq;
       for (Eigen::Index i = 0; i < shape.vertices.cols(); ++i) emitFloats(out, shape.vertices.col(i), 3);
@@ -82,8 +91,10 @@ void emitBody(YAML::Emitter& out, const BodySpec& body) {
   const BodySpec defaults;
   out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << body.name;
   emitShape(out, body.shape);
-  if (body.mass > 0.0f) out << YAML::Key << "mass" << YAML::Value << floatText(body.mass);
-  else out << YAML::Key << "static" << YAML::Value << true;
+  if (body.mass > 0.0f)
+    out << YAML::Key << "mass" << YAML::Value << floatText(body.mass);
+  else
+    out << YAML::Key << "static" << YAML::Value << true;
   if (body.material.friction != defaults.material.friction)
     out << YAML::Key << "friction" << YAML::Value << floatText(body.material.friction);
   if (body.material.restitution != defaults.material.restitution)
@@ -100,7 +111,8 @@ void emitParamValue(YAML::Emitter& out, const core::ParamValue& value) {
   std::visit(
       [&](const auto& x) {
         using T = std::decay_t<decltype(x)>;
-        if constexpr (std::is_same_v<T, double>) out << doubleText(x);
+        if constexpr (std::is_same_v<T, double>)
+          out << doubleText(x);
         else if constexpr (std::is_same_v<T, std::array<double, 3>> || std::is_same_v<T, std::vector<double>>) {
           out << YAML::Flow << YAML::BeginSeq;
           for (double e : x) out << doubleText(e);
@@ -109,7 +121,8 @@ void emitParamValue(YAML::Emitter& out, const core::ParamValue& value) {
           out << YAML::Flow << YAML::BeginSeq;
           for (long long e : x) out << e;
           out << YAML::EndSeq;
-        } else out << x;
+        } else
+          out << x;
       },
       value);
 }

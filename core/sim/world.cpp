@@ -65,13 +65,19 @@ btVector3 readVector(core::BinaryReader& in) {
 std::unique_ptr<btCollisionShape> makeCollisionShape(const ShapeSpec& shape) {
   const Eigen::Vector3f& s = shape.size;
   switch (shape.kind) {
-    case ShapeKind::Box: return std::make_unique<btBoxShape>(btVector3(s.x() / 2, s.y() / 2, s.z() / 2));
-    case ShapeKind::Sphere: return std::make_unique<btSphereShape>(s.x());
-    case ShapeKind::Cylinder: return std::make_unique<btCylinderShapeZ>(btVector3(s.x(), s.x(), s.y() / 2));
-    case ShapeKind::Capsule: return std::make_unique<btCapsuleShapeZ>(s.x(), s.y());
-    case ShapeKind::Plane: return std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0f);
+    case ShapeKind::Box:
+      return std::make_unique<btBoxShape>(btVector3(s.x() / 2, s.y() / 2, s.z() / 2));
+    case ShapeKind::Sphere:
+      return std::make_unique<btSphereShape>(s.x());
+    case ShapeKind::Cylinder:
+      return std::make_unique<btCylinderShapeZ>(btVector3(s.x(), s.x(), s.y() / 2));
+    case ShapeKind::Capsule:
+      return std::make_unique<btCapsuleShapeZ>(s.x(), s.y());
+    case ShapeKind::Plane:
+      return std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0f);
     case ShapeKind::ConvexMesh:
-      if (!pointsSpanVolume(shape.vertices)) throw std::invalid_argument("a convex mesh needs at least 4 points that are not coplanar");
+      if (!pointsSpanVolume(shape.vertices))
+        throw std::invalid_argument("a convex mesh needs at least 4 points that are not coplanar");
       return makeConvexHullShape(shape.vertices);
   }
   throw std::invalid_argument("unknown shape");
@@ -130,7 +136,9 @@ int World::findBody(const std::string& name) const {
   return -1;
 }
 
-Pose World::bodyPose(int body) const { return fromBt(m_bodies[static_cast<std::size_t>(body)].body->getWorldTransform()); }
+Pose World::bodyPose(int body) const {
+  return fromBt(m_bodies[static_cast<std::size_t>(body)].body->getWorldTransform());
+}
 
 void World::setBodyPose(int body, const Pose& pose) {
   btRigidBody& rigid = *m_bodies[static_cast<std::size_t>(body)].body;
@@ -155,8 +163,7 @@ void World::step() {
 
 std::vector<core::BodyVisual> World::visuals() const {
   std::vector<core::BodyVisual> out;
-  for (const Body& body : m_bodies)
-    out.push_back(shapeVisual(body.spec.shape, body.spec.name, body.spec.color));
+  for (const Body& body : m_bodies) out.push_back(shapeVisual(body.spec.shape, body.spec.name, body.spec.color));
   for (const auto& robot : m_robots)
     for (auto& visual : robot->visuals()) out.push_back(std::move(visual));
   return out;
@@ -211,8 +218,8 @@ namespace {
 // Keeps the deepest point of one pair's closest-point query.
 struct DeepestPoint : btCollisionWorld::ContactResultCallback {
   float distance = std::numeric_limits<float>::infinity();
-  btScalar addSingleResult(btManifoldPoint& point, const btCollisionObjectWrapper*, int, int, const btCollisionObjectWrapper*,
-                           int, int) override {
+  btScalar addSingleResult(btManifoldPoint& point, const btCollisionObjectWrapper*, int, int,
+                           const btCollisionObjectWrapper*, int, int) override {
     distance = std::min(distance, static_cast<float>(point.getDistance()));
     return 0;
   }
@@ -222,7 +229,8 @@ struct DeepestPoint : btCollisionWorld::ContactResultCallback {
 std::vector<ContactPair> World::contactPairs(float margin) const {
   // Every collider in order: bodies, then each robot's base and links.
   std::vector<std::pair<ColliderRef, btCollisionObject*>> colliders;
-  for (int b = 0; b < numBodies(); ++b) colliders.push_back({{.body = b}, m_bodies[static_cast<std::size_t>(b)].body.get()});
+  for (int b = 0; b < numBodies(); ++b)
+    colliders.push_back({{.body = b}, m_bodies[static_cast<std::size_t>(b)].body.get()});
   for (int r = 0; r < numRobots(); ++r)
     for (int link = -1; link < robot(r).numJoints(); ++link)
       colliders.push_back({{.robot = r, .link = link}, const_cast<btMultiBodyLinkCollider*>(&robot(r).collider(link))});

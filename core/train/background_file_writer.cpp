@@ -5,7 +5,8 @@
 
 namespace dojo::core {
 
-BackgroundFileWriter::BackgroundFileWriter(std::size_t maxPendingBytes) : m_maxPendingBytes(std::max<std::size_t>(1, maxPendingBytes)) {}
+BackgroundFileWriter::BackgroundFileWriter(std::size_t maxPendingBytes)
+    : m_maxPendingBytes(std::max<std::size_t>(1, maxPendingBytes)) {}
 
 BackgroundFileWriter::~BackgroundFileWriter() {
   {
@@ -67,7 +68,9 @@ void BackgroundFileWriter::run() {
     std::string error;
     try {
       switch (task.kind) {
-        case Kind::Write: writeFileAtomically(task.path, task.data); break;
+        case Kind::Write:
+          writeFileAtomically(task.path, task.data);
+          break;
         case Kind::Remove: {
           std::error_code ignored;
           std::filesystem::remove(task.path, ignored);

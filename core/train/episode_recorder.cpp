@@ -220,17 +220,18 @@ void EpisodeRecorder::episodeFinished(const EpisodeRecord& record) {
   std::vector<std::string> reasons;
   if (m_rules.best && (!m_bestReturn || ret > *m_bestReturn)) reasons.push_back("best");
   if (m_rules.worst && (!m_worstReturn || ret < *m_worstReturn)) reasons.push_back("worst");
-  if (m_rules.everyN > 0 && record.episode / m_rules.everyN != m_lastEpisode / m_rules.everyN) reasons.push_back("every");
+  if (m_rules.everyN > 0 && record.episode / m_rules.everyN != m_lastEpisode / m_rules.everyN)
+    reasons.push_back("every");
   m_lastEpisode = record.episode;
 
   // Kept: written now, and the best/worst roles move to it.
   std::string written;
   if (!reasons.empty()) {
     written = episodeFileName(record.episode, reasons.front());
-    write(m_capture, headerFor(ReplaySource::Training, record.episode, record.step, record.summary, reasons, m_weights,
-                                   m_weightsChanged),
-          written,
-          reasons);
+    write(m_capture,
+          headerFor(ReplaySource::Training, record.episode, record.step, record.summary, reasons, m_weights,
+                    m_weightsChanged),
+          written, reasons);
     if (has(reasons, "best")) {
       m_bestReturn = ret;
       m_bestFile = written;
@@ -271,8 +272,9 @@ void EpisodeRecorder::flush() {
     std::vector<std::string> reasons = p.reasons;
     reasons.push_back("latest");
     const std::string name = episodeFileName(p.episode, "latest");
-    write(m_latest, headerFor(ReplaySource::Training, p.episode, p.step, p.summary, reasons, p.weights, p.weightsChanged),
-          name, {"latest"});
+    write(m_latest,
+          headerFor(ReplaySource::Training, p.episode, p.step, p.summary, reasons, p.weights, p.weightsChanged), name,
+          {"latest"});
     setLatestOnDisk(name);
   }
   m_hasLatest = false;
@@ -298,7 +300,8 @@ void EpisodeRecorder::keepEvaluation(long long step, const EpisodeSummary& summa
   if (!m_rules.eval || m_evalCapture.steps() == 0) return;
   const std::string name = evalFileName(step);
   // Evaluation episodes are played with the weights now in force.
-  write(m_evalCapture, headerFor(ReplaySource::Evaluation, 0, step, summary, {"eval"}, m_weights, false), name, {"eval"});
+  write(m_evalCapture, headerFor(ReplaySource::Evaluation, 0, step, summary, {"eval"}, m_weights, false), name,
+        {"eval"});
   m_latestEvalFile = name;
   enforceBudget();
 }
@@ -312,10 +315,13 @@ void EpisodeRecorder::write(const EpisodeCapture& capture, const ReplayHeader& h
   std::string encoded = encodeReplay(m_episode);
   const std::size_t bytes = encoded.size();
   m_writer.writeFile(m_folder / name, std::move(encoded));
-  ReplayFileInfo info{name, reasons, header.source, header.episode, header.runStep, header.recordedReturn, capture.steps(), bytes};
+  ReplayFileInfo info{
+      name, reasons, header.source, header.episode, header.runStep, header.recordedReturn, capture.steps(), bytes};
   auto it = std::find_if(m_files.begin(), m_files.end(), [&](const ReplayFileInfo& f) { return f.name == name; });
-  if (it != m_files.end()) *it = info;
-  else m_files.push_back(info);
+  if (it != m_files.end())
+    *it = info;
+  else
+    m_files.push_back(info);
   JsonObject o;
   o.string("file", name).string("reasons", header.reasons);
   o.string("source", header.source == ReplaySource::Training ? "training" : "evaluation");
@@ -349,7 +355,8 @@ void EpisodeRecorder::enforceBudget() {
     std::optional<std::size_t> victim;
     for (std::size_t i = 0; i < m_files.size(); ++i) {
       if (isProtected(m_files[i])) continue;
-      if (!victim || std::make_pair(tier(m_files[i]), m_files[i].step) < std::make_pair(tier(m_files[*victim]), m_files[*victim].step))
+      if (!victim || std::make_pair(tier(m_files[i]), m_files[i].step) <
+                         std::make_pair(tier(m_files[*victim]), m_files[*victim].step))
         victim = i;
     }
     if (!victim) break;  // only protected files left: they stay even over budget
@@ -368,8 +375,13 @@ void EpisodeRecorder::loadExisting() {
     if (entry.path().extension() != ".dreplay") continue;
     try {
       const ReplayEpisode e = readReplayFile(entry.path());
-      ReplayFileInfo info{entry.path().filename().string(), splitReasons(e.header.reasons), e.header.source,
-                          e.header.episode, e.header.runStep, e.header.recordedReturn, e.steps(),
+      ReplayFileInfo info{entry.path().filename().string(),
+                          splitReasons(e.header.reasons),
+                          e.header.source,
+                          e.header.episode,
+                          e.header.runStep,
+                          e.header.recordedReturn,
+                          e.steps(),
                           static_cast<std::size_t>(std::filesystem::file_size(entry.path(), error))};
       m_files.push_back(std::move(info));
     } catch (const std::exception&) {

@@ -8,9 +8,9 @@
 
 #include <Eigen/Core>
 
-#include "core/train/background_file_writer.h"
 #include "core/env/agent_batch_env.h"
 #include "core/params/param_set.h"
+#include "core/train/background_file_writer.h"
 #include "core/train/replay_file.h"
 #include "core/train/session_callback.h"
 
@@ -142,7 +142,8 @@ class EpisodeRecorder {
 
  private:
   ReplayHeader headerFor(ReplaySource source, long long episode, long long step, const EpisodeSummary& summary,
-                         const std::vector<std::string>& reasons, const Eigen::VectorXd& weights, bool weightsChanged) const;
+                         const std::vector<std::string>& reasons, const Eigen::VectorXd& weights,
+                         bool weightsChanged) const;
   void write(const EpisodeCapture& capture, const ReplayHeader& header, const std::string& name,
              const std::vector<std::string>& reasons);
   void remove(std::size_t index);

@@ -16,7 +16,8 @@ EvalResult Evaluator::evaluate(const std::vector<rl::Algorithm*>& learners, int 
   // A fresh env, so the seeded reset below fixes every episode start.
   const std::unique_ptr<AgentBatchEnv> env = m_makeEnv();
   const int behaviours = env->numBehaviours();
-  if (static_cast<int>(learners.size()) != behaviours) throw std::invalid_argument("Evaluator: one learner per behaviour");
+  if (static_cast<int>(learners.size()) != behaviours)
+    throw std::invalid_argument("Evaluator: one learner per behaviour");
 
   // Use the training normalizer's statistics, frozen, so inputs look as the learners know them.
   if (VecNormalize* normalizer = findNormalizer(*env)) {

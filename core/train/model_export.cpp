@@ -21,8 +21,10 @@ std::string jsonArray(const Vec& values) {
   for (Eigen::Index i = 0; i < values.size(); ++i) {
     const Scalar x = values[i];
     std::string text;
-    if constexpr (std::is_same_v<Scalar, float>) text = std::isfinite(x) ? formatFloat(x) : "null";
-    else text = jsonNumber(static_cast<double>(x));
+    if constexpr (std::is_same_v<Scalar, float>)
+      text = std::isfinite(x) ? formatFloat(x) : "null";
+    else
+      text = jsonNumber(static_cast<double>(x));
     out += (i ? "," : "") + text;
   }
   return out + "]";
@@ -62,14 +64,16 @@ std::string layerJson(const nn::Layer& layer, const float* parameters, const std
       rows += (r ? "," : "") + jsonArray(linear->weight().row(r));
     o.raw("weight", rows + "]").raw("bias", jsonArray(linear->bias()));
   } else if (layer.kind() == "layer_norm") {
-    const Eigen::Map<const nn::Vector> gain(parameters, layer.outputSize()), bias(parameters + layer.outputSize(), layer.outputSize());
+    const Eigen::Map<const nn::Vector> gain(parameters, layer.outputSize()),
+        bias(parameters + layer.outputSize(), layer.outputSize());
     o.raw("gain", jsonArray(gain)).raw("bias", jsonArray(bias)).number("epsilon", nn::LayerNormLayer::kEpsilon);
   } else if (const auto* norm = dynamic_cast<const nn::BatchNormLayer*>(&layer)) {
-    const Eigen::Map<const nn::Vector> gamma(parameters, layer.outputSize()), beta(parameters + layer.outputSize(), layer.outputSize());
+    const Eigen::Map<const nn::Vector> gamma(parameters, layer.outputSize()),
+        beta(parameters + layer.outputSize(), layer.outputSize());
     o.raw("gamma", jsonArray(gamma)).raw("beta", jsonArray(beta)).raw("running_mean", jsonArray(norm->runningMean()));
     o.raw("running_var", jsonArray(norm->runningVariance())).number("epsilon", nn::BatchNormLayer::kEpsilon);
-  } else if (layer.parameterCount() > 0 || (layer.kind() != "tanh" && layer.kind() != "relu" && layer.kind() != "sigmoid" &&
-                                                 layer.kind() != "identity")) {
+  } else if (layer.parameterCount() > 0 || (layer.kind() != "tanh" && layer.kind() != "relu" &&
+                                            layer.kind() != "sigmoid" && layer.kind() != "identity")) {
     throw InputError({where}, "layer kind '" + layer.kind() + "' cannot be exported to JSON yet");
   }
   return o.str();

@@ -9,8 +9,8 @@
 //    and validates all shapes against the header, so a hostile file cannot crash the reader.
 #include "core/train/replay_file.h"
 
-#include <cmath>
 #include <zstd.h>
+#include <cmath>
 
 #include "core/base/atomic_file.h"
 #include "core/base/binary_io.h"
@@ -180,7 +180,9 @@ void packPoses(const PoseSnapshot& snapshot, int bodies, float* column) {
   }
 }
 
-void ReplayEpisode::setPoses(int t, const PoseSnapshot& snapshot) { packPoses(snapshot, bodies(), poses.col(t).data()); }
+void ReplayEpisode::setPoses(int t, const PoseSnapshot& snapshot) {
+  packPoses(snapshot, bodies(), poses.col(t).data());
+}
 
 void validateReplay(const ReplayEpisode& e, const std::string& source) {
   // Every per-step array has one column per step, and its rows agree with the header.
@@ -190,12 +192,16 @@ void validateReplay(const ReplayEpisode& e, const std::string& source) {
   const Eigen::Index steps = e.rewards.size();
   const auto bodies = static_cast<Eigen::Index>(e.header.render.bodies.size());
   if (e.poses.rows() != bodies * kReplayPoseFloats)
-    fail("poses", "has " + std::to_string(e.poses.rows()) + " rows, expected " + std::to_string(bodies * kReplayPoseFloats) +
-                      " for " + std::to_string(bodies) + " bodies");
-  if (e.poses.cols() != steps) fail("poses", "has " + std::to_string(e.poses.cols()) + " steps, expected " + std::to_string(steps));
-  if (e.observations.cols() != steps) fail("observations", "has " + std::to_string(e.observations.cols()) + " steps, expected " + std::to_string(steps));
-  if (e.actions.cols() != steps) fail("actions", "has " + std::to_string(e.actions.cols()) + " steps, expected " + std::to_string(steps));
-  if (e.termValues.cols() != steps) fail("term_values", "has " + std::to_string(e.termValues.cols()) + " steps, expected " + std::to_string(steps));
+    fail("poses", "has " + std::to_string(e.poses.rows()) + " rows, expected " +
+                      std::to_string(bodies * kReplayPoseFloats) + " for " + std::to_string(bodies) + " bodies");
+  if (e.poses.cols() != steps)
+    fail("poses", "has " + std::to_string(e.poses.cols()) + " steps, expected " + std::to_string(steps));
+  if (e.observations.cols() != steps)
+    fail("observations", "has " + std::to_string(e.observations.cols()) + " steps, expected " + std::to_string(steps));
+  if (e.actions.cols() != steps)
+    fail("actions", "has " + std::to_string(e.actions.cols()) + " steps, expected " + std::to_string(steps));
+  if (e.termValues.cols() != steps)
+    fail("term_values", "has " + std::to_string(e.termValues.cols()) + " steps, expected " + std::to_string(steps));
   if (e.termValues.rows() != static_cast<Eigen::Index>(e.header.terms.size()))
     fail("term_values", "has " + std::to_string(e.termValues.rows()) + " terms, the header lists " +
                             std::to_string(e.header.terms.size()));
@@ -220,7 +226,8 @@ std::string encodeReplay(const ReplayEpisode& episode, int compressionLevel) {
   // One zstd frame, then the checksummed container around its size and bytes.
   const std::string& raw = payload.bytes();
   std::string compressed(ZSTD_compressBound(raw.size()), '\0');
-  const std::size_t size = ZSTD_compress(compressed.data(), compressed.size(), raw.data(), raw.size(), compressionLevel);
+  const std::size_t size =
+      ZSTD_compress(compressed.data(), compressed.size(), raw.data(), raw.size(), compressionLevel);
   if (ZSTD_isError(size)) throw std::runtime_error(std::string("zstd compression failed: ") + ZSTD_getErrorName(size));
   compressed.resize(size);
   BinaryWriter container;
@@ -233,7 +240,8 @@ ReplayEpisode decodeReplay(std::string bytes, const std::string& source) {
   // The container: magic, version, size and checksum (InputError naming the file when wrong).
   BinaryReader outer = BinaryReader::fromContainer(std::move(bytes), source, kReplayMagic, 1, kReplayVersion);
   const auto rawSize = readField(source, "payload_size", [&] { return outer.read<std::uint64_t>(); });
-  if (rawSize > kMaxPayloadBytes) throw InputError({source, 0, 0, "payload_size"}, "implausible size " + std::to_string(rawSize));
+  if (rawSize > kMaxPayloadBytes)
+    throw InputError({source, 0, 0, "payload_size"}, "implausible size " + std::to_string(rawSize));
   const std::string compressed = readField(source, "payload", [&] { return outer.readString(); });
 
   // Decompress into exactly the announced size; anything else is corruption.
@@ -244,7 +252,7 @@ ReplayEpisode decodeReplay(std::string bytes, const std::string& source) {
   const std::size_t got = ZSTD_decompress(raw.data(), raw.size(), compressed.data(), compressed.size());
   if (ZSTD_isError(got) || got != rawSize)
     throw InputError({source, 0, 0, "payload"}, std::string("cannot decompress: ") +
-                                                   (ZSTD_isError(got) ? ZSTD_getErrorName(got) : "size mismatch"));
+                                                    (ZSTD_isError(got) ? ZSTD_getErrorName(got) : "size mismatch"));
 
   // The header, then the arrays, each checked against the header's dimensions.
   BinaryReader in(std::move(raw), source);
@@ -255,7 +263,8 @@ ReplayEpisode decodeReplay(std::string bytes, const std::string& source) {
   e.actions = readField(source, "actions", [&] { return in.readMatrix<Eigen::MatrixXf>(); });
   e.rewards = readField(source, "rewards", [&] { return in.readMatrix<Eigen::VectorXf>(-1, 1); });
   e.termValues = readField(source, "term_values", [&] { return in.readMatrix<Eigen::MatrixXd>(); });
-  if (!in.atEnd()) throw InputError({source, 0, 0, "payload"}, std::to_string(in.remaining()) + " unexpected bytes after the data");
+  if (!in.atEnd())
+    throw InputError({source, 0, 0, "payload"}, std::to_string(in.remaining()) + " unexpected bytes after the data");
   validateReplay(e, source);
   return e;
 }

@@ -23,7 +23,9 @@ Eigen::VectorXd rescoreWeights(const ReplayEpisode& episode, const std::map<std:
   for (const auto& [key, weight] : changes) {
     std::size_t k = 0;
     while (k < keys.size() && keys[k] != key) ++k;
-    if (k == keys.size()) throw InputError({"", 0, 0, "--rescore " + key}, "the replay has no reward term '" + key + "'" + didYouMean(key, keys));
+    if (k == keys.size())
+      throw InputError({"", 0, 0, "--rescore " + key},
+                       "the replay has no reward term '" + key + "'" + didYouMean(key, keys));
     weights[static_cast<Eigen::Index>(k)] = weight;
   }
   return weights;

@@ -23,11 +23,12 @@ RestoredRun restoreCheckpoint(const std::filesystem::path& checkpointPath) {
   BinaryReader envState(run.checkpoint.envState, checkpointPath.string());
   run.env->load(envState);
   if (static_cast<int>(run.checkpoint.algorithmStates.size()) != run.env->numBehaviours())
-    throw InputError({checkpointPath.string()}, "checkpoint holds " + std::to_string(run.checkpoint.algorithmStates.size()) +
+    throw InputError({checkpointPath.string()}, "checkpoint holds " +
+                                                    std::to_string(run.checkpoint.algorithmStates.size()) +
                                                     " learner states but the scene has " +
                                                     std::to_string(run.env->numBehaviours()) + " behaviours");
-  const rl::AlgorithmEntry& algorithm =
-      rl::algorithmRegistry().find(run.config.algorithmId, {checkpointPath.string(), 0, 0, "algorithm.id"}, "algorithm");
+  const rl::AlgorithmEntry& algorithm = rl::algorithmRegistry().find(
+      run.config.algorithmId, {checkpointPath.string(), 0, 0, "algorithm.id"}, "algorithm");
   for (int b = 0; b < run.env->numBehaviours(); ++b) {
     run.learners.push_back(algorithm.create(run.config.algorithm, run.env->behaviour(b), 0));
     BinaryReader learnerState(run.checkpoint.algorithmStates[static_cast<std::size_t>(b)], checkpointPath.string());
@@ -51,7 +52,8 @@ RestoredRun restoreRun(const std::filesystem::path& path) {
       reasons += (reasons.empty() ? "" : "; ") + std::string(e.what());
     }
   }
-  if (reasons.empty()) throw InputError({path.string()}, "no checkpoints in this run folder (checkpoints/step_<N>.ckpt)");
+  if (reasons.empty())
+    throw InputError({path.string()}, "no checkpoints in this run folder (checkpoints/step_<N>.ckpt)");
   throw InputError({path.string()}, "no valid checkpoint in this run folder: " + reasons);
 }
 

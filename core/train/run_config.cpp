@@ -41,9 +41,9 @@ void checkMapping(const YAML::Node& node, const std::string& file, const std::st
     const std::string key = item.first.Scalar();
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       const std::string qualified = path.empty() ? key : path + "." + key;
-      throw InputError(locate(item.first, file, qualified),
-                       "unknown " + std::string(path.empty() ? "section" : "key") + didYouMean(key, allowed) +
-                           "; expected one of: " + joined(allowed));
+      throw InputError(locate(item.first, file, qualified), "unknown " + std::string(path.empty() ? "section" : "key") +
+                                                                didYouMean(key, allowed) +
+                                                                "; expected one of: " + joined(allowed));
     }
   }
 }
@@ -104,7 +104,8 @@ std::pair<std::string, std::string> splitQualified(const std::string& key) {
   std::string section = key.substr(0, dot);
   std::string rest = key.substr(dot + 1);
   for (const char* infix : {"params.", "weights."})
-    if (rest.rfind(infix, 0) == 0 && rest.size() > std::string(infix).size()) rest = rest.substr(std::string(infix).size());
+    if (rest.rfind(infix, 0) == 0 && rest.size() > std::string(infix).size())
+      rest = rest.substr(std::string(infix).size());
   return {section, rest};
 }
 
@@ -127,7 +128,8 @@ SceneProbe probeScene(const SceneEntry& scene, const ParamSet& params) {
   for (int b = 0; b < env->numBehaviours(); ++b) {
     const BehaviourInfo& info = env->behaviour(b);
     for (const auto& term : info.rewardTerms) {
-      const bool known = std::any_of(probe.terms.begin(), probe.terms.end(), [&](const auto& t) { return t.key == term.key; });
+      const bool known =
+          std::any_of(probe.terms.begin(), probe.terms.end(), [&](const auto& t) { return t.key == term.key; });
       if (!known) probe.terms.push_back(term);
     }
     probe.spaces.emplace_back(info.observationSpace, info.actionSpace);
@@ -136,7 +138,9 @@ SceneProbe probeScene(const SceneEntry& scene, const ParamSet& params) {
 }
 
 // The location of an override in error messages: "--set algorithm.learning_rate".
-InputLocation overrideWhere(const ConfigOverride& o) { return {"", 0, 0, o.flag == "--set" ? "--set " + o.key : o.flag}; }
+InputLocation overrideWhere(const ConfigOverride& o) {
+  return {"", 0, 0, o.flag == "--set" ? "--set " + o.key : o.flag};
+}
 
 // An id chosen by flag, override or file, with where it came from.
 struct ChosenId {
@@ -211,7 +215,8 @@ std::pair<std::string, std::string> qualifyKey(const RunConfig& config, const st
       throw InputError(where, "unknown section '" + section + "'" + didYouMean(section, allowed) +
                                   "; expected one of: " + joined(allowed));
     const ParamSet& set = config.section(section, where);
-    if (!set.has(bare)) throw InputError(where, "unknown parameter '" + bare + "' of section " + section + didYouMean(bare, set.keys()));
+    if (!set.has(bare))
+      throw InputError(where, "unknown parameter '" + bare + "' of section " + section + didYouMean(bare, set.keys()));
     return {section, bare};
   }
 
@@ -246,23 +251,27 @@ std::vector<RewardTermSpec> sceneRewardTerms(const SceneEntry& scene, const Para
 RunConfig resolveRunConfig(const RunConfigSources& sources) {
   // The user's document (file or text), structure-checked before anything else.
   RunDocument doc;
-  if (sources.text) doc = parseDocument(*sources.text, sources.textName);
-  else if (!sources.file.empty()) doc = loadDocument(sources.file);
+  if (sources.text)
+    doc = parseDocument(*sources.text, sources.textName);
+  else if (!sources.file.empty())
+    doc = loadDocument(sources.file);
 
   // The scene id: --scene, else --set scene.id, else the file's scene.id.
   RunConfig config;
   const ChosenId sceneChoice = chooseId(sources.sceneId, "--scene", sources.overrides, "scene.id", doc, doc.sceneId);
   if (sceneChoice.id.empty())
-    throw InputError({doc.file, 0, 0, "scene.id"}, "no scene given: pass --scene ID or set scene.id in the config file");
+    throw InputError({doc.file, 0, 0, "scene.id"},
+                     "no scene given: pass --scene ID or set scene.id in the config file");
   const SceneEntry& scene = sceneRegistry().find(sceneChoice.id, sceneChoice.where, "scene");
   config.sceneId = scene.id;
 
   // The algorithm id: --algo, else --set algorithm.id, else the file's, else the scene's default.
-  ChosenId algoChoice = chooseId(sources.algorithmId, "--algo", sources.overrides, "algorithm.id", doc, doc.algorithmId);
+  ChosenId algoChoice =
+      chooseId(sources.algorithmId, "--algo", sources.overrides, "algorithm.id", doc, doc.algorithmId);
   if (algoChoice.id.empty()) algoChoice = {scene.defaultAlgorithm, {doc.file, 0, 0, "algorithm.id"}};
   if (algoChoice.id.empty())
     throw InputError({doc.file, 0, 0, "algorithm.id"}, "no algorithm given and scene '" + scene.id +
-                                                            "' has no default: pass --algo ID or set algorithm.id");
+                                                           "' has no default: pass --algo ID or set algorithm.id");
   const rl::AlgorithmEntry& algorithm = rl::algorithmRegistry().find(algoChoice.id, algoChoice.where, "algorithm");
   config.algorithmId = algorithm.id;
 

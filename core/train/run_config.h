@@ -86,8 +86,7 @@ std::pair<std::string, std::string> qualifyKey(const RunConfig& config, const st
                                                const std::vector<std::string>& sections = {});
 
 /// Applies one override to a resolved config, restricted to `sections` (all when empty).
-void applyOverride(RunConfig& config, const ConfigOverride& override,
-                   const std::vector<std::string>& sections = {});
+void applyOverride(RunConfig& config, const ConfigOverride& override, const std::vector<std::string>& sections = {});
 
 /// The reward terms of a scene, found by creating one env with `params`.
 std::vector<RewardTermSpec> sceneRewardTerms(const SceneEntry& scene, const ParamSet& params);

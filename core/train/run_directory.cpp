@@ -29,7 +29,8 @@ void RunDirectory::requireFreshFolder(const std::filesystem::path& root, const s
   if (!std::filesystem::is_directory(root, error))
     throw InputError({root.string(), 0, 0, flag}, "exists and is not a folder");
   if (!std::filesystem::is_empty(root, error))
-    throw InputError({root.string(), 0, 0, flag}, "folder is not empty; choose another --out or continue it with --resume");
+    throw InputError({root.string(), 0, 0, flag},
+                     "folder is not empty; choose another --out or continue it with --resume");
 }
 
 void RunDirectory::create(const std::array<std::string, kRunLogCount>& headers) {

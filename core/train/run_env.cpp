@@ -28,7 +28,8 @@ void applyRewardWeights(AgentBatchEnv& env, const ParamSet& reward) {
     const auto& terms = env.behaviour(b).rewardTerms;
     Eigen::VectorXd weights(static_cast<Eigen::Index>(terms.size()));
     for (std::size_t k = 0; k < terms.size(); ++k)
-      weights[static_cast<Eigen::Index>(k)] = reward.has(terms[k].key) ? reward.number(terms[k].key) : terms[k].defaultWeight;
+      weights[static_cast<Eigen::Index>(k)] =
+          reward.has(terms[k].key) ? reward.number(terms[k].key) : terms[k].defaultWeight;
     env.setRewardWeights(b, weights);
   }
 }

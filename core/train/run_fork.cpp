@@ -89,11 +89,12 @@ std::unique_ptr<Session> forkRun(const std::filesystem::path& parentDir, const s
   std::string locked;
   for (const ConfigEdit& edit : edits) {
     const ParamSpec* spec = parentConfig.section(edit.section).spec(edit.key);
-    if (spec && spec->when == ApplyWhen::Restart) locked += (locked.empty() ? "" : ", ") + edit.section + "." + edit.key;
+    if (spec && spec->when == ApplyWhen::Restart)
+      locked += (locked.empty() ? "" : ", ") + edit.section + "." + edit.key;
   }
   if (!locked.empty())
-    throw InputError({checkpoint.string()}, "a fork cannot change Restart parameters (" + locked +
-                                                "); start a new run for that");
+    throw InputError({checkpoint.string()},
+                     "a fork cannot change Restart parameters (" + locked + "); start a new run for that");
 
   std::error_code error;
   const RunDirectory parent(parentDir);

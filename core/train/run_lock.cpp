@@ -4,9 +4,9 @@
 #include <string>
 #include <system_error>
 
-#include <cerrno>
 #include <signal.h>
 #include <unistd.h>
+#include <cerrno>
 
 #include "core/base/atomic_file.h"
 

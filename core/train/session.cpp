@@ -88,10 +88,14 @@ std::filesystem::path sceneFileOf(const RunConfig& config) {
 
 const char* runStatusName(RunStatus status) {
   switch (status) {
-    case RunStatus::Running: return "running";
-    case RunStatus::Finished: return "finished";
-    case RunStatus::Interrupted: return "interrupted";
-    case RunStatus::Failed: return "failed";
+    case RunStatus::Running:
+      return "running";
+    case RunStatus::Finished:
+      return "finished";
+    case RunStatus::Interrupted:
+      return "interrupted";
+    case RunStatus::Failed:
+      return "failed";
   }
   return "?";
 }
@@ -126,9 +130,9 @@ Session::Session(ResumeTag, const CheckpointData& checkpoint, const std::filesys
   BinaryReader envState(checkpoint.envState, checkpointPath.string());
   m_env->load(envState);
   if (checkpoint.algorithmStates.size() != m_learners.size())
-    throw InputError({checkpointPath.string()}, "checkpoint holds " + std::to_string(checkpoint.algorithmStates.size()) +
-                                                    " learner states but the scene has " +
-                                                    std::to_string(m_learners.size()) + " behaviours");
+    throw InputError({checkpointPath.string()},
+                     "checkpoint holds " + std::to_string(checkpoint.algorithmStates.size()) +
+                         " learner states but the scene has " + std::to_string(m_learners.size()) + " behaviours");
   for (std::size_t b = 0; b < m_learners.size(); ++b) {
     BinaryReader learnerState(checkpoint.algorithmStates[b], checkpointPath.string());
     m_learners[b]->load(learnerState);
@@ -151,7 +155,8 @@ Session::Session(ResumeTag, const CheckpointData& checkpoint, const std::filesys
 std::unique_ptr<Session> Session::resumeRun(const std::filesystem::path& runDir,
                                             const std::vector<ConfigOverride>& overrides) {
   std::error_code error;
-  if (!std::filesystem::is_directory(runDir, error)) throw InputError({runDir.string(), 0, 0, "--resume"}, "no such run folder");
+  if (!std::filesystem::is_directory(runDir, error))
+    throw InputError({runDir.string(), 0, 0, "--resume"}, "no such run folder");
   RunDirectory run(runDir);
 
   // Newest checkpoint first; one that cannot be read or loaded is skipped with its reason noted.
@@ -180,8 +185,10 @@ std::unique_ptr<Session> Session::resumeRun(const std::filesystem::path& runDir,
     }
   }
   if (!session) {
-    if (reasons.empty()) throw InputError({run.checkpointsDir().string(), 0, 0, "--resume"}, "no checkpoint to resume from");
-    throw InputError({run.checkpointsDir().string(), 0, 0, "--resume"}, "no valid checkpoint to resume from: " + reasons);
+    if (reasons.empty())
+      throw InputError({run.checkpointsDir().string(), 0, 0, "--resume"}, "no checkpoint to resume from");
+    throw InputError({run.checkpointsDir().string(), 0, 0, "--resume"},
+                     "no valid checkpoint to resume from: " + reasons);
   }
 
   // Forget the future the checkpoint does not know: newer checkpoints, temporaries, log lines.
@@ -401,7 +408,9 @@ void Session::workerMain() {
             m_stepBudget = -1;
             m_untilUpdate = true;
             break;
-          case CommandKind::Stop: stopRequested = true; break;
+          case CommandKind::Stop:
+            stopRequested = true;
+            break;
         }
       }
       applyEdits(m_takenEdits);
@@ -694,7 +703,7 @@ void Session::finish(RunStatus status, const std::string& error) {
 void Session::publishState() {
   std::lock_guard lock(m_mutex);
   if (m_state.phase != SessionState::Phase::Finished)
-    m_state.phase = !m_started ? SessionState::Phase::Idle
+    m_state.phase = !m_started  ? SessionState::Phase::Idle
                     : m_running ? SessionState::Phase::Running
                                 : SessionState::Phase::Paused;
   m_state.steps = m_steps;
@@ -702,7 +711,8 @@ void Session::publishState() {
   m_state.episodes = m_episodes;
   m_state.updates = m_updates;
   m_state.wallTime = wallTime();
-  m_state.stepsPerSecond = m_runningSeconds > 0.0 ? static_cast<double>(m_steps - m_stepsAtStart) / m_runningSeconds : 0.0;
+  m_state.stepsPerSecond =
+      m_runningSeconds > 0.0 ? static_cast<double>(m_steps - m_stepsAtStart) / m_runningSeconds : 0.0;
   m_state.etaSeconds = m_state.stepsPerSecond > 0.0
                            ? static_cast<double>(std::max(0LL, m_trainer.steps - m_steps)) / m_state.stepsPerSecond
                            : -1.0;
@@ -717,12 +727,13 @@ void Session::writeSummary(RunStatus status, const std::string& error) {
   o.integer("updates", m_updates).number("wall_time", std::round(wallTime() * 1000.0) / 1000.0);
   double sum = 0.0;
   for (double r : m_recentReturns) sum += r;
-  o.raw("final_mean_return", m_recentReturns.empty() ? "null" : jsonNumber(sum / static_cast<double>(m_recentReturns.size())));
+  o.raw("final_mean_return",
+        m_recentReturns.empty() ? "null" : jsonNumber(sum / static_cast<double>(m_recentReturns.size())));
   o.integer("final_mean_return_episodes", static_cast<long long>(m_recentReturns.size()));
   o.raw("last_eval", evalJson(m_lastEval)).raw("best_eval", evalJson(m_bestEval));
   const auto checkpoints = m_run.stepCheckpoints();
-  o.raw("latest_checkpoint", checkpoints.empty() ? "null"
-                                                 : jsonString("checkpoints/" + checkpoints.front().second.filename().string()));
+  o.raw("latest_checkpoint",
+        checkpoints.empty() ? "null" : jsonString("checkpoints/" + checkpoints.front().second.filename().string()));
   if (status == RunStatus::Failed) o.string("error", error);
   // The scene file the run is built from (a resumed run: its scene.yaml copy).
   if (const auto sceneFile = sceneFileOf(m_config); !sceneFile.empty()) o.string("scene_file", sceneFile.string());

@@ -26,7 +26,8 @@ std::string withSceneFile(const std::string& configYaml, const std::filesystem::
 // The run folder's scene.yaml for a checkpoint in <run>/checkpoints/, or empty.
 std::filesystem::path sceneCopyOf(const std::filesystem::path& checkpointPath) {
   std::error_code error;
-  const std::filesystem::path folder = std::filesystem::absolute(checkpointPath, error).lexically_normal().parent_path();
+  const std::filesystem::path folder =
+      std::filesystem::absolute(checkpointPath, error).lexically_normal().parent_path();
   if (error || folder.filename() != "checkpoints") return {};
   const std::filesystem::path copy = folder.parent_path() / "scene.yaml";
   return std::filesystem::is_regular_file(copy, error) ? copy : std::filesystem::path();

@@ -21,10 +21,14 @@ namespace dojo::core {
 
 const char* studyRunOutcomeName(StudyRunOutcome outcome) {
   switch (outcome) {
-    case StudyRunOutcome::Finished: return "finished";
-    case StudyRunOutcome::Skipped: return "skipped";
-    case StudyRunOutcome::Interrupted: return "interrupted";
-    case StudyRunOutcome::Failed: return "failed";
+    case StudyRunOutcome::Finished:
+      return "finished";
+    case StudyRunOutcome::Skipped:
+      return "skipped";
+    case StudyRunOutcome::Interrupted:
+      return "interrupted";
+    case StudyRunOutcome::Failed:
+      return "failed";
   }
   return "?";
 }
@@ -48,8 +52,9 @@ StudyRunner::StudyRunner(StudyPlan plan, std::filesystem::path studyDir, int job
       } catch (const std::exception&) {
       }
       if (existing != m_plan.runConfig(run).toYaml())
-        throw InputError({configPath.string()}, "this run was made with a different config than the study file now gives; "
-                                                "delete its folder or write the study to another --out folder");
+        throw InputError({configPath.string()},
+                         "this run was made with a different config than the study file now gives; "
+                         "delete its folder or write the study to another --out folder");
     }
     const bool finished = runFinished(dir);
     m_status.push_back(finished ? "finished" : std::filesystem::exists(dir, error) ? "interrupted" : "pending");
@@ -121,9 +126,18 @@ void StudyRunner::workerMain() {
     auto& status = m_status[static_cast<std::size_t>(index)];
     switch (report.outcome) {
       case StudyRunOutcome::Finished:
-      case StudyRunOutcome::Skipped: status = "finished"; ++m_progress.finished; break;
-      case StudyRunOutcome::Interrupted: status = "interrupted"; ++m_progress.interrupted; break;
-      case StudyRunOutcome::Failed: status = "failed"; ++m_progress.failed; break;
+      case StudyRunOutcome::Skipped:
+        status = "finished";
+        ++m_progress.finished;
+        break;
+      case StudyRunOutcome::Interrupted:
+        status = "interrupted";
+        ++m_progress.interrupted;
+        break;
+      case StudyRunOutcome::Failed:
+        status = "failed";
+        ++m_progress.failed;
+        break;
     }
     m_wallTimes[static_cast<std::size_t>(index)] = report.wallTime;
     report.done = m_progress.finished;
@@ -152,7 +166,8 @@ StudyRunReport StudyRunner::runOne(int index) {
   // Finished earlier: nothing to do.
   if (runFinished(dir)) {
     report.outcome = StudyRunOutcome::Skipped;
-    if (const auto wall = readRunMetric(dir, {"wall_time", MetricSource::Summary, "wall_time"})) report.wallTime = *wall;
+    if (const auto wall = readRunMetric(dir, {"wall_time", MetricSource::Summary, "wall_time"}))
+      report.wallTime = *wall;
     return report;
   }
 
@@ -210,7 +225,8 @@ void StudyRunner::writeStudyJson() {
   std::string cells = "[";
   for (std::size_t c = 0; c < m_plan.cells.size(); ++c) {
     JsonObject levels;
-    for (std::size_t a = 0; a < m_plan.file.axes.size(); ++a) levels.string(m_plan.file.axes[a].name, m_plan.cells[c].levels[a]);
+    for (std::size_t a = 0; a < m_plan.file.axes.size(); ++a)
+      levels.string(m_plan.file.axes[a].name, m_plan.cells[c].levels[a]);
     JsonObject o;
     o.string("name", m_plan.cells[c].name).string("scene", m_plan.cells[c].config.sceneId);
     o.string("algorithm", m_plan.cells[c].config.algorithmId).raw("levels", levels.str());
@@ -224,8 +240,12 @@ void StudyRunner::writeStudyJson() {
   }
   std::error_code error;
   JsonObject root;
-  root.string("name", m_plan.file.name).string("study_file", std::filesystem::absolute(m_plan.file.path, error).string()).integer("jobs", m_jobs);
-  root.integer("total", static_cast<long long>(m_plan.runs.size())).integer("finished", finished).integer("failed", failed);
+  root.string("name", m_plan.file.name)
+      .string("study_file", std::filesystem::absolute(m_plan.file.path, error).string())
+      .integer("jobs", m_jobs);
+  root.integer("total", static_cast<long long>(m_plan.runs.size()))
+      .integer("finished", finished)
+      .integer("failed", failed);
   root.raw("cells", cells).raw("runs", runs);
   writeFileAtomically(m_studyDir / "study.json", root.str() + "\n");
 }

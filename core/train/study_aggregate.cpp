@@ -58,7 +58,8 @@ CsvTable readCsv(const std::filesystem::path& path) {
   } catch (const std::exception&) {
     return table;
   }
-  if (!text.empty() && text.back() != '\n') text.erase(text.find_last_of('\n') == std::string::npos ? 0 : text.find_last_of('\n') + 1);
+  if (!text.empty() && text.back() != '\n')
+    text.erase(text.find_last_of('\n') == std::string::npos ? 0 : text.find_last_of('\n') + 1);
   std::stringstream lines(text);
   std::string line;
   if (!std::getline(lines, line)) return table;
@@ -114,8 +115,10 @@ std::optional<double> summaryField(const std::filesystem::path& path, const std:
 std::string shortNumber(double value) {
   if (!std::isfinite(value)) return "n/a";
   char buffer[64];
-  if (std::fabs(value) >= 1e4 && std::fabs(value) < 1e12) std::snprintf(buffer, sizeof buffer, "%.0f", value);
-  else std::snprintf(buffer, sizeof buffer, "%.4g", value);
+  if (std::fabs(value) >= 1e4 && std::fabs(value) < 1e12)
+    std::snprintf(buffer, sizeof buffer, "%.0f", value);
+  else
+    std::snprintf(buffer, sizeof buffer, "%.4g", value);
   return buffer;
 }
 
@@ -157,7 +160,8 @@ bool runFinished(const std::filesystem::path& runDir) {
 
 std::optional<double> readRunMetric(const std::filesystem::path& runDir, const StudyMetric& metric) {
   switch (metric.source) {
-    case MetricSource::Summary: return summaryField(runDir / "summary.json", metric.column);
+    case MetricSource::Summary:
+      return summaryField(runDir / "summary.json", metric.column);
     case MetricSource::MetricsFinal:
     case MetricSource::MetricsSum:
     case MetricSource::MetricsMean: {
@@ -213,7 +217,8 @@ std::string aggregateCsv(const StudyAggregate& aggregate) {
   for (const auto& axis : aggregate.axes) out += "," + csvField(axis);
   out += ",runs";
   for (const auto& metric : aggregate.metrics)
-    out += "," + csvField(metric.name + "_mean") + "," + csvField(metric.name + "_pm") + "," + csvField(metric.name + "_n");
+    out += "," + csvField(metric.name + "_mean") + "," + csvField(metric.name + "_pm") + "," +
+           csvField(metric.name + "_n");
   out += "\n";
   for (const auto& row : aggregate.cells) {
     out += csvField(row.cell);
@@ -226,12 +231,15 @@ std::string aggregateCsv(const StudyAggregate& aggregate) {
   return out;
 }
 
-std::string aggregateMarkdown(const StudyAggregate& aggregate, const std::string& title, const std::string& description) {
+std::string aggregateMarkdown(const StudyAggregate& aggregate, const std::string& title,
+                              const std::string& description) {
   // Title, description and a note on what ± means.
   std::string out = "# " + title + "\n\n";
   if (!description.empty()) out += description + "\n\n";
-  out += std::string("Mean ± ") + (aggregate.spread == StudySpread::TwoSem ? "2 standard errors" : "2σ (sample standard deviation)") +
-         " over the finished seeds of each cell; `runs` counts finished runs of those planned, and a value computed from fewer runs says so as (n=k).\n\n";
+  out += std::string("Mean ± ") +
+         (aggregate.spread == StudySpread::TwoSem ? "2 standard errors" : "2σ (sample standard deviation)") +
+         " over the finished seeds of each cell; `runs` counts finished runs of those planned, and a value computed "
+         "from fewer runs says so as (n=k).\n\n";
 
   // Header and alignment rows: text columns left, numbers right.
   std::string header = "| cell |", rule = "| --- |";
@@ -314,11 +322,13 @@ StudyAggregate readAggregateCsv(const std::filesystem::path& path) {
   const CsvTable table = readCsv(path);
   const auto runs = std::find(table.header.begin(), table.header.end(), "runs");
   if (table.header.empty() || table.header.front() != "cell" || runs == table.header.end())
-    throw InputError({path.string(), 1, 0, ""}, "not a study aggregate: expected a header cell,<axes>,runs,<metric>_mean,...");
+    throw InputError({path.string(), 1, 0, ""},
+                     "not a study aggregate: expected a header cell,<axes>,runs,<metric>_mean,...");
   StudyAggregate aggregate;
   aggregate.axes.assign(table.header.begin() + 1, runs);
   const std::size_t first = static_cast<std::size_t>(runs - table.header.begin()) + 1;
-  if ((table.header.size() - first) % 3 != 0) throw InputError({path.string(), 1, 0, ""}, "metric columns must come in _mean, _pm, _n triples");
+  if ((table.header.size() - first) % 3 != 0)
+    throw InputError({path.string(), 1, 0, ""}, "metric columns must come in _mean, _pm, _n triples");
   for (std::size_t c = first; c < table.header.size(); c += 3) {
     const std::string& mean = table.header[c];
     if (mean.size() < 6 || mean.compare(mean.size() - 5, 5, "_mean") != 0)
@@ -331,7 +341,8 @@ StudyAggregate readAggregateCsv(const std::filesystem::path& path) {
     const auto& row = table.rows[r];
     const int line = static_cast<int>(r) + 2;
     if (row.size() != table.header.size())
-      throw InputError({path.string(), line, 0, ""}, "expected " + std::to_string(table.header.size()) + " fields, got " + std::to_string(row.size()));
+      throw InputError({path.string(), line, 0, ""}, "expected " + std::to_string(table.header.size()) +
+                                                         " fields, got " + std::to_string(row.size()));
     CellAggregate cell;
     cell.cell = row.front();
     cell.levels.assign(row.begin() + 1, row.begin() + static_cast<std::ptrdiff_t>(first) - 1);
@@ -370,7 +381,8 @@ StudyAggregate writeStudyResults(const StudyPlan& plan, const std::filesystem::p
   // The table, as CSV and as Markdown.
   const StudyAggregate aggregate = aggregateStudy(plan, studyDir);
   writeFileAtomically(studyDir / "aggregate.csv", aggregateCsv(aggregate));
-  writeFileAtomically(studyDir / "aggregate.md", aggregateMarkdown(aggregate, "Study " + plan.file.name, plan.file.description));
+  writeFileAtomically(studyDir / "aggregate.md",
+                      aggregateMarkdown(aggregate, "Study " + plan.file.name, plan.file.description));
 
   // One mean curve per cell over its finished runs.
   std::filesystem::create_directories(studyDir / "curves");
@@ -381,8 +393,8 @@ StudyAggregate writeStudyResults(const StudyPlan& plan, const std::filesystem::p
     const long long total = plan.cells[c].config.trainerConfig().steps;
     std::string text = "step,mean,lo,hi,n\n";
     for (const auto& p : meanCurve(dirs, plan.file.curve, total, plan.file.spread))
-      text += std::to_string(p.step) + "," + formatNumber(p.mean) + "," + formatNumber(p.lo) + "," + formatNumber(p.hi) + "," +
-              std::to_string(p.n) + "\n";
+      text += std::to_string(p.step) + "," + formatNumber(p.mean) + "," + formatNumber(p.lo) + "," +
+              formatNumber(p.hi) + "," + std::to_string(p.n) + "\n";
     writeFileAtomically(studyDir / "curves" / (plan.cells[c].name + ".csv"), text);
   }
   return aggregate;

@@ -62,7 +62,8 @@ StudyAggregate aggregateStudy(const StudyPlan& plan, const std::filesystem::path
 /// aggregate.csv text: cell, one column per axis, runs, then <metric>_mean, <metric>_pm, <metric>_n.
 std::string aggregateCsv(const StudyAggregate& aggregate);
 /// aggregate.md text: a title, the description and a Markdown table of "mean ± spread" per metric.
-std::string aggregateMarkdown(const StudyAggregate& aggregate, const std::string& title, const std::string& description);
+std::string aggregateMarkdown(const StudyAggregate& aggregate, const std::string& title,
+                              const std::string& description);
 
 /// One point of a cell's mean learning curve.
 struct CurvePoint {

@@ -14,12 +14,14 @@
 namespace dojo::core {
 namespace {
 
-const std::vector<std::string> kTopKeys = {"name",    "description", "base_config",     "base",  "seeds", "jobs",
-                                           "use_presets", "axes",  "metrics", "default_metrics", "spread", "curve"};
+const std::vector<std::string> kTopKeys = {"name",   "description", "base_config", "base",    "seeds",
+                                           "jobs",   "use_presets", "axes",        "metrics", "default_metrics",
+                                           "spread", "curve"};
 const std::vector<std::string> kLevelKeys = {"scene", "algorithm", "config", "set"};
 const std::vector<std::string> kMetricKeys = {"name", "source", "column"};
 const std::vector<std::string> kCurveKeys = {"column", "points"};
-const std::vector<std::string> kSourceNames = {"summary", "metrics_final", "metrics_sum", "metrics_mean", "eval_last", "eval_best"};
+const std::vector<std::string> kSourceNames = {"summary",      "metrics_final", "metrics_sum",
+                                               "metrics_mean", "eval_last",     "eval_best"};
 const std::vector<std::string> kSpreadNames = {"2sigma", "2sem"};
 
 std::string joined(const std::vector<std::string>& words) {
@@ -51,7 +53,8 @@ struct Reader {
       const std::string key = item.first.Scalar();
       const std::string qualified = path.empty() ? key : path + "." + key;
       if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
-        throw InputError(at(item.first, qualified), "unknown key" + didYouMean(key, allowed) + "; expected one of: " + joined(allowed));
+        throw InputError(at(item.first, qualified),
+                         "unknown key" + didYouMean(key, allowed) + "; expected one of: " + joined(allowed));
       if (!seen.insert(key).second) throw InputError(at(item.first, qualified), "key given twice");
     }
   }
@@ -64,15 +67,18 @@ struct Reader {
   long long integer(const YAML::Node& node, const std::string& key, long long min, long long max) const {
     long long value = 0;
     if (!node.IsScalar() || !YAML::convert<long long>::decode(node, value))
-      throw InputError(at(node, key), "expected an integer, got '" + (node.IsScalar() ? node.Scalar() : std::string("a collection")) + "'");
+      throw InputError(at(node, key), "expected an integer, got '" +
+                                          (node.IsScalar() ? node.Scalar() : std::string("a collection")) + "'");
     if (value < min || value > max)
-      throw InputError(at(node, key), std::to_string(value) + " is out of range [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+      throw InputError(at(node, key), std::to_string(value) + " is out of range [" + std::to_string(min) + ", " +
+                                          std::to_string(max) + "]");
     return value;
   }
 
   bool boolean(const YAML::Node& node, const std::string& key) const {
     bool value = false;
-    if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value)) throw InputError(at(node, key), "expected true or false");
+    if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value))
+      throw InputError(at(node, key), "expected true or false");
     return value;
   }
 
@@ -155,7 +161,9 @@ std::vector<StudyOverride> configFileOverrides(const Reader& study, const YAML::
   const YAML::Node root = loadYaml(text, file.file);
   std::vector<StudyOverride> out;
   if (!root.IsDefined() || root.IsNull()) return out;
-  if (!root.IsMap()) throw InputError(file.at(root, ""), "expected a run config mapping with sections scene, algorithm, reward, trainer");
+  if (!root.IsMap())
+    throw InputError(file.at(root, ""),
+                     "expected a run config mapping with sections scene, algorithm, reward, trainer");
   file.flatten(root, "", "", out);
   return out;
 }
@@ -169,7 +177,8 @@ StudyLevel parseLevel(const Reader& r, const YAML::Node& nameNode, const YAML::N
   if (body["config"]) level.configOverrides = configFileOverrides(r, body["config"], path + ".config");
   for (const char* id : {"scene", "algorithm"})
     if (const YAML::Node node = body[id])
-      level.overrides.push_back({std::string(id) + ".id", r.scalar(node, path + "." + id), r.at(node, path + "." + id)});
+      level.overrides.push_back(
+          {std::string(id) + ".id", r.scalar(node, path + "." + id), r.at(node, path + "." + id)});
   if (const YAML::Node set = body["set"]) {
     if (!set.IsMap()) throw InputError(r.at(set, path + ".set"), "expected a mapping of parameter: value");
     r.flatten(set, "", path + ".set", level.overrides);
@@ -187,14 +196,17 @@ std::vector<StudyAxis> parseAxes(const Reader& r, const YAML::Node& node) {
     const std::string path = "axes." + axis.name;
     if (!axisNames.insert(axis.name).second) throw InputError(r.at(axisItem.first, path), "axis given twice");
     if (axis.name == "cell" || axis.name == "n")
-      throw InputError(r.at(axisItem.first, path), "'" + axis.name + "' is reserved for a column of the aggregate table");
+      throw InputError(r.at(axisItem.first, path),
+                       "'" + axis.name + "' is reserved for a column of the aggregate table");
     if (!axisItem.second.IsMap() || axisItem.second.size() == 0)
-      throw InputError(r.at(axisItem.second, path), "expected a mapping of level name → {scene, algorithm, config, set}");
+      throw InputError(r.at(axisItem.second, path),
+                       "expected a mapping of level name → {scene, algorithm, config, set}");
     std::set<std::string> levelNames;
     for (const auto& levelItem : axisItem.second) {
       const std::string levelPath = path + "." + levelItem.first.Scalar();
       axis.levels.push_back(parseLevel(r, levelItem.first, levelItem.second, levelPath));
-      if (!levelNames.insert(axis.levels.back().name).second) throw InputError(r.at(levelItem.first, levelPath), "level given twice");
+      if (!levelNames.insert(axis.levels.back().name).second)
+        throw InputError(r.at(levelItem.first, levelPath), "level given twice");
     }
     axes.push_back(std::move(axis));
   }
@@ -228,16 +240,20 @@ std::vector<StudyMetric> parseMetrics(const Reader& r, const YAML::Node& node) {
     const std::string path = "metrics[" + std::to_string(i) + "]";
     r.checkKeys(item, path, kMetricKeys);
     StudyMetric metric;
-    if (!item["source"]) throw InputError(r.at(item, path + ".source"), "missing; expected one of: " + joined(kSourceNames));
-    if (!item["column"]) throw InputError(r.at(item, path + ".column"), "missing: the summary.json field or CSV column to read");
+    if (!item["source"])
+      throw InputError(r.at(item, path + ".source"), "missing; expected one of: " + joined(kSourceNames));
+    if (!item["column"])
+      throw InputError(r.at(item, path + ".column"), "missing: the summary.json field or CSV column to read");
     const std::string source = r.scalar(item["source"], path + ".source");
     const auto found = std::find(kSourceNames.begin(), kSourceNames.end(), source);
     if (found == kSourceNames.end())
-      throw InputError(r.at(item["source"], path + ".source"),
-                       "unknown source '" + source + "'" + didYouMean(source, kSourceNames) + "; expected one of: " + joined(kSourceNames));
+      throw InputError(r.at(item["source"], path + ".source"), "unknown source '" + source + "'" +
+                                                                   didYouMean(source, kSourceNames) +
+                                                                   "; expected one of: " + joined(kSourceNames));
     metric.source = static_cast<MetricSource>(found - kSourceNames.begin());
     metric.column = r.scalar(item["column"], path + ".column");
-    metric.name = item["name"] ? r.name(item["name"], path + ".name", true) : r.name(item["column"], path + ".column", true);
+    metric.name =
+        item["name"] ? r.name(item["name"], path + ".name", true) : r.name(item["column"], path + ".column", true);
     metrics.push_back(metric);
   }
   return metrics;
@@ -263,7 +279,8 @@ StudyFile parseStudyText(const std::string& text, const std::string& fileName, c
   StudyFile study;
   study.path = fileName;
   study.name = std::filesystem::path(fileName).stem().string();
-  if (!root.IsDefined() || root.IsNull()) throw InputError({fileName}, "empty study file: expected at least `seeds` and `axes` or `base`");
+  if (!root.IsDefined() || root.IsNull())
+    throw InputError({fileName}, "empty study file: expected at least `seeds` and `axes` or `base`");
   r.checkKeys(root, "", kTopKeys);
 
   // Naming and scheduling.
@@ -271,7 +288,8 @@ StudyFile parseStudyText(const std::string& text, const std::string& fileName, c
   if (root["description"]) study.description = r.scalar(root["description"], "description");
   if (root["jobs"]) study.jobs = static_cast<int>(r.integer(root["jobs"], "jobs", 0, 1024));
   if (root["use_presets"]) study.usePresets = r.boolean(root["use_presets"], "use_presets");
-  if (!root["seeds"]) throw InputError(r.at(root, "seeds"), "missing: give a count (3 means seeds 1, 2, 3) or a list of seeds");
+  if (!root["seeds"])
+    throw InputError(r.at(root, "seeds"), "missing: give a count (3 means seeds 1, 2, 3) or a list of seeds");
   study.seeds = parseSeeds(r, root["seeds"]);
 
   // What every cell starts from: a run config file, then inline run-config sections.
@@ -287,17 +305,20 @@ StudyFile parseStudyText(const std::string& text, const std::string& fileName, c
   if (defaults) study.metrics = defaultStudyMetrics();
   if (root["metrics"]) {
     for (auto& metric : parseMetrics(r, root["metrics"])) {
-      const bool taken = std::any_of(study.metrics.begin(), study.metrics.end(), [&](const auto& m) { return m.name == metric.name; });
+      const bool taken =
+          std::any_of(study.metrics.begin(), study.metrics.end(), [&](const auto& m) { return m.name == metric.name; });
       if (taken) throw InputError(r.at(root["metrics"], "metrics"), "metric name '" + metric.name + "' is used twice");
       study.metrics.push_back(metric);
     }
   }
-  if (study.metrics.empty()) throw InputError(r.at(root, "metrics"), "no metrics: list some or leave default_metrics on");
+  if (study.metrics.empty())
+    throw InputError(r.at(root, "metrics"), "no metrics: list some or leave default_metrics on");
   if (root["spread"]) {
     const std::string spread = r.scalar(root["spread"], "spread");
     const auto found = std::find(kSpreadNames.begin(), kSpreadNames.end(), spread);
     if (found == kSpreadNames.end())
-      throw InputError(r.at(root["spread"], "spread"), "unknown spread '" + spread + "'" + didYouMean(spread, kSpreadNames) +
+      throw InputError(r.at(root["spread"], "spread"), "unknown spread '" + spread + "'" +
+                                                           didYouMean(spread, kSpreadNames) +
                                                            "; expected one of: " + joined(kSpreadNames));
     study.spread = found == kSpreadNames.begin() ? StudySpread::TwoSigma : StudySpread::TwoSem;
   }

@@ -38,9 +38,11 @@ StudyCell resolveCell(const StudyFile& file, const StudyPlanOptions& options, co
     cell.name += (cell.name.empty() ? "" : "__") + levels.back()->name;
   }
   std::vector<StudyOverride> located = file.baseConfig;
-  for (const StudyLevel* level : levels) located.insert(located.end(), level->configOverrides.begin(), level->configOverrides.end());
+  for (const StudyLevel* level : levels)
+    located.insert(located.end(), level->configOverrides.begin(), level->configOverrides.end());
   located.insert(located.end(), file.base.begin(), file.base.end());
-  for (const StudyLevel* level : levels) located.insert(located.end(), level->overrides.begin(), level->overrides.end());
+  for (const StudyLevel* level : levels)
+    located.insert(located.end(), level->overrides.begin(), level->overrides.end());
   if (cell.name.empty()) cell.name = "base";
   const std::string studyFile = file.path.string();
 
@@ -71,7 +73,8 @@ StudyCell resolveCell(const StudyFile& file, const StudyPlanOptions& options, co
     cell.config.trainer.setFromText("seed", std::to_string(file.seeds.front()));
   } catch (const InputError& e) {
     if (!e.where().file.empty() && e.where().file != textName) throw;
-    throw InputError({studyFile, 0, 0, "cell " + cell.name + (e.where().key.empty() ? "" : " " + e.where().key)}, e.message());
+    throw InputError({studyFile, 0, 0, "cell " + cell.name + (e.where().key.empty() ? "" : " " + e.where().key)},
+                     e.message());
   }
 
   // Build the env and learners once: whatever a run would refuse is refused now.
@@ -82,7 +85,8 @@ StudyCell resolveCell(const StudyFile& file, const StudyPlanOptions& options, co
       for (int b = 0; b < env->numBehaviours(); ++b) algorithm.create(cell.config.algorithm, env->behaviour(b), 0);
     } catch (const InputError& e) {
       if (!e.where().file.empty()) throw;
-      throw InputError({studyFile, 0, 0, "cell " + cell.name + (e.where().key.empty() ? "" : " " + e.where().key)}, e.message());
+      throw InputError({studyFile, 0, 0, "cell " + cell.name + (e.where().key.empty() ? "" : " " + e.where().key)},
+                       e.message());
     }
   }
   return cell;

@@ -55,9 +55,9 @@ struct StudyPlan {
 };
 
 /// Expands and validates a study: for every cell, resolves defaults → preset → base_config →
-/// the levels' config files → base → the levels' scene/algorithm/set (InputError at the override's file, line and key for an unknown key, a bad
-/// value, an unknown scene or algorithm or a scene the algorithm cannot act in), then builds its
-/// env and learners once so that nothing a run would refuse is left to be found later.
+/// the levels' config files → base → the levels' scene/algorithm/set (InputError at the override's file, line and key
+/// for an unknown key, a bad value, an unknown scene or algorithm or a scene the algorithm cannot act in), then builds
+/// its env and learners once so that nothing a run would refuse is left to be found later.
 StudyPlan planStudy(const StudyFile& file, const StudyPlanOptions& options);
 
 }  // namespace dojo::core

@@ -49,52 +49,136 @@ struct TrainerConfig {
   template <class Binder>
   void describe(Binder& b) {
     constexpr double kMaxSeed = 4611686018427387904.0;  // 2^62
-    b.field(seed, {.key = "seed", .label = "Seed", .help = "Master seed from which every random stream of the run is derived.",
-                   .min = 0, .max = kMaxSeed, .group = "Run", .when = ApplyWhen::Restart});
-    b.field(steps, {.key = "steps", .label = "Total steps", .help = "Env steps to train for, summed over all agents.",
-                    .min = 1, .max = 1e12, .unit = "steps", .group = "Run", .when = ApplyWhen::Live});
-    b.field(nEnvs, {.key = "n_envs", .label = "Parallel envs", .help = "Number of copies of the scene stepped together.",
-                    .min = 1, .max = 1024, .group = "Run", .when = ApplyWhen::Restart});
-    b.field(normalizeObservation, {.key = "normalize_observation", .label = "Normalize observations",
+    b.field(seed, {.key = "seed",
+                   .label = "Seed",
+                   .help = "Master seed from which every random stream of the run is derived.",
+                   .min = 0,
+                   .max = kMaxSeed,
+                   .group = "Run",
+                   .when = ApplyWhen::Restart});
+    b.field(steps, {.key = "steps",
+                    .label = "Total steps",
+                    .help = "Env steps to train for, summed over all agents.",
+                    .min = 1,
+                    .max = 1e12,
+                    .unit = "steps",
+                    .group = "Run",
+                    .when = ApplyWhen::Live});
+    b.field(nEnvs, {.key = "n_envs",
+                    .label = "Parallel envs",
+                    .help = "Number of copies of the scene stepped together.",
+                    .min = 1,
+                    .max = 1024,
+                    .group = "Run",
+                    .when = ApplyWhen::Restart});
+    b.field(normalizeObservation, {.key = "normalize_observation",
+                                   .label = "Normalize observations",
                                    .help = "Normalize observations by a running mean and standard deviation.",
-                                   .group = "Normalization", .when = ApplyWhen::Restart});
-    b.field(normalizeReward, {.key = "normalize_reward", .label = "Normalize rewards",
+                                   .group = "Normalization",
+                                   .when = ApplyWhen::Restart});
+    b.field(normalizeReward, {.key = "normalize_reward",
+                              .label = "Normalize rewards",
                               .help = "Divide rewards by the running standard deviation of the discounted return.",
-                              .group = "Normalization", .when = ApplyWhen::Restart});
-    b.field(clipObs, {.key = "clip_obs", .label = "Observation clip", .help = "Normalized observations are clipped to plus or minus this value.",
-                      .min = 1e-6, .max = 1e6, .group = "Normalization", .when = ApplyWhen::Restart});
-    b.field(clipReward, {.key = "clip_reward", .label = "Reward clip", .help = "Normalized rewards are clipped to plus or minus this value.",
-                         .min = 1e-6, .max = 1e6, .group = "Normalization", .when = ApplyWhen::Restart});
-    b.field(evalEvery, {.key = "eval_every", .label = "Evaluate every", .help = "Steps between evaluations (0 disables evaluation).",
-                        .min = 0, .max = 1e12, .unit = "steps", .group = "Evaluation", .when = ApplyWhen::Live});
-    b.field(evalEpisodes, {.key = "eval_episodes", .label = "Evaluation episodes", .help = "Episodes run with the deterministic policy per evaluation.",
-                           .min = 1, .max = 1e6, .group = "Evaluation", .when = ApplyWhen::Live});
-    b.field(evalSeed, {.key = "eval_seed", .label = "Evaluation seed", .help = "Seed of the evaluation env, reused at every evaluation so results are comparable.",
-                       .min = 0, .max = kMaxSeed, .group = "Evaluation", .when = ApplyWhen::Live});
-    b.field(checkpointEvery, {.key = "checkpoint_every", .label = "Checkpoint every", .help = "Steps between checkpoints (0: only at the end of the run).",
-                              .min = 0, .max = 1e12, .unit = "steps", .group = "Checkpoints", .when = ApplyWhen::Live});
-    b.field(keepCheckpoints, {.key = "keep_checkpoints", .label = "Keep checkpoints", .help = "Number of newest periodic checkpoints kept on disk.",
-                              .min = 1, .max = 1e6, .group = "Checkpoints", .when = ApplyWhen::Live});
-    b.field(logEvery, {.key = "log_every", .label = "Progress every", .help = "Steps between progress reports (0 disables them).",
-                       .min = 0, .max = 1e12, .unit = "steps", .group = "Run", .when = ApplyWhen::Live});
-    b.field(recordEveryN, {.key = "record_every_n", .label = "Record every N episodes",
-                           .help = "Keep about one training episode per this many episodes as a replay (0 disables it).",
-                           .min = 0, .max = 1e9, .unit = "episodes", .group = "Recording", .when = ApplyWhen::Live});
-    b.field(recordBest, {.key = "record_best", .label = "Record best episodes",
+                              .group = "Normalization",
+                              .when = ApplyWhen::Restart});
+    b.field(clipObs, {.key = "clip_obs",
+                      .label = "Observation clip",
+                      .help = "Normalized observations are clipped to plus or minus this value.",
+                      .min = 1e-6,
+                      .max = 1e6,
+                      .group = "Normalization",
+                      .when = ApplyWhen::Restart});
+    b.field(clipReward, {.key = "clip_reward",
+                         .label = "Reward clip",
+                         .help = "Normalized rewards are clipped to plus or minus this value.",
+                         .min = 1e-6,
+                         .max = 1e6,
+                         .group = "Normalization",
+                         .when = ApplyWhen::Restart});
+    b.field(evalEvery, {.key = "eval_every",
+                        .label = "Evaluate every",
+                        .help = "Steps between evaluations (0 disables evaluation).",
+                        .min = 0,
+                        .max = 1e12,
+                        .unit = "steps",
+                        .group = "Evaluation",
+                        .when = ApplyWhen::Live});
+    b.field(evalEpisodes, {.key = "eval_episodes",
+                           .label = "Evaluation episodes",
+                           .help = "Episodes run with the deterministic policy per evaluation.",
+                           .min = 1,
+                           .max = 1e6,
+                           .group = "Evaluation",
+                           .when = ApplyWhen::Live});
+    b.field(evalSeed, {.key = "eval_seed",
+                       .label = "Evaluation seed",
+                       .help = "Seed of the evaluation env, reused at every evaluation so results are comparable.",
+                       .min = 0,
+                       .max = kMaxSeed,
+                       .group = "Evaluation",
+                       .when = ApplyWhen::Live});
+    b.field(checkpointEvery, {.key = "checkpoint_every",
+                              .label = "Checkpoint every",
+                              .help = "Steps between checkpoints (0: only at the end of the run).",
+                              .min = 0,
+                              .max = 1e12,
+                              .unit = "steps",
+                              .group = "Checkpoints",
+                              .when = ApplyWhen::Live});
+    b.field(keepCheckpoints, {.key = "keep_checkpoints",
+                              .label = "Keep checkpoints",
+                              .help = "Number of newest periodic checkpoints kept on disk.",
+                              .min = 1,
+                              .max = 1e6,
+                              .group = "Checkpoints",
+                              .when = ApplyWhen::Live});
+    b.field(logEvery, {.key = "log_every",
+                       .label = "Progress every",
+                       .help = "Steps between progress reports (0 disables them).",
+                       .min = 0,
+                       .max = 1e12,
+                       .unit = "steps",
+                       .group = "Run",
+                       .when = ApplyWhen::Live});
+    b.field(recordEveryN,
+            {.key = "record_every_n",
+             .label = "Record every N episodes",
+             .help = "Keep about one training episode per this many episodes as a replay (0 disables it).",
+             .min = 0,
+             .max = 1e9,
+             .unit = "episodes",
+             .group = "Recording",
+             .when = ApplyWhen::Live});
+    b.field(recordBest, {.key = "record_best",
+                         .label = "Record best episodes",
                          .help = "Keep each training episode whose return beats every earlier one as a replay.",
-                         .group = "Recording", .when = ApplyWhen::Live});
-    b.field(recordWorst, {.key = "record_worst", .label = "Record worst episodes",
+                         .group = "Recording",
+                         .when = ApplyWhen::Live});
+    b.field(recordWorst, {.key = "record_worst",
+                          .label = "Record worst episodes",
                           .help = "Keep each training episode whose return is below every earlier one as a replay.",
-                          .group = "Recording", .when = ApplyWhen::Live});
-    b.field(recordLatest, {.key = "record_latest", .label = "Record latest episode",
-                           .help = "Keep the most recent training episode as a replay, written at checkpoints and at the end.",
-                           .group = "Recording", .when = ApplyWhen::Live});
-    b.field(recordEval, {.key = "record_eval", .label = "Record evaluations",
+                          .group = "Recording",
+                          .when = ApplyWhen::Live});
+    b.field(recordLatest,
+            {.key = "record_latest",
+             .label = "Record latest episode",
+             .help = "Keep the most recent training episode as a replay, written at checkpoints and at the end.",
+             .group = "Recording",
+             .when = ApplyWhen::Live});
+    b.field(recordEval, {.key = "record_eval",
+                         .label = "Record evaluations",
                          .help = "Keep the first episode of every evaluation as a replay.",
-                         .group = "Recording", .when = ApplyWhen::Live});
-    b.field(replayBudgetMb, {.key = "replay_budget_mb", .label = "Replay budget",
-                             .help = "Disk space the replays folder may use; the least valuable files are deleted first.",
-                             .min = 0.01, .max = 1e6, .unit = "MiB", .group = "Recording", .when = ApplyWhen::Live});
+                         .group = "Recording",
+                         .when = ApplyWhen::Live});
+    b.field(replayBudgetMb,
+            {.key = "replay_budget_mb",
+             .label = "Replay budget",
+             .help = "Disk space the replays folder may use; the least valuable files are deleted first.",
+             .min = 0.01,
+             .max = 1e6,
+             .unit = "MiB",
+             .group = "Recording",
+             .when = ApplyWhen::Live});
   }
 };
 

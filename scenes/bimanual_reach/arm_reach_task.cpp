@@ -69,7 +69,9 @@ core::Space ArmReachTask::observationSpace() const {
   return core::Space::box(low, high);
 }
 
-core::Space ArmReachTask::actionSpace() { return core::Space::box(-Eigen::VectorXf::Ones(4), Eigen::VectorXf::Ones(4)); }
+core::Space ArmReachTask::actionSpace() {
+  return core::Space::box(-Eigen::VectorXf::Ones(4), Eigen::VectorXf::Ones(4));
+}
 
 void ArmReachTask::setConfig(const BimanualReachConfig& config) {
   // Everything but the neuron count (it fixes the observation size).
@@ -102,9 +104,7 @@ void ArmReachTask::applyAction(const Eigen::VectorXf& action) {
   m_world.setTargets(m_hand, targets);
 }
 
-double ArmReachTask::distance() const {
-  return static_cast<double>((m_world.palmPosition(m_hand) - m_target).norm());
-}
+double ArmReachTask::distance() const { return static_cast<double>((m_world.palmPosition(m_hand) - m_target).norm()); }
 
 bool ArmReachTask::evaluate(Eigen::VectorXf& observation, double& reward) {
   const double d = distance();

@@ -59,7 +59,8 @@ BimanualGrasp::BimanualGrasp(const sim::SceneDescription& scene, const BimanualR
                              const GraspConfig& config)
     : m_scene(scene), m_reach(reach), m_config(config) {
   m_world = std::make_unique<BimanualWorld>(m_scene, WorldMode::Grasp);
-  for (int b = 0; b < 2; ++b) m_tasks[b] = std::make_unique<ArmReachTask>(*m_world, static_cast<Hand>(b), m_scene, reach);
+  for (int b = 0; b < 2; ++b)
+    m_tasks[b] = std::make_unique<ArmReachTask>(*m_world, static_cast<Hand>(b), m_scene, reach);
   m_objectSize = m_scene.bodies[static_cast<std::size_t>(m_scene.findBody("object"))].shape.size;
 }
 
@@ -87,7 +88,8 @@ void BimanualGrasp::servo(Hand hand, const Eigen::Vector3f& target) {
   Eigen::Matrix4d J;
   J.topRows<3>() = palmJacobian(*m_world, hand);
   for (int j = 0; j < 4; ++j)
-    J(3, j) = kNormalWeight * m_world->robot().jointAxis(sim::humanoidLink(static_cast<int>(hand), j)).cross(normal).z();
+    J(3, j) =
+        kNormalWeight * m_world->robot().jointAxis(sim::humanoidLink(static_cast<int>(hand), j)).cross(normal).z();
   Eigen::Vector4d goal;
   goal << error, -kNormalWeight * std::clamp(static_cast<double>(normal.z()), -0.3, 0.3);
   const Eigen::Matrix4d JJt = J * J.transpose() + kDamping * kDamping * Eigen::Matrix4d::Identity();

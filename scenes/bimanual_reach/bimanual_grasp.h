@@ -42,28 +42,78 @@ struct GraspConfig {
   template <class Binder>
   void describe(Binder& b) {
     using core::ApplyWhen;
-    b.field(approachGap, {.key = "approach_gap", .label = "Approach gap", .help = "Palm-to-face gap after reaching in m.",
-                          .min = 0.0, .max = 0.2, .unit = "m", .group = "Grasp", .when = ApplyWhen::NextEpisode});
-    b.field(squeezeDepth, {.key = "squeeze_depth", .label = "Squeeze depth",
-                           .help = "How far behind the faces the squeezing palms aim in m.", .min = 0.0, .max = 0.1,
-                           .unit = "m", .group = "Grasp", .when = ApplyWhen::NextEpisode});
-    b.field(squeezeTorque, {.key = "squeeze_torque", .label = "Squeeze torque",
-                            .help = "Joint torque limit while squeezing and lifting in N·m.", .min = 0.01, .max = 100.0,
-                            .unit = "N·m", .group = "Grasp", .when = ApplyWhen::NextEpisode});
-    b.field(liftHeight, {.key = "lift_height", .label = "Lift height", .help = "How high the palms lift in m.",
-                         .min = 0.0, .max = 0.3, .unit = "m", .group = "Grasp", .when = ApplyWhen::NextEpisode});
-    b.field(liftSpeed, {.key = "lift_speed", .label = "Lift speed", .help = "Lifting speed in m/s.", .min = 0.001,
-                        .max = 1.0, .unit = "m/s", .group = "Grasp", .when = ApplyWhen::NextEpisode});
-    b.field(holdTime, {.key = "hold_time", .label = "Hold time", .help = "Seconds the object must stay lifted.",
-                       .min = 0.0, .max = 60.0, .unit = "s", .group = "Grasp", .when = ApplyWhen::NextEpisode});
-    b.field(successHeight, {.key = "success_height", .label = "Success height",
-                            .help = "Rise above the rest height in m that counts as lifted.", .min = 0.0, .max = 0.3,
-                            .unit = "m", .group = "Grasp", .when = ApplyWhen::NextEpisode});
-    b.field(reachSteps, {.key = "reach_steps", .label = "Reach steps", .help = "Policy steps for the learned reach.",
-                         .min = 0, .max = 1000, .unit = "steps", .group = "Grasp", .when = ApplyWhen::NextEpisode});
-    b.field(correctionSteps, {.key = "correction_steps", .label = "Correction steps",
-                              .help = "Scripted control steps that correct the learned reach.", .min = 0, .max = 1000,
-                              .unit = "steps", .group = "Grasp", .when = ApplyWhen::NextEpisode});
+    b.field(approachGap, {.key = "approach_gap",
+                          .label = "Approach gap",
+                          .help = "Palm-to-face gap after reaching in m.",
+                          .min = 0.0,
+                          .max = 0.2,
+                          .unit = "m",
+                          .group = "Grasp",
+                          .when = ApplyWhen::NextEpisode});
+    b.field(squeezeDepth, {.key = "squeeze_depth",
+                           .label = "Squeeze depth",
+                           .help = "How far behind the faces the squeezing palms aim in m.",
+                           .min = 0.0,
+                           .max = 0.1,
+                           .unit = "m",
+                           .group = "Grasp",
+                           .when = ApplyWhen::NextEpisode});
+    b.field(squeezeTorque, {.key = "squeeze_torque",
+                            .label = "Squeeze torque",
+                            .help = "Joint torque limit while squeezing and lifting in N·m.",
+                            .min = 0.01,
+                            .max = 100.0,
+                            .unit = "N·m",
+                            .group = "Grasp",
+                            .when = ApplyWhen::NextEpisode});
+    b.field(liftHeight, {.key = "lift_height",
+                         .label = "Lift height",
+                         .help = "How high the palms lift in m.",
+                         .min = 0.0,
+                         .max = 0.3,
+                         .unit = "m",
+                         .group = "Grasp",
+                         .when = ApplyWhen::NextEpisode});
+    b.field(liftSpeed, {.key = "lift_speed",
+                        .label = "Lift speed",
+                        .help = "Lifting speed in m/s.",
+                        .min = 0.001,
+                        .max = 1.0,
+                        .unit = "m/s",
+                        .group = "Grasp",
+                        .when = ApplyWhen::NextEpisode});
+    b.field(holdTime, {.key = "hold_time",
+                       .label = "Hold time",
+                       .help = "Seconds the object must stay lifted.",
+                       .min = 0.0,
+                       .max = 60.0,
+                       .unit = "s",
+                       .group = "Grasp",
+                       .when = ApplyWhen::NextEpisode});
+    b.field(successHeight, {.key = "success_height",
+                            .label = "Success height",
+                            .help = "Rise above the rest height in m that counts as lifted.",
+                            .min = 0.0,
+                            .max = 0.3,
+                            .unit = "m",
+                            .group = "Grasp",
+                            .when = ApplyWhen::NextEpisode});
+    b.field(reachSteps, {.key = "reach_steps",
+                         .label = "Reach steps",
+                         .help = "Policy steps for the learned reach.",
+                         .min = 0,
+                         .max = 1000,
+                         .unit = "steps",
+                         .group = "Grasp",
+                         .when = ApplyWhen::NextEpisode});
+    b.field(correctionSteps, {.key = "correction_steps",
+                              .label = "Correction steps",
+                              .help = "Scripted control steps that correct the learned reach.",
+                              .min = 0,
+                              .max = 1000,
+                              .unit = "steps",
+                              .group = "Grasp",
+                              .when = ApplyWhen::NextEpisode});
   }
 };
 

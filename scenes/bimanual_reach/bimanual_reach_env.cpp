@@ -32,13 +32,17 @@ std::vector<core::RewardTermSpec> reachTerms() {
 // Both arms at the configured start pose, without noise.
 void startPose(BimanualWorld& world, const BimanualReachConfig& config) {
   ArmAngles start{};
-  for (std::size_t j = 0; j < 4 && j < config.startPoseDeg.size(); ++j) start[j] = config.startPoseDeg[j] * std::numbers::pi / 180.0;
+  for (std::size_t j = 0; j < 4 && j < config.startPoseDeg.size(); ++j)
+    start[j] = config.startPoseDeg[j] * std::numbers::pi / 180.0;
   world.resetArm(Hand::Left, start);
   world.resetArm(Hand::Right, start);
 }
 
 core::BodyVisual targetVisual(const char* name, const Eigen::Vector4f& color) {
-  return {.name = name, .shape = core::BodyVisual::Shape::Sphere, .size = Eigen::Vector3f(kTargetRadius, 0, 0), .color = color};
+  return {.name = name,
+          .shape = core::BodyVisual::Shape::Sphere,
+          .size = Eigen::Vector3f(kTargetRadius, 0, 0),
+          .color = color};
 }
 
 core::Pose targetPose(const Eigen::Vector3f& position) {
@@ -225,7 +229,8 @@ void BimanualReachBatchEnv::reset(std::uint64_t seed) {
   }
   for (int i = 0; i < static_cast<int>(m_worlds.size()); ++i)
     for (int b = 0; b < 2; ++b) {
-      if (!m_hasReset) m_agents[static_cast<std::size_t>(2 * i + b)].rng.reseed(seed + 2 * static_cast<std::uint64_t>(i) + b);
+      if (!m_hasReset)
+        m_agents[static_cast<std::size_t>(2 * i + b)].rng.reseed(seed + 2 * static_cast<std::uint64_t>(i) + b);
       startEpisode(i, b);
     }
   m_hasReset = true;
@@ -287,7 +292,8 @@ void BimanualReachBatchEnv::step() {
 
 void BimanualReachBatchEnv::setRewardWeights(int b, const Eigen::VectorXd& weights) {
   behaviour(b);
-  if (weights.size() != 1) throw core::InputError({.key = "reward.weights"}, "expected 1 weight, got " + std::to_string(weights.size()));
+  if (weights.size() != 1)
+    throw core::InputError({.key = "reward.weights"}, "expected 1 weight, got " + std::to_string(weights.size()));
   m_weights[static_cast<std::size_t>(b)] = weights;
 }
 

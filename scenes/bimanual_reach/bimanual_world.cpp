@@ -20,7 +20,8 @@ sim::SceneDescription adapted(const sim::SceneDescription& scene, WorldMode mode
                            "the scene needs a first robot built by 'humanoid_upper_body'");
   for (const char* name : {"table", "object"})
     if (scene.findBody(name) < 0)
-      throw core::InputError({.file = scene.file, .key = "bodies"}, std::string("the scene needs a body named '") + name + "'");
+      throw core::InputError({.file = scene.file, .key = "bodies"},
+                             std::string("the scene needs a body named '") + name + "'");
   sim::SceneDescription out = scene;
   if (mode == WorldMode::Reach) {
     sim::BodySpec& object = out.bodies[static_cast<std::size_t>(out.findBody("object"))];
@@ -32,11 +33,11 @@ sim::SceneDescription adapted(const sim::SceneDescription& scene, WorldMode mode
 }  // namespace
 
 sim::SceneDescription loadBimanualScene(const std::string& sceneFile) {
-  return sim::loadSceneFile(sceneFile.empty() ? core::resourceDir() / "scenes/bimanual_reach.yaml" : core::resolveDataPath(sceneFile));
+  return sim::loadSceneFile(sceneFile.empty() ? core::resourceDir() / "scenes/bimanual_reach.yaml"
+                                              : core::resolveDataPath(sceneFile));
 }
 
-BimanualWorld::BimanualWorld(const sim::SceneDescription& scene, WorldMode mode)
-    : m_world(scene.world), m_mode(mode) {
+BimanualWorld::BimanualWorld(const sim::SceneDescription& scene, WorldMode mode) : m_world(scene.world), m_mode(mode) {
   // Bodies and the humanoid, with the contact filters of the mode.
   const sim::SceneDescription built = adapted(scene, mode);
   sim::buildWorld(built, m_world, [&](sim::RobotSpec& spec) {
@@ -54,22 +55,26 @@ BimanualWorld::BimanualWorld(const sim::SceneDescription& scene, WorldMode mode)
 
 ArmAngles BimanualWorld::angles(Hand hand) const {
   ArmAngles out{};
-  for (int j = 0; j < 4; ++j) out[static_cast<std::size_t>(j)] = robot().jointAngle(sim::humanoidLink(static_cast<int>(hand), j));
+  for (int j = 0; j < 4; ++j)
+    out[static_cast<std::size_t>(j)] = robot().jointAngle(sim::humanoidLink(static_cast<int>(hand), j));
   return out;
 }
 
 ArmAngles BimanualWorld::targets(Hand hand) const {
   ArmAngles out{};
-  for (int j = 0; j < 4; ++j) out[static_cast<std::size_t>(j)] = robot().motorTarget(sim::humanoidLink(static_cast<int>(hand), j));
+  for (int j = 0; j < 4; ++j)
+    out[static_cast<std::size_t>(j)] = robot().motorTarget(sim::humanoidLink(static_cast<int>(hand), j));
   return out;
 }
 
 void BimanualWorld::setTargets(Hand hand, const ArmAngles& targets) {
-  for (int j = 0; j < 4; ++j) robot().setMotorTarget(sim::humanoidLink(static_cast<int>(hand), j), targets[static_cast<std::size_t>(j)]);
+  for (int j = 0; j < 4; ++j)
+    robot().setMotorTarget(sim::humanoidLink(static_cast<int>(hand), j), targets[static_cast<std::size_t>(j)]);
 }
 
 void BimanualWorld::resetArm(Hand hand, const ArmAngles& angles) {
-  for (int j = 0; j < 4; ++j) robot().resetJoint(sim::humanoidLink(static_cast<int>(hand), j), angles[static_cast<std::size_t>(j)]);
+  for (int j = 0; j < 4; ++j)
+    robot().resetJoint(sim::humanoidLink(static_cast<int>(hand), j), angles[static_cast<std::size_t>(j)]);
 }
 
 Eigen::Vector3f BimanualWorld::palmPosition(Hand hand) const {

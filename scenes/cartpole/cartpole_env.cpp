@@ -37,7 +37,9 @@ CartPoleEnv::CartPoleEnv(const CartPoleConfig& config) : m_config(config) {
   high << static_cast<float>(m_config.xThreshold * 2), inf, static_cast<float>(m_config.thetaThresholdRadians * 2), inf;
   m_observationSpace = core::Space::box(-high, high);
   m_actionSpace = core::Space::discrete(2);
-  m_rewardTerms = {{.key = "alive", .label = "Alive", .help = "1 for every step the pole is still up (unitless).",
+  m_rewardTerms = {{.key = "alive",
+                    .label = "Alive",
+                    .help = "1 for every step the pole is still up (unitless).",
                     .defaultWeight = 1.0}};
   m_rewardWeights = Eigen::VectorXd::Ones(1);
   setParams(core::paramSetOf(m_config));
@@ -130,13 +132,16 @@ core::RenderDescription CartPoleEnv::renderDescription() const {
   using Shape = core::BodyVisual::Shape;
   core::RenderDescription description;
   const float trackLength = static_cast<float>(2.0 * m_config.xThreshold) + kCartWidth;
-  description.bodies.push_back({.name = "track", .shape = Shape::Box,
+  description.bodies.push_back({.name = "track",
+                                .shape = Shape::Box,
                                 .size = Eigen::Vector3f(trackLength, 0.1f, kTrackThickness),
                                 .color = Eigen::Vector4f(0.15f, 0.15f, 0.15f, 1.0f)});
-  description.bodies.push_back({.name = "cart", .shape = Shape::Box,
+  description.bodies.push_back({.name = "cart",
+                                .shape = Shape::Box,
                                 .size = Eigen::Vector3f(kCartWidth, kCartDepth, kCartHeight),
                                 .color = Eigen::Vector4f(0.2f, 0.25f, 0.35f, 1.0f)});
-  description.bodies.push_back({.name = "pole", .shape = Shape::Capsule,
+  description.bodies.push_back({.name = "pole",
+                                .shape = Shape::Capsule,
                                 .size = Eigen::Vector3f(kPoleRadius, static_cast<float>(2.0 * m_config.length), 0.0f),
                                 .color = Eigen::Vector4f(0.79f, 0.6f, 0.4f, 1.0f)});
   description.cameraTarget = Eigen::Vector3f(0.0f, 0.0f, 0.5f);
@@ -155,7 +160,8 @@ void CartPoleEnv::poses(core::PoseSnapshot& out) const {
   out.poses[0].orientation = Eigen::Quaternionf::Identity();
   out.poses[1].position = Eigen::Vector3f(x, 0.0f, 0.5f * kCartHeight);
   out.poses[1].orientation = Eigen::Quaternionf::Identity();
-  out.poses[2].position = Eigen::Vector3f(x + halfPole * std::sin(theta), 0.0f, kCartHeight + halfPole * std::cos(theta));
+  out.poses[2].position =
+      Eigen::Vector3f(x + halfPole * std::sin(theta), 0.0f, kCartHeight + halfPole * std::cos(theta));
   out.poses[2].orientation = Eigen::Quaternionf(Eigen::AngleAxisf(theta, Eigen::Vector3f::UnitY()));
 }
 

@@ -36,29 +36,80 @@ struct CartPoleConfig {
   template <class Binder>
   void describe(Binder& b) {
     using core::ApplyWhen;
-    b.field(gravity, {.key = "gravity", .label = "Gravity", .help = "Gravitational acceleration in m/s².", .min = 0.0,
-                      .max = 100.0, .unit = "m/s²", .group = "Physics", .when = ApplyWhen::NextEpisode});
-    b.field(massCart, {.key = "masscart", .label = "Cart mass", .help = "Mass of the cart in kg.", .min = 0.01,
-                       .max = 100.0, .unit = "kg", .group = "Physics", .when = ApplyWhen::NextEpisode});
-    b.field(massPole, {.key = "masspole", .label = "Pole mass", .help = "Mass of the pole in kg.", .min = 0.001,
-                       .max = 100.0, .unit = "kg", .group = "Physics", .when = ApplyWhen::NextEpisode});
-    b.field(length, {.key = "length", .label = "Pole half-length",
+    b.field(gravity, {.key = "gravity",
+                      .label = "Gravity",
+                      .help = "Gravitational acceleration in m/s².",
+                      .min = 0.0,
+                      .max = 100.0,
+                      .unit = "m/s²",
+                      .group = "Physics",
+                      .when = ApplyWhen::NextEpisode});
+    b.field(massCart, {.key = "masscart",
+                       .label = "Cart mass",
+                       .help = "Mass of the cart in kg.",
+                       .min = 0.01,
+                       .max = 100.0,
+                       .unit = "kg",
+                       .group = "Physics",
+                       .when = ApplyWhen::NextEpisode});
+    b.field(massPole, {.key = "masspole",
+                       .label = "Pole mass",
+                       .help = "Mass of the pole in kg.",
+                       .min = 0.001,
+                       .max = 100.0,
+                       .unit = "kg",
+                       .group = "Physics",
+                       .when = ApplyWhen::NextEpisode});
+    b.field(length, {.key = "length",
+                     .label = "Pole half-length",
                      .help = "Distance from the pivot to the pole's centre of mass (half its length) in m.",
-                     .min = 0.01, .max = 10.0, .unit = "m", .group = "Physics", .when = ApplyWhen::NextEpisode});
-    b.field(forceMag, {.key = "force_mag", .label = "Push force", .help = "Magnitude of the push in N.", .min = 0.0,
-                       .max = 1000.0, .unit = "N", .group = "Physics", .when = ApplyWhen::NextEpisode});
-    b.field(tau, {.key = "tau", .label = "Time step", .help = "Seconds between state updates (Euler step).",
-                  .min = 1e-4, .max = 1.0, .unit = "s", .group = "Physics", .when = ApplyWhen::NextEpisode});
+                     .min = 0.01,
+                     .max = 10.0,
+                     .unit = "m",
+                     .group = "Physics",
+                     .when = ApplyWhen::NextEpisode});
+    b.field(forceMag, {.key = "force_mag",
+                       .label = "Push force",
+                       .help = "Magnitude of the push in N.",
+                       .min = 0.0,
+                       .max = 1000.0,
+                       .unit = "N",
+                       .group = "Physics",
+                       .when = ApplyWhen::NextEpisode});
+    b.field(tau, {.key = "tau",
+                  .label = "Time step",
+                  .help = "Seconds between state updates (Euler step).",
+                  .min = 1e-4,
+                  .max = 1.0,
+                  .unit = "s",
+                  .group = "Physics",
+                  .when = ApplyWhen::NextEpisode});
     b.field(thetaThresholdRadians,
-            {.key = "theta_threshold_radians", .label = "Angle limit",
+            {.key = "theta_threshold_radians",
+             .label = "Angle limit",
              .help = "Pole angle in rad beyond which the episode terminates (also sets the observation bounds).",
-             .min = 1e-3, .max = std::numbers::pi, .unit = "rad", .group = "Task", .when = ApplyWhen::Restart});
-    b.field(xThreshold, {.key = "x_threshold", .label = "Track limit",
-                         .help = "Cart position in m beyond which the episode terminates (also sets the observation bounds).",
-                         .min = 1e-3, .max = 100.0, .unit = "m", .group = "Task", .when = ApplyWhen::Restart});
-    b.field(maxEpisodeSteps, {.key = "max_episode_steps", .label = "Episode limit",
-                              .help = "Steps after which an episode is truncated (0: no limit).", .min = 0, .max = 1e7,
-                              .unit = "steps", .group = "Task", .when = ApplyWhen::NextEpisode});
+             .min = 1e-3,
+             .max = std::numbers::pi,
+             .unit = "rad",
+             .group = "Task",
+             .when = ApplyWhen::Restart});
+    b.field(xThreshold,
+            {.key = "x_threshold",
+             .label = "Track limit",
+             .help = "Cart position in m beyond which the episode terminates (also sets the observation bounds).",
+             .min = 1e-3,
+             .max = 100.0,
+             .unit = "m",
+             .group = "Task",
+             .when = ApplyWhen::Restart});
+    b.field(maxEpisodeSteps, {.key = "max_episode_steps",
+                              .label = "Episode limit",
+                              .help = "Steps after which an episode is truncated (0: no limit).",
+                              .min = 0,
+                              .max = 1e7,
+                              .unit = "steps",
+                              .group = "Task",
+                              .when = ApplyWhen::NextEpisode});
   }
 };
 

@@ -55,10 +55,22 @@ MazeEnv::MazeEnv(const MazeConfig& config, MazeLayout maze) : m_config(config), 
   m_observationSpace = core::Space::box(Eigen::VectorXf::Zero(size), Eigen::VectorXf::Ones(size));
   m_actionSpace = core::Space::discrete(4);
   m_rewardTerms = {
-      {.key = "goal_task1", .label = "Goal (task 1)", .help = "1 when the robot reaches the goal during task 1 (fixed start and goal).", .defaultWeight = 1.0},
-      {.key = "goal_task2", .label = "Goal (task 2)", .help = "1 when the robot reaches the goal during task 2 (moving goal).", .defaultWeight = 1.0},
-      {.key = "goal_task3", .label = "Goal (task 3)", .help = "1 when the robot reaches the goal during task 3 (moving start).", .defaultWeight = 1.0},
-      {.key = "steps_to_goal", .label = "Steps to goal", .help = "On a goal reach, the steps taken since the previous reach (or the lifetime's start); 0 otherwise.", .defaultWeight = 0.0}};
+      {.key = "goal_task1",
+       .label = "Goal (task 1)",
+       .help = "1 when the robot reaches the goal during task 1 (fixed start and goal).",
+       .defaultWeight = 1.0},
+      {.key = "goal_task2",
+       .label = "Goal (task 2)",
+       .help = "1 when the robot reaches the goal during task 2 (moving goal).",
+       .defaultWeight = 1.0},
+      {.key = "goal_task3",
+       .label = "Goal (task 3)",
+       .help = "1 when the robot reaches the goal during task 3 (moving start).",
+       .defaultWeight = 1.0},
+      {.key = "steps_to_goal",
+       .label = "Steps to goal",
+       .help = "On a goal reach, the steps taken since the previous reach (or the lifetime's start); 0 otherwise.",
+       .defaultWeight = 0.0}};
   m_rewardWeights = Eigen::VectorXd(4);
   m_rewardWeights << 1.0, 1.0, 1.0, 0.0;
   m_frames = Eigen::VectorXf::Zero(size);
@@ -86,14 +98,18 @@ void MazeEnv::beginLifetime() {
 void MazeEnv::enterTask(int task) {
   // The goal rule of the new task applies at once; the robot stays where it is.
   m_task = task;
-  if (task == 2) m_goalIndex = static_cast<int>(m_rng.integer(m_maze.goals.size()));
-  else m_goalIndex = 0;
+  if (task == 2)
+    m_goalIndex = static_cast<int>(m_rng.integer(m_maze.goals.size()));
+  else
+    m_goalIndex = 0;
 }
 
 void MazeEnv::placeAtStart() {
   // Task 3 draws a start, task 2 draws the next goal, task 1 changes nothing but the position.
-  if (m_task == 3) m_robot = m_maze.starts[static_cast<std::size_t>(m_rng.integer(m_maze.starts.size()))];
-  else m_robot = m_maze.starts.front();
+  if (m_task == 3)
+    m_robot = m_maze.starts[static_cast<std::size_t>(m_rng.integer(m_maze.starts.size()))];
+  else
+    m_robot = m_maze.starts.front();
   if (m_task == 2) m_goalIndex = static_cast<int>(m_rng.integer(m_maze.goals.size()));
 }
 
@@ -113,7 +129,8 @@ void MazeEnv::writeObservation(Eigen::VectorXf& observation) const {
 }
 
 void MazeEnv::placeRobot(MazeCell cell) {
-  if (m_maze.isWall(cell.row, cell.col)) throw core::InputError({.key = "robot"}, "the robot must stand on a free cell");
+  if (m_maze.isWall(cell.row, cell.col))
+    throw core::InputError({.key = "robot"}, "the robot must stand on a free cell");
   m_robot = cell;
   readNeighbourhood(m_frames.data() + m_newestFrame * kFrameSize);
 }
@@ -228,26 +245,35 @@ core::RenderDescription MazeEnv::renderDescription() const {
   using Shape = core::BodyVisual::Shape;
   core::RenderDescription description;
   const auto w = static_cast<float>(m_maze.width), h = static_cast<float>(m_maze.height);
-  description.bodies.push_back({.name = "floor", .shape = Shape::Plane, .size = Eigen::Vector3f(w, h, 0.0f),
+  description.bodies.push_back({.name = "floor",
+                                .shape = Shape::Plane,
+                                .size = Eigen::Vector3f(w, h, 0.0f),
                                 .color = Eigen::Vector4f(0.85f, 0.85f, 0.82f, 1.0f)});
   // One box per wall cell, in reading order.
   for (int r = 0; r < m_maze.height; ++r)
     for (int c = 0; c < m_maze.width; ++c)
       if (m_maze.isWall(r, c))
-        description.bodies.push_back({.name = "wall_" + std::to_string(r) + "_" + std::to_string(c), .shape = Shape::Box,
+        description.bodies.push_back({.name = "wall_" + std::to_string(r) + "_" + std::to_string(c),
+                                      .shape = Shape::Box,
                                       .size = Eigen::Vector3f(1.0f, 1.0f, kWallHeight),
                                       .color = Eigen::Vector4f(0.35f, 0.3f, 0.3f, 1.0f)});
   for (std::size_t i = 0; i < m_maze.starts.size(); ++i)
-    description.bodies.push_back({.name = "start_" + std::to_string(i + 1), .shape = Shape::Box,
+    description.bodies.push_back({.name = "start_" + std::to_string(i + 1),
+                                  .shape = Shape::Box,
                                   .size = Eigen::Vector3f(0.9f, 0.9f, kMarkerHeight),
                                   .color = Eigen::Vector4f(0.2f, 0.7f, 0.3f, 1.0f)});
   for (std::size_t i = 0; i < m_maze.goals.size(); ++i)
-    description.bodies.push_back({.name = "goal_" + std::to_string(i + 1), .shape = Shape::Box,
+    description.bodies.push_back({.name = "goal_" + std::to_string(i + 1),
+                                  .shape = Shape::Box,
                                   .size = Eigen::Vector3f(0.9f, 0.9f, kMarkerHeight),
                                   .color = Eigen::Vector4f(0.9f, 0.75f, 0.2f, 1.0f)});
-  description.bodies.push_back({.name = "current_goal", .shape = Shape::Cylinder, .size = Eigen::Vector3f(0.15f, 1.0f, 0.0f),
+  description.bodies.push_back({.name = "current_goal",
+                                .shape = Shape::Cylinder,
+                                .size = Eigen::Vector3f(0.15f, 1.0f, 0.0f),
                                 .color = Eigen::Vector4f(1.0f, 0.85f, 0.1f, 0.8f)});
-  description.bodies.push_back({.name = "robot", .shape = Shape::Sphere, .size = Eigen::Vector3f(kRobotRadius, 0.0f, 0.0f),
+  description.bodies.push_back({.name = "robot",
+                                .shape = Shape::Sphere,
+                                .size = Eigen::Vector3f(kRobotRadius, 0.0f, 0.0f),
                                 .color = Eigen::Vector4f(0.2f, 0.4f, 0.85f, 1.0f)});
   description.cameraTarget = Eigen::Vector3f(0.5f * w, 0.5f * h, 0.0f);
   description.cameraDistance = 1.3f * std::max(w, h);
@@ -261,7 +287,8 @@ void MazeEnv::poses(core::PoseSnapshot& out) const {
   };
   out.poses.clear();
   core::Pose pose;
-  pose.position = Eigen::Vector3f(0.5f * static_cast<float>(m_maze.width), 0.5f * static_cast<float>(m_maze.height), 0.0f);
+  pose.position =
+      Eigen::Vector3f(0.5f * static_cast<float>(m_maze.width), 0.5f * static_cast<float>(m_maze.height), 0.0f);
   out.poses.push_back(pose);
   for (int r = 0; r < m_maze.height; ++r)
     for (int c = 0; c < m_maze.width; ++c)

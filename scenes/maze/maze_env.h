@@ -39,25 +39,45 @@ struct MazeConfig {
   template <class Binder>
   void describe(Binder& b) {
     using core::ApplyWhen;
-    b.field(mazeFile, {.key = "maze_file", .label = "Maze file",
+    b.field(mazeFile, {.key = "maze_file",
+                       .label = "Maze file",
                        .help = "Path of a maze text file (# wall, . free, S/s starts, G/g goals); empty for the "
                                "built-in tuning maze.",
-                       .group = "Maze", .when = ApplyWhen::Restart});
-    b.field(frameStack, {.key = "frame_stack", .label = "Stacked frames",
+                       .group = "Maze",
+                       .when = ApplyWhen::Restart});
+    b.field(frameStack, {.key = "frame_stack",
+                         .label = "Stacked frames",
                          .help = "Number of past 8-cell wall readings in one observation (newest first).",
-                         .min = 1, .max = 256, .unit = "frames", .group = "Sensing", .when = ApplyWhen::Restart});
-    b.field(stepsPerTask, {.key = "steps_per_task", .label = "Steps per task",
-                           .help = "Env steps each task of the battery lasts before the next one starts.", .min = 1,
-                           .max = 1e9, .unit = "steps", .group = "Task", .when = ApplyWhen::Restart});
-    b.enumField(task, {.key = "task", .label = "Task",
-                       .help = "battery runs tasks 1, 2, 3 in turn; 1: fixed start and goal; 2: goal drawn among "
-                               "the goals after every reach; 3: start drawn among the starts, first goal.",
-                       .group = "Task", .when = ApplyWhen::Restart},
-                {{"battery", MazeTask::Battery}, {"1", MazeTask::Task1}, {"2", MazeTask::Task2}, {"3", MazeTask::Task3}});
-    b.field(maxEpisodeSteps, {.key = "max_episode_steps", .label = "Episode limit",
+                         .min = 1,
+                         .max = 256,
+                         .unit = "frames",
+                         .group = "Sensing",
+                         .when = ApplyWhen::Restart});
+    b.field(stepsPerTask, {.key = "steps_per_task",
+                           .label = "Steps per task",
+                           .help = "Env steps each task of the battery lasts before the next one starts.",
+                           .min = 1,
+                           .max = 1e9,
+                           .unit = "steps",
+                           .group = "Task",
+                           .when = ApplyWhen::Restart});
+    b.enumField(
+        task,
+        {.key = "task",
+         .label = "Task",
+         .help = "battery runs tasks 1, 2, 3 in turn; 1: fixed start and goal; 2: goal drawn among "
+                 "the goals after every reach; 3: start drawn among the starts, first goal.",
+         .group = "Task",
+         .when = ApplyWhen::Restart},
+        {{"battery", MazeTask::Battery}, {"1", MazeTask::Task1}, {"2", MazeTask::Task2}, {"3", MazeTask::Task3}});
+    b.field(maxEpisodeSteps, {.key = "max_episode_steps",
+                              .label = "Episode limit",
                               .help = "Steps after which an episode is truncated for episodic learners (the robot "
                                       "stays where it is); 0: no limit.",
-                              .min = 0, .max = 1e9, .unit = "steps", .group = "Task",
+                              .min = 0,
+                              .max = 1e9,
+                              .unit = "steps",
+                              .group = "Task",
                               .when = ApplyWhen::NextEpisode});
   }
 };

@@ -64,16 +64,24 @@ MazeLayout parseMaze(const std::string& text, const std::string& source) {
     const std::string& line = lines[static_cast<std::size_t>(r)];
     if (static_cast<int>(line.size()) != maze.width) {
       const int column = std::min(static_cast<int>(line.size()), maze.width) + 1;
-      fail(source, r + 1, column,
-           "ragged row: " + std::to_string(line.size()) + " cells, but the first row has " + std::to_string(maze.width));
+      fail(
+          source, r + 1, column,
+          "ragged row: " + std::to_string(line.size()) + " cells, but the first row has " + std::to_string(maze.width));
     }
     for (int c = 0; c < maze.width; ++c) {
       const char ch = line[static_cast<std::size_t>(c)];
       switch (ch) {
-        case '#': maze.walls[static_cast<std::size_t>(r * maze.width + c)] = 1; break;
-        case '.': break;
-        case 's': otherStarts.push_back({r, c}); break;
-        case 'g': otherGoals.push_back({r, c}); break;
+        case '#':
+          maze.walls[static_cast<std::size_t>(r * maze.width + c)] = 1;
+          break;
+        case '.':
+          break;
+        case 's':
+          otherStarts.push_back({r, c});
+          break;
+        case 'g':
+          otherGoals.push_back({r, c});
+          break;
         case 'S':
           if (firstStart.row >= 0) fail(source, r + 1, c + 1, "a second 'S' (mark further starts with 's')");
           firstStart = {r, c};
@@ -83,7 +91,8 @@ MazeLayout parseMaze(const std::string& text, const std::string& source) {
           firstGoal = {r, c};
           break;
         default: {
-          const std::string shown = (ch >= 32 && ch < 127) ? std::string("'") + ch + "'" : "byte " + std::to_string(static_cast<unsigned char>(ch));
+          const std::string shown = (ch >= 32 && ch < 127) ? std::string("'") + ch + "'"
+                                                           : "byte " + std::to_string(static_cast<unsigned char>(ch));
           fail(source, r + 1, c + 1, "unknown character " + shown + " (expected '#', '.', 'S', 's', 'G' or 'g')");
         }
       }

@@ -28,7 +28,8 @@ struct MazeLayout {
 
   /// True for a wall, and for every cell outside the grid (the grid is walled in).
   bool isWall(int row, int col) const {
-    return row < 0 || col < 0 || row >= height || col >= width || walls[static_cast<std::size_t>(row * width + col)] != 0;
+    return row < 0 || col < 0 || row >= height || col >= width ||
+           walls[static_cast<std::size_t>(row * width + col)] != 0;
   }
   /// The layout in the file format (the inverse of parseMaze).
   std::string toText() const;

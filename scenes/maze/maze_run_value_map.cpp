@@ -16,7 +16,8 @@ MazeRunValueMap computeRunValueMap(const core::RestoredRun& run, const std::stri
                                    const MazeValueMapOptions& options) {
   // The maze the run was trained on: the scene rebuilt from the stored scene params.
   if (run.config.sceneId != "maze")
-    throw core::InputError({source, 0, 0, "scene"}, "heatmap needs a maze run, this one is '" + run.config.sceneId + "'");
+    throw core::InputError({source, 0, 0, "scene"},
+                           "heatmap needs a maze run, this one is '" + run.config.sceneId + "'");
   const auto sceneEnv = core::sceneRegistry().find("maze", {}, "scene").create(run.config.scene);
   const auto* mazeEnv = dynamic_cast<const MazeEnv*>(sceneEnv.get());
   if (!mazeEnv) throw std::logic_error("the maze scene did not create a MazeEnv");

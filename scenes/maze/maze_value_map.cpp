@@ -36,8 +36,7 @@ void mazeObservationOf(const MazeLayout& maze, const std::vector<MazeCell>& hist
   for (std::size_t j = 0; j < history.size(); ++j)
     for (int n = 0; n < MazeEnv::kFrameSize; ++n)
       observation[j * MazeEnv::kFrameSize + static_cast<std::size_t>(n)] =
-          maze.isWall(history[j].row + kNeighbourOffsets[n][0], history[j].col + kNeighbourOffsets[n][1]) ? 1.0f
-                                                                                                           : 0.0f;
+          maze.isWall(history[j].row + kNeighbourOffsets[n][0], history[j].col + kNeighbourOffsets[n][1]) ? 1.0f : 0.0f;
 }
 
 std::optional<MazeValueMap> computeMazeValueMap(const MazeLayout& maze, int frameStack,
@@ -57,7 +56,8 @@ std::optional<MazeValueMap> computeMazeValueMap(const MazeLayout& maze, int fram
       for (int v = 0; v < options.visits; ++v)
         mazeObservationOf(maze, randomMazeHistory(maze, {row, col}, frameStack, rng), observations.col(v).data());
       if (!estimate(observations, values)) return std::nullopt;
-      if (values.size() != options.visits) throw std::logic_error("a value estimator returned the wrong number of values");
+      if (values.size() != options.visits)
+        throw std::logic_error("a value estimator returned the wrong number of values");
       map.values[static_cast<std::size_t>(row * maze.width + col)] = values.cast<double>().mean();
     }
   }

@@ -49,10 +49,14 @@ PendulumEnv::PendulumEnv(const PendulumConfig& config) : m_config(config) {
   m_actionSpace = core::Space::box(Eigen::VectorXf::Constant(1, static_cast<float>(-m_config.maxTorque)),
                                    Eigen::VectorXf::Constant(1, static_cast<float>(m_config.maxTorque)));
   m_rewardTerms = {
-      {.key = "angle", .label = "Angle", .help = "Squared angle from upright, normalized to [−π, π), in rad².",
+      {.key = "angle",
+       .label = "Angle",
+       .help = "Squared angle from upright, normalized to [−π, π), in rad².",
        .defaultWeight = -1.0},
       {.key = "velocity", .label = "Velocity", .help = "Squared angular velocity in (rad/s)².", .defaultWeight = -0.1},
-      {.key = "torque", .label = "Torque", .help = "Squared applied (clipped) torque in (N·m)².",
+      {.key = "torque",
+       .label = "Torque",
+       .help = "Squared applied (clipped) torque in (N·m)².",
        .defaultWeight = -0.001},
   };
   m_rewardWeights.resize(3);
@@ -133,10 +137,12 @@ void PendulumEnv::restore(const std::string& snapshot) {
 core::RenderDescription PendulumEnv::renderDescription() const {
   using Shape = core::BodyVisual::Shape;
   core::RenderDescription description;
-  description.bodies.push_back({.name = "pivot", .shape = Shape::Sphere,
+  description.bodies.push_back({.name = "pivot",
+                                .shape = Shape::Sphere,
                                 .size = Eigen::Vector3f(kPivotRadius, kPivotRadius, kPivotRadius),
                                 .color = Eigen::Vector4f(0.1f, 0.1f, 0.1f, 1.0f)});
-  description.bodies.push_back({.name = "rod", .shape = Shape::Capsule,
+  description.bodies.push_back({.name = "rod",
+                                .shape = Shape::Capsule,
                                 .size = Eigen::Vector3f(kRodRadius, static_cast<float>(m_config.l), 0.0f),
                                 .color = Eigen::Vector4f(0.8f, 0.3f, 0.3f, 1.0f)});
   const auto pivotHeight = static_cast<float>(m_config.l) + kPivotHeightAboveLength;

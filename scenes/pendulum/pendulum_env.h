@@ -31,27 +31,67 @@ struct PendulumConfig {
   template <class Binder>
   void describe(Binder& b) {
     using core::ApplyWhen;
-    b.field(g, {.key = "g", .label = "Gravity", .help = "Gravitational acceleration in m/s².", .min = 0.0, .max = 100.0,
-                .unit = "m/s²", .group = "Physics", .when = ApplyWhen::NextEpisode});
-    b.field(m, {.key = "m", .label = "Mass", .help = "Mass of the pendulum in kg.", .min = 0.01, .max = 100.0,
-                .unit = "kg", .group = "Physics", .when = ApplyWhen::NextEpisode});
-    b.field(l, {.key = "l", .label = "Length", .help = "Length of the pendulum in m.", .min = 0.01, .max = 10.0,
-                .unit = "m", .group = "Physics", .when = ApplyWhen::NextEpisode});
-    b.field(dt, {.key = "dt", .label = "Time step", .help = "Seconds per step (semi-implicit Euler).", .min = 1e-4,
-                 .max = 1.0, .unit = "s", .group = "Physics", .when = ApplyWhen::NextEpisode});
-    b.field(maxSpeed, {.key = "max_speed", .label = "Speed limit",
-                       .help = "Angular velocity limit in rad/s (also the observation bound).", .min = 1e-3,
-                       .max = 100.0, .unit = "rad/s", .group = "Physics", .when = ApplyWhen::Restart});
-    b.field(maxTorque, {.key = "max_torque", .label = "Torque limit",
+    b.field(g, {.key = "g",
+                .label = "Gravity",
+                .help = "Gravitational acceleration in m/s².",
+                .min = 0.0,
+                .max = 100.0,
+                .unit = "m/s²",
+                .group = "Physics",
+                .when = ApplyWhen::NextEpisode});
+    b.field(m, {.key = "m",
+                .label = "Mass",
+                .help = "Mass of the pendulum in kg.",
+                .min = 0.01,
+                .max = 100.0,
+                .unit = "kg",
+                .group = "Physics",
+                .when = ApplyWhen::NextEpisode});
+    b.field(l, {.key = "l",
+                .label = "Length",
+                .help = "Length of the pendulum in m.",
+                .min = 0.01,
+                .max = 10.0,
+                .unit = "m",
+                .group = "Physics",
+                .when = ApplyWhen::NextEpisode});
+    b.field(dt, {.key = "dt",
+                 .label = "Time step",
+                 .help = "Seconds per step (semi-implicit Euler).",
+                 .min = 1e-4,
+                 .max = 1.0,
+                 .unit = "s",
+                 .group = "Physics",
+                 .when = ApplyWhen::NextEpisode});
+    b.field(maxSpeed, {.key = "max_speed",
+                       .label = "Speed limit",
+                       .help = "Angular velocity limit in rad/s (also the observation bound).",
+                       .min = 1e-3,
+                       .max = 100.0,
+                       .unit = "rad/s",
+                       .group = "Physics",
+                       .when = ApplyWhen::Restart});
+    b.field(maxTorque, {.key = "max_torque",
+                        .label = "Torque limit",
                         .help = "Largest torque in N·m; actions are clipped to ±this (also the action bound).",
-                        .min = 1e-3, .max = 100.0, .unit = "N·m", .group = "Physics", .when = ApplyWhen::Restart});
-    b.field(maxEpisodeSteps, {.key = "max_episode_steps", .label = "Episode limit",
-                              .help = "Steps after which an episode is truncated (0: no limit).", .min = 0, .max = 1e7,
-                              .unit = "steps", .group = "Task", .when = ApplyWhen::NextEpisode});
+                        .min = 1e-3,
+                        .max = 100.0,
+                        .unit = "N·m",
+                        .group = "Physics",
+                        .when = ApplyWhen::Restart});
+    b.field(maxEpisodeSteps, {.key = "max_episode_steps",
+                              .label = "Episode limit",
+                              .help = "Steps after which an episode is truncated (0: no limit).",
+                              .min = 0,
+                              .max = 1e7,
+                              .unit = "steps",
+                              .group = "Task",
+                              .when = ApplyWhen::NextEpisode});
   }
 };
 
-/// Gymnasium's angle_normalize: ((x + π) mod 2π) − π with Python's floored modulo, in [−π, π) (π itself only by rounding).
+/// Gymnasium's angle_normalize: ((x + π) mod 2π) − π with Python's floored modulo, in [−π, π) (π itself only by
+/// rounding).
 double angleNormalize(double x);
 
 /// A frictionless pendulum on a fixed pivot, to be swung up and held upright with a limited torque.

@@ -43,7 +43,8 @@ struct LoopAllocations {
   long long updates = 0;
 };
 
-LoopAllocations runLoop(core::AgentBatchEnv& env, rl::Algorithm& algo, long long steps, rl::TrainingProgress& progress) {
+LoopAllocations runLoop(core::AgentBatchEnv& env, rl::Algorithm& algo, long long steps,
+                        rl::TrainingProgress& progress) {
   LoopAllocations counts;
   auto& batch = env.batch(0);
   for (long long i = 0; i < steps; ++i) {
@@ -89,7 +90,8 @@ TEST(SteadyStateAllocation, TrainingLoopAllocatesNothingAfterWarmUp) {
     std::string algo, scene;
     long long warmUp, measured;
   };
-  const std::vector<Case> cases = {{"ppo", "cartpole", 1500, 1500}, {"dqn", "cartpole", 1500, 1500},
+  const std::vector<Case> cases = {{"ppo", "cartpole", 1500, 1500},
+                                   {"dqn", "cartpole", 1500, 1500},
                                    {"sac", "pendulum", 200, 100},
                                    {"cacla", "pendulum", 1500, 3000}};
   for (const auto& c : cases) {

@@ -13,13 +13,13 @@
 // Usage: bench_bimanual [--seeds 1,2,3] [--steps N (per hand, default 60000)] [--grasp-trials N]
 //                       [--skip-train] [--scene-file FILE] [--scene-set key=value]
 //                       [--algo-set key=value] [--reachability] [--greedy] [--trace] [--curve]
-#include <btBulletDynamicsCommon.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <btBulletDynamicsCommon.h>
 
 #include <algorithm>
 #include <cmath>
@@ -72,14 +72,22 @@ Options parse(int argc, char** argv) {
       o.seeds.clear();
       std::stringstream list(next());
       for (std::string s; std::getline(list, s, ',');) o.seeds.push_back(std::stoi(s));
-    } else if (a == "--steps") o.stepsPerHand = std::stoll(next());
-    else if (a == "--grasp-trials") o.graspTrials = std::stoi(next());
-    else if (a == "--skip-train") o.skipTrain = true;
-    else if (a == "--reachability") o.reachability = true;
-    else if (a == "--trace") o.trace = true;
-    else if (a == "--greedy") o.greedy = true;
-    else if (a == "--curve") o.curve = true;
-    else if (a == "--scene-file") g_sceneFile = next();
+    } else if (a == "--steps")
+      o.stepsPerHand = std::stoll(next());
+    else if (a == "--grasp-trials")
+      o.graspTrials = std::stoi(next());
+    else if (a == "--skip-train")
+      o.skipTrain = true;
+    else if (a == "--reachability")
+      o.reachability = true;
+    else if (a == "--trace")
+      o.trace = true;
+    else if (a == "--greedy")
+      o.greedy = true;
+    else if (a == "--curve")
+      o.curve = true;
+    else if (a == "--scene-file")
+      g_sceneFile = next();
     else if (a == "--scene-set") {
       const std::string kv = next();
       const auto eq = kv.find('=');
@@ -248,7 +256,8 @@ void graspTable(rl::Algorithm& left, rl::Algorithm& right, int trials, int seed)
       // The object at the trained spot, jittered by up to ±1 cm.
       const float x = 0.22f + static_cast<float>(rng.uniform(-0.01, 0.01));
       const float y = static_cast<float>(rng.uniform(-0.01, 0.01));
-      scenes::BimanualGrasp grasp(scenes::withObject(description, Eigen::Vector3f(0.10f, width, 0.10f), x, y), config, {});
+      scenes::BimanualGrasp grasp(scenes::withObject(description, Eigen::Vector3f(0.10f, width, 0.10f), x, y), config,
+                                  {});
       const scenes::GraspResult r = grasp.run(policyOf(left), policyOf(right));
       successes += r.success;
       reachError += 50.0 * (r.reachDistance[0] + r.reachDistance[1]);
@@ -318,8 +327,9 @@ double bareBulletStepsPerSecond(const sim::RobotSpec& spec, const sim::WorldSett
   double worst = 0.0;
   for (int i = 0; i < n; ++i)
     if (!spec.links[static_cast<std::size_t>(i)].fixed)
-      worst = std::max(worst, std::abs(body.getJointPos(i) - std::clamp(-0.3, spec.links[static_cast<std::size_t>(i)].lower,
-                                                                              spec.links[static_cast<std::size_t>(i)].upper)));
+      worst =
+          std::max(worst, std::abs(body.getJointPos(i) - std::clamp(-0.3, spec.links[static_cast<std::size_t>(i)].lower,
+                                                                    spec.links[static_cast<std::size_t>(i)].upper)));
   if (worst > 0.02) std::printf("(bare loop: motors off target by %.3f rad)\n", worst);
   for (auto& c : colliders) world.removeCollisionObject(c.get());
   for (auto& c : constraints) world.removeMultiBodyConstraint(c.get());
@@ -335,8 +345,8 @@ void reachabilityTable() {
   sim::SceneDescription description;
   const scenes::BimanualReachConfig config = scenes::bimanualConfigFrom(params, description);
   scenes::BimanualWorld world(description, scenes::WorldMode::Reach);
-  bench::Table table({"hand", "target", "position (m)", "closest (cm)", "at pitch, roll, yaw, elbow (deg)",
-                      "start distance (cm)"});
+  bench::Table table(
+      {"hand", "target", "position (m)", "closest (cm)", "at pitch, roll, yaw, elbow (deg)", "start distance (cm)"});
   const double kDeg = std::numbers::pi / 180.0;
   const scenes::ArmAngles& lo = world.lowerLimits();
   const scenes::ArmAngles& hi = world.upperLimits();
@@ -404,7 +414,10 @@ void greedyTable() {
           cand[j] = std::clamp(q[j] + (code % 5 - 2) * 0.5 * config.maxDeltaDeg * kDeg, lo[j], hi[j]);
         world.resetArm(hand, cand);
         const double dc = (world.palmPosition(hand) - target).norm();
-        if (dc < bestD) { bestD = dc; best = cand; }
+        if (dc < bestD) {
+          bestD = dc;
+          best = cand;
+        }
       }
       q = best;
       d = bestD;
@@ -429,8 +442,8 @@ void traceReaches(rl::Algorithm& learner, scenes::Hand hand) {
   Eigen::VectorXf obs, action(4);
   core::StepResult result;
   env.reset(7, obs);
-  bench::Table table({"hand", "target", "distance after 5 / 10 / 30 steps (cm)", "final angles (deg)",
-                      "last action", "return"});
+  bench::Table table(
+      {"hand", "target", "distance after 5 / 10 / 30 steps (cm)", "final angles (deg)", "last action", "return"});
   int index = 1;
   for (const Eigen::Vector3f& target : env.task().targetSet()) {
     env.reset(std::nullopt, obs);
@@ -494,7 +507,8 @@ void speedTable() {
     if (learner->wantsUpdate()) learner->update(progress);
   }
   seconds = nowSeconds() - start;
-  table.row({"right hand learning (both arms simulated): 30-step episodes / min", format("%.0f", steps / 30.0 * 60.0 / seconds)});
+  table.row({"right hand learning (both arms simulated): 30-step episodes / min",
+             format("%.0f", steps / 30.0 * 60.0 / seconds)});
 
   // The scene's world (robot, table, object) stepped through sim::World, beside bare Bullet.
   scenes::BimanualWorld world(description, scenes::WorldMode::Reach);
@@ -527,8 +541,9 @@ int main(int argc, char** argv) {
   speedTable();
   if (options.skipTrain) return 0;
 
-  std::printf("\n## Training (%lld steps per hand), Table 5.1 (right hand, mean final distance in cm over 10 reaches)\n\n",
-              options.stepsPerHand);
+  std::printf(
+      "\n## Training (%lld steps per hand), Table 5.1 (right hand, mean final distance in cm over 10 reaches)\n\n",
+      options.stepsPerHand);
   bench::Table table({"seed", "pos 1", "pos 2", "pos 3", "pos 4", "pos 5", "mean", "max", "left mean",
                       "return L/R (last 100)", "success L/R (last 100)", "30-step return L/R (actor)", "train s"});
   std::vector<Trained> runs;
@@ -543,7 +558,8 @@ int main(int argc, char** argv) {
     row.push_back(format("%.2f", *std::max_element(right.begin(), right.end())));
     row.push_back(format("%.2f", std::accumulate(left.begin(), left.end(), 0.0) / left.size()));
     row.push_back(format("%.1f / %.1f", tailMean(run.returns[0], 100), tailMean(run.returns[1], 100)));
-    row.push_back(format("%.0f %% / %.0f %%", 100 * tailMean(run.successes[0], 100), 100 * tailMean(run.successes[1], 100)));
+    row.push_back(
+        format("%.0f %% / %.0f %%", 100 * tailMean(run.successes[0], 100), 100 * tailMean(run.successes[1], 100)));
     row.push_back(format("%.1f / %.1f", fullEpisodeReturn(*run.learners[0], scenes::Hand::Left, 2, 300 + seed),
                          fullEpisodeReturn(*run.learners[1], scenes::Hand::Right, 2, 400 + seed)));
     row.push_back(format("%.0f", run.seconds));
@@ -554,7 +570,9 @@ int main(int argc, char** argv) {
         std::string line = b == 1 ? "  right, per 100 episodes:" : "  left,  per 100 episodes:";
         const std::vector<double>& r = run.returns[static_cast<std::size_t>(b)];
         for (std::size_t k = 0; k + 100 <= r.size(); k += 100)
-          line += format(" %.1f", std::accumulate(r.begin() + static_cast<long>(k), r.begin() + static_cast<long>(k + 100), 0.0) / 100.0);
+          line += format(
+              " %.1f",
+              std::accumulate(r.begin() + static_cast<long>(k), r.begin() + static_cast<long>(k + 100), 0.0) / 100.0);
         std::printf("%s\n", line.c_str());
       }
     }

@@ -44,7 +44,8 @@ SeedResult trainSeed(const Case& c, int seed) {
                        core::parseOverride("trainer.steps=" + std::to_string(c.steps)),
                        core::parseOverride("trainer.eval_every=" + std::to_string(c.evalEvery)),
                        core::parseOverride("trainer.eval_episodes=" + std::to_string(c.evalEpisodes)),
-                       core::parseOverride("trainer.checkpoint_every=0"), core::parseOverride("trainer.log_every=0")};
+                       core::parseOverride("trainer.checkpoint_every=0"),
+                       core::parseOverride("trainer.log_every=0")};
   const auto dir = freshTempDir(c.scene + "_" + c.algo + "_" + std::to_string(seed));
   EvalRecorder recorder;
   SeedResult out;

@@ -14,12 +14,13 @@ namespace {
 
 // Recording rules: "off", "default" (best and latest) or "all" (every episode kept).
 std::string runYaml(const std::string& scene, long long steps, const std::string& mode) {
-  const std::string rules = mode == "all"       ? "  record_every_n: 1\n  record_worst: true\n  replay_budget_mb: 1000\n"
+  const std::string rules = mode == "all" ? "  record_every_n: 1\n  record_worst: true\n  replay_budget_mb: 1000\n"
                             : mode == "default" ? ""
                                                 : "  record_best: false\n  record_latest: false\n";
-  return "scene:\n  id: " + scene + "\nalgorithm:\n  id: ppo\n  params: {n_steps: 256, batch_size: 64, n_epochs: 4}\n"
-         "trainer:\n  seed: 1\n  steps: " + std::to_string(steps) +
-         "\n  n_envs: 1\n  eval_every: 0\n  checkpoint_every: 0\n  log_every: 0\n" + rules;
+  return "scene:\n  id: " + scene +
+         "\nalgorithm:\n  id: ppo\n  params: {n_steps: 256, batch_size: 64, n_epochs: 4}\n"
+         "trainer:\n  seed: 1\n  steps: " +
+         std::to_string(steps) + "\n  n_envs: 1\n  eval_every: 0\n  checkpoint_every: 0\n  log_every: 0\n" + rules;
 }
 
 // Steps per second while training, and over the whole run including the final checkpoint and
@@ -47,8 +48,8 @@ int main() {
   using namespace dojo;
   const long long steps = 20000;
   std::printf("## Replay files (every episode kept, %lld training steps, one env)\n\n", steps);
-  bench::Table sizes({"scene", "files", "recorded steps", "file bytes", "bytes/step", "raw bytes/step", "ratio",
-                      "decode µs/step"});
+  bench::Table sizes(
+      {"scene", "files", "recorded steps", "file bytes", "bytes/step", "raw bytes/step", "ratio", "decode µs/step"});
   struct Speeds {
     std::string scene;
     bench::Speed off, defaults, all;
@@ -83,15 +84,17 @@ int main() {
     std::snprintf(ratio, sizeof ratio, "%.2f", raw / bytes);
     std::snprintf(decode, sizeof decode, "%.3f", 1e6 * decodeSeconds / static_cast<double>(recorded));
     sizes.row({scene, std::to_string(files), std::to_string(recorded), std::to_string(static_cast<long long>(bytes)),
-                perStep, rawPerStep, ratio, decode});
+               perStep, rawPerStep, ratio, decode});
     for (const auto& dir : {off, defaults, on}) std::filesystem::remove_all(dir);
   }
-  std::printf("\n## Training speed in steps/s: recording off, default rules (best + latest), every episode kept\n\n"
-              "\"training\" is the session's running speed; \"whole run\" adds the final checkpoint and the wait for\n"
-              "queued replay files to be fsynced.\n\n");
+  std::printf(
+      "\n## Training speed in steps/s: recording off, default rules (best + latest), every episode kept\n\n"
+      "\"training\" is the session's running speed; \"whole run\" adds the final checkpoint and the wait for\n"
+      "queued replay files to be fsynced.\n\n");
   bench::Table speedTable({"scene", "rules", "training", "vs off", "whole run"});
   for (const Speeds& s : speeds) {
-    for (const auto& [name, speed] : {std::pair{"off", s.off}, std::pair{"default", s.defaults}, std::pair{"all", s.all}}) {
+    for (const auto& [name, speed] :
+         {std::pair{"off", s.off}, std::pair{"default", s.defaults}, std::pair{"all", s.all}}) {
       char a[32], r[32], w[32];
       std::snprintf(a, sizeof a, "%.0f", speed.training);
       std::snprintf(r, sizeof r, "%.2f", speed.training / s.off.training);

@@ -31,8 +31,10 @@ double envStepsPerSecond(const std::string& sceneId, double seconds) {
   double elapsed = 0.0;
   while (elapsed < seconds) {
     for (int i = 0; i < 100000; ++i) {
-      if (discrete) action[0] = static_cast<float>(rng.integer(static_cast<std::uint64_t>(n)));
-      else action.setConstant(static_cast<float>(rng.uniform(-1.0, 1.0)));
+      if (discrete)
+        action[0] = static_cast<float>(rng.integer(static_cast<std::uint64_t>(n)));
+      else
+        action.setConstant(static_cast<float>(rng.uniform(-1.0, 1.0)));
       env->step(action, result);
       if (result.terminated || result.truncated) env->reset(std::nullopt, observation);
     }
@@ -46,7 +48,8 @@ double envStepsPerSecond(const std::string& sceneId, double seconds) {
 // (forward W·X, backward Wᵀ·G and G·Xᵀ), in GFLOP/s.
 double gemmPeakGflops(double seconds) {
   const int n = 256;
-  Eigen::MatrixXf w = Eigen::MatrixXf::Random(n, n), x = Eigen::MatrixXf::Random(n, n), g = Eigen::MatrixXf::Random(n, n);
+  Eigen::MatrixXf w = Eigen::MatrixXf::Random(n, n), x = Eigen::MatrixXf::Random(n, n),
+                  g = Eigen::MatrixXf::Random(n, n);
   Eigen::MatrixXf out(n, n);
   long long products = 0;
   const double start = nowSeconds();
@@ -73,8 +76,8 @@ double sacUpdateFlops() {
   auto layerFlops = [&](double in, double out) { return 2.0 * in * out * b; };
   const double actorForward = layerFlops(3, h) + layerFlops(h, h) + layerFlops(h, 2);
   const double criticForward = layerFlops(4, h) + layerFlops(h, h) + layerFlops(h, 1);
-  const double criticBackwardFull = 2.0 * criticForward;   // weight and input gradients
-  const double criticBackwardInput = criticForward;        // input gradients only
+  const double criticBackwardFull = 2.0 * criticForward;  // weight and input gradients
+  const double criticBackwardInput = criticForward;       // input gradients only
   const double actorBackward = 2.0 * actorForward;
   return 2 * actorForward + 6 * criticForward + 2 * criticBackwardFull + 2 * criticBackwardInput + actorBackward;
 }

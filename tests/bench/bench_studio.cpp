@@ -140,7 +140,8 @@ int main(int argc, char** argv) {
   const auto headlessDir = freshTempDir("studio_headless");
 
   // (1) Training speed, alternating headless and studio runs of one config; the best of each.
-  std::printf("# bench_studio: platform %s, %lld steps per run\n\n", qPrintable(QGuiApplication::platformName()), steps);
+  std::printf("# bench_studio: platform %s, %lld steps per run\n\n", qPrintable(QGuiApplication::platformName()),
+              steps);
   const dojo::core::RunConfig config = benchConfig("cartpole", "ppo", steps);
   std::vector<double> headless, studio, hidden, guiLoad(2), hiddenLoad(2);
   for (int repeat = 0; repeat < 2; ++repeat) {
@@ -155,12 +156,14 @@ int main(int argc, char** argv) {
   speed.row({"headless Session", format("%.0f", headless[0]), format("%.0f", headless[1]), format("%.0f", h)});
   speed.row({gl ? "studio (window shown, 30 Hz poses)" : "studio (offscreen, 30 Hz poses)", format("%.0f", studio[0]),
              format("%.0f", studio[1]), format("%.0f", s)});
-  speed.row({"GUI thread CPU while the studio trains (cores)", format("%.2f", guiLoad[0]), format("%.2f", guiLoad[1]), ""});
+  speed.row(
+      {"GUI thread CPU while the studio trains (cores)", format("%.2f", guiLoad[0]), format("%.2f", guiLoad[1]), ""});
   speed.row({"ratio studio / headless (goal >= 0.80)", "", "", format("%.3f", s / h)});
   if (gl) {
     // The same studio with its window never shown: everything but drawing (GL, plots) on screen.
     const double best = *std::max_element(hidden.begin(), hidden.end());
-    speed.row({"studio, window not shown (no drawing)", format("%.0f", hidden[0]), format("%.0f", hidden[1]), format("%.0f", best)});
+    speed.row({"studio, window not shown (no drawing)", format("%.0f", hidden[0]), format("%.0f", hidden[1]),
+               format("%.0f", best)});
     speed.row({"ratio without drawing", "", "", format("%.3f", best / h)});
   }
   std::printf("\n");

@@ -28,7 +28,8 @@ std::vector<CorpusCase> readManifest(const std::filesystem::path& path) {
     if (trim(line).empty() || trim(line)[0] == '#') continue;
     const auto first = line.find('|');
     const auto second = line.find('|', first + 1);
-    if (first == std::string::npos || second == std::string::npos) throw std::runtime_error("bad manifest line: " + line);
+    if (first == std::string::npos || second == std::string::npos)
+      throw std::runtime_error("bad manifest line: " + line);
     CorpusCase c{trim(line.substr(0, first)), {}, trim(line.substr(second + 1))};
     std::stringstream words(line.substr(first + 1, second - first - 1));
     for (std::string word; words >> word;) c.args.push_back(word);

@@ -16,9 +16,9 @@ namespace {
 std::string tinyRun(long long steps, long long checkpointEvery = 1000) {
   return "scene:\n  id: cartpole\n  params: {max_episode_steps: 50}\n"
          "algorithm:\n  id: ppo\n  params: {n_steps: 32, batch_size: 32, n_epochs: 2, learning_rate: 0.001}\n"
-         "trainer:\n  seed: 4\n  steps: " + std::to_string(steps) +
-         "\n  n_envs: 2\n  eval_every: 1000\n  eval_episodes: 2\n  checkpoint_every: " + std::to_string(checkpointEvery) +
-         "\n  log_every: 1000\n";
+         "trainer:\n  seed: 4\n  steps: " +
+         std::to_string(steps) + "\n  n_envs: 2\n  eval_every: 1000\n  eval_episodes: 2\n  checkpoint_every: " +
+         std::to_string(checkpointEvery) + "\n  log_every: 1000\n";
 }
 
 std::vector<std::string> splitLines(const std::string& text) {
@@ -65,7 +65,8 @@ TEST(Cli, HelpListsTheSubcommands) {
   ScratchDir dir;
   const ProcessResult result = runRobodojo({"--help"}, dir.path());
   EXPECT_EQ(result.exitCode, 0);
-  for (const char* word : {"train", "eval", "rollout", "export", "list"}) EXPECT_NE(result.out.find(word), std::string::npos) << word;
+  for (const char* word : {"train", "eval", "rollout", "export", "list"})
+    EXPECT_NE(result.out.find(word), std::string::npos) << word;
   EXPECT_TRUE(result.err.empty());
   EXPECT_EQ(runRobodojo({"train", "--help"}, dir.path()).exitCode, 0);
 }
@@ -109,7 +110,8 @@ TEST(Cli, TrainThenEvalThenRollout) {
   ASSERT_EQ(json.exitCode, 0) << json.err;
   ASSERT_EQ(splitLines(json.out).size(), 1u);
   EXPECT_EQ(json.out.front(), '{');
-  for (const char* field : {"\"episodes\":3", "\"seed\":9", "\"step\":2000", "\"mean_return\":", "\"std_return\":", "\"mean_length\":"})
+  for (const char* field :
+       {"\"episodes\":3", "\"seed\":9", "\"step\":2000", "\"mean_return\":", "\"std_return\":", "\"mean_length\":"})
     EXPECT_NE(json.out.find(field), std::string::npos) << field << " in " << json.out;
   EXPECT_EQ(json.out.find("success_rate"), std::string::npos);  // cartpole defines no success
   const ProcessResult text = runRobodojo({"eval", "run/checkpoints/best.ckpt"}, dir.path());
@@ -123,28 +125,32 @@ TEST(Cli, TrainThenEvalThenRollout) {
   ASSERT_GE(steps.size(), 2u);
   ASSERT_LE(steps.size(), 51u);
   EXPECT_EQ(steps.front().rfind("{\"t\":0,\"obs\":[", 0), 0u) << steps.front();
-  EXPECT_NE(steps.front().find("\"action\":null,\"reward\":null,\"terminated\":false,\"truncated\":false}"), std::string::npos);
+  EXPECT_NE(steps.front().find("\"action\":null,\"reward\":null,\"terminated\":false,\"truncated\":false}"),
+            std::string::npos);
   EXPECT_TRUE(steps.back().find("\"terminated\":true") != std::string::npos ||
-              steps.back().find("\"truncated\":true") != std::string::npos) << steps.back();
+              steps.back().find("\"truncated\":true") != std::string::npos)
+      << steps.back();
 
   // rollout with actions from a file and from stdin: the same lines, starting where the policy's did.
   writeText(dir / "actions.txt", "1\n0\n# a comment\n[1]\n");
-  const ProcessResult file = runRobodojo({"rollout", "--scene", "cartpole", "--seed", "5", "--actions", "actions.txt"}, dir.path());
+  const ProcessResult file =
+      runRobodojo({"rollout", "--scene", "cartpole", "--seed", "5", "--actions", "actions.txt"}, dir.path());
   ASSERT_EQ(file.exitCode, 0) << file.err;
   const auto fileSteps = splitLines(file.out);
   ASSERT_EQ(fileSteps.size(), 4u);
   EXPECT_EQ(fileSteps[0], steps[0]);
   EXPECT_NE(fileSteps[2].find("\"t\":2,"), std::string::npos);
   EXPECT_NE(fileSteps[2].find("\"action\":0,\"reward\":1,"), std::string::npos) << fileSteps[2];
-  const ProcessResult piped = runRobodojo({"rollout", "--scene", "cartpole", "--seed", "5", "--actions", "-"}, dir.path(),
-                                          dir / "actions.txt");
+  const ProcessResult piped =
+      runRobodojo({"rollout", "--scene", "cartpole", "--seed", "5", "--actions", "-"}, dir.path(), dir / "actions.txt");
   EXPECT_EQ(piped.out, file.out);
 
   // export: a JSON model from the run folder; an unknown format is bad input.
   const ProcessResult exported = runRobodojo({"export", "run", "--format", "json", "--out", "model.json"}, dir.path());
   ASSERT_EQ(exported.exitCode, 0) << exported.err;
   const std::string model = readText(dir / "model.json");
-  EXPECT_EQ(model.rfind("{\"format\":\"robodojo-model\",\"version\":1,\"scene\":\"cartpole\",\"algorithm\":\"ppo\"", 0), 0u);
+  EXPECT_EQ(model.rfind("{\"format\":\"robodojo-model\",\"version\":1,\"scene\":\"cartpole\",\"algorithm\":\"ppo\"", 0),
+            0u);
   EXPECT_NE(model.find("\"action_rule\":\"argmax\""), std::string::npos);
   const ProcessResult badFormat = runRobodojo({"export", "run", "--format", "onnx", "--out", "m.onnx"}, dir.path());
   EXPECT_EQ(badFormat.exitCode, 2);
@@ -158,7 +164,8 @@ TEST(Cli, TrainPicksADefaultFolderAndRefusesToReuseIt) {
   const ProcessResult first = runRobodojo({"train", "tiny.yaml", "--seed", "3", "--steps", "100"}, dir.path());
   ASSERT_EQ(first.exitCode, 0) << first.err;
   std::vector<std::string> runs;
-  for (const auto& entry : std::filesystem::directory_iterator(dir / "runs")) runs.push_back(entry.path().filename().string());
+  for (const auto& entry : std::filesystem::directory_iterator(dir / "runs"))
+    runs.push_back(entry.path().filename().string());
   ASSERT_EQ(runs.size(), 1u);
   EXPECT_EQ(runs.front().rfind("cartpole_ppo_", 0), 0u) << runs.front();
   const std::string config = readText(dir / "runs" / runs.front() / "config.yaml");
@@ -221,7 +228,8 @@ TEST(Cli, KillNineThenResumeMatchesAnUninterruptedRunSlow) {
   const auto columns = std::count(lines.front().begin(), lines.front().end(), ',');
   for (const auto& line : lines) EXPECT_EQ(std::count(line.begin(), line.end(), ','), columns) << line;
   EXPECT_EQ(readText(dir / "killed" / "metrics.csv").back(), '\n');
-  EXPECT_EQ(rowsWithoutWallTime(dir / "killed" / "metrics.csv"), rowsWithoutWallTime(dir / "reference" / "metrics.csv"));
+  EXPECT_EQ(rowsWithoutWallTime(dir / "killed" / "metrics.csv"),
+            rowsWithoutWallTime(dir / "reference" / "metrics.csv"));
   EXPECT_EQ(rowsWithoutWallTime(dir / "killed" / "train.csv"), rowsWithoutWallTime(dir / "reference" / "train.csv"));
   EXPECT_NE(readText(dir / "killed" / "events.jsonl").find("resume_from_checkpoint"), std::string::npos);
 }

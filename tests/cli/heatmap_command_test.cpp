@@ -22,7 +22,9 @@ const char* kRoom =
 std::string mazeRun(const std::filesystem::path& mazeFile, const std::string& algo, const std::string& params) {
   return "scene:\n  id: maze\n  params: {maze_file: '" + mazeFile.string() +
          "', frame_stack: 2, task: '1', max_episode_steps: 50}\n"
-         "algorithm:\n  id: " + algo + "\n  params: " + params + "\n"
+         "algorithm:\n  id: " +
+         algo + "\n  params: " + params +
+         "\n"
          "trainer:\n  seed: 3\n  steps: 400\n  n_envs: 1\n  eval_every: 0\n  checkpoint_every: 0\n  log_every: 0\n";
 }
 
@@ -42,7 +44,8 @@ TEST(CliHeatmap, DqnMazeRunGivesOneRowPerCell) {
   const ProcessResult train = runRobodojo({"train", "dqn.yaml", "--out", "run"}, dir.path());
   ASSERT_EQ(train.exitCode, 0) << train.err;
 
-  const ProcessResult heat = runRobodojo({"heatmap", "run", "--visits", "8", "--seed", "2", "--out", "heat.csv"}, dir.path());
+  const ProcessResult heat =
+      runRobodojo({"heatmap", "run", "--visits", "8", "--seed", "2", "--out", "heat.csv"}, dir.path());
   ASSERT_EQ(heat.exitCode, 0) << heat.err;
   EXPECT_NE(heat.out.find("heat.csv"), std::string::npos) << heat.out;
   const auto lines = readLines(dir / "heat.csv");
@@ -62,7 +65,8 @@ TEST(CliHeatmap, DqnMazeRunGivesOneRowPerCell) {
   EXPECT_EQ(valued, 9);
 
   // The same seed writes the same file.
-  ASSERT_EQ(runRobodojo({"heatmap", "run", "--visits", "8", "--seed", "2", "--out", "again.csv"}, dir.path()).exitCode, 0);
+  ASSERT_EQ(runRobodojo({"heatmap", "run", "--visits", "8", "--seed", "2", "--out", "again.csv"}, dir.path()).exitCode,
+            0);
   EXPECT_EQ(readText(dir / "again.csv"), readText(dir / "heat.csv"));
 }
 

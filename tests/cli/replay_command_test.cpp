@@ -51,8 +51,8 @@ TEST(CliReplay, InfoAndRescoreOfATrainedRunsReplays) {
 
   // --info: the header summary and a statistics row per array.
   const std::string best = "run/replays/" + *std::find_if(files.begin(), files.end(), [](const std::string& f) {
-    return f.find("_best") != std::string::npos;
-  });
+                             return f.find("_best") != std::string::npos;
+                           });
   const ProcessResult info = runRobodojo({"replay", best, "--info"}, dir.path());
   ASSERT_EQ(info.exitCode, 0) << info.err;
   EXPECT_TRUE(info.err.empty()) << info.err;

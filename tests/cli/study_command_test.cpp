@@ -18,7 +18,9 @@ std::string tinyStudy(long long steps = 800) {
          "use_presets: false\n"
          "base:\n"
          "  scene: {id: cartpole, params: {max_episode_steps: 50}}\n"
-         "  trainer: {steps: " + std::to_string(steps) + ", n_envs: 2, eval_every: 400, eval_episodes: 2, checkpoint_every: 400, log_every: 0}\n"
+         "  trainer: {steps: " +
+         std::to_string(steps) +
+         ", n_envs: 2, eval_every: 400, eval_episodes: 2, checkpoint_every: 400, log_every: 0}\n"
          "axes:\n"
          "  method:\n"
          "    ppo: {algorithm: ppo, set: {n_steps: 32, batch_size: 32, n_epochs: 2}}\n"
@@ -51,8 +53,8 @@ TEST(CliStudy, RunsAggregatesAndSkipsFinishedRunsOnRerun) {
   ASSERT_EQ(first.exitCode, 0) << first.err;
   EXPECT_NE(first.out.find("[4/4]"), std::string::npos) << first.out;
   EXPECT_NE(first.out.find("ppo_fast seed 2: finished"), std::string::npos) << first.out;
-  for (const char* file : {"aggregate.csv", "aggregate.md", "study.json", "study.yaml", "curves/ppo.csv", "curves/ppo_fast.csv",
-                           "runs/ppo/seed1/summary.json", "runs/ppo_fast/seed2/metrics.csv"})
+  for (const char* file : {"aggregate.csv", "aggregate.md", "study.json", "study.yaml", "curves/ppo.csv",
+                           "curves/ppo_fast.csv", "runs/ppo/seed1/summary.json", "runs/ppo_fast/seed2/metrics.csv"})
     EXPECT_TRUE(std::filesystem::exists(dir / "out" / file)) << file;
   const auto csv = readLines(dir / "out" / "aggregate.csv");
   ASSERT_EQ(csv.size(), 3u);
@@ -74,7 +76,8 @@ TEST(CliStudy, SigintStopsCleanlyAndTheStudyResumes) {
   writeText(dir / "s.yaml", tinyStudy(100000000));
   RobodojoProcess study({"study", "s.yaml", "--jobs", "2", "--out", "out"}, dir.path());
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  while (!std::filesystem::exists(dir / "out/runs/ppo/seed1/checkpoints/step_400.ckpt") && std::chrono::steady_clock::now() < deadline)
+  while (!std::filesystem::exists(dir / "out/runs/ppo/seed1/checkpoints/step_400.ckpt") &&
+         std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   study.kill(SIGINT);
   const ProcessResult stopped = study.wait();
@@ -85,10 +88,12 @@ TEST(CliStudy, SigintStopsCleanlyAndTheStudyResumes) {
 
 TEST(CliStudy, BadStudyFilesExitTwoWithOneLine) {
   ScratchDir dir;
-  writeText(dir / "typo.yaml", "seeds: 2\nbase: {scene: {id: cartpole}}\naxes:\n  m:\n    a: {algorithm: ppo, set: {lerning_rate: 1}}\n");
+  writeText(dir / "typo.yaml",
+            "seeds: 2\nbase: {scene: {id: cartpole}}\naxes:\n  m:\n    a: {algorithm: ppo, set: {lerning_rate: 1}}\n");
   const ProcessResult result = runRobodojo({"study", "typo.yaml", "--dry-run"}, dir.path());
   EXPECT_EQ(result.exitCode, 2);
-  EXPECT_NE(result.err.find("typo.yaml:5:45: axes.m.a.set.lerning_rate: unknown parameter"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("typo.yaml:5:45: axes.m.a.set.lerning_rate: unknown parameter"), std::string::npos)
+      << result.err;
   EXPECT_EQ(runRobodojo({"study", "missing.yaml"}, dir.path()).exitCode, 2);
   writeText(dir / "s.yaml", tinyStudy());
   EXPECT_EQ(runRobodojo({"study", "s.yaml", "--jobs", "0"}, dir.path()).exitCode, 2);

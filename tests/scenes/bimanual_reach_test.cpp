@@ -149,8 +149,8 @@ TEST(BimanualReach, EveryTargetIsReachableFromTheStartPoseByGreedySteps) {
         for (int c = 0; c < 625; ++c) {
           ArmAngles candidate = q;
           for (std::size_t j = 0, code = static_cast<std::size_t>(c); j < 4; ++j, code /= 5)
-            candidate[j] = std::clamp(q[j] + (static_cast<double>(code % 5) - 2.0) * 5.0 * kDeg,
-                                      world.lowerLimits()[j], world.upperLimits()[j]);
+            candidate[j] = std::clamp(q[j] + (static_cast<double>(code % 5) - 2.0) * 5.0 * kDeg, world.lowerLimits()[j],
+                                      world.upperLimits()[j]);
           world.resetArm(hand, candidate);
           const double d = (world.palmPosition(hand) - target).norm();
           if (d < best) {
@@ -328,7 +328,8 @@ TEST(BimanualGrasp, ScriptedGraspLiftsTheBoxWithAnIdealReach) {
       const Eigen::Matrix<double, 3, 4> J = palmJacobian(grasp.world(), hand);
       const Eigen::Vector3d error =
           (targets[static_cast<std::size_t>(hand)] - grasp.world().palmPosition(hand)).cast<double>();
-      const Eigen::Vector4d dq = J.transpose() * (J * J.transpose() + 1e-4 * Eigen::Matrix3d::Identity()).ldlt().solve(error);
+      const Eigen::Vector4d dq =
+          J.transpose() * (J * J.transpose() + 1e-4 * Eigen::Matrix3d::Identity()).ldlt().solve(error);
       action = (dq / (10 * kDeg)).cwiseMax(-1.0).cwiseMin(1.0).cast<float>();
     };
   };

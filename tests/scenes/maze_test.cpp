@@ -260,14 +260,17 @@ TEST(MazeEnv, BatterySwitchesTasksByStepCount) {
     }
     if (r.terminated) {
       env.reset(std::nullopt, obs);
-      if (env.currentTask() == 3) startsTask3.insert(env.robot().row);
-      else ASSERT_EQ(env.robot(), (MazeCell{1, 1}));
+      if (env.currentTask() == 3)
+        startsTask3.insert(env.robot().row);
+      else
+        ASSERT_EQ(env.robot(), (MazeCell{1, 1}));
     }
   }
   EXPECT_EQ(env.currentTask(), 3);  // task 3 continues after the battery
   EXPECT_EQ(goalsTask2.size(), 3u);
   EXPECT_EQ(startsTask3.size(), 3u);
-  for (int t = 1; t <= 3; ++t) EXPECT_EQ(termSums[static_cast<std::size_t>(t - 1)], static_cast<double>(env.goalReaches(t)));
+  for (int t = 1; t <= 3; ++t)
+    EXPECT_EQ(termSums[static_cast<std::size_t>(t - 1)], static_cast<double>(env.goalReaches(t)));
   EXPECT_GT(env.goalReaches(3), 0);
 }
 

@@ -177,7 +177,9 @@ TEST(MazeValueMap, TrainedDqnValuesTheGoalsNeighboursAboveTheFarCorner) {
   }
 
   const MazeLayout maze = parseMaze(kRoom, "room");
-  const MazeValueEstimator estimate = [&](const Eigen::MatrixXf& o, Eigen::VectorXf& v) { return dqn.estimateValues(o, v); };
+  const MazeValueEstimator estimate = [&](const Eigen::MatrixXf& o, Eigen::VectorXf& v) {
+    return dqn.estimateValues(o, v);
+  };
   const auto map = computeMazeValueMap(maze, 2, estimate, {.visits = 16, .seed = 1});
   ASSERT_TRUE(map.has_value());
   for (int r = 1; r <= 3; ++r)

@@ -19,8 +19,9 @@ class SceneContract : public ::testing::TestWithParam<std::string> {
   // One copy as the pipeline builds it (with the scene's time limit).
   std::unique_ptr<Env> makeSingle() const { return makeEnv(entry(), params()); }
   void SetUp() override {
-    if (!entry().create && (std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()).find("Single") !=
-                            std::string::npos))
+    if (!entry().create &&
+        (std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()).find("Single") !=
+         std::string::npos))
       GTEST_SKIP() << "scene has no single-agent env";
   }
 };
@@ -103,7 +104,8 @@ TEST_P(SceneContract, SingleRewardIsWeightedSumOfTerms) {
   for (int trial = 0; trial < 2; ++trial) {
     Rng rng(10 + trial);
     Eigen::VectorXd weights(static_cast<Eigen::Index>(terms.size()));
-    for (Eigen::Index k = 0; k < weights.size(); ++k) weights[k] = trial == 0 ? terms[static_cast<std::size_t>(k)].defaultWeight : rng.uniform(-3, 3);
+    for (Eigen::Index k = 0; k < weights.size(); ++k)
+      weights[k] = trial == 0 ? terms[static_cast<std::size_t>(k)].defaultWeight : rng.uniform(-3, 3);
     env->setRewardWeights(weights);
     rollout(*env, 4, 500, rng, [&](const Eigen::VectorXf&, const StepResult& r) {
       const double expected = weights.dot(r.rewardTerms);
@@ -174,7 +176,8 @@ TEST_P(SceneContract, TruncatesAtMaxEpisodeStepsThroughThePipeline) {
   int truncations = 0;
   for (int step = 0; step < 100; ++step) {
     AgentBatch& batch = env->batch(0);
-    for (Eigen::Index i = 0; i < batch.actions.cols(); ++i) batch.actions.col(i) = env->behaviour(0).actionSpace.sample(rng);
+    for (Eigen::Index i = 0; i < batch.actions.cols(); ++i)
+      batch.actions.col(i) = env->behaviour(0).actionSpace.sample(rng);
     env->step();
     for (const auto& summary : batch.finishedEpisodes) {
       ASSERT_LE(summary.length, 7);
@@ -203,7 +206,8 @@ TEST_P(SceneContract, PipelineIsDeterministicAndSaveLoadExact) {
   auto randomActions = [](AgentBatchEnv& env, Rng& rng) {
     for (int beh = 0; beh < env.numBehaviours(); ++beh) {
       AgentBatch& batch = env.batch(beh);
-      for (Eigen::Index i = 0; i < batch.actions.cols(); ++i) batch.actions.col(i) = env.behaviour(beh).actionSpace.sample(rng);
+      for (Eigen::Index i = 0; i < batch.actions.cols(); ++i)
+        batch.actions.col(i) = env.behaviour(beh).actionSpace.sample(rng);
     }
   };
   for (int i = 0; i < 50; ++i) {
@@ -211,7 +215,8 @@ TEST_P(SceneContract, PipelineIsDeterministicAndSaveLoadExact) {
     randomActions(*b, rngB);
     a->step();
     b->step();
-    for (int beh = 0; beh < a->numBehaviours(); ++beh) ASSERT_EQ(a->batch(beh).observations, b->batch(beh).observations);
+    for (int beh = 0; beh < a->numBehaviours(); ++beh)
+      ASSERT_EQ(a->batch(beh).observations, b->batch(beh).observations);
   }
   BinaryWriter out;
   a->save(out);

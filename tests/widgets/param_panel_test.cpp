@@ -5,12 +5,12 @@
 #include <cmath>
 
 #include <QCheckBox>
-#include <QDir>
-#include <QSlider>
 #include <QComboBox>
+#include <QDir>
 #include <QLabel>
 #include <QLineEdit>
 #include <QSignalSpy>
+#include <QSlider>
 #include <QSpinBox>
 #include <QToolButton>
 
@@ -56,7 +56,8 @@ ParamSet algorithmParams() {
 }
 
 ParamSet sceneParams() {
-  ParamSpec gravity = spec("gravity", ParamType::Vec3, std::array<double, 3>{0, 0, -9.81}, ApplyWhen::Restart, "Physics");
+  ParamSpec gravity =
+      spec("gravity", ParamType::Vec3, std::array<double, 3>{0, 0, -9.81}, ApplyWhen::Restart, "Physics");
   gravity.unit = "m/s²";
   ParamSpec name = spec("name", ParamType::String, std::string("cartpole"), ApplyWhen::Restart, "");
   return ParamSet({gravity, name});
@@ -100,7 +101,8 @@ class ParamPanelTest : public QObject {
   void buildsSectionsAndGroups() {
     QCOMPARE(m_panel->sections(), (QStringList{QStringLiteral("Scene"), QStringLiteral("Algorithm")}));
     QStringList groups;
-    for (auto* box : m_panel->sectionWidget(QStringLiteral("Algorithm"))->findChildren<dojo::widgets::CollapsibleSectionWidget*>())
+    for (auto* box :
+         m_panel->sectionWidget(QStringLiteral("Algorithm"))->findChildren<dojo::widgets::CollapsibleSectionWidget*>())
       groups << box->title();
     QCOMPARE(groups, (QStringList{QStringLiteral("Optimizer"), QStringLiteral("Rollout"), QStringLiteral("Network"),
                                   QStringLiteral("General")}));
@@ -108,13 +110,19 @@ class ParamPanelTest : public QObject {
     ParamFieldController* steps = m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("n_steps"));
     QVERIFY(steps->editor()->toolTip().contains(QStringLiteral("Help for n_steps.")));
     QCOMPARE(steps->markLabel()->text(), QStringLiteral("restart"));
-    QCOMPARE(m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("clip_range"))->markLabel()->text(), QStringLiteral("live"));
+    QCOMPARE(m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("clip_range"))->markLabel()->text(),
+             QStringLiteral("live"));
     QVERIFY(m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("nope")) == nullptr);
     // One editor per type.
     QVERIFY(steps->editor()->findChild<QSpinBox*>());
     QVERIFY(m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("use_sde"))->editor()->findChild<QCheckBox*>());
-    QCOMPARE(m_panel->field(QStringLiteral("Scene"), QStringLiteral("gravity"))->editor()->findChildren<QDoubleSpinBox*>().size(), 3);
-    QVERIFY(m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("learning_rate"))->editor()->findChild<QSlider*>());
+    QCOMPARE(m_panel->field(QStringLiteral("Scene"), QStringLiteral("gravity"))
+                 ->editor()
+                 ->findChildren<QDoubleSpinBox*>()
+                 .size(),
+             3);
+    QVERIFY(
+        m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("learning_rate"))->editor()->findChild<QSlider*>());
   }
 
   void editingAFloatEmitsNewAndOldValues() {
@@ -176,10 +184,14 @@ class ParamPanelTest : public QObject {
     QVERIFY(argValue(spy.takeFirst(), 2) == ParamValue(std::vector<long long>{32, 32, 16}));
     typeInto(edit, QStringLiteral("[32, x]"));
     QCOMPARE(spy.count(), 0);
-    QVERIFY(m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("net_arch"))->errorText().contains(QStringLiteral("element 1")));
+    QVERIFY(m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("net_arch"))
+                ->errorText()
+                .contains(QStringLiteral("element 1")));
     typeInto(edit, QStringLiteral("[0]"));
     QCOMPARE(spy.count(), 0);
-    QVERIFY(m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("net_arch"))->errorText().contains(QStringLiteral("out of range")));
+    QVERIFY(m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("net_arch"))
+                ->errorText()
+                .contains(QStringLiteral("out of range")));
   }
 
   void restartFieldsLockWhileTraining() {
@@ -196,7 +208,10 @@ class ParamPanelTest : public QObject {
     QVERIFY(!sde->isLocked());
     // A locked field refuses even a programmatic reset, without emitting.
     QSignalSpy spy(m_panel.get(), &ParamPanel::paramEdited);
-    m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("n_steps"))->editor()->findChild<QSpinBox*>()->setValue(256);
+    m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("n_steps"))
+        ->editor()
+        ->findChild<QSpinBox*>()
+        ->setValue(256);
     QCOMPARE(spy.count(), 0);
     QVERIFY(m_panel->params(QStringLiteral("Algorithm"))->value("n_steps") == ParamValue(128LL));
     // Sections added while training start locked too.
@@ -232,7 +247,8 @@ class ParamPanelTest : public QObject {
 
   void enumComboListsTheChoices() {
     QSignalSpy spy(m_panel.get(), &ParamPanel::paramEdited);
-    auto* combo = m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("activation"))->editor()->findChild<QComboBox*>();
+    auto* combo =
+        m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("activation"))->editor()->findChild<QComboBox*>();
     QVERIFY(combo);
     QStringList items;
     for (int i = 0; i < combo->count(); ++i) items << combo->itemText(i);
@@ -246,9 +262,18 @@ class ParamPanelTest : public QObject {
 
   void typedEditorsEmit() {
     QSignalSpy spy(m_panel.get(), &ParamPanel::paramEdited);
-    m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("n_steps"))->editor()->findChild<QSpinBox*>()->setValue(256);
-    m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("use_sde"))->editor()->findChild<QCheckBox*>()->setChecked(true);
-    m_panel->field(QStringLiteral("Scene"), QStringLiteral("gravity"))->editor()->findChildren<QDoubleSpinBox*>()[2]->setValue(-1.62);
+    m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("n_steps"))
+        ->editor()
+        ->findChild<QSpinBox*>()
+        ->setValue(256);
+    m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("use_sde"))
+        ->editor()
+        ->findChild<QCheckBox*>()
+        ->setChecked(true);
+    m_panel->field(QStringLiteral("Scene"), QStringLiteral("gravity"))
+        ->editor()
+        ->findChildren<QDoubleSpinBox*>()[2]
+        ->setValue(-1.62);
     QCOMPARE(spy.count(), 3);
     QVERIFY(argValue(spy.at(0), 2) == ParamValue(256LL) && argValue(spy.at(0), 3) == ParamValue(128LL));
     QVERIFY(argValue(spy.at(1), 2) == ParamValue(true));
@@ -261,7 +286,11 @@ class ParamPanelTest : public QObject {
     QVERIFY(m_panel->setValue(QStringLiteral("Algorithm"), QStringLiteral("clip_range"), 0.7));
     QVERIFY(m_panel->setValue(QStringLiteral("Algorithm"), QStringLiteral("n_steps"), 512LL));
     QCOMPARE(lineEdit("Algorithm", "clip_range")->text(), QStringLiteral("0.7"));
-    QCOMPARE(m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("n_steps"))->editor()->findChild<QSpinBox*>()->value(), 512);
+    QCOMPARE(m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("n_steps"))
+                 ->editor()
+                 ->findChild<QSpinBox*>()
+                 ->value(),
+             512);
     QVERIFY(m_panel->params(QStringLiteral("Algorithm"))->value("clip_range") == ParamValue(0.7));
     // Invalid values and unknown keys are refused.
     QVERIFY(!m_panel->setValue(QStringLiteral("Algorithm"), QStringLiteral("clip_range"), 3.0));
@@ -273,7 +302,8 @@ class ParamPanelTest : public QObject {
 
   void logSliderCommitsOnALogScale() {
     QSignalSpy spy(m_panel.get(), &ParamPanel::paramEdited);
-    auto* slider = m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("learning_rate"))->editor()->findChild<QSlider*>();
+    auto* slider =
+        m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("learning_rate"))->editor()->findChild<QSlider*>();
     QVERIFY(slider);
     // log10(3e-4) ≈ −3.52 lies 41 % of the way from −6 to 0.
     QVERIFY2(slider->value() > 400 && slider->value() < 420, qPrintable(QString::number(slider->value())));

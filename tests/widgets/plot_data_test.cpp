@@ -54,7 +54,7 @@ std::vector<MetricPoint> ramp(int from, int to, double scale = 1.0) {
 class PlotDataTest : public QObject {
   Q_OBJECT
 
-private slots:
+ private slots:
   void emaMatchesHandComputedDebiasedValues() {
     // w = 0.5 over 1, 2, 3: (Σ w^(n-k)·y_k) / (Σ w^(n-k)) = 1, 5/3, 17/7.
     const std::vector<double> in{1.0, 2.0, 3.0};
@@ -231,8 +231,8 @@ private slots:
     QCOMPARE(keys.count(), 5);
     QCOMPARE(appended.count(), 6);
     QVERIFY(runs.count() >= 2);
-    QCOMPARE(model.keys(), (QStringList{"rollout/ep_return", "reward/alive", "train/value_loss", "eval/mean_return",
-                                        "time/fps"}));
+    QCOMPARE(model.keys(),
+             (QStringList{"rollout/ep_return", "reward/alive", "train/value_loss", "eval/mean_return", "time/fps"}));
     QCOMPARE(model.runIds(), (QStringList{"ppo_1", "sac_1"}));
     QCOMPARE(model.runInfo("sac_1").displayName, QStringLiteral("sac_1"));
     QVERIFY(model.runInfo("sac_1").colour.isValid());
@@ -264,8 +264,10 @@ private slots:
         batch.runId = QStringLiteral("live");
         batch.series.push_back({QStringLiteral("rollout/ep_return"), ramp(b * 10, b * 10 + 10)});
         batch.series.push_back({QStringLiteral("train/entropy"), ramp(b * 10, b * 10 + 2)});
-        if (b == 3) batch.events.push_back({35.0, 0.35, QStringLiteral("lr"), QStringLiteral("learning_rate 3e-4 → 1e-3")});
-        QMetaObject::invokeMethod(&model, [&model, batch] { model.appendBatch(batch); }, Qt::QueuedConnection);
+        if (b == 3)
+          batch.events.push_back({35.0, 0.35, QStringLiteral("lr"), QStringLiteral("learning_rate 3e-4 → 1e-3")});
+        QMetaObject::invokeMethod(
+            &model, [&model, batch] { model.appendBatch(batch); }, Qt::QueuedConnection);
       }
     });
     worker.join();

@@ -48,7 +48,7 @@ bool isPng(const QByteArray& bytes) { return bytes.startsWith(QByteArray("\x89PN
 class PlotExportTest : public QObject {
   Q_OBJECT
 
-private slots:
+ private slots:
   void imagesHaveTheirFormatSignatures() {
     MetricSeriesModel model;
     fill(model);

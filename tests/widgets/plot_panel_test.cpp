@@ -1,6 +1,7 @@
 // PlotPanel: one plot per key grouped by namespace, shared settings, key selection, a screenshot.
 #include <QtTest>
 
+#include <qcustomplot.h>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
@@ -8,7 +9,6 @@
 #include <QTreeWidget>
 #include <cmath>
 #include <random>
-#include <qcustomplot.h>
 
 #include "widgets/plots/metric_series_model.h"
 #include "widgets/plots/plot_controls_widget.h"
@@ -27,8 +27,8 @@ void fillSyntheticRuns(MetricSeriesModel& model) {
     double speed;  // how fast the return rises
     double noise;
   };
-  const RunSpec specs[] = {{"ppo_s1", "PPO seed 1", 1.0, 12.0}, {"ppo_s2", "PPO seed 2", 0.8, 15.0},
-                           {"sac_s1", "SAC seed 1", 1.6, 8.0}};
+  const RunSpec specs[] = {
+      {"ppo_s1", "PPO seed 1", 1.0, 12.0}, {"ppo_s2", "PPO seed 2", 0.8, 15.0}, {"sac_s1", "SAC seed 1", 1.6, 8.0}};
   std::mt19937 rng(42);
   for (const RunSpec& spec : specs) {
     model.addRun({spec.id, spec.name, QColor()});
@@ -75,15 +75,15 @@ void fillSyntheticRuns(MetricSeriesModel& model) {
 class PlotPanelTest : public QObject {
   Q_OBJECT
 
-private slots:
+ private slots:
   void onePlotPerKeyInGroupOrder() {
     MetricSeriesModel model;
     PlotPanel panel(&model);
     QVERIFY(panel.shownKeys().isEmpty());
     fillSyntheticRuns(model);
-    QCOMPARE(panel.shownKeys(), (QStringList{"rollout/ep_length", "rollout/ep_return", "rollout/success_rate",
-                                             "reward/alive", "reward/upright", "train/entropy", "train/policy_loss",
-                                             "eval/mean_return"}));
+    QCOMPARE(panel.shownKeys(),
+             (QStringList{"rollout/ep_length", "rollout/ep_return", "rollout/success_rate", "reward/alive",
+                          "reward/upright", "train/entropy", "train/policy_loss", "eval/mean_return"}));
     QCOMPARE(panel.shownPlots().size(), 8);
     QCOMPARE(panel.plotForKey("eval/mean_return")->metricKey(), QStringLiteral("eval/mean_return"));
     QVERIFY(panel.plotForKey("nope") == nullptr);

@@ -1,6 +1,6 @@
 // PlotWidget: event markers, hover read-out, x-mode and log switching, follow/reset, millions of points.
-#include <QtTest>
 #include <qcustomplot.h>
+#include <QtTest>
 
 #include <cmath>
 
@@ -30,7 +30,8 @@ void fill(MetricSeriesModel& model) {
   model.addRun({QStringLiteral("b"), QStringLiteral("PPO seed 2"), QColor(255, 127, 14)});
   model.appendBatch(QStringLiteral("a"), kKey, curve(0, 100, rising));
   model.appendBatch(QStringLiteral("b"), kKey, curve(0, 100, falling));
-  model.addEvent(QStringLiteral("a"), {10000.0, 200.0, QStringLiteral("lr"), QStringLiteral("learning_rate 3e-4 → 1e-3")});
+  model.addEvent(QStringLiteral("a"),
+                 {10000.0, 200.0, QStringLiteral("lr"), QStringLiteral("learning_rate 3e-4 → 1e-3")});
 }
 
 // Shows a plot at a fixed size and draws it once so the axis rect has its real geometry.
@@ -45,7 +46,7 @@ void showAndDraw(PlotWidget& plot) {
 class PlotWidgetTest : public QObject {
   Q_OBJECT
 
-private slots:
+ private slots:
   void drawsOneRawAndOneSmoothedGraphPerRun() {
     MetricSeriesModel model;
     fill(model);

@@ -1,6 +1,6 @@
 // ReplayPlayerWidget (offscreen, never shown: a QOpenGLWidget without a context cannot be
-// flushed there; the GL screenshot test shows it under Xvfb): load a replay written by the test, scrub, step, change speed,
-// play to the end, re-score, and refuse corrupt files with an error naming them.
+// flushed there; the GL screenshot test shows it under Xvfb): load a replay written by the test, scrub, step, change
+// speed, play to the end, re-score, and refuse corrupt files with an error naming them.
 #include <QtTest>
 
 #include <QDoubleSpinBox>

@@ -19,13 +19,18 @@ inline core::ReplayEpisode cartpoleLikeEpisode(int steps = 120) {
   h.runStep = 5000;
   h.reasons = "best";
   h.timeStepSeconds = 0.02;
-  h.render.bodies = {
-      {.name = "track", .shape = Shape::Box, .size = Eigen::Vector3f(5.0f, 0.1f, 0.04f),
-       .color = Eigen::Vector4f(0.15f, 0.15f, 0.15f, 1.0f)},
-      {.name = "cart", .shape = Shape::Box, .size = Eigen::Vector3f(0.5f, 0.3f, 0.25f),
-       .color = Eigen::Vector4f(0.2f, 0.25f, 0.35f, 1.0f)},
-      {.name = "pole", .shape = Shape::Capsule, .size = Eigen::Vector3f(0.04f, 1.0f, 0.0f),
-       .color = Eigen::Vector4f(0.79f, 0.6f, 0.4f, 1.0f)}};
+  h.render.bodies = {{.name = "track",
+                      .shape = Shape::Box,
+                      .size = Eigen::Vector3f(5.0f, 0.1f, 0.04f),
+                      .color = Eigen::Vector4f(0.15f, 0.15f, 0.15f, 1.0f)},
+                     {.name = "cart",
+                      .shape = Shape::Box,
+                      .size = Eigen::Vector3f(0.5f, 0.3f, 0.25f),
+                      .color = Eigen::Vector4f(0.2f, 0.25f, 0.35f, 1.0f)},
+                     {.name = "pole",
+                      .shape = Shape::Capsule,
+                      .size = Eigen::Vector3f(0.04f, 1.0f, 0.0f),
+                      .color = Eigen::Vector4f(0.79f, 0.6f, 0.4f, 1.0f)}};
   h.render.cameraTarget = Eigen::Vector3f(0.0f, 0.0f, 0.5f);
   h.render.cameraDistance = 4.0f;
   h.terms = {{"alive", "Alive", 1.0}, {"center", "Center", -0.5}};

@@ -16,13 +16,13 @@
 #include "app/studio/main_window.h"
 #include "app/studio/new_session_dialog.h"
 #include "core/train/session.h"
+#include "test_files.h"
 #include "widgets/plots/metric_series_model.h"
 #include "widgets/plots/plot_panel.h"
 #include "widgets/plots/plot_widget.h"
 #include "widgets/runs/run_browser_widget.h"
 #include "widgets/runs/run_details_widget.h"
 #include "widgets/runs/run_record.h"
-#include "test_files.h"
 
 #include <qcustomplot.h>
 
@@ -36,9 +36,12 @@ constexpr int kWaitMs = 60000;
 // The cartpole + PPO preset shortened to `steps`, checkpointing and evaluating every 1024 steps.
 dojo::core::RunConfig shortConfig(long long steps) {
   dojo::core::RunConfig config = dojo::app::presetConfig("cartpole", "ppo");
-  for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
-           {"trainer.steps", std::to_string(steps)}, {"trainer.checkpoint_every", "1024"},
-           {"trainer.eval_every", "1024"}, {"trainer.eval_episodes", "2"}, {"algorithm.n_epochs", "2"}})
+  for (const auto& [key, value] :
+       std::vector<std::pair<std::string, std::string>>{{"trainer.steps", std::to_string(steps)},
+                                                        {"trainer.checkpoint_every", "1024"},
+                                                        {"trainer.eval_every", "1024"},
+                                                        {"trainer.eval_episodes", "2"},
+                                                        {"algorithm.n_epochs", "2"}})
     dojo::core::applyOverride(config, {key, value});
   return config;
 }
@@ -98,9 +101,8 @@ class RunBrowserTest : public QObject {
       dojo::core::Session session(shortConfig(3072), m_crashed.toStdString());
       session.start(true);
       session.step(128);
-      QTRY_VERIFY_WITH_TIMEOUT(session.state().steps == 1024 &&
-                                   session.state().phase == dojo::core::SessionState::Phase::Paused,
-                               kWaitMs);
+      QTRY_VERIFY_WITH_TIMEOUT(
+          session.state().steps == 1024 && session.state().phase == dojo::core::SessionState::Phase::Paused, kWaitMs);
     }
     QString summary = readText(QDir(m_crashed).filePath("summary.json"));
     summary.replace("\"status\":\"interrupted\"", "\"status\":\"running\"");
@@ -150,7 +152,8 @@ class RunBrowserTest : public QObject {
     QVERIFY(record(m_crashed)->resumable());
     QCOMPARE(record(m_crashed)->statusText(), QString("interrupted, resumable"));
     QCOMPARE(record(m_corrupt)->status, RunStatus::Unreadable);
-    QVERIFY2(record(m_corrupt)->statusText().startsWith("unreadable: summary.json"), qPrintable(record(m_corrupt)->statusText()));
+    QVERIFY2(record(m_corrupt)->statusText().startsWith("unreadable: summary.json"),
+             qPrintable(record(m_corrupt)->statusText()));
     // Crash recovery: the interrupted run is named in the log and selected for resuming.
     QVERIFY(m_window->logView()->toPlainText().contains("b-crashed was interrupted"));
     QCOMPARE(browser()->currentRunPath(), QFileInfo(m_crashed).absoluteFilePath());
@@ -218,7 +221,8 @@ class RunBrowserTest : public QObject {
     browser()->selectRuns({QFileInfo(m_crashed).absoluteFilePath()});
     browser()->continueCurrent();
     QVERIFY2(m_messages.isEmpty(), qPrintable(m_messages.join("\n")));
-    QCOMPARE(QFileInfo(m_window->controller()->runDirectory()).absoluteFilePath(), QFileInfo(m_crashed).absoluteFilePath());
+    QCOMPARE(QFileInfo(m_window->controller()->runDirectory()).absoluteFilePath(),
+             QFileInfo(m_crashed).absoluteFilePath());
     // While it runs the browser sees this studio's lock.
     browser()->refresh();
     QVERIFY(record(QFileInfo(m_crashed).absoluteFilePath())->status == RunStatus::Running ||
@@ -258,7 +262,8 @@ class RunBrowserTest : public QObject {
     for (int i = 0; i < plot->customPlot()->legend->itemCount(); ++i)
       if (auto* item = qobject_cast<QCPPlottableLegendItem*>(plot->customPlot()->legend->item(i)))
         names << item->plottable()->name();
-    QVERIFY2(names.join(' ').contains("a-finished") && names.join(' ').contains("b-crashed"), qPrintable(names.join(", ")));
+    QVERIFY2(names.join(' ').contains("a-finished") && names.join(' ').contains("b-crashed"),
+             qPrintable(names.join(", ")));
   }
 
   void actingOnTheCorruptRunReportsIt() {

@@ -131,12 +131,13 @@ class SceneEditorDocumentTest : public QObject {
     const QString path = dir.filePath("bad.yaml");
     QFile file(path);
     QVERIFY(file.open(QIODevice::WriteOnly));
-    file.write("gravity: [0, 0, -9.81]\n"
-               "bodies:\n"
-               "  - name: floor\n"
-               "    shape: box\n"
-               "    size: [1, 1, -0.1]\n"
-               "    static: true\n");
+    file.write(
+        "gravity: [0, 0, -9.81]\n"
+        "bodies:\n"
+        "  - name: floor\n"
+        "    shape: box\n"
+        "    size: [1, 1, -0.1]\n"
+        "    static: true\n");
     file.close();
     SceneEditorWidget editor;
     QString error;
@@ -155,8 +156,9 @@ class SceneEditorDocumentTest : public QObject {
     enterValue(editor, "shape", std::string("plane"));
     QCOMPARE(refused.count(), 1);
     QCOMPARE(editor.document()->scene().bodies[0].shape.kind, dojo::sim::ShapeKind::Sphere);
-    QCOMPARE(std::get<std::string>(editor.inspector()->panel()->params(SceneInspectorWidget::kBodySection)->value("shape")),
-             std::string("sphere"));
+    QCOMPARE(
+        std::get<std::string>(editor.inspector()->panel()->params(SceneInspectorWidget::kBodySection)->value("shape")),
+        std::string("sphere"));
     // A name another item has is refused.
     QVERIFY(editor.addItem(PaletteKind::Box));
     enterValue(editor, "name", std::string("sphere"));

@@ -92,7 +92,8 @@ class SceneEditorScreenshotTest : public QObject {
 
     // A sphere from the palette, placed into the box: an overlap warning in the list, the tree and the view.
     QVERIFY(editor.addItem(dojo::widgets::PaletteKind::Sphere));
-    doc.push(new dojo::widgets::SetPropertyCommand(&doc, doc.selection(), "position", std::array<double, 3>{0.22, 0.1, 0.77}));
+    doc.push(new dojo::widgets::SetPropertyCommand(&doc, doc.selection(), "position",
+                                                   std::array<double, 3>{0.22, 0.1, 0.77}));
     QCOMPARE(editor.warnings().size(), std::size_t(1));
     QCOMPARE(editor.warnings().front().kind, dojo::sim::SceneWarning::Kind::Overlap);
 

@@ -47,7 +47,8 @@ bool validFile(const QString& path, QString* why) {
   }
   if (path.endsWith(".csv")) {
     const QList<QByteArray> lines = bytes.split('\n');
-    return (lines.size() >= 2 && lines[0].contains(",") && !lines[1].isEmpty()) || (*why += ": no header and row", false);
+    return (lines.size() >= 2 && lines[0].contains(",") && !lines[1].isEmpty()) ||
+           (*why += ": no header and row", false);
   }
   return true;
 }
@@ -70,9 +71,12 @@ class StudioExportTest : public QObject {
     m_window->setCloseQuestionHook([] { return true; });
     // A short cartpole run with an evaluation and two checkpoints.
     dojo::core::RunConfig config = dojo::app::presetConfig("cartpole", "ppo");
-    for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
-             {"trainer.steps", "2048"}, {"trainer.checkpoint_every", "1024"}, {"trainer.eval_every", "1024"},
-             {"trainer.eval_episodes", "2"}, {"algorithm.n_epochs", "2"}})
+    for (const auto& [key, value] :
+         std::vector<std::pair<std::string, std::string>>{{"trainer.steps", "2048"},
+                                                          {"trainer.checkpoint_every", "1024"},
+                                                          {"trainer.eval_every", "1024"},
+                                                          {"trainer.eval_episodes", "2"},
+                                                          {"algorithm.n_epochs", "2"}})
       dojo::core::applyOverride(config, {key, value});
     m_window->setConfig(config);
     m_window->trainAction()->trigger();
@@ -157,13 +161,21 @@ class StudioExportTest : public QObject {
 
     // A config that is not YAML, a checkpoint that is not one, a run whose log is torn apart.
     const QString config = m_out.filePath("broken.yaml");
-    { QFile f(config); QVERIFY(f.open(QIODevice::WriteOnly)); f.write("scene: [unclosed\n  id: : :\n"); }
+    {
+      QFile f(config);
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      f.write("scene: [unclosed\n  id: : :\n");
+    }
     QVERIFY(!m_window->openConfig(config));
     QCOMPARE(seen.size(), 1);
     QVERIFY2(seen.last().contains("broken.yaml"), qPrintable(seen.last()));
 
     const QString checkpoint = m_out.filePath("garbage.ckpt");
-    { QFile f(checkpoint); QVERIFY(f.open(QIODevice::WriteOnly)); f.write("DOJOCKPT but not really"); }
+    {
+      QFile f(checkpoint);
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      f.write("DOJOCKPT but not really");
+    }
     QVERIFY(!m_window->exportModel(checkpoint, m_out.filePath("never.json")));
     QCOMPARE(seen.size(), 2);
     QVERIFY2(seen.last().contains("garbage.ckpt"), qPrintable(seen.last()));
@@ -171,7 +183,11 @@ class StudioExportTest : public QObject {
 
     const QString run = QDir(m_workspace.filePath("runs")).filePath("torn");
     QVERIFY(QDir().mkpath(run));
-    { QFile f(QDir(run).filePath("metrics.csv")); QVERIFY(f.open(QIODevice::WriteOnly)); f.write("step,episode\n1,2,3\n"); }
+    {
+      QFile f(QDir(run).filePath("metrics.csv"));
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      f.write("step,episode\n1,2,3\n");
+    }
     QVERIFY(!m_window->openRunPlots({run}));
     QCOMPARE(seen.size(), 3);
     QVERIFY2(seen.last().contains("metrics.csv line 2"), qPrintable(seen.last()));

@@ -74,8 +74,7 @@ class StudioMainWindowTest : public QObject {
     const auto& config = m_window->controller()->config();
     QCOMPARE(QString::fromStdString(config.sceneId), QStringLiteral("bimanual_reach"));
     QCOMPARE(QString::fromStdString(config.algorithmId), QStringLiteral("cacla"));
-    QCOMPARE(m_window->paramPanel()->sections(),
-             (QStringList{"Scene", "Algorithm", "Reward", "Trainer"}));
+    QCOMPARE(m_window->paramPanel()->sections(), (QStringList{"Scene", "Algorithm", "Reward", "Trainer"}));
     QCOMPARE(std::get<double>(m_window->paramPanel()->params("Algorithm")->value("alpha")), 0.1);
     QVERIFY(m_window->trainAction()->isEnabled());
     QVERIFY(!m_window->pauseAction()->isEnabled());
@@ -207,7 +206,8 @@ class StudioMainWindowTest : public QObject {
     const QString path = QDir(m_workspace->path()).filePath("good.yaml");
     QFile file(path);
     QVERIFY(file.open(QIODevice::WriteOnly));
-    file.write("scene: {id: cartpole}\nalgorithm: {id: ppo, params: {learning_rate: 2.0e-4}}\ntrainer: {steps: 5000}\n");
+    file.write(
+        "scene: {id: cartpole}\nalgorithm: {id: ppo, params: {learning_rate: 2.0e-4}}\ntrainer: {steps: 5000}\n");
     file.close();
     QVERIFY(m_window->openConfig(path));
     QVERIFY(m_messages.isEmpty());

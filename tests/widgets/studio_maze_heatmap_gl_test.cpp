@@ -19,9 +19,9 @@
 #include "app/studio/study_steps_to_goal_panel.h"
 #include "app/studio/study_window.h"
 #include "core/train/session.h"
+#include "test_files.h"
 #include "widgets/study/study_browser_widget.h"
 #include "widgets/viewport/viewport_widget.h"
-#include "test_files.h"
 
 namespace {
 
@@ -44,7 +44,8 @@ void trainTinyMazeRun(const QString& runDir) {
 void writeStudy(const QString& dir) {
   QByteArray json = R"({"name":"maze_demo","cells":[)";
   json += R"({"name":"dqn__maze1","scene":"maze","algorithm":"dqn","levels":{"method":"dqn","maze":"maze1"}},)";
-  json += R"({"name":"random__maze1","scene":"maze","algorithm":"random","levels":{"method":"random","maze":"maze1"}}],"runs":[)";
+  json +=
+      R"({"name":"random__maze1","scene":"maze","algorithm":"random","levels":{"method":"random","maze":"maze1"}}],"runs":[)";
   QByteArray aggregate = "cell,method,maze,runs,total_goals_mean,total_goals_pm,total_goals_n\n";
   aggregate += "dqn__maze1,dqn,maze1,3,812,140,3\nrandom__maze1,random,maze1,3,95,12,3\n";
   for (const char* cell : {"dqn__maze1", "random__maze1"}) {
@@ -52,8 +53,8 @@ void writeStudy(const QString& dir) {
     const bool learner = QByteArray(cell).startsWith("dqn");
     for (int i = 1; i <= 60; ++i) {
       const double mean = learner ? 20 + 300.0 / (1 + i % 20) : 310 + 20 * std::sin(i);
-      curve += QByteArray::number(i * 5000) + "," + QByteArray::number(mean) + "," + QByteArray::number(mean * 0.8) + "," +
-               QByteArray::number(mean * 1.2) + ",3\n";
+      curve += QByteArray::number(i * 5000) + "," + QByteArray::number(mean) + "," + QByteArray::number(mean * 0.8) +
+               "," + QByteArray::number(mean * 1.2) + ",3\n";
     }
     writeText(dir + "/curves/" + cell + ".csv", curve);
     for (int seed = 1; seed <= 3; ++seed)
@@ -108,7 +109,8 @@ class StudioMazeHeatmapGlTest : public QObject {
     QVERIFY(body >= 0);
     const auto role = editor.scene().roles[static_cast<std::size_t>(body)];
     QTest::mouseClick(editor.viewport(), Qt::LeftButton, {}, centre);
-    const bool marker = role.kind == dojo::app::MazeBodyRole::Kind::Start || role.kind == dojo::app::MazeBodyRole::Kind::Goal;
+    const bool marker =
+        role.kind == dojo::app::MazeBodyRole::Kind::Start || role.kind == dojo::app::MazeBodyRole::Kind::Goal;
     QCOMPARE(editor.undoStack()->count(), before + (marker ? 0 : 1));
   }
 

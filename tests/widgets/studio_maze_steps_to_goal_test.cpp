@@ -14,8 +14,8 @@
 #include "app/studio/study_steps_to_goal.h"
 #include "app/studio/study_steps_to_goal_panel.h"
 #include "app/studio/study_window.h"
-#include "widgets/study/study_browser_widget.h"
 #include "test_files.h"
+#include "widgets/study/study_browser_widget.h"
 
 using namespace dojo::app;
 
@@ -79,8 +79,7 @@ class StudioMazeStepsToGoalTest : public QObject {
   void malformedMetricsNameTheLine() {
     QTemporaryDir dir;
     writeRun(dir.path(), {10, 30, 20});
-    writeText(dir.filePath("metrics.csv"),
-              "step,episode,reward/steps_to_goal\n10,1,10\nx,2,5\n30,3,3\n");
+    writeText(dir.filePath("metrics.csv"), "step,episode,reward/steps_to_goal\n10,1,10\nx,2,5\n30,3,3\n");
     StepsToGoalFigure figure;
     QString error;
     QVERIFY(!computeStepsToGoal({{"a", {dir.path()}}}, {}, figure, &error));

@@ -5,20 +5,20 @@
 
 #include <QAction>
 #include <QComboBox>
-#include <QDockWidget>
-#include <QTabWidget>
-#include <QTableWidget>
 #include <QDir>
+#include <QDockWidget>
 #include <QFile>
 #include <QImage>
+#include <QTabWidget>
+#include <QTableWidget>
 #include <QTemporaryDir>
 
 #include "app/studio/main_window.h"
+#include "app/studio/new_session_dialog.h"
 #include "core/base/resource_dir.h"
+#include "core/train/session.h"
 #include "widgets/editor/scene_document.h"
 #include "widgets/editor/scene_editor_widget.h"
-#include "app/studio/new_session_dialog.h"
-#include "core/train/session.h"
 #include "widgets/plots/metric_series_model.h"
 #include "widgets/runs/run_browser_widget.h"
 #include "widgets/runs/run_details_widget.h"
@@ -51,7 +51,8 @@ class StudioScreenshotTest : public QObject {
     // A live exploration edit for both hands' learner, marked on the plots.
     QVERIFY(window.controller()->editParam("algorithm", "sigma_decay", dojo::core::ParamValue(0.995)));
     QTRY_VERIFY_WITH_TIMEOUT(!window.plotModel()->events(runId).empty(), 60000);
-    QTRY_VERIFY_WITH_TIMEOUT(count("rollout/ep_return/right_hand") >= 150 && count("rollout/ep_return/left_hand") >= 150, 90000);
+    QTRY_VERIFY_WITH_TIMEOUT(
+        count("rollout/ep_return/right_hand") >= 150 && count("rollout/ep_return/left_hand") >= 150, 90000);
     QTest::qWait(300);
 
     const QImage image = window.grab().toImage();
@@ -91,8 +92,8 @@ class StudioScreenshotTest : public QObject {
     const auto* returns = window.plotModel()->series(runId, "rollout/ep_return");
     const auto last = returns->point(returns->size() - 1);
     const auto state = window.controller()->session()->state();
-    qInfo("plotted %zu episodes, last at step %.0f (episode %.0f); session at step %lld, episode %lld",
-          returns->size(), last.step, last.episode, state.steps, state.episodes);
+    qInfo("plotted %zu episodes, last at step %.0f (episode %.0f); session at step %lld, episode %lld", returns->size(),
+          last.step, last.episode, state.steps, state.episodes);
     QVERIFY(last.step <= static_cast<double>(state.steps));
     QVERIFY(last.episode <= static_cast<double>(state.episodes));
 
@@ -114,9 +115,12 @@ class StudioScreenshotTest : public QObject {
     QVERIFY(QDir().mkpath(runs.path()));
     auto config = [](long long steps, const char* lr) {
       dojo::core::RunConfig c = dojo::app::presetConfig("cartpole", "ppo");
-      for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
-               {"trainer.steps", std::to_string(steps)}, {"trainer.checkpoint_every", "2048"},
-               {"trainer.eval_every", "2048"}, {"trainer.eval_episodes", "3"}, {"algorithm.learning_rate", lr}})
+      for (const auto& [key, value] :
+           std::vector<std::pair<std::string, std::string>>{{"trainer.steps", std::to_string(steps)},
+                                                            {"trainer.checkpoint_every", "2048"},
+                                                            {"trainer.eval_every", "2048"},
+                                                            {"trainer.eval_episodes", "3"},
+                                                            {"algorithm.learning_rate", lr}})
         dojo::core::applyOverride(c, {key, value});
       return c;
     };
@@ -192,7 +196,8 @@ class StudioScreenshotTest : public QObject {
     window.resize(1280, 800);
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
-    const QString shipped = QString::fromStdString((dojo::core::resourceDir() / "scenes" / "bimanual_reach.yaml").string());
+    const QString shipped =
+        QString::fromStdString((dojo::core::resourceDir() / "scenes" / "bimanual_reach.yaml").string());
     QCOMPARE(QFileInfo(window.sceneEditor()->currentFile()), QFileInfo(shipped));
     QVERIFY(window.centralTabs()->tabText(1).contains("bimanual_reach.yaml"));
 
@@ -209,7 +214,8 @@ class StudioScreenshotTest : public QObject {
     window.sceneEditor()->action("save")->trigger();
     QVERIFY(!window.sceneEditor()->document()->isDirty());
     const auto& sceneParams = window.controller()->config().section("scene");
-    QCOMPARE(QFileInfo(QString::fromStdString(std::get<std::string>(sceneParams.value("scene_file")))), QFileInfo(copy));
+    QCOMPARE(QFileInfo(QString::fromStdString(std::get<std::string>(sceneParams.value("scene_file")))),
+             QFileInfo(copy));
     QTest::qWait(300);
     auto* plotDock = window.findChild<QDockWidget*>("plotsDock");
     QVERIFY(plotDock && !plotDock->isVisible());  // the editor has the window to itself

@@ -13,12 +13,12 @@
 
 #include <qcustomplot.h>
 
+#include "test_files.h"
 #include "widgets/plots/metric_series_model.h"
 #include "widgets/plots/plot_panel.h"
 #include "widgets/study/curve_plot_widget.h"
 #include "widgets/study/study_browser_widget.h"
 #include "widgets/study/study_table_model.h"
-#include "test_files.h"
 
 using dojo::widgets::StudyBrowserWidget;
 
@@ -125,7 +125,8 @@ class StudyBrowserTest : public QObject {
     QTemporaryDir dir;
     writeTinyStudy(dir.path());
     writeText(dir.filePath("runs/a/seed1/metrics.csv"),
-              "step,episode,behaviour,agent,return,length,success,wall_time\n10,1,agent,0,1,10,1,0.1\n30,2,agent,0,1,20,1,0.2\n");
+              "step,episode,behaviour,agent,return,length,success,wall_time\n10,1,agent,0,1,10,1,0.1\n30,2,agent,0,1,"
+              "20,1,0.2\n");
     StudyBrowserWidget browser;
     QVERIFY(browser.openStudy(dir.path()));
     QVERIFY(browser.openSelectedRunPlots() == nullptr);  // nothing selected
@@ -166,7 +167,8 @@ class StudyBrowserTest : public QObject {
     QVERIFY(browser.openStudy(dir.path()));
     QCOMPARE(browser.tableView()->model()->rowCount(), 2);
     QCOMPARE(browser.tableView()->model()->columnCount(), 4);
-    writeText(dir.filePath("aggregate.csv"), "cell,method,runs,goals_mean,goals_pm,goals_n\na,a,2,1,0,2\nb,b,1,2,0,1\n");
+    writeText(dir.filePath("aggregate.csv"),
+              "cell,method,runs,goals_mean,goals_pm,goals_n\na,a,2,1,0,2\nb,b,1,2,0,1\n");
     QVERIFY(browser.reload());
     QCOMPARE(browser.tableView()->model()->columnCount(), 5);
   }

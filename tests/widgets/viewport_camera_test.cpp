@@ -32,8 +32,9 @@ class ViewportCameraTest : public QObject {
       for (float pitch : {-1.2f, 0.0f, 0.45f, 1.5f}) {
         camera.setAngles(yaw, pitch);
         const Eigen::Vector2f pixel = camera.project(camera.target());
-        QVERIFY2(near(pixel.x(), 400.0f, 0.05f) && near(pixel.y(), 300.0f, 0.05f),
-                 qPrintable(QStringLiteral("yaw %1 pitch %2 → %3, %4").arg(yaw).arg(pitch).arg(pixel.x()).arg(pixel.y())));
+        QVERIFY2(
+            near(pixel.x(), 400.0f, 0.05f) && near(pixel.y(), 300.0f, 0.05f),
+            qPrintable(QStringLiteral("yaw %1 pitch %2 → %3, %4").arg(yaw).arg(pitch).arg(pixel.x()).arg(pixel.y())));
       }
   }
 

@@ -75,14 +75,17 @@ class ViewportEditControllerTest : public QObject {
  private slots:
   void init() {
     dojo::core::RenderDescription d;
-    d.bodies = {body(Shape::Plane, {8, 8, 0}), body(Shape::Box, {0.5f, 0.5f, 0.5f}), body(Shape::Box, {0.4f, 0.4f, 0.2f}),
-                body(Shape::Sphere, {0.15f, 0, 0}), body(Shape::Sphere, {0.3f, 0, 0})};
+    d.bodies = {body(Shape::Plane, {8, 8, 0}), body(Shape::Box, {0.5f, 0.5f, 0.5f}),
+                body(Shape::Box, {0.4f, 0.4f, 0.2f}), body(Shape::Sphere, {0.15f, 0, 0}),
+                body(Shape::Sphere, {0.3f, 0, 0})};
     d.bodies[kMarker].color.w() = 0.4f;
     m_scene.setDescription(d);
     dojo::core::PoseSnapshot s;
-    s.poses = {at({0, 0, 0}), at({0, 0, 0.25f}), at({1.5f, 0, 0.1f}, 0.3f), at({1.6f, 0.05f, 0.35f}), at({-1.5f, 1, 0.3f})};
+    s.poses = {at({0, 0, 0}), at({0, 0, 0.25f}), at({1.5f, 0, 0.1f}, 0.3f), at({1.6f, 0.05f, 0.35f}),
+               at({-1.5f, 1, 0.3f})};
     m_scene.setPoses(s);
-    m_targets = {EditTarget{{kBox}, at({0, 0, 0.25f}), true}, EditTarget{{kBase, kHead}, at({1.5f, 0, 0.1f}, 0.3f), true},
+    m_targets = {EditTarget{{kBox}, at({0, 0, 0.25f}), true},
+                 EditTarget{{kBase, kHead}, at({1.5f, 0, 0.1f}, 0.3f), true},
                  EditTarget{{kMarker}, at({-1.5f, 1, 0.3f}), false}};
     m_recorder = Recorder{};
     m_edit = ViewportEditController{};
@@ -101,12 +104,14 @@ class ViewportEditControllerTest : public QObject {
     QCOMPARE(m_edit.selectedBodies(), std::vector<int>{kBox});
     // Move the cursor to where the grab point would be 0.31 m along x and 0.12 m along y.
     const Ray ray = m_camera.rayThroughPixel(pixel.x(), pixel.y());
-    const Eigen::Vector3f grab =
-        ray.origin + dojo::widgets::BodyPicker::hitDistance(m_scene.description().bodies[kBox], m_scene.pose(kBox), ray) * ray.direction;
+    const Eigen::Vector3f grab = ray.origin + dojo::widgets::BodyPicker::hitDistance(m_scene.description().bodies[kBox],
+                                                                                     m_scene.pose(kBox), ray) *
+                                                  ray.direction;
     QVERIFY(m_edit.move(m_camera.project(grab + Eigen::Vector3f(0.31f, 0.12f, 0)), false, m_camera, m_scene));
     QVERIFY(!m_recorder.dragged.empty());
     const Pose proposed = m_recorder.dragged.back().second;
-    QVERIFY2(near(proposed.position, {0.3f, 0.1f, 0.25f}), qPrintable(QString("%1 %2").arg(proposed.position.x()).arg(proposed.position.y())));
+    QVERIFY2(near(proposed.position, {0.3f, 0.1f, 0.25f}),
+             qPrintable(QString("%1 %2").arg(proposed.position.x()).arg(proposed.position.y())));
     // The body follows live.
     QVERIFY(near(m_scene.pose(kBox).position, proposed.position));
     m_edit.release();
@@ -156,7 +161,8 @@ class ViewportEditControllerTest : public QObject {
       QCOMPARE(m_edit.press(tip, m_camera, m_scene), Press::Grabbed);
       QCOMPARE(m_edit.gizmo(m_camera)->active, handle);
       // Move towards the point 0.33 m further along the axis, plus a sideways wobble that must not count.
-      const Eigen::Vector2f target = m_camera.project(start + (0.9f * view->length + 0.33f) * axis) + Eigen::Vector2f(6, -5);
+      const Eigen::Vector2f target =
+          m_camera.project(start + (0.9f * view->length + 0.33f) * axis) + Eigen::Vector2f(6, -5);
       QVERIFY(m_edit.move(target, false, m_camera, m_scene));
       const Eigen::Vector3f moved = m_recorder.dragged.back().second.position;
       const int i = EditGizmo::axisIndex(handle);

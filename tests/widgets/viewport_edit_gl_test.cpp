@@ -38,7 +38,8 @@ BodyVisual body(Shape shape, Eigen::Vector3f size, Eigen::Vector4f color) {
 
 dojo::core::RenderDescription testScene(float markerAlpha = 0.35f) {
   dojo::core::RenderDescription d;
-  d.bodies = {body(Shape::Plane, {6, 6, 0}, {0.42f, 0.44f, 0.46f, 1}), body(Shape::Box, {0.5f, 0.5f, 0.5f}, {0.85f, 0.25f, 0.2f, 1}),
+  d.bodies = {body(Shape::Plane, {6, 6, 0}, {0.42f, 0.44f, 0.46f, 1}),
+              body(Shape::Box, {0.5f, 0.5f, 0.5f}, {0.85f, 0.25f, 0.2f, 1}),
               body(Shape::Box, {0.4f, 0.4f, 0.4f}, {0.25f, 0.45f, 0.9f, 1}),
               body(Shape::Sphere, {0.35f, 0, 0}, {0.2f, 0.95f, 0.3f, markerAlpha})};
   d.cameraTarget = {0, 0, 0.2f};
@@ -52,7 +53,9 @@ Pose at(Eigen::Vector3f position) {
   return p;
 }
 
-std::vector<Pose> startPoses() { return {at({0, 0, 0}), at({-0.6f, -0.3f, 0.25f}), at({0.7f, 0.2f, 0.2f}), at({0.0f, 1.0f, 0.35f})}; }
+std::vector<Pose> startPoses() {
+  return {at({0, 0, 0}), at({-0.6f, -0.3f, 0.25f}), at({0.7f, 0.2f, 0.2f}), at({0.0f, 1.0f, 0.35f})};
+}
 
 std::vector<EditTarget> testTargets() {
   const std::vector<Pose> p = startPoses();
@@ -65,7 +68,9 @@ QString artifactPath(const QString& name) {
   return QStringLiteral(DOJO_ARTIFACT_DIR) + QLatin1Char('/') + name;
 }
 
-QPoint toPoint(const Eigen::Vector2f& p) { return QPoint(static_cast<int>(std::lround(p.x())), static_cast<int>(std::lround(p.y()))); }
+QPoint toPoint(const Eigen::Vector2f& p) {
+  return QPoint(static_cast<int>(std::lround(p.x())), static_cast<int>(std::lround(p.y())));
+}
 
 // Sends a mouse move with the left button held (QTest::mouseMove carries no buttons on every platform).
 void dragTo(QWidget* widget, const QPoint& position) {
@@ -127,9 +132,8 @@ class ViewportEditGlTest : public QObject {
     QCOMPARE(m_view->selectedEditTarget(), int(kBlueTarget));
     Pose before, after;
     int finishedCount = 0;
-    connect(m_view.get(), &ViewportWidget::editTargetDragFinished, this, [&](int, const Pose& b, const Pose& a) {
-      before = b, after = a, ++finishedCount;
-    });
+    connect(m_view.get(), &ViewportWidget::editTargetDragFinished, this,
+            [&](int, const Pose& b, const Pose& a) { before = b, after = a, ++finishedCount; });
     const Eigen::Vector3f centre = startPoses()[kBlueBox].position;
     const float length = *EditGizmo::worldLength(m_view->camera(), centre);
     // Grab the y arrow near its tip and pull it 0.4 m further out, with some sideways slop.
@@ -144,7 +148,8 @@ class ViewportEditGlTest : public QObject {
     QVERIFY(std::fabs(after.position.x() - before.position.x()) < 1e-5f);
     QVERIFY(std::fabs(after.position.z() - before.position.z()) < 1e-5f);
     QVERIFY2(onGrid(after.position.y(), 0.05f), qPrintable(QString::number(after.position.y())));
-    QVERIFY2(std::fabs(after.position.y() - before.position.y() - 0.4f) < 0.06f, qPrintable(QString::number(after.position.y())));
+    QVERIFY2(std::fabs(after.position.y() - before.position.y() - 0.4f) < 0.06f,
+             qPrintable(QString::number(after.position.y())));
     QCOMPARE(m_view->selectedEditTarget(), int(kBlueTarget));
   }
 
@@ -212,7 +217,8 @@ class ViewportEditGlTest : public QObject {
     m_view->replaceRenderDescription(testScene(0.35f));
     const QColor translucent = m_view->grabFramebuffer().pixelColor(marker);
     QVERIFY2(translucent.green() < opaque.green() - 30, qPrintable(opaque.name() + " " + translucent.name()));
-    QVERIFY2(translucent.green() > translucent.red() && translucent.green() > translucent.blue(), qPrintable(translucent.name()));
+    QVERIFY2(translucent.green() > translucent.red() && translucent.green() > translucent.blue(),
+             qPrintable(translucent.name()));
 
     m_view->selectEditTarget(kRedTarget);
     m_view->setHighlightedBodies({kBlueBox});
@@ -223,7 +229,8 @@ class ViewportEditGlTest : public QObject {
     const Eigen::Vector3f centre = startPoses()[kRedBox].position;
     const float length = *EditGizmo::worldLength(m_view->camera(), centre);
     for (int axis = 0; axis < 3; ++axis) {
-      const QColor c = image.pixelColor(toPoint(m_view->camera().project(centre + 0.6f * length * Eigen::Vector3f::Unit(axis))));
+      const QColor c =
+          image.pixelColor(toPoint(m_view->camera().project(centre + 0.6f * length * Eigen::Vector3f::Unit(axis))));
       const int channel[3] = {c.red(), c.green(), c.blue()};
       QVERIFY2(channel[axis] > channel[(axis + 1) % 3] + 40 && channel[axis] > channel[(axis + 2) % 3] + 40,
                qPrintable(QStringLiteral("axis %1: %2").arg(axis).arg(c.name())));
@@ -231,7 +238,8 @@ class ViewportEditGlTest : public QObject {
     // The warned box is tinted towards red (it is blue otherwise).
     const QColor warned = image.pixelColor(toPoint(m_view->camera().project(startPoses()[kBlueBox].position)));
     m_view->setHighlightedBodies({});
-    const QColor plain = m_view->grabFramebuffer().pixelColor(toPoint(m_view->camera().project(startPoses()[kBlueBox].position)));
+    const QColor plain =
+        m_view->grabFramebuffer().pixelColor(toPoint(m_view->camera().project(startPoses()[kBlueBox].position)));
     QVERIFY2(warned.red() > plain.red() + 40, qPrintable(warned.name() + " " + plain.name()));
   }
 

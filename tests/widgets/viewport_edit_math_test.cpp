@@ -65,7 +65,8 @@ class ViewportEditMathTest : public QObject {
     QVERIFY(near(*s, 2.0f));
     // Shifting the axis origin shifts the parameter.
     QVERIFY(near(*DragMath::closestOnAxis(ray, {0.5f, 0, 0}, Eigen::Vector3f::UnitX()), 1.5f));
-    // Skew lines: a ray along y at height 1 crossing x = −0.7 is closest to the z axis... at z = 1 only if it passes it.
+    // Skew lines: a ray along y at height 1 crossing x = −0.7 is closest to the z axis... at z = 1 only if it passes
+    // it.
     const Ray skew{{-0.7f, -5, 1}, {0, 1, 0}};
     QVERIFY(near(*DragMath::closestOnAxis(skew, Eigen::Vector3f::Zero(), Eigen::Vector3f::UnitZ()), 1.0f));
     // A ray along the axis has no single closest point.

@@ -91,7 +91,8 @@ class ViewportMeshesTest : public QObject {
     QCOMPARE(plane.triangleCount(), 2);
     checkWellFormed(plane);
     for (const auto& n : plane.normals) QVERIFY((n - Eigen::Vector3f::UnitZ()).norm() < 1e-6f);
-    for (const auto& p : plane.positions) QVERIFY(std::fabs(p.x()) == 0.5f && std::fabs(p.y()) == 0.5f && p.z() == 0.0f);
+    for (const auto& p : plane.positions)
+      QVERIFY(std::fabs(p.x()) == 0.5f && std::fabs(p.y()) == 0.5f && p.z() == 0.0f);
   }
 
   void customMeshSkipsBadTriangles() {
@@ -129,9 +130,12 @@ class ViewportMeshesTest : public QObject {
 
   void drawListScalesUnitMeshesBySizeConvention() {
     dojo::core::RenderDescription description;
-    description.bodies = {body(Shape::Box, {1, 2, 3}), body(Shape::Sphere, {0.5f, 9, 9}),
-                          body(Shape::Cylinder, {0.2f, 1.5f, 9}), body(Shape::Capsule, {0.1f, 0.8f, 9}),
-                          body(Shape::Plane, {10, 4, 9}), body(Shape::Mesh, {9, 9, 9})};
+    description.bodies = {body(Shape::Box, {1, 2, 3}),
+                          body(Shape::Sphere, {0.5f, 9, 9}),
+                          body(Shape::Cylinder, {0.2f, 1.5f, 9}),
+                          body(Shape::Capsule, {0.1f, 0.8f, 9}),
+                          body(Shape::Plane, {10, 4, 9}),
+                          body(Shape::Mesh, {9, 9, 9})};
     SceneDrawList list;
     list.setDescription(description);
     // One item per body, three for the capsule (cylinder + two spheres).
@@ -141,7 +145,8 @@ class ViewportMeshesTest : public QObject {
     QVERIFY((items[0].model.diagonal().head<3>() - Eigen::Vector3f(1, 2, 3)).norm() < 1e-6f);
     QVERIFY((items[1].model.diagonal().head<3>() - Eigen::Vector3f::Constant(0.5f)).norm() < 1e-6f);
     QVERIFY((items[2].model.diagonal().head<3>() - Eigen::Vector3f(0.2f, 0.2f, 1.5f)).norm() < 1e-6f);
-    QVERIFY(items[3].mesh == MeshKind::Cylinder && items[4].mesh == MeshKind::Sphere && items[5].mesh == MeshKind::Sphere);
+    QVERIFY(items[3].mesh == MeshKind::Cylinder && items[4].mesh == MeshKind::Sphere &&
+            items[5].mesh == MeshKind::Sphere);
     QVERIFY(std::fabs(items[4].model(2, 3) - 0.4f) < 1e-6f && std::fabs(items[5].model(2, 3) + 0.4f) < 1e-6f);
     QVERIFY(items[6].mesh == MeshKind::Plane && items[7].mesh == MeshKind::Custom && items[7].body == 5);
     // Normal matrices undo non-uniform scaling.

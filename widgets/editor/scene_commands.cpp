@@ -22,7 +22,8 @@ void SceneEditCommand::undo() { m_document->setScene(m_before, m_selectionBefore
 
 void SceneEditCommand::redo() { m_document->setScene(m_after, m_selectionAfter); }
 
-ReplaceSceneCommand::ReplaceSceneCommand(SceneDocument* document, const QString& text, const sim::SceneDescription& scene)
+ReplaceSceneCommand::ReplaceSceneCommand(SceneDocument* document, const QString& text,
+                                         const sim::SceneDescription& scene)
     : SceneEditCommand(document, text) {
   m_after = scene;
   m_selectionAfter = {};
@@ -54,8 +55,8 @@ RenameItemCommand::RenameItemCommand(SceneDocument* document, const SceneItem& i
 
 SetPropertyCommand::SetPropertyCommand(SceneDocument* document, const SceneItem& item, const std::string& key,
                                        const core::ParamValue& value)
-    : SceneEditCommand(document, QObject::tr("Set %1 of %2")
-                                     .arg(QString::fromStdString(key), itemLabel(document->scene(), item))),
+    : SceneEditCommand(
+          document, QObject::tr("Set %1 of %2").arg(QString::fromStdString(key), itemLabel(document->scene(), item))),
       m_item(item),
       m_key(key) {
   setSceneItemProperty(m_after, item, key, value);

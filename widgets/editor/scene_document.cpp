@@ -171,8 +171,7 @@ void SceneDocument::removeAutosave(const SceneAutosave& autosave) {
 }
 
 std::optional<SceneAutosave> SceneDocument::findAutosave(const QString& dir) {
-  const QFileInfoList files =
-      QDir(dir).entryInfoList({QString("*") + kAutosaveSuffix}, QDir::Files, QDir::Time);
+  const QFileInfoList files = QDir(dir).entryInfoList({QString("*") + kAutosaveSuffix}, QDir::Files, QDir::Time);
   if (files.isEmpty()) return std::nullopt;
   SceneAutosave found;
   found.autosaveFile = files.front().absoluteFilePath();

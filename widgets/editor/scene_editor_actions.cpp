@@ -4,8 +4,8 @@
 #include <QAction>
 #include <QComboBox>
 #include <QFile>
-#include <QFileInfo>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QLabel>
 #include <QMenu>
 #include <QMessageBox>
@@ -85,22 +85,27 @@ void SceneEditorWidget::buildToolBar() {
   m_viewport->setSnapStep(0.05f);
   m_toolBar->addWidget(m_snap);
   m_toolBar->addSeparator();
-  add("simulate", tr("Simulate"), QKeySequence(), [this] { startSimulation(); })
-      ->setToolTip(tr("Run physics without learning for 2 s so objects settle, then keep or reset the poses."));
+  add("simulate", tr("Simulate"), QKeySequence(), [this] {
+    startSimulation();
+  })->setToolTip(tr("Run physics without learning for 2 s so objects settle, then keep or reset the poses."));
 }
 
 void SceneEditorWidget::buildPalette() {
   // One action per shape and marker kind, and a menu with one entry per robot builder.
   auto entry = [this](PaletteKind kind, const QString& text, const std::string& builder) {
     auto* a = new QAction(text, this);
-    a->setObjectName(builder.empty() ? "add" + text.simplified().remove(' ') : "addRobot_" + QString::fromStdString(builder));
+    a->setObjectName(builder.empty() ? "add" + text.simplified().remove(' ')
+                                     : "addRobot_" + QString::fromStdString(builder));
     connect(a, &QAction::triggered, this, [this, kind, builder] { addItem(kind, builder); });
     m_palette.push_back({{kind, builder}, a});
     return a;
   };
-  for (auto [kind, text] : {std::pair{PaletteKind::Box, tr("Box")}, {PaletteKind::Sphere, tr("Sphere")},
-                            {PaletteKind::Cylinder, tr("Cylinder")}, {PaletteKind::Capsule, tr("Capsule")},
-                            {PaletteKind::Marker, tr("Marker")}, {PaletteKind::SpawnArea, tr("Spawn area")}})
+  for (auto [kind, text] : {std::pair{PaletteKind::Box, tr("Box")},
+                            {PaletteKind::Sphere, tr("Sphere")},
+                            {PaletteKind::Cylinder, tr("Cylinder")},
+                            {PaletteKind::Capsule, tr("Capsule")},
+                            {PaletteKind::Marker, tr("Marker")},
+                            {PaletteKind::SpawnArea, tr("Spawn area")}})
     m_toolBar->addAction(entry(kind, text, {}));
   auto* robots = new QMenu(this);
   for (const sim::RobotBuilderEntry& builder : sim::robotBuilderRegistry().entries()) {
@@ -135,8 +140,11 @@ void SceneEditorWidget::updateActions() {
   m_actions["saveAs"]->setEnabled(!m_simulate->isActive());
   m_actions["duplicate"]->setEnabled(editable && selected);
   m_actions["delete"]->setEnabled(editable && selected);
-  if (!editable) m_actions["undo"]->setEnabled(false), m_actions["redo"]->setEnabled(false);
-  else m_actions["undo"]->setEnabled(m_document->undoStack()->canUndo()), m_actions["redo"]->setEnabled(m_document->undoStack()->canRedo());
+  if (!editable)
+    m_actions["undo"]->setEnabled(false), m_actions["redo"]->setEnabled(false);
+  else
+    m_actions["undo"]->setEnabled(m_document->undoStack()->canUndo()),
+        m_actions["redo"]->setEnabled(m_document->undoStack()->canRedo());
   for (const auto& entry : m_palette) entry.second->setEnabled(editable);
   if (m_snap) m_snap->setEnabled(editable);
 }
@@ -174,7 +182,8 @@ void SceneEditorWidget::newFile() {
 
 void SceneEditorWidget::openDialog() {
   if (!confirmClose()) return;
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open scene"), QFileInfo(currentFile()).path(), kFileFilter);
+  const QString path =
+      QFileDialog::getOpenFileName(this, tr("Open scene"), QFileInfo(currentFile()).path(), kFileFilter);
   QString error;
   if (!path.isEmpty() && !openFile(path, &error)) QMessageBox::warning(this, tr("Cannot open scene"), error);
 }
@@ -214,9 +223,9 @@ void SceneEditorWidget::revertFile() {
 
 bool SceneEditorWidget::confirmClose() {
   if (!m_document->isDirty()) return true;
-  const auto answer = QMessageBox::question(this, tr("Unsaved scene"),
-                                            tr("Save the changes to %1?").arg(m_document->displayName()),
-                                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  const auto answer =
+      QMessageBox::question(this, tr("Unsaved scene"), tr("Save the changes to %1?").arg(m_document->displayName()),
+                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
   if (answer == QMessageBox::Save) return saveFile();
   if (answer == QMessageBox::Discard) m_document->discardAutosave();
   return answer == QMessageBox::Discard;

@@ -84,7 +84,9 @@ SceneEditorWidget::SceneEditorWidget(QWidget* parent)
   connect(m_viewport, &ViewportWidget::editTargetDragFinished, this,
           [this](int target, const core::Pose&, const core::Pose& after) { onDragFinished(target, after); });
   connect(m_viewport, &ViewportWidget::editTargetDragged, this, [this](int, const core::Pose& pose) {
-    m_status->setText(tr("x %1  y %2  z %3 m").arg(pose.position.x(), 0, 'f', 3).arg(pose.position.y(), 0, 'f', 3)
+    m_status->setText(tr("x %1  y %2  z %3 m")
+                          .arg(pose.position.x(), 0, 'f', 3)
+                          .arg(pose.position.y(), 0, 'f', 3)
                           .arg(pose.position.z(), 0, 'f', 3));
   });
 
@@ -115,9 +117,7 @@ SceneEditorWidget::~SceneEditorWidget() = default;
 
 QString SceneEditorWidget::currentFile() const { return m_document->filePath(); }
 
-QString SceneEditorWidget::title() const {
-  return m_document->displayName() + (m_document->isDirty() ? "*" : "");
-}
+QString SceneEditorWidget::title() const { return m_document->displayName() + (m_document->isDirty() ? "*" : ""); }
 
 bool SceneEditorWidget::openFile(const QString& path, QString* error) {
   m_simulate->reset();
@@ -144,8 +144,10 @@ void SceneEditorWidget::setReadOnly(bool readOnly) {
 void SceneEditorWidget::onSceneChanged() {
   // Redraw everything from the description; the camera stays unless a new file came in.
   m_render = renderScene(m_document->scene());
-  if (m_resetView) m_viewport->setRenderDescription(m_render.description);
-  else m_viewport->replaceRenderDescription(m_render.description);
+  if (m_resetView)
+    m_viewport->setRenderDescription(m_render.description);
+  else
+    m_viewport->replaceRenderDescription(m_render.description);
   m_resetView = false;
   m_viewport->setPoses(m_render.poses);
   m_viewport->setEditTargets(m_render.targets);

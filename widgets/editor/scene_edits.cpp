@@ -13,10 +13,14 @@ using sim::SceneDescription;
 
 int sceneItemCount(const SceneDescription& scene, SceneItem::Kind kind) {
   switch (kind) {
-    case SceneItem::Kind::Body: return static_cast<int>(scene.bodies.size());
-    case SceneItem::Kind::Robot: return static_cast<int>(scene.robots.size());
-    case SceneItem::Kind::Marker: return static_cast<int>(scene.markers.size());
-    case SceneItem::Kind::None: break;
+    case SceneItem::Kind::Body:
+      return static_cast<int>(scene.bodies.size());
+    case SceneItem::Kind::Robot:
+      return static_cast<int>(scene.robots.size());
+    case SceneItem::Kind::Marker:
+      return static_cast<int>(scene.markers.size());
+    case SceneItem::Kind::None:
+      break;
   }
   return 0;
 }
@@ -29,10 +33,14 @@ std::string sceneItemName(const SceneDescription& scene, const SceneItem& item) 
   if (!sceneItemExists(scene, item)) return {};
   const auto i = static_cast<std::size_t>(item.index);
   switch (item.kind) {
-    case SceneItem::Kind::Body: return scene.bodies[i].name;
-    case SceneItem::Kind::Robot: return scene.robots[i].name;
-    case SceneItem::Kind::Marker: return scene.markers[i].name;
-    case SceneItem::Kind::None: break;
+    case SceneItem::Kind::Body:
+      return scene.bodies[i].name;
+    case SceneItem::Kind::Robot:
+      return scene.robots[i].name;
+    case SceneItem::Kind::Marker:
+      return scene.markers[i].name;
+    case SceneItem::Kind::None:
+      break;
   }
   return {};
 }
@@ -50,7 +58,8 @@ std::string uniqueSceneName(const SceneDescription& scene, const std::string& ba
   std::string stem = base;
   const auto underscore = stem.rfind('_');
   if (underscore != std::string::npos && underscore + 1 < stem.size() &&
-      std::all_of(stem.begin() + static_cast<long>(underscore) + 1, stem.end(), [](unsigned char c) { return std::isdigit(c); }))
+      std::all_of(stem.begin() + static_cast<long>(underscore) + 1, stem.end(),
+                  [](unsigned char c) { return std::isdigit(c); }))
     stem.resize(underscore);
   for (int n = 2;; ++n) {
     const std::string name = stem + "_" + std::to_string(n);
@@ -107,7 +116,8 @@ SceneItem addPaletteItem(SceneDescription& scene, PaletteKind kind, const Eigen:
   }
   // Robots: the builder's defaults, base at the ground point.
   if (kind == PaletteKind::Robot) {
-    const sim::RobotBuilderEntry& entry = sim::robotBuilderRegistry().find(builder, {.key = "builder"}, "robot builder");
+    const sim::RobotBuilderEntry& entry =
+        sim::robotBuilderRegistry().find(builder, {.key = "builder"}, "robot builder");
     sim::SceneRobot robot;
     robot.name = uniqueSceneName(scene, entry.id);
     robot.builder = entry.id;
@@ -145,9 +155,14 @@ void deleteSceneItem(SceneDescription& scene, const SceneItem& item) {
       scene.bodies.erase(scene.bodies.begin() + i);
       if (i < static_cast<long>(scene.bodyLines.size())) scene.bodyLines.erase(scene.bodyLines.begin() + i);
       break;
-    case SceneItem::Kind::Robot: scene.robots.erase(scene.robots.begin() + i); break;
-    case SceneItem::Kind::Marker: scene.markers.erase(scene.markers.begin() + i); break;
-    case SceneItem::Kind::None: break;
+    case SceneItem::Kind::Robot:
+      scene.robots.erase(scene.robots.begin() + i);
+      break;
+    case SceneItem::Kind::Marker:
+      scene.markers.erase(scene.markers.begin() + i);
+      break;
+    case SceneItem::Kind::None:
+      break;
   }
 }
 
@@ -176,7 +191,8 @@ SceneItem duplicateSceneItem(SceneDescription& scene, const SceneItem& item, con
       scene.markers.push_back(copy);
       break;
     }
-    case SceneItem::Kind::None: return {};
+    case SceneItem::Kind::None:
+      return {};
   }
   const SceneItem added{item.kind, sceneItemCount(scene, item.kind) - 1};
   renameSceneItem(scene, added, name);
@@ -190,7 +206,8 @@ void renameSceneItem(SceneDescription& scene, const SceneItem& item, const std::
   if (!sceneItemExists(scene, item)) return;
   if (name.empty()) throw core::InputError({.key = "name"}, "must not be empty");
   const SceneItem other = findSceneItem(scene, name);
-  if (other.valid() && !(other == item)) throw core::InputError({.key = "name"}, "another item is named '" + name + "'");
+  if (other.valid() && !(other == item))
+    throw core::InputError({.key = "name"}, "another item is named '" + name + "'");
   const auto i = static_cast<std::size_t>(item.index);
   if (item.kind == SceneItem::Kind::Body) scene.bodies[i].name = name;
   if (item.kind == SceneItem::Kind::Robot) scene.robots[i].name = name;

@@ -15,10 +15,14 @@ namespace {
 // The main section's title for an item kind.
 QString sectionFor(SceneItem::Kind kind) {
   switch (kind) {
-    case SceneItem::Kind::Body: return SceneInspectorWidget::kBodySection;
-    case SceneItem::Kind::Robot: return SceneInspectorWidget::kRobotSection;
-    case SceneItem::Kind::Marker: return SceneInspectorWidget::kMarkerSection;
-    case SceneItem::Kind::None: break;
+    case SceneItem::Kind::Body:
+      return SceneInspectorWidget::kBodySection;
+    case SceneItem::Kind::Robot:
+      return SceneInspectorWidget::kRobotSection;
+    case SceneItem::Kind::Marker:
+      return SceneInspectorWidget::kMarkerSection;
+    case SceneItem::Kind::None:
+      break;
   }
   return {};
 }
@@ -58,15 +62,18 @@ void SceneInspectorWidget::refresh() {
   // Same item, same fields: update the values in place so that the field being typed in survives.
   if (item.valid() && item == m_shown && sameKeys(*m_panel, section, props) &&
       (item.kind != SceneItem::Kind::Robot || sameKeys(*m_panel, kRobotParamsSection, robotParams))) {
-    for (const std::string& key : props.keys()) m_panel->setValue(section, QString::fromStdString(key), props.value(key));
+    for (const std::string& key : props.keys())
+      m_panel->setValue(section, QString::fromStdString(key), props.value(key));
     for (const std::string& key : robotParams.keys())
       m_panel->setValue(kRobotParamsSection, QString::fromStdString(key), robotParams.value(key));
     m_title->setText(QString::fromStdString(sceneItemName(scene, item)) + "  (" + section.toLower() + ")");
     return;
   }
   // Otherwise build the form anew, later when the panel itself is emitting (its editor would go away under it).
-  if (m_inEdit) QMetaObject::invokeMethod(this, &SceneInspectorWidget::rebuild, Qt::QueuedConnection);
-  else rebuild();
+  if (m_inEdit)
+    QMetaObject::invokeMethod(this, &SceneInspectorWidget::rebuild, Qt::QueuedConnection);
+  else
+    rebuild();
 }
 
 void SceneInspectorWidget::rebuild() {

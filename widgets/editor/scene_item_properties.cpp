@@ -64,9 +64,10 @@ std::vector<ParamSpec> bodySpecs(const sim::BodySpec& body) {
   shape.choices = {"box", "sphere", "cylinder", "capsule", "plane"};
   if (body.shape.kind == sim::ShapeKind::ConvexMesh) shape.choices.push_back("convex_mesh");
   specs.push_back(shape);
-  specs.push_back(spec("size", "Size",
-                       "Box: full extents x, y, z; sphere: radius in x; cylinder and capsule: radius in x, length in y, m.",
-                       ParamType::Vec3, toArray(body.shape.size), "General", 0.0, 100.0, "m", 0.01));
+  specs.push_back(
+      spec("size", "Size",
+           "Box: full extents x, y, z; sphere: radius in x; cylinder and capsule: radius in x, length in y, m.",
+           ParamType::Vec3, toArray(body.shape.size), "General", 0.0, 100.0, "m", 0.01));
   specs.push_back(spec("static", "Static", "A static body never moves (tables, floors).", ParamType::Bool,
                        body.mass <= 0.0f, "Physics"));
   specs.push_back(spec("mass", "Mass", "Mass of a dynamic body, kg (0 makes it static).", ParamType::Float,
@@ -85,7 +86,8 @@ std::vector<ParamSpec> bodySpecs(const sim::BodySpec& body) {
 
 std::vector<ParamSpec> markerSpecs(const sim::SceneMarker& marker) {
   std::vector<ParamSpec> specs;
-  specs.push_back(spec("name", "Name", "Unique name the scene looks the marker up by.", ParamType::String, marker.name, "General"));
+  specs.push_back(
+      spec("name", "Name", "Unique name the scene looks the marker up by.", ParamType::String, marker.name, "General"));
   ParamSpec kind = spec("kind", "Kind", "A point (target, start) or a box-shaped area (spawn area).", ParamType::Enum,
                         std::string(marker.kind == sim::SceneMarker::Kind::Area ? "area" : "point"), "General");
   kind.choices = {"point", "area"};

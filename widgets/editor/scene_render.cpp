@@ -11,12 +11,14 @@ int SceneRender::targetOf(const SceneItem& item) const {
   return -1;
 }
 
-std::vector<int> SceneRender::bodiesNamed(const sim::SceneDescription& scene, const std::vector<std::string>& names) const {
+std::vector<int> SceneRender::bodiesNamed(const sim::SceneDescription& scene,
+                                          const std::vector<std::string>& names) const {
   std::vector<int> out;
   for (const std::string& name : names) {
     const int target = targetOf(findSceneItem(scene, name));
-    if (target >= 0) out.insert(out.end(), targets[static_cast<std::size_t>(target)].bodies.begin(),
-                                targets[static_cast<std::size_t>(target)].bodies.end());
+    if (target >= 0)
+      out.insert(out.end(), targets[static_cast<std::size_t>(target)].bodies.begin(),
+                 targets[static_cast<std::size_t>(target)].bodies.end());
   }
   return out;
 }

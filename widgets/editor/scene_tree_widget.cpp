@@ -22,7 +22,8 @@ QString describe(const sim::SceneDescription& scene, const SceneItem& item) {
   const auto i = static_cast<std::size_t>(item.index);
   if (item.kind == SceneItem::Kind::Body) {
     const sim::BodySpec& b = scene.bodies[i];
-    return QString::fromLatin1(sim::shapeName(b.shape.kind)) + (b.mass > 0.0f ? QString(", %1 kg").arg(b.mass) : ", static");
+    return QString::fromLatin1(sim::shapeName(b.shape.kind)) +
+           (b.mass > 0.0f ? QString(", %1 kg").arg(b.mass) : ", static");
   }
   if (item.kind == SceneItem::Kind::Robot) return QString::fromStdString(scene.robots[i].builder);
   return scene.markers[i].kind == sim::SceneMarker::Kind::Area ? QObject::tr("area") : QObject::tr("point");
@@ -82,7 +83,8 @@ void SceneTreeWidget::rebuild() {
       // Warnings naming this item: icon and the sentences as tooltip.
       QStringList messages;
       for (const sim::SceneWarning& w : m_warnings)
-        if (std::find(w.names.begin(), w.names.end(), name) != w.names.end()) messages << QString::fromStdString(w.message);
+        if (std::find(w.names.begin(), w.names.end(), name) != w.names.end())
+          messages << QString::fromStdString(w.message);
       if (!messages.isEmpty()) {
         row->setIcon(0, warningIcon);
         row->setToolTip(0, messages.join('\n'));
@@ -109,14 +111,17 @@ void SceneTreeWidget::onItemChanged(QTreeWidgetItem* row, int column) {
   if (!item.valid() || name == sceneItemName(m_document->scene(), item)) return;
   // The edit goes through the stack, after this signal (the rebuild deletes the row); a refused
   // name puts the old one back.
-  QMetaObject::invokeMethod(this, [this, item, name] {
-    try {
-      m_document->push(new RenameItemCommand(m_document, item, name));
-    } catch (const core::InputError& e) {
-      emit editRefused(QString::fromStdString(e.message()));
-      rebuild();
-    }
-  }, Qt::QueuedConnection);
+  QMetaObject::invokeMethod(
+      this,
+      [this, item, name] {
+        try {
+          m_document->push(new RenameItemCommand(m_document, item, name));
+        } catch (const core::InputError& e) {
+          emit editRefused(QString::fromStdString(e.message()));
+          rebuild();
+        }
+      },
+      Qt::QueuedConnection);
 }
 
 }  // namespace dojo::widgets

@@ -96,7 +96,8 @@ class FloatEditor : public ParamEditor {
     auto* layout = tightLayout(this);
     m_edit = new QLineEdit(this);
     m_edit->setMinimumWidth(kSpinMinimumWidth);
-    m_edit->setValidator(new QRegularExpressionValidator(QRegularExpression(QStringLiteral("[-+0-9.eEinfINF]*")), m_edit));
+    m_edit->setValidator(
+        new QRegularExpressionValidator(QRegularExpression(QStringLiteral("[-+0-9.eEinfINF]*")), m_edit));
     layout->addWidget(m_edit, 1);
     connect(m_edit, &QLineEdit::editingFinished, this, [this] { emit textEntered(m_edit->text()); });
 
@@ -109,7 +110,8 @@ class FloatEditor : public ParamEditor {
       m_slider->setMinimumWidth(60);
       layout->addWidget(m_slider, 1);
       // Dragging previews the value in the text; the release (or a key step) commits it.
-      connect(m_slider, &QSlider::sliderMoved, this, [this](int position) { m_edit->setText(formatValue(fromSlider(position))); });
+      connect(m_slider, &QSlider::sliderMoved, this,
+              [this](int position) { m_edit->setText(formatValue(fromSlider(position))); });
       connect(m_slider, &QSlider::valueChanged, this, [this](int position) {
         if (!m_showing) emit valueEntered(ParamValue(fromSlider(position)));
       });
@@ -132,13 +134,16 @@ class FloatEditor : public ParamEditor {
     const double t = static_cast<double>(position) / kSliderSteps;
     const double lo = spec().min, hi = spec().max;
     double v = m_log ? std::pow(10.0, std::log10(lo) + t * (std::log10(hi) - std::log10(lo))) : lo + t * (hi - lo);
-    if (!m_log && spec().step > 0.0) v = lo + std::round((v - lo) / spec().step) * spec().step;
-    else v = QString::number(v, 'g', 3).toDouble();
+    if (!m_log && spec().step > 0.0)
+      v = lo + std::round((v - lo) / spec().step) * spec().step;
+    else
+      v = QString::number(v, 'g', 3).toDouble();
     return std::clamp(v, lo, hi);
   }
   int toSlider(double v) const {
     const double lo = spec().min, hi = spec().max;
-    double t = m_log ? (std::log10(std::max(v, lo)) - std::log10(lo)) / (std::log10(hi) - std::log10(lo)) : (v - lo) / (hi - lo);
+    double t = m_log ? (std::log10(std::max(v, lo)) - std::log10(lo)) / (std::log10(hi) - std::log10(lo))
+                     : (v - lo) / (hi - lo);
     if (!std::isfinite(t)) t = 0.0;
     return static_cast<int>(std::lround(std::clamp(t, 0.0, 1.0) * kSliderSteps));
   }
@@ -188,7 +193,9 @@ class Vec3Editor : public ParamEditor {
       spin->setMinimumWidth(kSpinMinimumWidth);
       layout->addWidget(spin, 1);
       connect(spin, &QDoubleSpinBox::valueChanged, this, [this] {
-        if (!m_showing) emit valueEntered(ParamValue(std::array<double, 3>{m_spins[0]->value(), m_spins[1]->value(), m_spins[2]->value()}));
+        if (!m_showing)
+          emit valueEntered(
+              ParamValue(std::array<double, 3>{m_spins[0]->value(), m_spins[1]->value(), m_spins[2]->value()}));
       });
     }
   }
@@ -215,8 +222,10 @@ class TextEditor : public ParamEditor {
     if (spec.type == ParamType::FloatList) m_edit->setPlaceholderText(QStringLiteral("[0.5, 1.0]"));
     tightLayout(this)->addWidget(m_edit, 1);
     connect(m_edit, &QLineEdit::editingFinished, this, [this] {
-      if (this->spec().type == ParamType::String) emit valueEntered(ParamValue(m_edit->text().toStdString()));
-      else emit textEntered(m_edit->text());
+      if (this->spec().type == ParamType::String)
+        emit valueEntered(ParamValue(m_edit->text().toStdString()));
+      else
+        emit textEntered(m_edit->text());
     });
   }
   void showValue(const ParamValue& value) override {
@@ -234,14 +243,26 @@ class TextEditor : public ParamEditor {
 ParamEditor* createParamEditor(const core::ParamSpec& spec, QWidget* parent) {
   ParamEditor* editor = nullptr;
   switch (spec.type) {
-    case ParamType::Bool: editor = new BoolEditor(spec, parent); break;
-    case ParamType::Int: editor = new IntEditor(spec, parent); break;
-    case ParamType::Float: editor = new FloatEditor(spec, parent); break;
-    case ParamType::Enum: editor = new EnumEditor(spec, parent); break;
-    case ParamType::Vec3: editor = new Vec3Editor(spec, parent); break;
+    case ParamType::Bool:
+      editor = new BoolEditor(spec, parent);
+      break;
+    case ParamType::Int:
+      editor = new IntEditor(spec, parent);
+      break;
+    case ParamType::Float:
+      editor = new FloatEditor(spec, parent);
+      break;
+    case ParamType::Enum:
+      editor = new EnumEditor(spec, parent);
+      break;
+    case ParamType::Vec3:
+      editor = new Vec3Editor(spec, parent);
+      break;
     case ParamType::String:
     case ParamType::IntList:
-    case ParamType::FloatList: editor = new TextEditor(spec, parent); break;
+    case ParamType::FloatList:
+      editor = new TextEditor(spec, parent);
+      break;
   }
   editor->showValue(spec.defaultValue);
   return editor;

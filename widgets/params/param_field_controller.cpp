@@ -19,7 +19,8 @@ QString tooltipFor(const core::ParamSpec& spec) {
   QString tip = qs(spec.help);
   tip += QStringLiteral("\n\nkey: %1\ndefault: %2").arg(qs(spec.key), qs(core::formatParamValue(spec.defaultValue)));
   if (std::isfinite(spec.min) || std::isfinite(spec.max))
-    tip += QStringLiteral("\nrange: [%1, %2]").arg(qs(core::formatParamValue(spec.min)), qs(core::formatParamValue(spec.max)));
+    tip += QStringLiteral("\nrange: [%1, %2]")
+               .arg(qs(core::formatParamValue(spec.min)), qs(core::formatParamValue(spec.max)));
   if (!spec.unit.empty()) tip += QStringLiteral("\nunit: %1").arg(qs(spec.unit));
   tip += QStringLiteral("\napplies: %1").arg(QString::fromLatin1(core::applyWhenName(spec.when)));
   return tip;
@@ -27,8 +28,8 @@ QString tooltipFor(const core::ParamSpec& spec) {
 
 }  // namespace
 
-ParamFieldController::ParamFieldController(const core::ParamSpec& spec, const core::ParamValue& value, QGridLayout* grid,
-                                           int row, QObject* parent)
+ParamFieldController::ParamFieldController(const core::ParamSpec& spec, const core::ParamValue& value,
+                                           QGridLayout* grid, int row, QObject* parent)
     : QObject(parent), m_spec(spec), m_scratch({spec}), m_value(value) {
   QWidget* owner = grid->parentWidget();
   const QString tip = tooltipFor(spec);
@@ -155,10 +156,13 @@ void ParamFieldController::updateMark() {
       text = tr("restart"), color = QStringLiteral("#b8860b"), tip = tr("Applies only to a new run.");
       break;
   }
-  if (m_locked) text = tr("locked"), color = QStringLiteral("#777"), tip = tr("Locked while training runs: applies only to a new run.");
+  if (m_locked)
+    text = tr("locked"), color = QStringLiteral("#777"),
+    tip = tr("Locked while training runs: applies only to a new run.");
   m_mark->setText(text);
   m_mark->setToolTip(tip);
-  m_mark->setStyleSheet(QStringLiteral("color: white; background: %1; border-radius: 3px; padding: 0 4px; font-size: 8pt;").arg(color));
+  m_mark->setStyleSheet(
+      QStringLiteral("color: white; background: %1; border-radius: 3px; padding: 0 4px; font-size: 8pt;").arg(color));
 }
 
 void ParamFieldController::updateResetButton() { m_reset->setEnabled(!m_locked && m_value != m_spec.defaultValue); }

@@ -70,7 +70,8 @@ CollapsibleSectionWidget* ParamPanel::buildSection(Section& section) {
       groupsLayout->addWidget(box);
       groupOrder.push_back(group);
     }
-    auto* field = new ParamFieldController(spec, section.params.value(spec.key), grid, grid->rowCount(), section.widget);
+    auto* field =
+        new ParamFieldController(spec, section.params.value(spec.key), grid, grid->rowCount(), section.widget);
     field->setLocked(m_trainingActive && spec.when == core::ApplyWhen::Restart);
     section.fields[spec.key] = field;
 
@@ -123,7 +124,8 @@ void ParamPanel::resetToDefault(const QString& section, const QString& key) {
 void ParamPanel::setTrainingActive(bool active) {
   m_trainingActive = active;
   for (const auto& section : m_sections)
-    for (const auto& [key, field] : section->fields) field->setLocked(active && field->spec().when == core::ApplyWhen::Restart);
+    for (const auto& [key, field] : section->fields)
+      field->setLocked(active && field->spec().when == core::ApplyWhen::Restart);
 }
 
 ParamFieldController* ParamPanel::field(const QString& section, const QString& key) const {

@@ -10,7 +10,7 @@ namespace dojo::widgets {
 /// After n finite values the output is (Σ_k (1-w)·w^(n-k)·y_k) / (1 - w^n), so the first outputs
 /// are not pulled toward zero. Non-finite inputs pass through unchanged and do not enter the average.
 class EmaSmoother {
-public:
+ public:
   /// Creates a smoother with weight w in [0, 1) (0 = no smoothing); values outside are clamped.
   explicit EmaSmoother(double weight = 0.0) { reset(weight); }
 
@@ -21,9 +21,9 @@ public:
   /// The weight in use, in [0, 1).
   double weight() const { return m_weight; }
 
-private:
+ private:
   double m_weight = 0.0;
-  double m_biased = 0.0;      // Σ (1-w)·w^(n-k)·y_k, the EMA started from zero.
+  double m_biased = 0.0;       // Σ (1-w)·w^(n-k)·y_k, the EMA started from zero.
   double m_weightPower = 1.0;  // w^n after n finite inputs.
 };
 

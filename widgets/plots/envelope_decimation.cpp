@@ -15,8 +15,8 @@ inline void emit(std::span<const double> x, std::span<const double> y, std::size
 
 }  // namespace
 
-void decimateEnvelope(std::span<const double> x, std::span<const double> y, const MinMaxPyramid& pyramid,
-                      double xLo, double xHi, int columns, Polyline& out) {
+void decimateEnvelope(std::span<const double> x, std::span<const double> y, const MinMaxPyramid& pyramid, double xLo,
+                      double xHi, int columns, Polyline& out) {
   out.clear();
   const std::size_t n = std::min({x.size(), y.size(), pyramid.size()});
   if (n == 0 || !(xHi >= xLo)) return;
@@ -47,7 +47,8 @@ void decimateEnvelope(std::span<const double> x, std::span<const double> y, cons
     std::size_t bucketEnd = last;
     if (c + 1 < columns) {
       const double edge = xLo + width * (c + 1);
-      bucketEnd = static_cast<std::size_t>(std::lower_bound(x.begin() + bucketBegin, x.begin() + last, edge) - x.begin());
+      bucketEnd =
+          static_cast<std::size_t>(std::lower_bound(x.begin() + bucketBegin, x.begin() + last, edge) - x.begin());
     }
     if (bucketEnd == bucketBegin) continue;
 

@@ -23,7 +23,7 @@ struct Polyline {
 /// range holds no more than 2·columns points they are all kept. The nearest point outside each
 /// end is added so the line runs to the plot edges. `pyramid` must cover `y`; `x` must be sorted.
 /// Cost: O(columns · log n). The result replaces the contents of `out`.
-void decimateEnvelope(std::span<const double> x, std::span<const double> y, const MinMaxPyramid& pyramid,
-                      double xLo, double xHi, int columns, Polyline& out);
+void decimateEnvelope(std::span<const double> x, std::span<const double> y, const MinMaxPyramid& pyramid, double xLo,
+                      double xHi, int columns, Polyline& out);
 
 }  // namespace dojo::widgets

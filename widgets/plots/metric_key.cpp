@@ -51,7 +51,8 @@ bool metricKeyLess(const QString& a, const QString& b) {
 QString metricFileStem(const QString& key) {
   QString stem = key;
   for (QChar& c : stem) {
-    const bool keep = (c >= QLatin1Char('a') && c <= QLatin1Char('z')) || (c >= QLatin1Char('A') && c <= QLatin1Char('Z')) ||
+    const bool keep = (c >= QLatin1Char('a') && c <= QLatin1Char('z')) ||
+                      (c >= QLatin1Char('A') && c <= QLatin1Char('Z')) ||
                       (c >= QLatin1Char('0') && c <= QLatin1Char('9')) || c == QLatin1Char('.') ||
                       c == QLatin1Char('_') || c == QLatin1Char('-');
     if (!keep) c = QLatin1Char('_');

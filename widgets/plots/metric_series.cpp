@@ -37,9 +37,12 @@ std::size_t MetricSeries::append(std::span<const MetricPoint> points) {
 
 const std::vector<double>& MetricSeries::x(XAxisMode mode) const {
   switch (mode) {
-    case XAxisMode::Episodes: return m_episodes;
-    case XAxisMode::WallTime: return m_wallTimes;
-    case XAxisMode::Steps: break;
+    case XAxisMode::Episodes:
+      return m_episodes;
+    case XAxisMode::WallTime:
+      return m_wallTimes;
+    case XAxisMode::Steps:
+      break;
   }
   return m_steps;
 }

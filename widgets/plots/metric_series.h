@@ -22,7 +22,7 @@ struct MetricPoint {
 /// Steps never decrease: a point whose step is below the last one is dropped (and counted).
 /// Episode and wall-time columns are clamped to their running maximum so they stay sorted too.
 class MetricSeries {
-public:
+ public:
   /// Appends points in order; returns how many were kept (out-of-order steps are dropped).
   std::size_t append(std::span<const MetricPoint> points);
 
@@ -39,7 +39,7 @@ public:
   /// How many appended points were dropped because their step went backwards.
   std::size_t droppedCount() const { return m_dropped; }
 
-private:
+ private:
   std::vector<double> m_steps;
   std::vector<double> m_episodes;
   std::vector<double> m_wallTimes;

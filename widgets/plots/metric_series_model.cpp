@@ -121,7 +121,8 @@ std::size_t MetricSeriesModel::appendBatch(const QString& runId, const QString& 
 }
 
 void MetricSeriesModel::appendBatch(const MetricBatch& batch) {
-  for (const MetricBatch::KeyPoints& keyPoints : batch.series) appendBatch(batch.runId, keyPoints.key, keyPoints.points);
+  for (const MetricBatch::KeyPoints& keyPoints : batch.series)
+    appendBatch(batch.runId, keyPoints.key, keyPoints.points);
   for (const EventMarker& event : batch.events) addEvent(batch.runId, event);
 }
 

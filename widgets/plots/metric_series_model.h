@@ -39,9 +39,9 @@ struct MetricBatch {
     QString key;                      ///< Metric key, e.g. "rollout/ep_return".
     std::vector<MetricPoint> points;  ///< New points of that key.
   };
-  QString runId;                      ///< The run the batch belongs to.
-  std::vector<KeyPoints> series;      ///< New points per key.
-  std::vector<EventMarker> events;    ///< Events since the previous batch.
+  QString runId;                    ///< The run the batch belongs to.
+  std::vector<KeyPoints> series;    ///< New points per key.
+  std::vector<EventMarker> events;  ///< Events since the previous batch.
 };
 
 /// All metric series of all runs shown in the studio, fed from the GUI thread.
@@ -52,7 +52,7 @@ struct MetricBatch {
 class MetricSeriesModel : public QObject {
   Q_OBJECT
 
-public:
+ public:
   /// Creates an empty model.
   explicit MetricSeriesModel(QObject* parent = nullptr);
   ~MetricSeriesModel() override;
@@ -94,7 +94,7 @@ public:
   /// The events of a run in the order they were added (empty for unknown ids).
   const std::vector<EventMarker>& events(const QString& runId) const;
 
-signals:
+ signals:
   /// A run was added, removed, renamed, recoloured, shown or hidden.
   void runsChanged();
   /// A key appeared for the first time in any run.
@@ -106,7 +106,7 @@ signals:
   /// Everything was removed.
   void modelReset();
 
-private:
+ private:
   struct Run;
   Run* findRun(const QString& runId) const;
   Run& ensureRun(const QString& runId);

@@ -22,7 +22,7 @@ struct RangeExtremes {
 /// below. The tree never owns the values: every call takes the same array it was built from.
 /// Appending touches only the last block of each level, so keeping it up to date costs O(appended).
 class MinMaxPyramid {
-public:
+ public:
   /// Children per tree node (values per level-0 block).
   static constexpr std::size_t kFanout = 16;
 
@@ -37,7 +37,7 @@ public:
   /// Min and max of values[begin, end) (clamped to size()); NaN and ±inf are ignored.
   RangeExtremes query(std::span<const double> values, std::size_t begin, std::size_t end) const;
 
-private:
+ private:
   std::vector<std::vector<RangeExtremes>> m_levels;
   std::size_t m_size = 0;
 };

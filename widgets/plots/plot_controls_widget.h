@@ -15,7 +15,7 @@ namespace dojo::widgets {
 class PlotControlsWidget : public QWidget {
   Q_OBJECT
 
-public:
+ public:
   /// Creates the controls showing default settings.
   explicit PlotControlsWidget(QWidget* parent = nullptr);
 
@@ -31,11 +31,11 @@ public:
   /// The log-scale toggle, exposed for tests.
   QCheckBox* logCheck() const { return m_log; }
 
-signals:
+ signals:
   /// The user changed a control; carries the complete new settings.
   void settingsEdited(const dojo::widgets::PlotSettings& settings);
 
-private:
+ private:
   void showSettings();
   void commit(const PlotSettings& settings);
 

@@ -1,9 +1,9 @@
 #include "widgets/plots/plot_export.h"
 
+#include <qcustomplot.h>
 #include <QFileInfo>
 #include <QSaveFile>
 #include <QSvgGenerator>
-#include <qcustomplot.h>
 
 #include <charconv>
 #include <cmath>
@@ -27,7 +27,7 @@ void appendField(QByteArray& out, const QString& text) { out.append(csvField(tex
 
 // Buffers CSV text and writes it atomically; flushes every few MB to bound memory.
 class CsvWriter {
-public:
+ public:
   explicit CsvWriter(const QString& path) : m_file(path) {}
   bool open(QString* error) {
     if (m_file.open(QIODevice::WriteOnly)) return true;
@@ -46,7 +46,7 @@ public:
     return false;
   }
 
-private:
+ private:
   void flush() {
     if (m_file.write(m_buffer) != m_buffer.size()) m_ok = false;
     m_buffer.clear();
@@ -66,9 +66,12 @@ bool imageFailed(const QString& path, QString* error) {
 
 QString imageFormatSuffix(ImageFormat format) {
   switch (format) {
-    case ImageFormat::Pdf: return QStringLiteral("pdf");
-    case ImageFormat::Svg: return QStringLiteral("svg");
-    case ImageFormat::Png: break;
+    case ImageFormat::Pdf:
+      return QStringLiteral("pdf");
+    case ImageFormat::Svg:
+      return QStringLiteral("svg");
+    case ImageFormat::Png:
+      break;
   }
   return QStringLiteral("png");
 }

@@ -317,9 +317,9 @@ void PlotPanel::exportCurrentInteractively(ImageFormat format) {
   PlotWidget* plot = currentPlot();
   if (!plot) return;
   const QString suffix = imageFormatSuffix(format);
-  const QString path =
-      QFileDialog::getSaveFileName(this, tr("Export plot"), metricFileStem(plot->metricKey()) + QLatin1Char('.') + suffix,
-                                   tr("%1 files (*.%2)").arg(suffix.toUpper(), suffix));
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export plot"),
+                                                    metricFileStem(plot->metricKey()) + QLatin1Char('.') + suffix,
+                                                    tr("%1 files (*.%2)").arg(suffix.toUpper(), suffix));
   if (path.isEmpty()) return;
   QString error;
   if (!exportCurrent(path, format, QSize(std::max(plot->width(), 800), std::max(plot->height(), 500)), &error))
@@ -329,9 +329,8 @@ void PlotPanel::exportCurrentInteractively(ImageFormat format) {
 void PlotPanel::exportCurrentCsvInteractively() {
   PlotWidget* plot = currentPlot();
   if (!plot) return;
-  const QString path = QFileDialog::getSaveFileName(this, tr("Export data"),
-                                                    metricFileStem(plot->metricKey()) + QStringLiteral(".csv"),
-                                                    tr("CSV files (*.csv)"));
+  const QString path = QFileDialog::getSaveFileName(
+      this, tr("Export data"), metricFileStem(plot->metricKey()) + QStringLiteral(".csv"), tr("CSV files (*.csv)"));
   if (path.isEmpty()) return;
   QString error;
   if (!plot->saveCsv(path, &error)) QMessageBox::warning(this, tr("Export failed"), error);

@@ -26,9 +26,9 @@ class PlotWidget;
 
 /// What PlotPanel::exportAll wrote.
 struct PlotExportReport {
-  bool ok = true;       ///< True when every file was written.
-  QStringList files;    ///< Absolute paths of the files written.
-  QStringList errors;   ///< One message per file that failed.
+  bool ok = true;      ///< True when every file was written.
+  QStringList files;   ///< Absolute paths of the files written.
+  QStringList errors;  ///< One message per file that failed.
 };
 
 /// All metric plots of a MetricSeriesModel: one PlotWidget per key, grouped into sections
@@ -37,7 +37,7 @@ struct PlotExportReport {
 class PlotPanel : public QWidget {
   Q_OBJECT
 
-public:
+ public:
   /// Creates the panel over `model` (which must outlive the panel); keys appear as they are logged.
   explicit PlotPanel(MetricSeriesModel* model, QWidget* parent = nullptr);
   ~PlotPanel() override;
@@ -84,11 +84,11 @@ public:
   /// into `folder` (created if missing); <stem> is the key with '/' etc. replaced by '_'.
   PlotExportReport exportAll(const QString& folder, QSize size = QSize(900, 560));
 
-signals:
+ signals:
   /// The shared settings changed (by the controls row or setSettings).
   void settingsChanged(const dojo::widgets::PlotSettings& settings);
 
-private:
+ private:
   void syncKeys();
   void addKey(const QString& key);
   void relayout();

@@ -8,9 +8,9 @@ namespace dojo::widgets {
 
 /// View settings a PlotPanel shares between all its plots.
 struct PlotSettings {
-  double smoothing = 0.6;               ///< Debiased EMA weight in [0, 0.999]; 0 draws the raw trace only.
-  XAxisMode xMode = XAxisMode::Steps;   ///< Unit of the horizontal axis.
-  bool logY = false;                    ///< Logarithmic vertical axis (non-positive values are not drawn).
+  double smoothing = 0.6;              ///< Debiased EMA weight in [0, 0.999]; 0 draws the raw trace only.
+  XAxisMode xMode = XAxisMode::Steps;  ///< Unit of the horizontal axis.
+  bool logY = false;                   ///< Logarithmic vertical axis (non-positive values are not drawn).
 
   /// Field-wise equality.
   friend bool operator==(const PlotSettings&, const PlotSettings&) = default;

@@ -1,5 +1,6 @@
 #include "widgets/plots/plot_widget.h"
 
+#include <qcustomplot.h>
 #include <QEvent>
 #include <QFileDialog>
 #include <QMenu>
@@ -7,7 +8,6 @@
 #include <QMouseEvent>
 #include <QToolTip>
 #include <QVBoxLayout>
-#include <qcustomplot.h>
 
 #include <algorithm>
 #include <cmath>
@@ -58,9 +58,12 @@ QString formatNumber(double v) {
 // The position of a point on the current x axis.
 double xOf(const PlotReadout& r, XAxisMode mode) {
   switch (mode) {
-    case XAxisMode::Episodes: return r.episode;
-    case XAxisMode::WallTime: return r.wallTime;
-    case XAxisMode::Steps: break;
+    case XAxisMode::Episodes:
+      return r.episode;
+    case XAxisMode::WallTime:
+      return r.wallTime;
+    case XAxisMode::Steps:
+      break;
   }
   return r.step;
 }
@@ -479,8 +482,8 @@ void PlotWidget::updateDrawData(int columns, bool force) {
     // Envelope of the visible range for the raw and the smoothed values.
     const std::span<const double> xs(series->x(m_settings.xMode).data(), n);
     if (rawShown) {
-      decimateEnvelope(xs, std::span<const double>(series->values().data(), n), trace->cache.rawPyramid(),
-                       range.lower, range.upper, columns, line);
+      decimateEnvelope(xs, std::span<const double>(series->values().data(), n), trace->cache.rawPyramid(), range.lower,
+                       range.upper, columns, line);
       setGraphPolyline(trace->raw, line, m_settings.logY);
     } else {
       trace->raw->data()->clear();
@@ -663,8 +666,9 @@ void PlotWidget::showContextMenu(const QPoint& pos) {
 
 void PlotWidget::exportInteractively(ImageFormat format) {
   const QString suffix = imageFormatSuffix(format);
-  const QString path = QFileDialog::getSaveFileName(this, tr("Export plot"), metricFileStem(m_key) + QLatin1Char('.') + suffix,
-                                                    tr("%1 files (*.%2)").arg(suffix.toUpper(), suffix));
+  const QString path =
+      QFileDialog::getSaveFileName(this, tr("Export plot"), metricFileStem(m_key) + QLatin1Char('.') + suffix,
+                                   tr("%1 files (*.%2)").arg(suffix.toUpper(), suffix));
   if (path.isEmpty()) return;
   QString error;
   if (!saveImage(path, format, std::max(m_plot->width(), 800), std::max(m_plot->height(), 500), &error))
@@ -672,8 +676,8 @@ void PlotWidget::exportInteractively(ImageFormat format) {
 }
 
 void PlotWidget::exportCsvInteractively() {
-  const QString path = QFileDialog::getSaveFileName(this, tr("Export data"), metricFileStem(m_key) + QStringLiteral(".csv"),
-                                                    tr("CSV files (*.csv)"));
+  const QString path = QFileDialog::getSaveFileName(
+      this, tr("Export data"), metricFileStem(m_key) + QStringLiteral(".csv"), tr("CSV files (*.csv)"));
   if (path.isEmpty()) return;
   QString error;
   if (!saveCsv(path, &error)) QMessageBox::warning(this, tr("Export failed"), error);

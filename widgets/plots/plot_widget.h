@@ -40,7 +40,7 @@ struct PlotReadout {
 class PlotWidget : public QWidget {
   Q_OBJECT
 
-public:
+ public:
   /// Creates the plot of `key` over the runs of `model` (which must outlive the widget).
   PlotWidget(MetricSeriesModel* model, const QString& key, QWidget* parent = nullptr);
   ~PlotWidget() override;
@@ -91,19 +91,19 @@ public:
   /// Writes the plot's data as CSV (see writePlotCsv for the columns).
   bool saveCsv(const QString& path, QString* error = nullptr) const;
 
-signals:
+ signals:
   /// The user changed a setting in this plot's own controls row.
   void settingsEdited(const dojo::widgets::PlotSettings& settings);
   /// The user clicked into the plot (panels use it to track the current plot).
   void activated(const QString& key);
 
-protected:
+ protected:
   /// Hides the read-out when the cursor leaves the chart.
   bool eventFilter(QObject* watched, QEvent* event) override;
   /// Draws a plot whose data changed while it was hidden.
   void showEvent(QShowEvent* event) override;
 
-private:
+ private:
   struct Trace;
 
   void syncRuns();

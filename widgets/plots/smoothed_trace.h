@@ -16,7 +16,7 @@ namespace dojo::widgets {
 /// sync() consumes only the points appended since the last call, so following a live run costs
 /// O(new points) per batch; only a new smoothing weight recomputes the whole series.
 class SmoothedTrace {
-public:
+ public:
   /// Catches up with the points appended to series since the last call (or restarts if it shrank).
   void sync(const MetricSeries& series);
   /// Sets the EMA weight in [0, 1) and recomputes every smoothed value of series.
@@ -37,7 +37,7 @@ public:
   /// Increments whenever the processed data changed (new points or a new weight).
   std::size_t version() const { return m_version; }
 
-private:
+ private:
   EmaSmoother m_smoother;
   std::vector<double> m_smoothed;
   MinMaxPyramid m_rawPyramid;

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <qcustomplot.h>
 #include <QDoubleSpinBox>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -25,7 +26,6 @@
 #include <QSplitter>
 #include <QTimer>
 #include <QVBoxLayout>
-#include <qcustomplot.h>
 
 #include "core/base/input_error.h"
 #include "widgets/viewport/viewport_widget.h"
@@ -41,7 +41,7 @@ QString number(double value) { return QString::number(value, 'g', 6); }
 
 // Distinct colours for the term curves (the reward is drawn in black).
 QColor termColor(int k) {
-  static const QColor colors[] = {QColor(31, 119, 180), QColor(255, 127, 14), QColor(44, 160, 44),
+  static const QColor colors[] = {QColor(31, 119, 180), QColor(255, 127, 14),  QColor(44, 160, 44),
                                   QColor(214, 39, 40),  QColor(148, 103, 189), QColor(140, 86, 75)};
   return colors[k % 6];
 }
@@ -67,8 +67,9 @@ void ReplayPlayerWidget::buildUi() {
   m_viewport = new ViewportWidget(this);
   m_overlay = new QLabel(m_viewport);
   m_overlay->setObjectName("replayOverlay");
-  m_overlay->setStyleSheet("QLabel { background: rgba(255, 255, 255, 200); color: black; padding: 4px; "
-                           "font-family: monospace; }");
+  m_overlay->setStyleSheet(
+      "QLabel { background: rgba(255, 255, 255, 200); color: black; padding: 4px; "
+      "font-family: monospace; }");
   m_overlay->setAttribute(Qt::WA_TransparentForMouseEvents);
   m_plot = new QCustomPlot(this);
   m_plot->setMinimumHeight(210);
@@ -118,8 +119,14 @@ void ReplayPlayerWidget::buildUi() {
   m_speedBox->setValue(1.0);
   m_speedBox->setToolTip(tr("Playback speed as a multiple of real time (0.1× to 10×)"));
   transport->addWidget(m_speedBox);
-  connect(m_startButton, &QPushButton::clicked, this, [this] { pause(); setFrame(0); });
-  connect(m_endButton, &QPushButton::clicked, this, [this] { pause(); setFrame(frameCount() - 1); });
+  connect(m_startButton, &QPushButton::clicked, this, [this] {
+    pause();
+    setFrame(0);
+  });
+  connect(m_endButton, &QPushButton::clicked, this, [this] {
+    pause();
+    setFrame(frameCount() - 1);
+  });
   connect(m_backButton, &QPushButton::clicked, this, &ReplayPlayerWidget::stepBackward);
   connect(m_forwardButton, &QPushButton::clicked, this, &ReplayPlayerWidget::stepForward);
   connect(m_playButton, &QPushButton::clicked, this, &ReplayPlayerWidget::togglePlay);
@@ -317,8 +324,10 @@ void ReplayPlayerWidget::onWeightEdited() {
     }
     rescored->setData(x, y, true);
     rescored->setVisible(differs);
-    if (differs) rescored->addToLegend();
-    else rescored->removeFromLegend();
+    if (differs)
+      rescored->addToLegend();
+    else
+      rescored->removeFromLegend();
     fitValueAxis();
     m_plot->replot(QCustomPlot::rpQueuedReplot);
   }
@@ -375,8 +384,10 @@ void ReplayPlayerWidget::pause() {
 }
 
 void ReplayPlayerWidget::togglePlay() {
-  if (m_playing) pause();
-  else play();
+  if (m_playing)
+    pause();
+  else
+    play();
 }
 
 void ReplayPlayerWidget::setSpeed(double speed) {
@@ -408,7 +419,8 @@ QString ReplayPlayerWidget::overlayText() const {
   const core::ReplayHeader& h = m_episode.header;
   const int t = m_frame;
   QStringList lines;
-  lines << tr("step %1 / %2   t = %3 s").arg(t + 1).arg(frameCount()).arg(QString::number(t * h.timeStepSeconds, 'f', 2));
+  lines
+      << tr("step %1 / %2   t = %3 s").arg(t + 1).arg(frameCount()).arg(QString::number(t * h.timeStepSeconds, 'f', 2));
   QStringList action;
   for (Eigen::Index i = 0; i < m_episode.actions.rows(); ++i) action << number(m_episode.actions(i, t));
   lines << tr("action: [%1]").arg(action.join(", "));
@@ -465,12 +477,26 @@ namespace dojo::widgets {
 
 void ReplayPlayerWidget::keyPressEvent(QKeyEvent* event) {
   switch (event->key()) {
-    case Qt::Key_Space: togglePlay(); break;
-    case Qt::Key_Left: stepBackward(); break;
-    case Qt::Key_Right: stepForward(); break;
-    case Qt::Key_Home: pause(); setFrame(0); break;
-    case Qt::Key_End: pause(); setFrame(frameCount() - 1); break;
-    default: QWidget::keyPressEvent(event); return;
+    case Qt::Key_Space:
+      togglePlay();
+      break;
+    case Qt::Key_Left:
+      stepBackward();
+      break;
+    case Qt::Key_Right:
+      stepForward();
+      break;
+    case Qt::Key_Home:
+      pause();
+      setFrame(0);
+      break;
+    case Qt::Key_End:
+      pause();
+      setFrame(frameCount() - 1);
+      break;
+    default:
+      QWidget::keyPressEvent(event);
+      return;
   }
   event->accept();
 }

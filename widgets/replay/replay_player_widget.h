@@ -27,8 +27,8 @@ class ViewportWidget;
 /// reward and reward terms; play/pause, frame back/forward, a timeline slider and a 0.1×–10×
 /// speed (1× is real time from the recorded time step); a plot of the reward and each weighted
 /// term with a line at the current frame (a click there seeks); and a re-score panel with one
-/// weight per term showing the old and the new return. Keys: Space, Left, Right, Home, End. Load errors are returned and signalled,
-/// never shown here (the caller shows the dialog). GUI thread only.
+/// weight per term showing the old and the new return. Keys: Space, Left, Right, Home, End. Load errors are returned
+/// and signalled, never shown here (the caller shows the dialog). GUI thread only.
 class ReplayPlayerWidget : public QWidget {
   Q_OBJECT
 

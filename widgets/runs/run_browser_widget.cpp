@@ -2,13 +2,13 @@
 
 #include <QDir>
 #include <QFileSystemWatcher>
+#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QItemSelectionModel>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
 #include <QPushButton>
-#include <QHBoxLayout>
 #include <QSortFilterProxyModel>
 #include <QSplitter>
 #include <QTableView>
@@ -82,7 +82,8 @@ RunBrowserWidget::RunBrowserWidget(QWidget* parent) : QWidget(parent) {
 
   // Rescans: at once when the folder's entries change, and periodically for status changes.
   m_watcher = new QFileSystemWatcher(this);
-  connect(m_watcher, &QFileSystemWatcher::directoryChanged, this, [this] { QTimer::singleShot(200, this, &RunBrowserWidget::refresh); });
+  connect(m_watcher, &QFileSystemWatcher::directoryChanged, this,
+          [this] { QTimer::singleShot(200, this, &RunBrowserWidget::refresh); });
   m_timer = new QTimer(this);
   m_timer->setInterval(2000);
   connect(m_timer, &QTimer::timeout, this, &RunBrowserWidget::refresh);
@@ -106,7 +107,8 @@ void RunBrowserWidget::setRefreshInterval(int milliseconds) {
 
 void RunBrowserWidget::refresh() {
   // A folder created after setFolder gets watched once it exists.
-  if (m_watcher->directories().isEmpty() && !m_folder.isEmpty() && QDir(m_folder).exists()) m_watcher->addPath(m_folder);
+  if (m_watcher->directories().isEmpty() && !m_folder.isEmpty() && QDir(m_folder).exists())
+    m_watcher->addPath(m_folder);
   std::vector<RunRecord> records;
   for (const QString& path : findRunFolders(m_folder)) records.push_back(readRunRecord(path));
 
@@ -125,11 +127,12 @@ void RunBrowserWidget::refresh() {
 
   int interrupted = 0;
   for (const RunRecord& r : m_model->records()) interrupted += r.status == RunStatus::Interrupted && r.resumable();
-  m_summary->setText(QString("%1 runs in %2%3")
-                         .arg(m_model->rowCount())
-                         .arg(QDir::toNativeSeparators(m_folder))
-                         .arg(interrupted ? QString(" — <b style='color:#e65100'>%1 interrupted, resumable</b>").arg(interrupted)
-                                          : QString()));
+  m_summary->setText(
+      QString("%1 runs in %2%3")
+          .arg(m_model->rowCount())
+          .arg(QDir::toNativeSeparators(m_folder))
+          .arg(interrupted ? QString(" — <b style='color:#e65100'>%1 interrupted, resumable</b>").arg(interrupted)
+                           : QString()));
   // The details follow the shown run's files.
   if (const RunRecord* shown = record(m_shownPath); shown && shown->fingerprint != m_shownFingerprint) {
     m_shownFingerprint = shown->fingerprint;
@@ -214,7 +217,8 @@ void RunBrowserWidget::continueCurrent() {
   if (path.isEmpty() || refuseUnreadable(path, "continue the run")) return;
   const QString checkpoint = m_details->selectedCheckpoint();
   if (checkpoint.isEmpty()) {
-    emit problemFound("Cannot continue the run", path + "\n\nThe run has no periodic checkpoint (checkpoints/step_<N>.ckpt).");
+    emit problemFound("Cannot continue the run",
+                      path + "\n\nThe run has no periodic checkpoint (checkpoints/step_<N>.ckpt).");
     return;
   }
   emit continueRequested(path, checkpoint);

@@ -20,8 +20,8 @@ namespace dojo::widgets {
 namespace {
 
 // Event types shown in the timeline besides parameter edits.
-const QStringList kTimelineTypes = {"start", "param", "pause", "resume", "stop", "finish", "fork",
-                                    "resume_from_checkpoint", "error"};
+const QStringList kTimelineTypes = {
+    "start", "param", "pause", "resume", "stop", "finish", "fork", "resume_from_checkpoint", "error"};
 
 QString sizeText(qint64 bytes) {
   if (bytes >= 1 << 20) return QString("%1 MB").arg(static_cast<double>(bytes) / (1 << 20), 0, 'f', 1);
@@ -75,7 +75,8 @@ RunDetailsWidget::RunDetailsWidget(QWidget* parent) : QWidget(parent) {
   connect(m_continue, &QPushButton::clicked, this, &RunDetailsWidget::continueClicked);
   connect(m_fork, &QPushButton::clicked, this, &RunDetailsWidget::forkClicked);
   connect(m_play, &QPushButton::clicked, this, [this] {
-    if (QListWidgetItem* item = m_recordings->currentItem()) emit recordingActivated(item->data(Qt::UserRole).toString());
+    if (QListWidgetItem* item = m_recordings->currentItem())
+      emit recordingActivated(item->data(Qt::UserRole).toString());
   });
   connect(m_recordings, &QListWidget::itemActivated, this,
           [this](QListWidgetItem* item) { emit recordingActivated(item->data(Qt::UserRole).toString()); });
@@ -98,12 +99,12 @@ void RunDetailsWidget::showRun(const RunRecord* record) {
 
   // Header: name, scene / algorithm, status, steps, parent.
   QString header = QString("<b>%1</b> &nbsp; %2 / %3<br>%4")
-                       .arg(record->id.toHtmlEscaped(), record->scene.toHtmlEscaped(), record->algorithm.toHtmlEscaped(),
-                            record->statusText().toHtmlEscaped());
+                       .arg(record->id.toHtmlEscaped(), record->scene.toHtmlEscaped(),
+                            record->algorithm.toHtmlEscaped(), record->statusText().toHtmlEscaped());
   if (record->steps >= 0) header += QString(" &nbsp; step %L1").arg(record->steps);
   if (!record->parentRun.isEmpty())
-    header += QString("<br>forked from <b>%1</b> at %2").arg(record->parentRun.toHtmlEscaped(),
-                                                            record->parentCheckpoint.toHtmlEscaped());
+    header += QString("<br>forked from <b>%1</b> at %2")
+                  .arg(record->parentRun.toHtmlEscaped(), record->parentCheckpoint.toHtmlEscaped());
   m_header->setText(header);
 
   // config.yaml as written.
@@ -125,8 +126,8 @@ void RunDetailsWidget::showRun(const RunRecord* record) {
     m_timeline->setItem(row, 1, new QTableWidgetItem(event.type));
     const bool edit = event.type == "param";
     m_timeline->setItem(row, 2, new QTableWidgetItem(edit ? event.section + "." + event.key : QString()));
-    m_timeline->setItem(row, 3, new QTableWidgetItem(edit ? event.oldValue + QString::fromUtf8(" → ") + event.newValue
-                                                          : event.detail));
+    m_timeline->setItem(
+        row, 3, new QTableWidgetItem(edit ? event.oldValue + QString::fromUtf8(" → ") + event.newValue : event.detail));
     if (edit)
       for (int c = 0; c < 4; ++c) {
         QFont font = m_timeline->item(row, c)->font();
@@ -144,7 +145,8 @@ void RunDetailsWidget::showRun(const RunRecord* record) {
 
   // Checkpoints newest first, then best.ckpt; recordings by name.
   for (const CheckpointEntry& c : record->checkpoints) {
-    auto* item = new QListWidgetItem(QString("%1    %2    %3").arg(c.name, sizeText(c.bytes), c.modified.toString("yyyy-MM-dd hh:mm:ss")));
+    auto* item = new QListWidgetItem(
+        QString("%1    %2    %3").arg(c.name, sizeText(c.bytes), c.modified.toString("yyyy-MM-dd hh:mm:ss")));
     item->setData(Qt::UserRole, c.path);
     m_checkpoints->addItem(item);
   }

@@ -40,8 +40,10 @@ RunEventLog RunEventLog::read(const QString& path) {
     QJsonParseError error;
     const QJsonDocument document = QJsonDocument::fromJson(lines[i], &error);
     if (!document.isObject()) {
-      log.problems << QString("events.jsonl line %1: %2").arg(i + 1).arg(
-                          error.error != QJsonParseError::NoError ? error.errorString() : QString("not an object"));
+      log.problems << QString("events.jsonl line %1: %2")
+                          .arg(i + 1)
+                          .arg(error.error != QJsonParseError::NoError ? error.errorString()
+                                                                       : QString("not an object"));
       continue;
     }
     // Known fields go to members, the rest to the detail text.

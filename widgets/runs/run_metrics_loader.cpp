@@ -70,7 +70,10 @@ bool readCsv(const QString& path, CsvTable& table, QString* error) {
     if (fields.size() != table.header.size()) {
       if (error)
         *error = QString("%1 line %2: %3 fields, the header has %4")
-                     .arg(path).arg(i + 1).arg(fields.size()).arg(table.header.size());
+                     .arg(path)
+                     .arg(i + 1)
+                     .arg(fields.size())
+                     .arg(table.header.size());
       return false;
     }
     table.rows.emplace_back(static_cast<int>(i + 1), std::move(fields));
@@ -84,11 +87,15 @@ bool number(const QString& text, const QString& path, int line, const QString& c
   out = text.toDouble(&ok);
   if (!ok) {
     const QString t = text.trimmed().toLower();
-    if (t == "nan") out = std::numeric_limits<double>::quiet_NaN(), ok = true;
-    else if (t == "inf") out = std::numeric_limits<double>::infinity(), ok = true;
-    else if (t == "-inf") out = -std::numeric_limits<double>::infinity(), ok = true;
+    if (t == "nan")
+      out = std::numeric_limits<double>::quiet_NaN(), ok = true;
+    else if (t == "inf")
+      out = std::numeric_limits<double>::infinity(), ok = true;
+    else if (t == "-inf")
+      out = -std::numeric_limits<double>::infinity(), ok = true;
   }
-  if (!ok && error) *error = QString("%1 line %2: '%3' is not a number (column %4)").arg(path).arg(line).arg(text, column);
+  if (!ok && error)
+    *error = QString("%1 line %2: '%3' is not a number (column %4)").arg(path).arg(line).arg(text, column);
   return ok;
 }
 
@@ -114,10 +121,12 @@ bool loadRunMetrics(const QString& runDir, const QString& runId, MetricBatch& ou
   std::vector<std::pair<double, double>> episodeAt;  // (step, wall time) of each episode end
   if (!metrics.header.isEmpty()) {
     int stepCol, episodeCol, behaviourCol, returnCol, lengthCol, wallCol;
-    if (!column(metrics, "step", metricsPath, stepCol, error) || !column(metrics, "episode", metricsPath, episodeCol, error) ||
+    if (!column(metrics, "step", metricsPath, stepCol, error) ||
+        !column(metrics, "episode", metricsPath, episodeCol, error) ||
         !column(metrics, "behaviour", metricsPath, behaviourCol, error) ||
         !column(metrics, "return", metricsPath, returnCol, error) ||
-        !column(metrics, "length", metricsPath, lengthCol, error) || !column(metrics, "wall_time", metricsPath, wallCol, error))
+        !column(metrics, "length", metricsPath, lengthCol, error) ||
+        !column(metrics, "wall_time", metricsPath, wallCol, error))
       return false;
     std::set<QString> behaviours;
     for (const auto& [line, fields] : metrics.rows) behaviours.insert(fields[behaviourCol]);
@@ -133,10 +142,14 @@ bool loadRunMetrics(const QString& runDir, const QString& runId, MetricBatch& ou
       for (int c = 0; c < metrics.header.size(); ++c) {
         const QString& name = metrics.header[c];
         QString key;
-        if (c == returnCol) key = "rollout/ep_return";
-        else if (c == lengthCol) key = "rollout/ep_length";
-        else if (name.startsWith("reward/")) key = name;
-        else continue;
+        if (c == returnCol)
+          key = "rollout/ep_return";
+        else if (c == lengthCol)
+          key = "rollout/ep_length";
+        else if (name.startsWith("reward/"))
+          key = name;
+        else
+          continue;
         if (fields[c].isEmpty()) continue;  // a term this behaviour does not have
         if (!number(fields[c], metricsPath, line, name, point.value, error)) return false;
         points[key + suffix].push_back(point);
@@ -145,8 +158,8 @@ bool loadRunMetrics(const QString& runDir, const QString& runId, MetricBatch& ou
   }
   // Episodes finished and wall time at a step, for the train and eval rows.
   auto episodesBy = [&](double step) {
-    const auto it = std::upper_bound(episodeAt.begin(), episodeAt.end(), step,
-                                     [](double s, const auto& e) { return s < e.first; });
+    const auto it =
+        std::upper_bound(episodeAt.begin(), episodeAt.end(), step, [](double s, const auto& e) { return s < e.first; });
     const auto n = static_cast<double>(it - episodeAt.begin());
     return std::pair(n, it == episodeAt.begin() ? 0.0 : std::prev(it)->second);
   };
@@ -157,7 +170,8 @@ bool loadRunMetrics(const QString& runDir, const QString& runId, MetricBatch& ou
   if (!readCsv(trainPath, train, error)) return false;
   if (!train.header.isEmpty()) {
     int stepCol, behaviourCol, wallCol;
-    if (!column(train, "step", trainPath, stepCol, error) || !column(train, "behaviour", trainPath, behaviourCol, error) ||
+    if (!column(train, "step", trainPath, stepCol, error) ||
+        !column(train, "behaviour", trainPath, behaviourCol, error) ||
         !column(train, "wall_time", trainPath, wallCol, error))
       return false;
     std::set<QString> behaviours;
@@ -184,7 +198,8 @@ bool loadRunMetrics(const QString& runDir, const QString& runId, MetricBatch& ou
   if (!readCsv(evalPath, eval, error)) return false;
   if (!eval.header.isEmpty()) {
     int stepCol, meanCol;
-    if (!column(eval, "step", evalPath, stepCol, error) || !column(eval, "mean_return", evalPath, meanCol, error)) return false;
+    if (!column(eval, "step", evalPath, stepCol, error) || !column(eval, "mean_return", evalPath, meanCol, error))
+      return false;
     const int successCol = static_cast<int>(eval.header.indexOf("success_rate"));
     for (const auto& [line, fields] : eval.rows) {
       MetricPoint point;

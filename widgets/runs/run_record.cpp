@@ -11,8 +11,8 @@
 #include <QRegularExpression>
 #include <QSysInfo>
 
-#include <cerrno>
 #include <signal.h>
+#include <cerrno>
 
 #include <yaml-cpp/yaml.h>
 
@@ -34,7 +34,8 @@ std::optional<double> evalReturn(const QJsonValue& value) {
 void readConfigIds(const QString& path, RunRecord& record) {
   try {
     const YAML::Node root = YAML::LoadFile(path.toStdString());
-    if (root["scene"] && root["scene"]["id"]) record.scene = QString::fromStdString(root["scene"]["id"].as<std::string>());
+    if (root["scene"] && root["scene"]["id"])
+      record.scene = QString::fromStdString(root["scene"]["id"].as<std::string>());
     if (root["algorithm"] && root["algorithm"]["id"])
       record.algorithm = QString::fromStdString(root["algorithm"]["id"].as<std::string>());
   } catch (const std::exception&) {
@@ -72,12 +73,18 @@ bool RunRecord::resumable() const {
 
 QString RunRecord::statusText() const {
   switch (status) {
-    case RunStatus::Running: return ownedByThisProcess ? "running (this studio)" : "running";
-    case RunStatus::Finished: return "finished";
-    case RunStatus::Stopped: return resumable() ? "stopped, resumable" : "stopped";
-    case RunStatus::Interrupted: return resumable() ? "interrupted, resumable" : "interrupted, no checkpoint";
-    case RunStatus::Failed: return problem.isEmpty() ? "failed" : "failed: " + problem;
-    case RunStatus::Unreadable: return "unreadable: " + problem;
+    case RunStatus::Running:
+      return ownedByThisProcess ? "running (this studio)" : "running";
+    case RunStatus::Finished:
+      return "finished";
+    case RunStatus::Stopped:
+      return resumable() ? "stopped, resumable" : "stopped";
+    case RunStatus::Interrupted:
+      return resumable() ? "interrupted, resumable" : "interrupted, no checkpoint";
+    case RunStatus::Failed:
+      return problem.isEmpty() ? "failed" : "failed: " + problem;
+    case RunStatus::Unreadable:
+      return "unreadable: " + problem;
   }
   return {};
 }
@@ -117,7 +124,8 @@ RunRecord readRunRecord(const QString& runDir) {
     newest = std::max(newest, info.lastModified().toMSecsSinceEpoch());
     record.fingerprint = record.fingerprint * 31 + info.size() + info.lastModified().toMSecsSinceEpoch();
   }
-  record.fingerprint = record.fingerprint * 31 + static_cast<qint64>(record.checkpoints.size()) * 7 + record.recordings.size();
+  record.fingerprint =
+      record.fingerprint * 31 + static_cast<qint64>(record.checkpoints.size()) * 7 + record.recordings.size();
   record.created = configInfo.exists() ? configInfo.lastModified() : folderInfo.lastModified();
   if (configInfo.exists()) readConfigIds(configInfo.absoluteFilePath(), record);
 
@@ -132,8 +140,8 @@ RunRecord readRunRecord(const QString& runDir) {
   bool self = false;
   const bool locked = runLockHeld(runDir, &self);
   record.ownedByThisProcess = locked && self;
-  const bool hasCheckpoint = std::any_of(record.checkpoints.begin(), record.checkpoints.end(),
-                                         [](const auto& c) { return c.step >= 0; });
+  const bool hasCheckpoint =
+      std::any_of(record.checkpoints.begin(), record.checkpoints.end(), [](const auto& c) { return c.step >= 0; });
 
   // No summary: a run that died before writing one, or not a run at all.
   QFile summaryFile(summaryInfo.absoluteFilePath());

@@ -23,11 +23,11 @@ enum class RunStatus {
 
 /// One checkpoint file of a run.
 struct CheckpointEntry {
-  QString path;        ///< Absolute path.
-  QString name;        ///< File name, e.g. "step_20000.ckpt" or "best.ckpt".
-  long long step = -1; ///< Step from the name (−1 for best.ckpt).
-  qint64 bytes = 0;    ///< File size.
-  QDateTime modified;  ///< Last write.
+  QString path;         ///< Absolute path.
+  QString name;         ///< File name, e.g. "step_20000.ckpt" or "best.ckpt".
+  long long step = -1;  ///< Step from the name (−1 for best.ckpt).
+  qint64 bytes = 0;     ///< File size.
+  QDateTime modified;   ///< Last write.
 };
 
 /// The browser's view of one run folder.
@@ -37,18 +37,18 @@ struct RunRecord {
   QString scene;      ///< Scene id ("" when unknown).
   QString algorithm;  ///< Algorithm id ("" when unknown).
   RunStatus status = RunStatus::Unreadable;
-  QString problem;               ///< Why the run is unreadable or failed ("" otherwise).
-  long long steps = -1;          ///< Steps done (−1 when unknown).
-  long long totalSteps = -1;     ///< Steps planned (−1 when unknown).
-  std::optional<double> bestEval;  ///< Best evaluation mean return.
-  std::optional<double> lastEval;  ///< Latest evaluation mean return.
-  QDateTime created;             ///< When the run (or fork) was created.
+  QString problem;                           ///< Why the run is unreadable or failed ("" otherwise).
+  long long steps = -1;                      ///< Steps done (−1 when unknown).
+  long long totalSteps = -1;                 ///< Steps planned (−1 when unknown).
+  std::optional<double> bestEval;            ///< Best evaluation mean return.
+  std::optional<double> lastEval;            ///< Latest evaluation mean return.
+  QDateTime created;                         ///< When the run (or fork) was created.
   std::vector<CheckpointEntry> checkpoints;  ///< Periodic checkpoints newest first, then best.ckpt.
-  QStringList recordings;        ///< Absolute paths of replays/*.dreplay, sorted by name.
-  QString parentRun;             ///< For a fork: the parent's folder name (from parent.json).
-  QString parentCheckpoint;      ///< For a fork: the parent's checkpoint, relative to its folder.
-  bool ownedByThisProcess = false;  ///< True when run.lock names this process.
-  qint64 fingerprint = 0;        ///< Changes whenever the run's files change (for cheap refreshes).
+  QStringList recordings;                    ///< Absolute paths of replays/*.dreplay, sorted by name.
+  QString parentRun;                         ///< For a fork: the parent's folder name (from parent.json).
+  QString parentCheckpoint;                  ///< For a fork: the parent's checkpoint, relative to its folder.
+  bool ownedByThisProcess = false;           ///< True when run.lock names this process.
+  qint64 fingerprint = 0;                    ///< Changes whenever the run's files change (for cheap refreshes).
 
   /// True when the run can be continued: it has a periodic checkpoint and is not running.
   bool resumable() const;

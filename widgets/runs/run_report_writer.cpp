@@ -94,11 +94,13 @@ RunReport writeRunReport(PlotPanel& plots, const QStringList& runDirs, const QSt
   }
 
   // index.md: what is where.
-  QString index = "# RoboDojo report\n\nWritten " + QDateTime::currentDateTime().toString(Qt::ISODate) + "\n\n## Runs\n\n";
+  QString index =
+      "# RoboDojo report\n\nWritten " + QDateTime::currentDateTime().toString(Qt::ISODate) + "\n\n## Runs\n\n";
   index += runLines.isEmpty() ? QString("(none)\n") : runLines.join('\n') + "\n";
-  index += "\nEach run's files are in `runs/<run>/` (config.yaml, summary.json, events.jsonl, metrics.csv, "
-           "train.csv, eval.csv).\nPlot data: `data/<plot>.csv`, all points `data/metrics_long.csv`, markers "
-           "`data/events.csv`.\n\n## Plots\n\n";
+  index +=
+      "\nEach run's files are in `runs/<run>/` (config.yaml, summary.json, events.jsonl, metrics.csv, "
+      "train.csv, eval.csv).\nPlot data: `data/<plot>.csv`, all points `data/metrics_long.csv`, markers "
+      "`data/events.csv`.\n\n## Plots\n\n";
   for (const QString& stem : stems) index += QString("![%1](plots/%1.png)\n\n").arg(stem);
   QSaveFile file(root.filePath("index.md"));
   const bool written = file.open(QIODevice::WriteOnly) && file.write(index.toUtf8()) >= 0 && file.commit();

@@ -21,12 +21,17 @@ QString evalText(const std::optional<double>& value) {
 // The colour of a status cell.
 QColor statusColour(RunStatus status) {
   switch (status) {
-    case RunStatus::Running: return QColor(21, 101, 192);
-    case RunStatus::Finished: return QColor(46, 125, 50);
-    case RunStatus::Stopped: return QColor(97, 97, 97);
-    case RunStatus::Interrupted: return QColor(230, 81, 0);
+    case RunStatus::Running:
+      return QColor(21, 101, 192);
+    case RunStatus::Finished:
+      return QColor(46, 125, 50);
+    case RunStatus::Stopped:
+      return QColor(97, 97, 97);
+    case RunStatus::Interrupted:
+      return QColor(230, 81, 0);
     case RunStatus::Failed:
-    case RunStatus::Unreadable: return QColor(198, 40, 40);
+    case RunStatus::Unreadable:
+      return QColor(198, 40, 40);
   }
   return {};
 }
@@ -41,8 +46,8 @@ void RunTableModel::setRecords(std::vector<RunRecord> records) {
   for (std::size_t i = 0; sameRows && i < records.size(); ++i) sameRows = records[i].path == m_records[i].path;
   if (sameRows) {
     for (std::size_t i = 0; i < records.size(); ++i) {
-      const bool changed = records[i].fingerprint != m_records[i].fingerprint ||
-                           records[i].status != m_records[i].status;
+      const bool changed =
+          records[i].fingerprint != m_records[i].fingerprint || records[i].status != m_records[i].status;
       m_records[i] = std::move(records[i]);
       if (changed) emit dataChanged(index(static_cast<int>(i), 0), index(static_cast<int>(i), ColumnCount - 1));
     }
@@ -86,20 +91,30 @@ QVariant RunTableModel::data(const QModelIndex& index, int role) const {
   if (role != Qt::DisplayRole && role != kSortRole) return {};
   const bool sort = role == kSortRole;
   switch (index.column()) {
-    case Run: return r.parentRun.isEmpty() || sort ? r.id : r.id + QString::fromUtf8("  ⑂");
-    case Scene: return r.scene;
-    case Algorithm: return r.algorithm;
-    case Status: return r.statusText();
-    case Steps: return sort ? QVariant(static_cast<qlonglong>(r.steps)) : QVariant(stepsText(r));
-    case BestEval: return sort ? QVariant(r.bestEval.value_or(-1e300)) : QVariant(evalText(r.bestEval));
-    case LastEval: return sort ? QVariant(r.lastEval.value_or(-1e300)) : QVariant(evalText(r.lastEval));
-    case Created: return sort ? QVariant(r.created) : QVariant(r.created.toString("yyyy-MM-dd hh:mm"));
-    default: return {};
+    case Run:
+      return r.parentRun.isEmpty() || sort ? r.id : r.id + QString::fromUtf8("  ⑂");
+    case Scene:
+      return r.scene;
+    case Algorithm:
+      return r.algorithm;
+    case Status:
+      return r.statusText();
+    case Steps:
+      return sort ? QVariant(static_cast<qlonglong>(r.steps)) : QVariant(stepsText(r));
+    case BestEval:
+      return sort ? QVariant(r.bestEval.value_or(-1e300)) : QVariant(evalText(r.bestEval));
+    case LastEval:
+      return sort ? QVariant(r.lastEval.value_or(-1e300)) : QVariant(evalText(r.lastEval));
+    case Created:
+      return sort ? QVariant(r.created) : QVariant(r.created.toString("yyyy-MM-dd hh:mm"));
+    default:
+      return {};
   }
 }
 
 QVariant RunTableModel::headerData(int section, Qt::Orientation orientation, int role) const {
-  if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return QAbstractTableModel::headerData(section, orientation, role);
+  if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
+    return QAbstractTableModel::headerData(section, orientation, role);
   static const char* kTitles[] = {"Run", "Scene", "Algorithm", "Status", "Steps", "Best eval", "Last eval", "Created"};
   return section >= 0 && section < ColumnCount ? QString::fromLatin1(kTitles[section]) : QVariant();
 }

@@ -1,11 +1,11 @@
 #include "widgets/study/curve_plot_widget.h"
 
+#include <qcustomplot.h>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMessageBox>
 #include <QSaveFile>
 #include <QVBoxLayout>
-#include <qcustomplot.h>
 
 #include <cmath>
 

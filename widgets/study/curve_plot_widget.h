@@ -14,11 +14,11 @@ namespace dojo::widgets {
 
 /// One curve: points (x, y) and, when lo/hi are as long as y, a shaded band from lo to hi.
 struct CurveData {
-  QString name;             ///< Legend entry and CSV `curve` column.
-  std::vector<double> x;    ///< Ascending x values.
-  std::vector<double> y;    ///< One value per x; NaN entries are gaps.
-  std::vector<double> lo;   ///< Lower edge of the band (empty: no band).
-  std::vector<double> hi;   ///< Upper edge of the band (empty: no band).
+  QString name;            ///< Legend entry and CSV `curve` column.
+  std::vector<double> x;   ///< Ascending x values.
+  std::vector<double> y;   ///< One value per x; NaN entries are gaps.
+  std::vector<double> lo;  ///< Lower edge of the band (empty: no band).
+  std::vector<double> hi;  ///< Upper edge of the band (empty: no band).
 };
 
 /// A QCustomPlot chart of precomputed curves (study means with their ± spread band, steps-to-goal

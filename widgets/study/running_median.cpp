@@ -35,7 +35,8 @@ std::vector<double> runningMedian(std::span<const double> values, int window) {
   buffer.reserve(w);
   for (std::size_t i = 0; i < values.size(); ++i) {
     const std::size_t first = i + 1 >= w ? i + 1 - w : 0;
-    buffer.assign(values.begin() + static_cast<std::ptrdiff_t>(first), values.begin() + static_cast<std::ptrdiff_t>(i + 1));
+    buffer.assign(values.begin() + static_cast<std::ptrdiff_t>(first),
+                  values.begin() + static_cast<std::ptrdiff_t>(i + 1));
     out[i] = medianInPlace(buffer);
   }
   return out;

@@ -70,8 +70,10 @@ StudyBrowserWidget::StudyBrowserWidget(QWidget* parent)
   connect(copyMarkdown, &QPushButton::clicked, this, [this] { QApplication::clipboard()->setText(tableMarkdown()); });
   connect(saveTable, &QPushButton::clicked, this, [this] { saveTableInteractively(); });
   connect(exportPlot, &QPushButton::clicked, this, [this] {
-    if (auto* plot = qobject_cast<CurvePlotWidget*>(m_tabs->currentWidget())) plot->exportInteractively();
-    else if (auto* child = m_tabs->currentWidget()->findChild<CurvePlotWidget*>()) child->exportInteractively();
+    if (auto* plot = qobject_cast<CurvePlotWidget*>(m_tabs->currentWidget()))
+      plot->exportInteractively();
+    else if (auto* child = m_tabs->currentWidget()->findChild<CurvePlotWidget*>())
+      child->exportInteractively();
   });
   auto* buttons = new QHBoxLayout;
   for (QPushButton* button : {m_runsButton, copyCsv, copyMarkdown, saveTable, exportPlot}) buttons->addWidget(button);

@@ -53,7 +53,8 @@ bool loadStudyFolder(const QString& dir, StudyFolderData& out, QString* error) {
   for (const QJsonValue& value : root.value("runs").toArray()) {
     const QJsonObject run = value.toObject();
     const QString cellName = run.value("cell").toString();
-    auto cell = std::find_if(out.cells.begin(), out.cells.end(), [&](const StudyCellInfo& c) { return c.name == cellName; });
+    auto cell =
+        std::find_if(out.cells.begin(), out.cells.end(), [&](const StudyCellInfo& c) { return c.name == cellName; });
     if (cell == out.cells.end()) return failWith(error, jsonPath + ": run of unknown cell '" + cellName + "'");
     const QString status = run.value("status").toString();
     cell->runFolders << QFileInfo(folder.filePath(run.value("folder").toString())).absoluteFilePath();
@@ -83,7 +84,8 @@ bool loadStudyFolder(const QString& dir, StudyFolderData& out, QString* error) {
   for (const std::string& axis : out.aggregate.axes) out.axes << QString::fromStdString(axis);
   for (std::size_t row = 0; row < out.aggregate.cells.size(); ++row) {
     const QString name = QString::fromStdString(out.aggregate.cells[row].cell);
-    auto cell = std::find_if(out.cells.begin(), out.cells.end(), [&](const StudyCellInfo& c) { return c.name == name; });
+    auto cell =
+        std::find_if(out.cells.begin(), out.cells.end(), [&](const StudyCellInfo& c) { return c.name == name; });
     if (cell == out.cells.end()) {
       // A cell only the aggregate knows (study.json of another plan): still shown.
       StudyCellInfo info;
@@ -115,7 +117,8 @@ bool loadStudyCurve(const QString& dir, const QString& cell, std::vector<core::C
 qint64 studyFolderStamp(const QString& dir) {
   const QDir folder(dir);
   qint64 stamp = 0;
-  for (const QString& name : {QStringLiteral("study.json"), QStringLiteral("aggregate.csv"), QStringLiteral("curves")}) {
+  for (const QString& name :
+       {QStringLiteral("study.json"), QStringLiteral("aggregate.csv"), QStringLiteral("curves")}) {
     const QFileInfo info(folder.filePath(name));
     if (info.exists()) stamp = std::max(stamp, info.lastModified().toMSecsSinceEpoch());
   }

@@ -13,29 +13,29 @@ namespace dojo::widgets {
 
 /// One cell of a study as study.json and aggregate.csv describe it.
 struct StudyCellInfo {
-  QString name;                  ///< Cell name (the curves/<name>.csv stem).
-  QString scene;                 ///< Scene id of its runs.
-  QString algorithm;             ///< Algorithm id of its runs.
-  QMap<QString, QString> levels; ///< Axis → level.
-  QStringList runFolders;        ///< Absolute run folders, seed order.
-  QStringList runStatus;         ///< study.json status per run ("finished", "running", ...).
-  int finishedRuns = 0;          ///< Runs whose status is "finished".
-  int plannedRuns = 0;           ///< Runs planned for the cell.
-  double computeSeconds = 0.0;   ///< Sum of the runs' training wall time, seconds.
-  int aggregateRow = -1;         ///< Row of StudyFolderData::aggregate.cells, −1 when not aggregated yet.
+  QString name;                   ///< Cell name (the curves/<name>.csv stem).
+  QString scene;                  ///< Scene id of its runs.
+  QString algorithm;              ///< Algorithm id of its runs.
+  QMap<QString, QString> levels;  ///< Axis → level.
+  QStringList runFolders;         ///< Absolute run folders, seed order.
+  QStringList runStatus;          ///< study.json status per run ("finished", "running", ...).
+  int finishedRuns = 0;           ///< Runs whose status is "finished".
+  int plannedRuns = 0;            ///< Runs planned for the cell.
+  double computeSeconds = 0.0;    ///< Sum of the runs' training wall time, seconds.
+  int aggregateRow = -1;          ///< Row of StudyFolderData::aggregate.cells, −1 when not aggregated yet.
 };
 
 /// Everything the study browser shows of one study folder.
 struct StudyFolderData {
-  QString dir;                        ///< The study folder (absolute).
-  QString name;                       ///< The study's name.
-  int totalRuns = 0;                  ///< Runs planned.
-  int finishedRuns = 0;               ///< Runs finished.
-  QStringList axes;                   ///< Axis names (level columns).
-  std::vector<StudyCellInfo> cells;   ///< Cells in grid order.
-  core::StudyAggregate aggregate;     ///< aggregate.csv (empty until the study writes it).
-  bool hasAggregate = false;          ///< True when aggregate.csv was read.
-  QString notice;                     ///< A non-fatal note ("aggregate.csv not written yet").
+  QString dir;                       ///< The study folder (absolute).
+  QString name;                      ///< The study's name.
+  int totalRuns = 0;                 ///< Runs planned.
+  int finishedRuns = 0;              ///< Runs finished.
+  QStringList axes;                  ///< Axis names (level columns).
+  std::vector<StudyCellInfo> cells;  ///< Cells in grid order.
+  core::StudyAggregate aggregate;    ///< aggregate.csv (empty until the study writes it).
+  bool hasAggregate = false;         ///< True when aggregate.csv was read.
+  QString notice;                    ///< A non-fatal note ("aggregate.csv not written yet").
 };
 
 /// Reads study.json and, when present, aggregate.csv of `dir`. False with *error naming the file

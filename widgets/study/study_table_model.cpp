@@ -83,7 +83,7 @@ QVariant StudyTableModel::data(const QModelIndex& index, int role) const {
       return m_study.cells[static_cast<std::size_t>(index.row())].name;
     case Qt::TextAlignmentRole:
       return index.column() > static_cast<int>(m_study.axes.size()) ? QVariant(Qt::AlignRight | Qt::AlignVCenter)
-                                                                     : QVariant(Qt::AlignLeft | Qt::AlignVCenter);
+                                                                    : QVariant(Qt::AlignLeft | Qt::AlignVCenter);
     case Qt::ToolTipRole: {
       const int metric = index.column() - static_cast<int>(m_study.axes.size()) - 2;
       if (metric < 0 || metric >= static_cast<int>(m_study.aggregate.metrics.size())) return {};
@@ -96,7 +96,8 @@ QVariant StudyTableModel::data(const QModelIndex& index, int role) const {
 }
 
 QVariant StudyTableModel::headerData(int section, Qt::Orientation orientation, int role) const {
-  if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return QAbstractTableModel::headerData(section, orientation, role);
+  if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
+    return QAbstractTableModel::headerData(section, orientation, role);
   const int axes = static_cast<int>(m_study.axes.size());
   const int metrics = static_cast<int>(m_study.aggregate.metrics.size());
   const QString spread = m_study.aggregate.spread == core::StudySpread::TwoSem ? "± 2σ/√n" : "± 2σ";
@@ -104,14 +105,16 @@ QVariant StudyTableModel::headerData(int section, Qt::Orientation orientation, i
   if (section <= axes) return m_study.axes[section - 1];
   if (section == axes + 1) return tr("runs");
   if (section <= axes + 1 + metrics)
-    return QString::fromStdString(m_study.aggregate.metrics[static_cast<std::size_t>(section - axes - 2)].name) + " (" + spread + ")";
+    return QString::fromStdString(m_study.aggregate.metrics[static_cast<std::size_t>(section - axes - 2)].name) + " (" +
+           spread + ")";
   return tr("compute (s)");
 }
 
 QString StudyTableModel::csvText() const {
   // Header, then one row per cell in table order.
   QStringList header{"cell"};
-  header << m_study.axes << "finished" << "planned";
+  header << m_study.axes << "finished"
+         << "planned";
   for (const auto& metric : m_study.aggregate.metrics) {
     const QString name = QString::fromStdString(metric.name);
     header << name + "_mean" << name + "_pm" << name + "_n";

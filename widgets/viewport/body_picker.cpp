@@ -44,7 +44,8 @@ float hitBox(const Ray& r, const Eigen::Vector3f& lo, const Eigen::Vector3f& hi)
 
 float hitSphere(const Ray& r, const Eigen::Vector3f& centre, float radius) {
   const Eigen::Vector3f oc = r.origin - centre;
-  return smallestPositiveRoot(r.direction.squaredNorm(), 2.0f * oc.dot(r.direction), oc.squaredNorm() - radius * radius);
+  return smallestPositiveRoot(r.direction.squaredNorm(), 2.0f * oc.dot(r.direction),
+                              oc.squaredNorm() - radius * radius);
 }
 
 // A cylinder around z with |z| ≤ halfLength, optionally with flat caps.
@@ -108,9 +109,12 @@ float BodyPicker::hitDistance(const core::BodyVisual& body, const core::Pose& po
   const Ray local{toLocal * (ray.origin - pose.position), toLocal * ray.direction};
   const Eigen::Vector3f s = body.size.cwiseAbs();
   switch (body.shape) {
-    case Shape::Box: return hitBox(local, -0.5f * s, 0.5f * s);
-    case Shape::Sphere: return hitSphere(local, Eigen::Vector3f::Zero(), s.x());
-    case Shape::Cylinder: return hitCylinder(local, s.x(), 0.5f * s.y(), true);
+    case Shape::Box:
+      return hitBox(local, -0.5f * s, 0.5f * s);
+    case Shape::Sphere:
+      return hitSphere(local, Eigen::Vector3f::Zero(), s.x());
+    case Shape::Cylinder:
+      return hitCylinder(local, s.x(), 0.5f * s.y(), true);
     case Shape::Capsule: {
       const Eigen::Vector3f tip(0, 0, 0.5f * s.y());
       return std::min({hitCylinder(local, s.x(), 0.5f * s.y(), false), hitSphere(local, tip, s.x()),
@@ -123,7 +127,8 @@ float BodyPicker::hitDistance(const core::BodyVisual& body, const core::Pose& po
       const Eigen::Vector3f p = local.origin + t * local.direction;
       return (t >= 0.0f && std::fabs(p.x()) <= 0.5f * s.x() && std::fabs(p.y()) <= 0.5f * s.y()) ? t : kMiss;
     }
-    case Shape::Mesh: return hitMesh(local, body);
+    case Shape::Mesh:
+      return hitMesh(local, body);
   }
   return kMiss;
 }

@@ -22,7 +22,8 @@ std::optional<Eigen::Vector3f> DragMath::intersectPlane(const Ray& ray, const Ei
   return ray.origin + t * ray.direction;
 }
 
-std::optional<float> DragMath::closestOnAxis(const Ray& ray, const Eigen::Vector3f& origin, const Eigen::Vector3f& axis) {
+std::optional<float> DragMath::closestOnAxis(const Ray& ray, const Eigen::Vector3f& origin,
+                                             const Eigen::Vector3f& axis) {
   // Closest points of two lines o + t d and p + s a: minimise |o + t d − p − s a|² over t and s.
   const Eigen::Vector3f d = ray.direction.normalized();
   const Eigen::Vector3f a = axis.normalized();
@@ -58,7 +59,8 @@ float DragMath::yawOf(const Eigen::Quaternionf& q) {
 
 core::Pose DragMath::rotatedAboutZ(const core::Pose& pose, float angle) {
   core::Pose out = pose;
-  out.orientation = (Eigen::Quaternionf(Eigen::AngleAxisf(angle, Eigen::Vector3f::UnitZ())) * pose.orientation).normalized();
+  out.orientation =
+      (Eigen::Quaternionf(Eigen::AngleAxisf(angle, Eigen::Vector3f::UnitZ())) * pose.orientation).normalized();
   return out;
 }
 

@@ -41,11 +41,13 @@ std::optional<float> EditGizmo::worldLength(const OrbitCamera& camera, const Eig
   // At view depth d one pixel spans 2 d tan(fov / 2) / height metres.
   const float depth = (centre - camera.eye()).dot(camera.forward());
   if (!(depth > camera.nearPlane())) return std::nullopt;
-  const float metresPerPixel = 2.0f * depth * std::tan(camera.fieldOfView() * 0.5f) / static_cast<float>(camera.height());
+  const float metresPerPixel =
+      2.0f * depth * std::tan(camera.fieldOfView() * 0.5f) / static_cast<float>(camera.height());
   return kArrowPixels * metresPerPixel;
 }
 
-std::optional<GizmoView> EditGizmo::viewAt(const OrbitCamera& camera, const Eigen::Vector3f& centre, GizmoHandle active) {
+std::optional<GizmoView> EditGizmo::viewAt(const OrbitCamera& camera, const Eigen::Vector3f& centre,
+                                           GizmoHandle active) {
   const std::optional<float> length = worldLength(camera, centre);
   if (!length) return std::nullopt;
   return GizmoView{centre, *length, active};
@@ -85,10 +87,14 @@ Eigen::Vector3f EditGizmo::axisOf(GizmoHandle handle) {
 
 int EditGizmo::axisIndex(GizmoHandle handle) {
   switch (handle) {
-    case GizmoHandle::AxisX: return 0;
-    case GizmoHandle::AxisY: return 1;
-    case GizmoHandle::AxisZ: return 2;
-    default: return -1;
+    case GizmoHandle::AxisX:
+      return 0;
+    case GizmoHandle::AxisY:
+      return 1;
+    case GizmoHandle::AxisZ:
+      return 2;
+    default:
+      return -1;
   }
 }
 
@@ -98,7 +104,8 @@ std::vector<DrawItem> EditGizmo::drawItems(const GizmoView& view) {
   // Each arrow: a shaft (unit cylinder along z, centred) and a cone tip, turned from z onto its axis.
   for (int axis = 0; axis < 3; ++axis) {
     const Eigen::Vector3f color = view.active == kArrows[axis] ? kActiveColor : kAxisColors[axis];
-    const Eigen::Quaternionf turn = Eigen::Quaternionf::FromTwoVectors(Eigen::Vector3f::UnitZ(), Eigen::Vector3f::Unit(axis));
+    const Eigen::Quaternionf turn =
+        Eigen::Quaternionf::FromTwoVectors(Eigen::Vector3f::UnitZ(), Eigen::Vector3f::Unit(axis));
     const Eigen::Affine3f frame = Eigen::Translation3f(view.centre) * turn;
     const float shaft = (1.0f - kTipLength) * l;
     items.push_back(item(MeshKind::Cylinder,

@@ -101,8 +101,10 @@ TriangleMesh PrimitiveMeshes::cylinder(int segments) {
     }
     for (int s = 0; s < segments; ++s) {
       const std::uint32_t a = centre + 1 + static_cast<std::uint32_t>(s);
-      if (sign > 0) addTriangle(mesh, centre, a, a + 1);
-      else addTriangle(mesh, centre, a + 1, a);
+      if (sign > 0)
+        addTriangle(mesh, centre, a, a + 1);
+      else
+        addTriangle(mesh, centre, a + 1, a);
     }
   }
   return mesh;
@@ -224,7 +226,8 @@ LineSet PrimitiveMeshes::axes(float length) {
   return lines;
 }
 
-LineSet PrimitiveMeshes::boxEdges(const Eigen::Vector3f& min, const Eigen::Vector3f& max, const Eigen::Vector3f& color) {
+LineSet PrimitiveMeshes::boxEdges(const Eigen::Vector3f& min, const Eigen::Vector3f& max,
+                                  const Eigen::Vector3f& color) {
   LineSet lines;
   // Corner k has coordinate `max` on axis a when bit a of k is set.
   const auto corner = [&](int k) {

@@ -45,8 +45,10 @@ void SceneDrawList::setPoses(const core::PoseSnapshot& snapshot) {
     m_poses[i] = snapshot.poses[i];
     // A zero or non-finite quaternion from a broken snapshot would poison the matrices.
     const float norm = m_poses[i].orientation.norm();
-    if (norm > 1e-6f && std::isfinite(norm)) m_poses[i].orientation.normalize();
-    else m_poses[i].orientation = Eigen::Quaternionf::Identity();
+    if (norm > 1e-6f && std::isfinite(norm))
+      m_poses[i].orientation.normalize();
+    else
+      m_poses[i].orientation = Eigen::Quaternionf::Identity();
   }
   rebuildItems();
 }
@@ -61,11 +63,21 @@ Eigen::AlignedBox3f SceneDrawList::localBounds(int index) const {
   const Eigen::Vector3f s = body.size.cwiseAbs();
   Eigen::Vector3f half;
   switch (body.shape) {
-    case Shape::Box: half = 0.5f * s; break;
-    case Shape::Sphere: half = Eigen::Vector3f::Constant(s.x()); break;
-    case Shape::Cylinder: half = Eigen::Vector3f(s.x(), s.x(), 0.5f * s.y()); break;
-    case Shape::Capsule: half = Eigen::Vector3f(s.x(), s.x(), 0.5f * s.y() + s.x()); break;
-    case Shape::Plane: half = Eigen::Vector3f(0.5f * s.x(), 0.5f * s.y(), 0.0f); break;
+    case Shape::Box:
+      half = 0.5f * s;
+      break;
+    case Shape::Sphere:
+      half = Eigen::Vector3f::Constant(s.x());
+      break;
+    case Shape::Cylinder:
+      half = Eigen::Vector3f(s.x(), s.x(), 0.5f * s.y());
+      break;
+    case Shape::Capsule:
+      half = Eigen::Vector3f(s.x(), s.x(), 0.5f * s.y() + s.x());
+      break;
+    case Shape::Plane:
+      half = Eigen::Vector3f(0.5f * s.x(), 0.5f * s.y(), 0.0f);
+      break;
     case Shape::Mesh: {
       // The box around the vertices (empty meshes get a point at the origin).
       if (body.meshVertices.cols() == 0) return Eigen::AlignedBox3f(Eigen::Vector3f::Zero(), Eigen::Vector3f::Zero());
@@ -84,8 +96,12 @@ void SceneDrawList::rebuildItems() {
     const Eigen::Vector3f s = body.size;
     // Each shape maps its size convention onto a unit mesh's scale.
     switch (body.shape) {
-      case Shape::Box: addItem(m_items, MeshKind::Box, i, frame, zero, s, body.color); break;
-      case Shape::Sphere: addItem(m_items, MeshKind::Sphere, i, frame, zero, Eigen::Vector3f::Constant(s.x()), body.color); break;
+      case Shape::Box:
+        addItem(m_items, MeshKind::Box, i, frame, zero, s, body.color);
+        break;
+      case Shape::Sphere:
+        addItem(m_items, MeshKind::Sphere, i, frame, zero, Eigen::Vector3f::Constant(s.x()), body.color);
+        break;
       case Shape::Cylinder:
         addItem(m_items, MeshKind::Cylinder, i, frame, zero, {s.x(), s.x(), s.y()}, body.color);
         break;
@@ -96,8 +112,12 @@ void SceneDrawList::rebuildItems() {
         addItem(m_items, MeshKind::Sphere, i, frame, -tip, Eigen::Vector3f::Constant(s.x()), body.color);
         break;
       }
-      case Shape::Plane: addItem(m_items, MeshKind::Plane, i, frame, zero, {s.x(), s.y(), 1.0f}, body.color); break;
-      case Shape::Mesh: addItem(m_items, MeshKind::Custom, i, frame, zero, Eigen::Vector3f::Ones(), body.color); break;
+      case Shape::Plane:
+        addItem(m_items, MeshKind::Plane, i, frame, zero, {s.x(), s.y(), 1.0f}, body.color);
+        break;
+      case Shape::Mesh:
+        addItem(m_items, MeshKind::Custom, i, frame, zero, Eigen::Vector3f::Ones(), body.color);
+        break;
     }
   }
 }

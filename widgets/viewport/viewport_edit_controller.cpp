@@ -91,7 +91,8 @@ ViewportEditController::Press ViewportEditController::press(const Eigen::Vector2
   return clicked ? Press::Selected : Press::None;
 }
 
-std::optional<ViewportEditController::Drag> ViewportEditController::grabHandle(GizmoHandle handle, const Ray& ray) const {
+std::optional<ViewportEditController::Drag> ViewportEditController::grabHandle(GizmoHandle handle,
+                                                                               const Ray& ray) const {
   Drag drag;
   drag.handle = handle;
   const core::Pose& pose = m_targets[static_cast<std::size_t>(m_selected)].pose;
@@ -141,7 +142,8 @@ std::optional<core::Pose> ViewportEditController::proposal(const Ray& ray, bool 
   }
   if (drag.handle == GizmoHandle::YawRing) {
     // Ring drag: accumulate the cursor's turn (so it can pass ±180°), then snap the absolute yaw.
-    const std::optional<Eigen::Vector3f> hit = DragMath::intersectPlane(ray, drag.start.position, Eigen::Vector3f::UnitZ());
+    const std::optional<Eigen::Vector3f> hit =
+        DragMath::intersectPlane(ray, drag.start.position, Eigen::Vector3f::UnitZ());
     if (!hit) return std::nullopt;
     const float angle = DragMath::yawAround(*hit, drag.start.position);
     drag.turned += DragMath::wrapAngle(angle - drag.lastAngle);

@@ -63,8 +63,8 @@ bool ViewportRenderer::initialize(QString* error) {
   m_axes = upload(PrimitiveMeshes::axes());
   m_unitBoxEdges = upload(PrimitiveMeshes::boxEdges(Eigen::Vector3f::Constant(-0.5f), Eigen::Vector3f::Constant(0.5f),
                                                     kSelectionEdgeColor));
-  m_warningBoxEdges = upload(PrimitiveMeshes::boxEdges(Eigen::Vector3f::Constant(-0.5f), Eigen::Vector3f::Constant(0.5f),
-                                                       kWarningColor));
+  m_warningBoxEdges = upload(
+      PrimitiveMeshes::boxEdges(Eigen::Vector3f::Constant(-0.5f), Eigen::Vector3f::Constant(0.5f), kWarningColor));
   m_initialized = true;
   return true;
 }
@@ -163,15 +163,21 @@ void ViewportRenderer::drawLines(GpuMesh& mesh, const Eigen::Matrix4f& model) {
 
 ViewportRenderer::GpuMesh* ViewportRenderer::meshFor(const DrawItem& item) {
   switch (item.mesh) {
-    case MeshKind::Box: return m_box.get();
-    case MeshKind::Sphere: return m_sphere.get();
-    case MeshKind::Cylinder: return m_cylinder.get();
-    case MeshKind::Plane: return m_plane.get();
-    case MeshKind::Cone: return m_cone.get();
-    case MeshKind::Torus: return m_torus.get();
+    case MeshKind::Box:
+      return m_box.get();
+    case MeshKind::Sphere:
+      return m_sphere.get();
+    case MeshKind::Cylinder:
+      return m_cylinder.get();
+    case MeshKind::Plane:
+      return m_plane.get();
+    case MeshKind::Cone:
+      return m_cone.get();
+    case MeshKind::Torus:
+      return m_torus.get();
     case MeshKind::Custom:
       return static_cast<std::size_t>(item.body) < m_custom.size() ? m_custom[static_cast<std::size_t>(item.body)].get()
-                                                                    : nullptr;
+                                                                   : nullptr;
   }
   return nullptr;
 }
@@ -187,8 +193,9 @@ void ViewportRenderer::drawSurface(const DrawItem& item) {
   GpuMesh* mesh = meshFor(item);
   if (!mesh) return;
   // Warnings outrank the selection tint; the selection still gets its box.
-  const unsigned char flags =
-      item.body >= 0 && static_cast<std::size_t>(item.body) < m_bodyFlags.size() ? m_bodyFlags[static_cast<std::size_t>(item.body)] : 0;
+  const unsigned char flags = item.body >= 0 && static_cast<std::size_t>(item.body) < m_bodyFlags.size()
+                                  ? m_bodyFlags[static_cast<std::size_t>(item.body)]
+                                  : 0;
   const bool warning = flags & kWarningFlag, selected = flags & kSelectedFlag;
   glUniformMatrix4fv(m_surface.model, 1, GL_FALSE, item.model.data());
   glUniformMatrix3fv(m_surface.normalMatrix, 1, GL_FALSE, item.normalMatrix.data());
@@ -254,8 +261,7 @@ void ViewportRenderer::render(const SceneDrawList& scene, const OrbitCamera& cam
   // Translucent surfaces, farthest first, blended over what is drawn without writing depth.
   m_translucent.clear();
   for (const DrawItem& item : scene.items())
-    if (item.color.w() < 1.0f)
-      m_translucent.emplace_back((item.model.block<3, 1>(0, 3) - eye).squaredNorm(), &item);
+    if (item.color.w() < 1.0f) m_translucent.emplace_back((item.model.block<3, 1>(0, 3) - eye).squaredNorm(), &item);
   if (!m_translucent.empty()) {
     std::sort(m_translucent.begin(), m_translucent.end(),
               [](const auto& a, const auto& b) { return a.first > b.first; });

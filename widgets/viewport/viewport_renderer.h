@@ -75,8 +75,8 @@ class ViewportRenderer : protected QOpenGLExtraFunctions {
 
   /// Uniform locations, looked up once after linking.
   struct SurfaceUniforms {
-    int viewProjection = -1, model = -1, normalMatrix = -1, color = -1, eye = -1, lightDirection = -1,
-        highlight = -1, highlightColor = -1, flat = -1;
+    int viewProjection = -1, model = -1, normalMatrix = -1, color = -1, eye = -1, lightDirection = -1, highlight = -1,
+        highlightColor = -1, flat = -1;
   };
   struct LineUniforms {
     int viewProjection = -1, model = -1;

@@ -105,8 +105,9 @@ void ViewportWidget::selectBody(int index) {
   if (index < 0 || index >= m_scene.bodyCount()) index = -1;
   if (index == m_selectedBody) return;
   m_selectedBody = index;
-  const QString name =
-      index >= 0 ? QString::fromStdString(m_scene.description().bodies[static_cast<std::size_t>(index)].name) : QString();
+  const QString name = index >= 0
+                           ? QString::fromStdString(m_scene.description().bodies[static_cast<std::size_t>(index)].name)
+                           : QString();
   emit bodySelected(index, name);
   update();
 }
@@ -250,8 +251,10 @@ void ViewportWidget::paintOverlay() {
     y += 18;
   }
   if (m_followBody >= 0)
-    painter.drawText(8, y, tr("following %1")
-                               .arg(QString::fromStdString(m_scene.description().bodies[static_cast<std::size_t>(m_followBody)].name)));
+    painter.drawText(
+        8, y,
+        tr("following %1")
+            .arg(QString::fromStdString(m_scene.description().bodies[static_cast<std::size_t>(m_followBody)].name)));
 }
 
 void ViewportWidget::mousePressEvent(QMouseEvent* event) {
@@ -313,8 +316,10 @@ void ViewportWidget::mouseReleaseEvent(QMouseEvent* event) {
   }
   // A left click without dragging picks (in edit mode: a click on empty space clears the edit selection).
   if (event->button() == m_dragButton && m_dragButton == Qt::LeftButton && !m_dragged) {
-    if (!m_editMode) selectBody(bodyAt(event->position().toPoint()));
-    else if (!m_pressHitTarget) m_edit.clickEmpty();
+    if (!m_editMode)
+      selectBody(bodyAt(event->position().toPoint()));
+    else if (!m_pressHitTarget)
+      m_edit.clickEmpty();
     update();
   }
   if (event->button() == m_dragButton) m_dragButton = Qt::NoButton;
@@ -335,8 +340,12 @@ void ViewportWidget::wheelEvent(QWheelEvent* event) {
 
 void ViewportWidget::keyPressEvent(QKeyEvent* event) {
   switch (event->key()) {
-    case Qt::Key_R: resetView(); break;
-    case Qt::Key_F: setFollowBody(m_followBody >= 0 ? -1 : m_selectedBody); break;
+    case Qt::Key_R:
+      resetView();
+      break;
+    case Qt::Key_F:
+      setFollowBody(m_followBody >= 0 ? -1 : m_selectedBody);
+      break;
     case Qt::Key_Escape:
       // Escape cancels an edit drag; otherwise it is not ours.
       if (m_editMode && m_edit.cancel(m_scene)) {
@@ -345,7 +354,9 @@ void ViewportWidget::keyPressEvent(QKeyEvent* event) {
       }
       QOpenGLWidget::keyPressEvent(event);
       return;
-    default: QOpenGLWidget::keyPressEvent(event); return;
+    default:
+      QOpenGLWidget::keyPressEvent(event);
+      return;
   }
   event->accept();
 }

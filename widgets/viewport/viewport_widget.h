@@ -33,7 +33,8 @@ class ViewportWidget : public QOpenGLWidget {
 
   /// Replaces the scene; clears the selection and follow mode and resets the view.
   void setRenderDescription(const core::RenderDescription& description);
-  /// Replaces the scene like setRenderDescription but keeps the camera, selection and follow mode (for editors that rebuild the scene after every edit).
+  /// Replaces the scene like setRenderDescription but keeps the camera, selection and follow mode (for editors that
+  /// rebuild the scene after every edit).
   void replaceRenderDescription(const core::RenderDescription& description);
   /// Updates the poses (a copy, at most ~30 Hz) and schedules a repaint.
   void setPoses(const core::PoseSnapshot& snapshot);
@@ -83,7 +84,8 @@ class ViewportWidget : public QOpenGLWidget {
   void selectEditTarget(int index);
   /// The selected edit target, or −1.
   int selectedEditTarget() const;
-  /// Grid step for dragging, m (0 = off; default 0.05); rotation snaps to 15° steps. Holding Shift while dragging disables snapping.
+  /// Grid step for dragging, m (0 = off; default 0.05); rotation snaps to 15° steps. Holding Shift while dragging
+  /// disables snapping.
   void setSnapStep(float metres);
   /// The grid step in metres (0 = off).
   float snapStep() const;
@@ -104,7 +106,8 @@ class ViewportWidget : public QOpenGLWidget {
   void editTargetSelected(int index);
   /// Live while dragging: the proposed pose of target `index` (already snapped).
   void editTargetDragged(int index, const dojo::core::Pose& pose);
-  /// Drag released: the pose before and after (not emitted when nothing moved or on Escape, which restores the start pose and emits editTargetDragCancelled).
+  /// Drag released: the pose before and after (not emitted when nothing moved or on Escape, which restores the start
+  /// pose and emits editTargetDragCancelled).
   void editTargetDragFinished(int index, const dojo::core::Pose& before, const dojo::core::Pose& after);
   /// A drag was cancelled with Escape; the target is back at its start pose.
   void editTargetDragCancelled(int index);

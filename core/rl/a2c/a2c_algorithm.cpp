@@ -35,7 +35,10 @@ SoftmaxNetworkSpec networkSpec(const A2cConfig& config, const BehaviourInfo& beh
 }  // namespace
 
 A2cAlgorithm::A2cAlgorithm(const A2cConfig& config, const BehaviourInfo& behaviour, std::uint64_t seed)
-    : m_config(config), m_params(core::paramSetOf(config)), m_behaviour(behaviour), m_rng(seed),
+    : m_config(config),
+      m_params(core::paramSetOf(config)),
+      m_behaviour(behaviour),
+      m_rng(seed),
       m_actor(networkSpec(config, behaviour, behaviour.actionSpace.nvec.at(0)), m_rng),
       m_critic(mlpSpecOf(networkSpec(config, behaviour, 1)), m_rng),
       m_criticOptimizer(adamWOf(networkSpec(config, behaviour, 1)), static_cast<int>(m_critic.parameters().size())) {
@@ -176,8 +179,8 @@ UpdateStats A2cAlgorithm::update(const TrainingProgress&) {
 }
 
 std::vector<std::string> A2cAlgorithm::updateStatKeys() const {
-  return {"train/value_loss", "train/td_error", "train/policy_loss", "train/entropy", "train/n_updates",
-          "train/actor_updates"};
+  return {"train/value_loss", "train/td_error",  "train/policy_loss",
+          "train/entropy",    "train/n_updates", "train/actor_updates"};
 }
 
 void A2cAlgorithm::setParams(const ParamSet& params) {

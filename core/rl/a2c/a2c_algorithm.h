@@ -76,7 +76,7 @@ class A2cAlgorithm final : public Algorithm {
   struct Trajectory {
     Eigen::MatrixXf observations;  // features × capacity
     Eigen::VectorXi actions;
-    Eigen::VectorXf deltas;        // TD errors, the actor's advantages
+    Eigen::VectorXf deltas;  // TD errors, the actor's advantages
     int length = 0;
     bool ready = false;
   };
@@ -122,29 +122,58 @@ void registerA2c(AlgorithmRegistry& registry);
 template <class Binder>
 void A2cConfig::describe(Binder& b) {
   using core::ApplyWhen;
-  b.field(learningRate, {.key = "learning_rate", .label = "Learning rate", .help = "AdamW step size of actor and critic.",
-                         .min = 1e-7, .max = 1.0, .logScale = true, .group = "Optimizer", .when = ApplyWhen::Live});
-  b.field(weightDecay, {.key = "weight_decay", .label = "Weight decay", .help = "AdamW decoupled weight decay per step.",
-                        .min = 0.0, .max = 1.0, .group = "Optimizer"});
-  b.field(gamma, {.key = "gamma", .label = "Discount γ", .help = "Discount factor of the TD error.", .min = 0.0,
-                  .max = 1.0, .group = "Targets", .when = ApplyWhen::Live});
-  b.field(netArch, {.key = "net_arch", .label = "Hidden layers",
-                    .help = "Hidden layer widths of actor and critic; empty for single linear layers.", .min = 1,
-                    .max = 4096, .group = "Network"});
-  b.enumField(normalization, {.key = "normalization", .label = "Normalization",
-                              .help = "Normalization after each hidden linear layer.", .group = "Network"},
+  b.field(learningRate, {.key = "learning_rate",
+                         .label = "Learning rate",
+                         .help = "AdamW step size of actor and critic.",
+                         .min = 1e-7,
+                         .max = 1.0,
+                         .logScale = true,
+                         .group = "Optimizer",
+                         .when = ApplyWhen::Live});
+  b.field(weightDecay, {.key = "weight_decay",
+                        .label = "Weight decay",
+                        .help = "AdamW decoupled weight decay per step.",
+                        .min = 0.0,
+                        .max = 1.0,
+                        .group = "Optimizer"});
+  b.field(gamma, {.key = "gamma",
+                  .label = "Discount γ",
+                  .help = "Discount factor of the TD error.",
+                  .min = 0.0,
+                  .max = 1.0,
+                  .group = "Targets",
+                  .when = ApplyWhen::Live});
+  b.field(netArch, {.key = "net_arch",
+                    .label = "Hidden layers",
+                    .help = "Hidden layer widths of actor and critic; empty for single linear layers.",
+                    .min = 1,
+                    .max = 4096,
+                    .group = "Network"});
+  b.enumField(normalization,
+              {.key = "normalization",
+               .label = "Normalization",
+               .help = "Normalization after each hidden linear layer.",
+               .group = "Network"},
               {{"none", nn::Normalization::None}, {"layer_norm", nn::Normalization::LayerNorm}});
-  b.enumField(activationFn, {.key = "activation_fn", .label = "Activation", .help = "Hidden-layer activation.",
-                             .group = "Network"},
+  b.enumField(activationFn,
+              {.key = "activation_fn", .label = "Activation", .help = "Hidden-layer activation.", .group = "Network"},
               {{"relu", nn::Activation::Relu}, {"tanh", nn::Activation::Tanh}});
-  b.enumField(valueLoss, {.key = "value_loss", .label = "Value loss",
-                          .help = "Critic loss on the TD error: l1 |δ| (the paper's), huber, or mse ½δ².",
-                          .group = "Targets", .when = ApplyWhen::Live},
+  b.enumField(valueLoss,
+              {.key = "value_loss",
+               .label = "Value loss",
+               .help = "Critic loss on the TD error: l1 |δ| (the paper's), huber, or mse ½δ².",
+               .group = "Targets",
+               .when = ApplyWhen::Live},
               {{"l1", ValueLoss::L1}, {"huber", ValueLoss::Huber}, {"mse", ValueLoss::Mse}});
-  b.field(logInterval, {.key = "log_interval", .label = "Log interval",
+  b.field(logInterval, {.key = "log_interval",
+                        .label = "Log interval",
                         .help = "Steps summarized in one train.csv row (means over the interval); learning itself "
                                 "happens every step.",
-                        .min = 1, .max = 1e7, .unit = "steps", .group = "Logging", .when = ApplyWhen::Live});
+                        .min = 1,
+                        .max = 1e7,
+                        .unit = "steps",
+                        .group = "Logging",
+                        .when = ApplyWhen::Live});
 }
 
 }  // namespace dojo::rl

@@ -32,7 +32,9 @@
 namespace dojo::rl {
 
 AseAlgorithm::AseAlgorithm(const AseConfig& config, const BehaviourInfo& behaviour, std::uint64_t seed)
-    : m_config(config), m_params(core::paramSetOf(config)), m_actionCount(behaviour.actionSpace.nvec.at(0)),
+    : m_config(config),
+      m_params(core::paramSetOf(config)),
+      m_actionCount(behaviour.actionSpace.nvec.at(0)),
       m_rng(seed) {
   const int inputs = behaviour.observationSpace.flatSize();
   const int agents = behaviour.numAgents;
@@ -41,7 +43,8 @@ AseAlgorithm::AseAlgorithm(const AseConfig& config, const BehaviourInfo& behavio
   for (Eigen::Index k = 0; k < m_weights.size(); ++k)
     m_weights.data()[k] = static_cast<float>(m_rng.normal(0.0, config.weightInitStd));
   m_criticWeights.resize(inputs);
-  for (Eigen::Index k = 0; k < inputs; ++k) m_criticWeights[k] = static_cast<float>(m_rng.normal(0.0, config.weightInitStd));
+  for (Eigen::Index k = 0; k < inputs; ++k)
+    m_criticWeights[k] = static_cast<float>(m_rng.normal(0.0, config.weightInitStd));
   m_eligibility.assign(static_cast<std::size_t>(agents), Eigen::MatrixXf::Zero(m_actionCount, inputs));
   m_inputTraces.assign(static_cast<std::size_t>(agents), Eigen::VectorXf::Zero(inputs));
   m_outputs.setZero(m_actionCount, agents);
@@ -54,8 +57,10 @@ AseAlgorithm::AseAlgorithm(const AseConfig& config, const BehaviourInfo& behavio
 }
 
 void AseAlgorithm::encode(const Eigen::MatrixXf& observations, Eigen::MatrixXf& inputs) const {
-  if (m_config.bipolarInputs) inputs = (2.0f * observations.array() - 1.0f).matrix();
-  else inputs = observations;
+  if (m_config.bipolarInputs)
+    inputs = (2.0f * observations.array() - 1.0f).matrix();
+  else
+    inputs = observations;
 }
 
 void AseAlgorithm::act(const Eigen::MatrixXf& observations, Eigen::MatrixXf& actions) {
@@ -101,7 +106,8 @@ void AseAlgorithm::observe(const AgentBatch& batch, const TrainingProgress&) {
     const auto col = static_cast<Eigen::Index>(i);
     const bool ended = batch.terminated[i] || batch.truncated[i];
     m_nextObservations.col(col) = ended ? batch.finalObservations.col(col) : batch.observations.col(col);
-    if (m_config.bipolarInputs) m_nextObservations.col(col) = (2.0f * m_nextObservations.col(col).array() - 1.0f).matrix();
+    if (m_config.bipolarInputs)
+      m_nextObservations.col(col) = (2.0f * m_nextObservations.col(col).array() - 1.0f).matrix();
     m_rewards[col] = batch.rewards[col];
     m_terminated[i] = batch.terminated[i];
   }
@@ -216,7 +222,8 @@ void AseAlgorithm::load(core::BinaryReader& in) {
   Eigen::MatrixXf weights = in.readMatrix<Eigen::MatrixXf>(m_actionCount, inputs);
   Eigen::RowVectorXf criticWeights = in.readMatrix<Eigen::RowVectorXf>(1, inputs);
   std::vector<Eigen::MatrixXf> eligibility;
-  for (std::size_t i = 0; i < m_eligibility.size(); ++i) eligibility.push_back(in.readMatrix<Eigen::MatrixXf>(m_actionCount, inputs));
+  for (std::size_t i = 0; i < m_eligibility.size(); ++i)
+    eligibility.push_back(in.readMatrix<Eigen::MatrixXf>(m_actionCount, inputs));
   std::vector<Eigen::VectorXf> traces;
   for (std::size_t i = 0; i < m_inputTraces.size(); ++i) traces.push_back(in.readMatrix<Eigen::VectorXf>(inputs, 1));
   Eigen::MatrixXf outputs = in.readMatrix<Eigen::MatrixXf>(m_actionCount, agents);
@@ -256,8 +263,9 @@ void registerAse(AlgorithmRegistry& registry) {
   const auto create = createFromConfig<AseAlgorithm, AseConfig>();
   registry.add({.id = "ase",
                 .displayName = "ASE (Hebbian)",
-                .description = "Associative search element: reward-modulated Hebbian learning with an eligibility trace "
-                               "and Oja's normalization, acting by argmax of noisy outputs (Barto et al. 1983).",
+                .description =
+                    "Associative search element: reward-modulated Hebbian learning with an eligibility trace "
+                    "and Oja's normalization, acting by argmax of noisy outputs (Barto et al. 1983).",
                 .paramSpecs = [] { return core::paramSpecsOf<AseConfig>(); },
                 .supports = supports,
                 .create = create});

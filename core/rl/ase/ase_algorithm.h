@@ -121,41 +121,79 @@ void registerAse(AlgorithmRegistry& registry);
 template <class Binder>
 void AseConfig::describe(Binder& b) {
   using core::ApplyWhen;
-  b.field(learningRate, {.key = "learning_rate", .label = "Learning rate α",
-                         .help = "Hebbian learning rate of the ASE weights (and of the ACE weights).", .min = 0.0,
-                         .max = 10.0, .logScale = true, .group = "Learning", .when = ApplyWhen::Live});
-  b.field(eligibilityDecay, {.key = "eligibility_decay", .label = "Eligibility trace δ",
-                             .help = "Per-step decay of the ASE's eligibility trace.", .min = 0.0, .max = 0.9999,
-                             .group = "Learning", .when = ApplyWhen::Live});
-  b.field(noiseStd, {.key = "noise_std", .label = "Neural noise σ",
+  b.field(learningRate, {.key = "learning_rate",
+                         .label = "Learning rate α",
+                         .help = "Hebbian learning rate of the ASE weights (and of the ACE weights).",
+                         .min = 0.0,
+                         .max = 10.0,
+                         .logScale = true,
+                         .group = "Learning",
+                         .when = ApplyWhen::Live});
+  b.field(eligibilityDecay, {.key = "eligibility_decay",
+                             .label = "Eligibility trace δ",
+                             .help = "Per-step decay of the ASE's eligibility trace.",
+                             .min = 0.0,
+                             .max = 0.9999,
+                             .group = "Learning",
+                             .when = ApplyWhen::Live});
+  b.field(noiseStd, {.key = "noise_std",
+                     .label = "Neural noise σ",
                      .help = "Standard deviation of the Gaussian noise added to each action neuron's output.",
-                     .min = 0.0, .max = 100.0, .group = "Exploration", .when = ApplyWhen::Live});
-  b.field(adaptiveCritic, {.key = "adaptive_critic", .label = "Adaptive critic (ACE)",
+                     .min = 0.0,
+                     .max = 100.0,
+                     .group = "Exploration",
+                     .when = ApplyWhen::Live});
+  b.field(adaptiveCritic, {.key = "adaptive_critic",
+                           .label = "Adaptive critic (ACE)",
                            .help = "Drive the ASE with the ACE's internal reward R + γ·r(t+1) − r(t) instead of R.",
                            .group = "Critic"});
-  b.field(gamma, {.key = "gamma", .label = "Discount γ", .help = "Discount of the ACE's temporal difference.",
-                  .min = 0.0, .max = 1.0, .group = "Critic", .when = ApplyWhen::Live});
-  b.field(inputTraceDecay, {.key = "input_trace_decay", .label = "Input trace λ",
-                            .help = "Per-step decay of the ACE's running average of the input.", .min = 0.0,
-                            .max = 0.9999, .group = "Critic", .when = ApplyWhen::Live});
-  b.field(weightInitStd, {.key = "weight_init_std", .label = "Initial weight σ",
-                          .help = "Standard deviation of the normally distributed initial weights.", .min = 0.0,
-                          .max = 10.0, .group = "Learning"});
-  b.enumField(traceRule, {.key = "trace_rule", .label = "Trace rule",
-                          .help = "oja: the chosen neuron's trace gains y·x − y²·W (the paper); action: it gains x "
-                                  "(the original code's one-hot action outer product).",
-                          .group = "Learning"},
+  b.field(gamma, {.key = "gamma",
+                  .label = "Discount γ",
+                  .help = "Discount of the ACE's temporal difference.",
+                  .min = 0.0,
+                  .max = 1.0,
+                  .group = "Critic",
+                  .when = ApplyWhen::Live});
+  b.field(inputTraceDecay, {.key = "input_trace_decay",
+                            .label = "Input trace λ",
+                            .help = "Per-step decay of the ACE's running average of the input.",
+                            .min = 0.0,
+                            .max = 0.9999,
+                            .group = "Critic",
+                            .when = ApplyWhen::Live});
+  b.field(weightInitStd, {.key = "weight_init_std",
+                          .label = "Initial weight σ",
+                          .help = "Standard deviation of the normally distributed initial weights.",
+                          .min = 0.0,
+                          .max = 10.0,
+                          .group = "Learning"});
+  b.enumField(traceRule,
+              {.key = "trace_rule",
+               .label = "Trace rule",
+               .help = "oja: the chosen neuron's trace gains y·x − y²·W (the paper); action: it gains x "
+                       "(the original code's one-hot action outer product).",
+               .group = "Learning"},
               {{"oja", AseTraceRule::Oja}, {"action", AseTraceRule::Action}});
-  b.field(randomActionProb, {.key = "random_action_prob", .label = "Random action probability",
+  b.field(randomActionProb, {.key = "random_action_prob",
+                             .label = "Random action probability",
                              .help = "Probability of a uniformly random action instead of the argmax of the outputs.",
-                             .min = 0.0, .max = 1.0, .group = "Exploration", .when = ApplyWhen::Live});
-  b.field(bipolarInputs, {.key = "bipolar_inputs", .label = "Bipolar inputs",
+                             .min = 0.0,
+                             .max = 1.0,
+                             .group = "Exploration",
+                             .when = ApplyWhen::Live});
+  b.field(bipolarInputs, {.key = "bipolar_inputs",
+                          .label = "Bipolar inputs",
                           .help = "Map each input x to 2x − 1 (0/1 readings become ±1) before both elements.",
                           .group = "Learning"});
-  b.field(logInterval, {.key = "log_interval", .label = "Log interval",
+  b.field(logInterval, {.key = "log_interval",
+                        .label = "Log interval",
                         .help = "Steps summarized in one train.csv row (means over the interval); learning itself "
                                 "happens every step.",
-                        .min = 1, .max = 1e7, .unit = "steps", .group = "Logging", .when = ApplyWhen::Live});
+                        .min = 1,
+                        .max = 1e7,
+                        .unit = "steps",
+                        .group = "Logging",
+                        .when = ApplyWhen::Live});
 }
 
 }  // namespace dojo::rl

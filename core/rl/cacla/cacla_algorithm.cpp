@@ -90,7 +90,8 @@ CaclaAlgorithm::CaclaAlgorithm(const CaclaConfig& config, const BehaviourInfo& b
 
 void CaclaAlgorithm::clipToBox(const Eigen::MatrixXf& raw, Eigen::MatrixXf& actions) const {
   if (actions.rows() != raw.rows() || actions.cols() != raw.cols()) actions.resize(raw.rows(), raw.cols());
-  for (Eigen::Index j = 0; j < raw.cols(); ++j) actions.col(j) = raw.col(j).cwiseMax(m_actionLow).cwiseMin(m_actionHigh);
+  for (Eigen::Index j = 0; j < raw.cols(); ++j)
+    actions.col(j) = raw.col(j).cwiseMax(m_actionLow).cwiseMin(m_actionHigh);
 }
 
 void CaclaAlgorithm::act(const Eigen::MatrixXf& observations, Eigen::MatrixXf& actions) {
@@ -204,25 +205,26 @@ void CaclaAlgorithm::observe(const AgentBatch& batch, const TrainingProgress&) {
 }
 
 std::vector<std::string> CaclaAlgorithm::updateStatKeys() const {
-  return {"train/critic_loss",  "train/td_error",    "train/td_variance",   "train/actor_loss",
-          "train/actor_update_fraction", "train/actor_updates", "train/sigma", "train/reward_rule",
-          "train/episodes",     "train/n_updates"};
+  return {
+      "train/critic_loss",   "train/td_error", "train/td_variance", "train/actor_loss", "train/actor_update_fraction",
+      "train/actor_updates", "train/sigma",    "train/reward_rule", "train/episodes",   "train/n_updates"};
 }
 
 UpdateStats CaclaAlgorithm::update(const TrainingProgress&) {
   // Means over the transitions since the last report; the actor loss over those that moved it.
   const double transitions = static_cast<double>(std::max<long long>(1, m_transitionsSinceReport));
   const double moved = static_cast<double>(std::max<long long>(1, m_actorTransitionsSinceReport));
-  UpdateStats stats = {{"train/critic_loss", m_criticLossSum / transitions},
-                       {"train/td_error", m_tdSum / transitions},
-                       {"train/td_variance", m_tdVariance},
-                       {"train/actor_loss", m_actorLossSum / moved},
-                       {"train/actor_update_fraction", static_cast<double>(m_actorTransitionsSinceReport) / transitions},
-                       {"train/actor_updates", static_cast<double>(m_actorUpdatesSinceReport)},
-                       {"train/sigma", m_sigma},
-                       {"train/reward_rule", rewardRuleActive() ? 1.0 : 0.0},
-                       {"train/episodes", static_cast<double>(m_episodes)},
-                       {"train/n_updates", static_cast<double>(m_steps)}};
+  UpdateStats stats = {
+      {"train/critic_loss", m_criticLossSum / transitions},
+      {"train/td_error", m_tdSum / transitions},
+      {"train/td_variance", m_tdVariance},
+      {"train/actor_loss", m_actorLossSum / moved},
+      {"train/actor_update_fraction", static_cast<double>(m_actorTransitionsSinceReport) / transitions},
+      {"train/actor_updates", static_cast<double>(m_actorUpdatesSinceReport)},
+      {"train/sigma", m_sigma},
+      {"train/reward_rule", rewardRuleActive() ? 1.0 : 0.0},
+      {"train/episodes", static_cast<double>(m_episodes)},
+      {"train/n_updates", static_cast<double>(m_steps)}};
   // Start the next interval.
   m_stepsSinceReport = 0;
   m_transitionsSinceReport = 0;
@@ -345,8 +347,8 @@ void registerCacla(AlgorithmRegistry& registry) {
           [](const core::Space& observation, const core::Space& action) {
             return observation.kind == core::Space::Kind::Box && action.kind == core::Space::Kind::Box;
           },
-      .create =
-          [](const ParamSet& params, const BehaviourInfo& behaviour, std::uint64_t seed) -> std::unique_ptr<Algorithm> {
+      .create = [](const ParamSet& params, const BehaviourInfo& behaviour,
+                   std::uint64_t seed) -> std::unique_ptr<Algorithm> {
         return std::make_unique<CaclaAlgorithm>(core::configFrom<CaclaConfig>(params), behaviour, seed);
       }});
 }

@@ -56,49 +56,104 @@ struct CaclaConfig {
   template <class B>
   void describe(B& b) {
     using core::ApplyWhen;
-    b.field(alpha, {.key = "alpha", .label = "Critic learning rate",
+    b.field(alpha, {.key = "alpha",
+                    .label = "Critic learning rate",
                     .help = "SGD step size alpha of the critic on the squared TD error.",
-                    .min = 1e-6, .max = 10.0, .logScale = true, .group = "Learning", .when = ApplyWhen::Live});
-    b.field(beta, {.key = "beta", .label = "Actor learning rate",
+                    .min = 1e-6,
+                    .max = 10.0,
+                    .logScale = true,
+                    .group = "Learning",
+                    .when = ApplyWhen::Live});
+    b.field(beta, {.key = "beta",
+                   .label = "Actor learning rate",
                    .help = "SGD step size beta of the actor towards the explored action.",
-                   .min = 1e-6, .max = 10.0, .logScale = true, .group = "Learning", .when = ApplyWhen::Live});
-    b.field(gamma, {.key = "gamma", .label = "Discount",
+                   .min = 1e-6,
+                   .max = 10.0,
+                   .logScale = true,
+                   .group = "Learning",
+                   .when = ApplyWhen::Live});
+    b.field(gamma, {.key = "gamma",
+                    .label = "Discount",
                     .help = "Discount factor gamma per step of the TD error, in [0, 1].",
-                    .min = 0.0, .max = 1.0, .step = 0.01, .group = "Learning", .when = ApplyWhen::Live});
-    b.field(sigma, {.key = "sigma", .label = "Exploration sigma",
+                    .min = 0.0,
+                    .max = 1.0,
+                    .step = 0.01,
+                    .group = "Learning",
+                    .when = ApplyWhen::Live});
+    b.field(sigma, {.key = "sigma",
+                    .label = "Exploration sigma",
                     .help = "Standard deviation of the Gaussian exploration noise added to the actor output, in "
                             "action units; an edit restarts the decay from the new value.",
-                    .min = 0.0, .max = 10.0, .step = 0.01, .group = "Exploration", .when = ApplyWhen::Live});
-    b.field(sigmaDecay, {.key = "sigma_decay", .label = "Exploration degradation",
+                    .min = 0.0,
+                    .max = 10.0,
+                    .step = 0.01,
+                    .group = "Exploration",
+                    .when = ApplyWhen::Live});
+    b.field(sigmaDecay, {.key = "sigma_decay",
+                         .label = "Exploration degradation",
                          .help = "Factor sigma is multiplied by after every finished episode; 1 keeps it constant.",
-                         .min = 1e-6, .max = 1.0, .step = 0.001, .group = "Exploration", .when = ApplyWhen::Live});
-    b.field(sigmaMin, {.key = "sigma_min", .label = "Minimum sigma",
+                         .min = 1e-6,
+                         .max = 1.0,
+                         .step = 0.001,
+                         .group = "Exploration",
+                         .when = ApplyWhen::Live});
+    b.field(sigmaMin, {.key = "sigma_min",
+                       .label = "Minimum sigma",
                        .help = "Floor of the decaying exploration sigma, in action units.",
-                       .min = 0.0, .max = 10.0, .step = 0.01, .group = "Exploration", .when = ApplyWhen::Live});
-    b.field(rewardRuleEpisodes, {.key = "reward_rule_episodes", .label = "Reward-rule episodes",
+                       .min = 0.0,
+                       .max = 10.0,
+                       .step = 0.01,
+                       .group = "Exploration",
+                       .when = ApplyWhen::Live});
+    b.field(rewardRuleEpisodes, {.key = "reward_rule_episodes",
+                                 .label = "Reward-rule episodes",
                                  .help = "First episodes in which the actor learns when the reward rose "
                                          "(r(t+1) > r(t)) instead of when the TD error is positive.",
-                                 .min = 0, .max = 1e9, .unit = "episodes", .group = "Learning",
+                                 .min = 0,
+                                 .max = 1e9,
+                                 .unit = "episodes",
+                                 .group = "Learning",
                                  .when = ApplyWhen::Live});
-    b.enumField(variant, {.key = "variant", .label = "Variant",
-                          .help = "cacla: one actor update when the TD error is positive; var_cacla: "
-                                  "ceil(delta / sqrt(var)) updates, var a running mean of delta squared.",
-                          .group = "Learning", .when = ApplyWhen::Live},
+    b.enumField(variant,
+                {.key = "variant",
+                 .label = "Variant",
+                 .help = "cacla: one actor update when the TD error is positive; var_cacla: "
+                         "ceil(delta / sqrt(var)) updates, var a running mean of delta squared.",
+                 .group = "Learning",
+                 .when = ApplyWhen::Live},
                 caclaVariantChoices());
-    b.field(varBeta, {.key = "var_beta", .label = "Variance rate",
+    b.field(varBeta, {.key = "var_beta",
+                      .label = "Variance rate",
                       .help = "Var-CACLA: rate of the running average of the squared TD error, in (0, 1].",
-                      .min = 1e-9, .max = 1.0, .logScale = true, .group = "Learning", .when = ApplyWhen::Live});
-    b.field(maxActorUpdates, {.key = "max_actor_updates", .label = "Max actor updates",
+                      .min = 1e-9,
+                      .max = 1.0,
+                      .logScale = true,
+                      .group = "Learning",
+                      .when = ApplyWhen::Live});
+    b.field(maxActorUpdates, {.key = "max_actor_updates",
+                              .label = "Max actor updates",
                               .help = "Var-CACLA: most actor updates for one transition.",
-                              .min = 1, .max = 10000, .unit = "updates", .group = "Learning",
+                              .min = 1,
+                              .max = 10000,
+                              .unit = "updates",
+                              .group = "Learning",
                               .when = ApplyWhen::Live});
-    b.field(hiddenUnits, {.key = "hidden_units", .label = "Hidden units",
+    b.field(hiddenUnits, {.key = "hidden_units",
+                          .label = "Hidden units",
                           .help = "Units of the single tanh hidden layer of the actor and of the critic.",
-                          .min = 1, .max = 4096, .unit = "units", .group = "Network"});
-    b.field(logInterval, {.key = "log_interval", .label = "Log interval",
+                          .min = 1,
+                          .max = 4096,
+                          .unit = "units",
+                          .group = "Network"});
+    b.field(logInterval, {.key = "log_interval",
+                          .label = "Log interval",
                           .help = "Steps per agent summarized in one train.csv row (learning itself happens "
                                   "every step).",
-                          .min = 1, .max = 1e7, .unit = "steps", .group = "Logging", .when = ApplyWhen::Live});
+                          .min = 1,
+                          .max = 1e7,
+                          .unit = "steps",
+                          .group = "Logging",
+                          .when = ApplyWhen::Live});
   }
 };
 

@@ -104,8 +104,7 @@ struct AlgorithmEntry {
   /// Whether the algorithm can act in these spaces (e.g. DQN needs a Discrete action space).
   std::function<bool(const core::Space& observation, const core::Space& action)> supports;
   /// Creates an instance for a behaviour; `seed` seeds its initialization and exploration.
-  std::function<std::unique_ptr<Algorithm>(const ParamSet& params, const BehaviourInfo& behaviour,
-                                           std::uint64_t seed)>
+  std::function<std::unique_ptr<Algorithm>(const ParamSet& params, const BehaviourInfo& behaviour, std::uint64_t seed)>
       create;
 };
 

@@ -23,8 +23,12 @@ const std::vector<std::pair<std::string, nn::Activation>>& activationChoices() {
 
 OffPolicyAlgorithm::OffPolicyAlgorithm(const BehaviourInfo& behaviour, const OffPolicySettings& settings,
                                        std::uint64_t seed, std::unique_ptr<ReplayBuffer> buffer)
-    : m_behaviour(behaviour), m_settings(settings), m_observationSize(behaviour.observationSpace.flatSize()),
-      m_actionSize(behaviour.actionSpace.flatSize()), m_rng(seed), m_buffer(std::move(buffer)) {
+    : m_behaviour(behaviour),
+      m_settings(settings),
+      m_observationSize(behaviour.observationSpace.flatSize()),
+      m_actionSize(behaviour.actionSpace.flatSize()),
+      m_rng(seed),
+      m_buffer(std::move(buffer)) {
   if (behaviour.actionSpace.kind != core::Space::Kind::Box) m_buffer->requireActionIndices(behaviour.actionSpace.nvec);
   m_lastObservations.setZero(m_observationSize, behaviour.numAgents);
   m_lastActions.setZero(m_actionSize, behaviour.numAgents);
@@ -40,8 +44,10 @@ void OffPolicyAlgorithm::act(const Eigen::MatrixXf& observations, Eigen::MatrixX
   // Remember s, pick a in buffer form (random during warm-up), hand the env its rescaled form.
   m_lastObservations = observations;
   m_lastActions.resize(m_actionSize, observations.cols());
-  if (m_numTimesteps < m_settings.learningStarts) randomBufferActions(m_lastActions);
-  else explore(observations, m_lastActions);
+  if (m_numTimesteps < m_settings.learningStarts)
+    randomBufferActions(m_lastActions);
+  else
+    explore(observations, m_lastActions);
   toEnvActions(m_lastActions, actions);
   m_hasPendingStep = true;
 }

@@ -45,7 +45,8 @@ OnPolicyAlgorithm::OnPolicyAlgorithm(const BehaviourInfo& behaviour, const Rollo
 }
 
 void OnPolicyAlgorithm::clipActions(const Eigen::MatrixXf& sampled, Eigen::MatrixXf& actions) const {
-  if (actions.rows() != sampled.rows() || actions.cols() != sampled.cols()) actions.resize(sampled.rows(), sampled.cols());
+  if (actions.rows() != sampled.rows() || actions.cols() != sampled.cols())
+    actions.resize(sampled.rows(), sampled.cols());
   if (!m_clipToBox) {
     actions = sampled;
     return;
@@ -91,8 +92,8 @@ void OnPolicyAlgorithm::observe(const AgentBatch& batch, const TrainingProgress&
   for (int i = 0; i < m_nAgents; ++i) anyTruncated |= batch.truncated[i] && !batch.terminated[i];
   if (anyTruncated) {
     for (int i = 0; i < m_nAgents; ++i)
-      m_bootstrapObservations.col(i) = batch.truncated[i] && !batch.terminated[i] ? batch.finalObservations.col(i)
-                                                                                    : batch.observations.col(i);
+      m_bootstrapObservations.col(i) =
+          batch.truncated[i] && !batch.terminated[i] ? batch.finalObservations.col(i) : batch.observations.col(i);
     policyValues(m_bootstrapObservations, m_bootstrapValues);
     for (int i = 0; i < m_nAgents; ++i)
       if (batch.truncated[i] && !batch.terminated[i]) m_stepRewards(i) += m_settings.gamma * m_bootstrapValues(i);
@@ -101,7 +102,8 @@ void OnPolicyAlgorithm::observe(const AgentBatch& batch, const TrainingProgress&
   // Store the step; its done flags mark the next observation as an episode start.
   m_buffer.stepRewards() = m_stepRewards;
   m_buffer.commit();
-  for (int i = 0; i < m_nAgents; ++i) m_lastEpisodeStarts(i) = (batch.terminated[i] || batch.truncated[i]) ? 1.0f : 0.0f;
+  for (int i = 0; i < m_nAgents; ++i)
+    m_lastEpisodeStarts(i) = (batch.terminated[i] || batch.truncated[i]) ? 1.0f : 0.0f;
   m_pendingStep = false;
   m_numTimesteps += m_nAgents;
 

@@ -14,7 +14,9 @@ namespace dojo::rl {
 
 PrioritizedReplayBuffer::PrioritizedReplayBuffer(int capacity, int observationSize, int actionSize,
                                                  const PrioritizedReplayOptions& options)
-    : ReplayBuffer(capacity, observationSize, actionSize), m_options(options), m_tree(capacity),
+    : ReplayBuffer(capacity, observationSize, actionSize),
+      m_options(options),
+      m_tree(capacity),
       m_beta(options.beta0) {}
 
 void PrioritizedReplayBuffer::add(const Eigen::Ref<const Eigen::VectorXf>& observation,

@@ -41,8 +41,9 @@ class ReplayBuffer {
   virtual ~ReplayBuffer() = default;
 
   /// Stores one transition in the next slot, overwriting the oldest when full.
-  virtual void add(const Eigen::Ref<const Eigen::VectorXf>& observation, const Eigen::Ref<const Eigen::VectorXf>& action,
-                   float reward, const Eigen::Ref<const Eigen::VectorXf>& nextObservation, bool terminated);
+  virtual void add(const Eigen::Ref<const Eigen::VectorXf>& observation,
+                   const Eigen::Ref<const Eigen::VectorXf>& action, float reward,
+                   const Eigen::Ref<const Eigen::VectorXf>& nextObservation, bool terminated);
   /// Draws `batchSize` ≥ 1 transitions uniformly with replacement (as SB3) into `out`; needs size() > 0.
   virtual void sample(int batchSize, core::Rng& rng, ReplayBatch& out);
 

@@ -31,8 +31,8 @@ void RolloutBuffer::save(core::BinaryWriter& out) const {
   out.write<std::int32_t>(m_nSteps);
   out.write<std::int32_t>(m_nAgents);
   out.write<std::int32_t>(m_position);
-  for (const Eigen::MatrixXf* m : {&m_observations, &m_actions, &m_rewards, &m_episodeStarts, &m_values, &m_logProbs,
-                                   &m_advantages, &m_returns})
+  for (const Eigen::MatrixXf* m :
+       {&m_observations, &m_actions, &m_rewards, &m_episodeStarts, &m_values, &m_logProbs, &m_advantages, &m_returns})
     out.writeMatrix(*m);
 }
 

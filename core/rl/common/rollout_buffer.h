@@ -30,7 +30,9 @@ class RolloutBuffer {
   bool full() const { return m_position == m_nSteps; }
 
   /// Observations of step `position()` (observationSize × nAgents), to be filled before commit().
-  auto stepObservations() { return m_observations.middleCols(static_cast<Eigen::Index>(m_position) * m_nAgents, m_nAgents); }
+  auto stepObservations() {
+    return m_observations.middleCols(static_cast<Eigen::Index>(m_position) * m_nAgents, m_nAgents);
+  }
   /// Actions (as sampled, before clipping) of step `position()` (actionSize × nAgents).
   auto stepActions() { return m_actions.middleCols(static_cast<Eigen::Index>(m_position) * m_nAgents, m_nAgents); }
   /// Value estimates V(s_t) of step `position()`, one per agent.

@@ -38,9 +38,9 @@ class SumTree {
   void rebuild();
 
   int m_capacity;
-  int m_leafBase;              // index of leaf 0 in the arrays (a power of two)
-  std::vector<double> m_sum;   // node i has children 2i and 2i+1; the root is node 1
-  std::vector<double> m_min;   // same layout; empty leaves hold +∞
+  int m_leafBase;             // index of leaf 0 in the arrays (a power of two)
+  std::vector<double> m_sum;  // node i has children 2i and 2i+1; the root is node 1
+  std::vector<double> m_min;  // same layout; empty leaves hold +∞
 };
 
 }  // namespace dojo::rl

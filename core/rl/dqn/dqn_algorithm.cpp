@@ -60,8 +60,10 @@ std::unique_ptr<ReplayBuffer> makeBuffer(const DqnConfig& config, const Behaviou
 }  // namespace
 
 DqnAlgorithm::DqnAlgorithm(const DqnConfig& config, const BehaviourInfo& behaviour, std::uint64_t seed)
-    : OffPolicyAlgorithm(behaviour, config.loopSettings(), seed, makeBuffer(config, behaviour)), m_config(config),
-      m_params(core::paramSetOf(config)), m_actionCount(behaviour.actionSpace.nvec.at(0)),
+    : OffPolicyAlgorithm(behaviour, config.loopSettings(), seed, makeBuffer(config, behaviour)),
+      m_config(config),
+      m_params(core::paramSetOf(config)),
+      m_actionCount(behaviour.actionSpace.nvec.at(0)),
       m_q(qNetworkSpec(config, observationSize(), m_actionCount), rng()),
       m_optimizer(optimizerOptions(config), static_cast<int>(m_q.parameters().size())),
       m_explorationRate(config.explorationInitialEps) {
@@ -103,8 +105,10 @@ bool DqnAlgorithm::estimateValues(const Eigen::MatrixXf& observations, Eigen::Ve
 void DqnAlgorithm::onStep(const TrainingProgress& progress) {
   // ε follows the run's progress; the target network follows the env-step count.
   if (m_config.explorationSteps > 0) {
-    const double done = std::min(1.0, static_cast<double>(progress.steps) / static_cast<double>(m_config.explorationSteps));
-    m_explorationRate = m_config.explorationInitialEps + done * (m_config.explorationFinalEps - m_config.explorationInitialEps);
+    const double done =
+        std::min(1.0, static_cast<double>(progress.steps) / static_cast<double>(m_config.explorationSteps));
+    m_explorationRate =
+        m_config.explorationInitialEps + done * (m_config.explorationFinalEps - m_config.explorationInitialEps);
   } else {
     m_explorationRate = linearInterpolation(m_config.explorationInitialEps, m_config.explorationFinalEps,
                                             m_config.explorationFraction, progress.remaining());
@@ -117,8 +121,10 @@ void DqnAlgorithm::onStep(const TrainingProgress& progress) {
 }
 
 void DqnAlgorithm::syncTarget() {
-  if (m_config.tau >= 1.0) m_qTarget.copyFrom(m_q);
-  else m_qTarget.polyakUpdate(m_q, static_cast<float>(m_config.tau));
+  if (m_config.tau >= 1.0)
+    m_qTarget.copyFrom(m_q);
+  else
+    m_qTarget.polyakUpdate(m_q, static_cast<float>(m_config.tau));
 }
 
 UpdateStats DqnAlgorithm::train(int gradientSteps, const TrainingProgress& progress) {
@@ -147,9 +153,8 @@ UpdateStats DqnAlgorithm::train(int gradientSteps, const TrainingProgress& progr
     for (int i = 0; i < batch; ++i) m_chosenQ(0, i) = q(static_cast<Eigen::Index>(m_batch.actions(0, i)), i);
 
     // Huber loss (importance-weighted under prioritized replay), scattered back to the taken actions.
-    const float loss = m_prioritized
-                           ? nn::weightedHuberLoss(m_chosenQ, m_targets, m_batch.weights, m_gradChosen)
-                           : nn::huberLoss(m_chosenQ, m_targets, m_gradChosen);
+    const float loss = m_prioritized ? nn::weightedHuberLoss(m_chosenQ, m_targets, m_batch.weights, m_gradChosen)
+                                     : nn::huberLoss(m_chosenQ, m_targets, m_gradChosen);
     m_gradQ.setZero(m_actionCount, batch);
     for (int i = 0; i < batch; ++i) m_gradQ(static_cast<Eigen::Index>(m_batch.actions(0, i)), i) = m_gradChosen(0, i);
 

@@ -75,82 +75,171 @@ struct DqnConfig {
   template <class Binder>
   void describe(Binder& b) {
     using core::ApplyWhen;
-    b.field(learningRate, {.key = "learning_rate", .label = "Learning rate", .help = "Optimizer step size.",
-                           .min = 1e-7, .max = 1.0, .logScale = true, .group = "Optimizer", .when = ApplyWhen::Live});
-    b.field(bufferSize, {.key = "buffer_size", .label = "Replay size",
-                         .help = "Replay buffer capacity in transitions.", .min = 1, .max = 1e8,
-                         .unit = "transitions", .group = "Replay"});
-    b.field(learningStarts, {.key = "learning_starts", .label = "Learning starts",
-                             .help = "Env steps of uniformly random actions before the first update.", .min = 0,
-                             .max = 1e9, .unit = "steps", .group = "Replay"});
-    b.field(batchSize, {.key = "batch_size", .label = "Batch size", .help = "Transitions per gradient step.",
-                        .min = 1, .max = 1e6, .group = "Replay", .when = ApplyWhen::Live});
-    b.field(tau, {.key = "tau", .label = "Target τ",
+    b.field(learningRate, {.key = "learning_rate",
+                           .label = "Learning rate",
+                           .help = "Optimizer step size.",
+                           .min = 1e-7,
+                           .max = 1.0,
+                           .logScale = true,
+                           .group = "Optimizer",
+                           .when = ApplyWhen::Live});
+    b.field(bufferSize, {.key = "buffer_size",
+                         .label = "Replay size",
+                         .help = "Replay buffer capacity in transitions.",
+                         .min = 1,
+                         .max = 1e8,
+                         .unit = "transitions",
+                         .group = "Replay"});
+    b.field(learningStarts, {.key = "learning_starts",
+                             .label = "Learning starts",
+                             .help = "Env steps of uniformly random actions before the first update.",
+                             .min = 0,
+                             .max = 1e9,
+                             .unit = "steps",
+                             .group = "Replay"});
+    b.field(batchSize, {.key = "batch_size",
+                        .label = "Batch size",
+                        .help = "Transitions per gradient step.",
+                        .min = 1,
+                        .max = 1e6,
+                        .group = "Replay",
+                        .when = ApplyWhen::Live});
+    b.field(tau, {.key = "tau",
+                  .label = "Target τ",
                   .help = "Target update coefficient: 1 copies the network, less than 1 averages (Polyak).",
-                  .min = 1e-6, .max = 1.0, .group = "Targets", .when = ApplyWhen::Live});
-    b.field(gamma, {.key = "gamma", .label = "Discount γ", .help = "Discount factor per step.", .min = 0.0,
-                    .max = 1.0, .group = "Targets"});
-    b.field(trainFreq, {.key = "train_freq", .label = "Train frequency",
-                        .help = "Vector steps between update phases.", .min = 1, .max = 1e7, .unit = "steps",
-                        .group = "Schedule", .when = ApplyWhen::Live});
-    b.field(gradientSteps, {.key = "gradient_steps", .label = "Gradient steps",
+                  .min = 1e-6,
+                  .max = 1.0,
+                  .group = "Targets",
+                  .when = ApplyWhen::Live});
+    b.field(gamma, {.key = "gamma",
+                    .label = "Discount γ",
+                    .help = "Discount factor per step.",
+                    .min = 0.0,
+                    .max = 1.0,
+                    .group = "Targets"});
+    b.field(trainFreq, {.key = "train_freq",
+                        .label = "Train frequency",
+                        .help = "Vector steps between update phases.",
+                        .min = 1,
+                        .max = 1e7,
+                        .unit = "steps",
+                        .group = "Schedule",
+                        .when = ApplyWhen::Live});
+    b.field(gradientSteps, {.key = "gradient_steps",
+                            .label = "Gradient steps",
                             .help = "Gradient steps per update phase; -1 takes one per env step collected.",
-                            .min = -1, .max = 1e6, .group = "Schedule", .when = ApplyWhen::Live});
-    b.field(logInterval, {.key = "log_interval", .label = "Log interval",
+                            .min = -1,
+                            .max = 1e6,
+                            .group = "Schedule",
+                            .when = ApplyWhen::Live});
+    b.field(logInterval, {.key = "log_interval",
+                          .label = "Log interval",
                           .help = "Update phases averaged into one train.csv row (1 writes every phase).",
-                          .min = 1, .max = 1e6, .unit = "updates", .group = "Schedule", .when = ApplyWhen::Live});
-    b.field(targetUpdateInterval, {.key = "target_update_interval", .label = "Target interval",
-                                   .help = "Env steps between target-network updates.", .min = 1, .max = 1e9,
-                                   .unit = "steps", .group = "Targets", .when = ApplyWhen::Live});
-    b.field(explorationFraction, {.key = "exploration_fraction", .label = "ε decay fraction",
-                                  .help = "Fraction of the run over which ε falls to its final value.", .min = 0.0,
-                                  .max = 1.0, .group = "Exploration", .when = ApplyWhen::Live});
-    b.field(explorationSteps, {.key = "exploration_steps", .label = "ε decay steps",
+                          .min = 1,
+                          .max = 1e6,
+                          .unit = "updates",
+                          .group = "Schedule",
+                          .when = ApplyWhen::Live});
+    b.field(targetUpdateInterval, {.key = "target_update_interval",
+                                   .label = "Target interval",
+                                   .help = "Env steps between target-network updates.",
+                                   .min = 1,
+                                   .max = 1e9,
+                                   .unit = "steps",
+                                   .group = "Targets",
+                                   .when = ApplyWhen::Live});
+    b.field(explorationFraction, {.key = "exploration_fraction",
+                                  .label = "ε decay fraction",
+                                  .help = "Fraction of the run over which ε falls to its final value.",
+                                  .min = 0.0,
+                                  .max = 1.0,
+                                  .group = "Exploration",
+                                  .when = ApplyWhen::Live});
+    b.field(explorationSteps, {.key = "exploration_steps",
+                               .label = "ε decay steps",
                                .help = "Env steps over which ε falls to its final value; 0 uses exploration_fraction "
                                        "of the run instead.",
-                               .min = 0, .max = 1e12, .unit = "steps", .group = "Exploration", .when = ApplyWhen::Live});
-    b.field(explorationInitialEps, {.key = "exploration_initial_eps", .label = "Initial ε",
-                                    .help = "Probability of a random action at the start.", .min = 0.0, .max = 1.0,
-                                    .group = "Exploration", .when = ApplyWhen::Live});
-    b.field(explorationFinalEps, {.key = "exploration_final_eps", .label = "Final ε",
-                                  .help = "Probability of a random action after the decay.", .min = 0.0, .max = 1.0,
-                                  .group = "Exploration", .when = ApplyWhen::Live});
-    b.field(maxGradNorm, {.key = "max_grad_norm", .label = "Max gradient norm",
-                          .help = "Global L2 norm the gradient is clipped to; 0 disables clipping.", .min = 0.0,
-                          .max = 1e6, .group = "Optimizer", .when = ApplyWhen::Live});
-    b.field(netArch, {.key = "net_arch", .label = "Hidden layers", .help = "Hidden layer widths of the Q-network.",
-                      .min = 1, .max = 4096, .group = "Network"});
-    b.enumField(activationFn, {.key = "activation_fn", .label = "Activation", .help = "Hidden-layer activation.",
-                               .group = "Network"},
+                               .min = 0,
+                               .max = 1e12,
+                               .unit = "steps",
+                               .group = "Exploration",
+                               .when = ApplyWhen::Live});
+    b.field(explorationInitialEps, {.key = "exploration_initial_eps",
+                                    .label = "Initial ε",
+                                    .help = "Probability of a random action at the start.",
+                                    .min = 0.0,
+                                    .max = 1.0,
+                                    .group = "Exploration",
+                                    .when = ApplyWhen::Live});
+    b.field(explorationFinalEps, {.key = "exploration_final_eps",
+                                  .label = "Final ε",
+                                  .help = "Probability of a random action after the decay.",
+                                  .min = 0.0,
+                                  .max = 1.0,
+                                  .group = "Exploration",
+                                  .when = ApplyWhen::Live});
+    b.field(maxGradNorm, {.key = "max_grad_norm",
+                          .label = "Max gradient norm",
+                          .help = "Global L2 norm the gradient is clipped to; 0 disables clipping.",
+                          .min = 0.0,
+                          .max = 1e6,
+                          .group = "Optimizer",
+                          .when = ApplyWhen::Live});
+    b.field(netArch, {.key = "net_arch",
+                      .label = "Hidden layers",
+                      .help = "Hidden layer widths of the Q-network.",
+                      .min = 1,
+                      .max = 4096,
+                      .group = "Network"});
+    b.enumField(activationFn,
+                {.key = "activation_fn", .label = "Activation", .help = "Hidden-layer activation.", .group = "Network"},
                 activationChoices());
-    b.enumField(normalization, {.key = "normalization", .label = "Normalization",
-                                .help = "Normalization after each hidden linear layer.", .group = "Network"},
+    b.enumField(normalization,
+                {.key = "normalization",
+                 .label = "Normalization",
+                 .help = "Normalization after each hidden linear layer.",
+                 .group = "Network"},
                 {{"none", nn::Normalization::None},
                  {"layer_norm", nn::Normalization::LayerNorm},
                  {"batch_norm", nn::Normalization::BatchNorm}});
-    b.field(doubleQ, {.key = "double_q", .label = "Double DQN",
+    b.field(doubleQ, {.key = "double_q",
+                      .label = "Double DQN",
                       .help = "The online network picks the next action and the target network scores it.",
                       .group = "Targets"});
-    b.enumField(optimizer, {.key = "optimizer", .label = "Optimizer", .help = "Gradient optimizer.",
-                            .group = "Optimizer"},
+    b.enumField(optimizer,
+                {.key = "optimizer", .label = "Optimizer", .help = "Gradient optimizer.", .group = "Optimizer"},
                 {{"adam", nn::OptimizerOptions::Kind::Adam},
                  {"adamw", nn::OptimizerOptions::Kind::AdamW},
                  {"sgd", nn::OptimizerOptions::Kind::Sgd}});
-    b.field(weightDecay, {.key = "weight_decay", .label = "Weight decay",
-                          .help = "L2 penalty (adam, sgd) or decoupled weight decay (adamw).", .min = 0.0,
-                          .max = 1.0, .group = "Optimizer"});
-    b.field(prioritizedReplay, {.key = "prioritized_replay", .label = "Prioritized replay",
+    b.field(weightDecay, {.key = "weight_decay",
+                          .label = "Weight decay",
+                          .help = "L2 penalty (adam, sgd) or decoupled weight decay (adamw).",
+                          .min = 0.0,
+                          .max = 1.0,
+                          .group = "Optimizer"});
+    b.field(prioritizedReplay, {.key = "prioritized_replay",
+                                .label = "Prioritized replay",
                                 .help = "Sample transitions in proportion to their TD error (Schaul et al. 2016).",
                                 .group = "Replay"});
-    b.field(prioritizedReplayAlpha, {.key = "prioritized_replay_alpha", .label = "Priority α",
-                                     .help = "Prioritization exponent; 0 is uniform sampling.", .min = 0.0,
-                                     .max = 1.0, .group = "Replay"});
-    b.field(prioritizedReplayBeta0, {.key = "prioritized_replay_beta0", .label = "Initial β",
-                                     .help = "Importance-sampling exponent at the start, annealed to 1.", .min = 0.0,
-                                     .max = 1.0, .group = "Replay"});
-    b.field(prioritizedReplayEps, {.key = "prioritized_replay_eps", .label = "Priority ε",
-                                   .help = "Added to the absolute TD error to form the priority.", .min = 1e-12,
-                                   .max = 1.0, .logScale = true, .group = "Replay"});
+    b.field(prioritizedReplayAlpha, {.key = "prioritized_replay_alpha",
+                                     .label = "Priority α",
+                                     .help = "Prioritization exponent; 0 is uniform sampling.",
+                                     .min = 0.0,
+                                     .max = 1.0,
+                                     .group = "Replay"});
+    b.field(prioritizedReplayBeta0, {.key = "prioritized_replay_beta0",
+                                     .label = "Initial β",
+                                     .help = "Importance-sampling exponent at the start, annealed to 1.",
+                                     .min = 0.0,
+                                     .max = 1.0,
+                                     .group = "Replay"});
+    b.field(prioritizedReplayEps, {.key = "prioritized_replay_eps",
+                                   .label = "Priority ε",
+                                   .help = "Added to the absolute TD error to form the priority.",
+                                   .min = 1e-12,
+                                   .max = 1.0,
+                                   .logScale = true,
+                                   .group = "Replay"});
   }
 };
 
@@ -193,7 +282,7 @@ class DqnAlgorithm final : public OffPolicyAlgorithm {
   PrioritizedReplayBuffer* m_prioritized = nullptr;  // the buffer, when prioritized
 
   nn::Network m_q;
-  nn::Network m_actingQ;   // copy of m_q for act() and predict(), synced after each phase
+  nn::Network m_actingQ;  // copy of m_q for act() and predict(), synced after each phase
   nn::Network m_qTarget;
   nn::Optimizer m_optimizer;
   double m_explorationRate;

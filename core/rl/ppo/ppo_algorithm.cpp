@@ -107,9 +107,15 @@ PpoAlgorithm::PpoAlgorithm(const PpoConfig& config, const BehaviourInfo& behavio
   if (samples % batchSize != 0) m_remainderMinibatch.resize(observationSize(), actionSize(), samples % batchSize);
   m_indices.resize(samples);
 
-  m_statKeys = {"train/policy_gradient_loss", "train/value_loss", "train/entropy_loss", "train/approx_kl",
-                "train/clip_fraction",        "train/loss",       "train/explained_variance",
-                "train/learning_rate",        "train/clip_range"};
+  m_statKeys = {"train/policy_gradient_loss",
+                "train/value_loss",
+                "train/entropy_loss",
+                "train/approx_kl",
+                "train/clip_fraction",
+                "train/loss",
+                "train/explained_variance",
+                "train/learning_rate",
+                "train/clip_range"};
   if (config.clipRangeVf > 0.0) m_statKeys.push_back("train/clip_range_vf");
   m_statKeys.push_back("train/n_updates");
   if (m_policy.hasLogStd()) m_statKeys.push_back("train/std");
@@ -285,12 +291,10 @@ void registerPpo(AlgorithmRegistry& registry) {
       .description = "Proximal Policy Optimization: on-policy actor-critic with a clipped surrogate objective and "
                      "GAE (Schulman et al. 2017, arXiv:1707.06347), with Stable-Baselines3's defaults.",
       .paramSpecs = [] { return core::paramSpecsOf<PpoConfig>(); },
-      .supports =
-          [](const core::Space& observation, const core::Space& action) {
-            return observation.kind == core::Space::Kind::Box;
-          },
-      .create =
-          [](const ParamSet& params, const BehaviourInfo& behaviour, std::uint64_t seed) -> std::unique_ptr<Algorithm> {
+      .supports = [](const core::Space& observation,
+                     const core::Space& action) { return observation.kind == core::Space::Kind::Box; },
+      .create = [](const ParamSet& params, const BehaviourInfo& behaviour,
+                   std::uint64_t seed) -> std::unique_ptr<Algorithm> {
         return std::make_unique<PpoAlgorithm>(core::configFrom<PpoConfig>(params), behaviour, seed);
       }});
 }

@@ -55,71 +55,147 @@ struct PpoConfig {
   template <class B>
   void describe(B& b) {
     using core::ApplyWhen;
-    b.field(learningRate, {.key = "learning_rate", .label = "Learning rate",
+    b.field(learningRate, {.key = "learning_rate",
+                           .label = "Learning rate",
                            .help = "Adam step size at the start of training; the schedule scales it.",
-                           .min = 1e-7, .max = 1.0, .logScale = true, .group = "Optimizer", .when = ApplyWhen::Live});
-    b.enumField(lrSchedule, {.key = "lr_schedule", .label = "Learning-rate schedule",
-                             .help = "constant, or linear decay from learning_rate to 0 over the run.",
-                             .group = "Optimizer", .when = ApplyWhen::Live},
+                           .min = 1e-7,
+                           .max = 1.0,
+                           .logScale = true,
+                           .group = "Optimizer",
+                           .when = ApplyWhen::Live});
+    b.enumField(lrSchedule,
+                {.key = "lr_schedule",
+                 .label = "Learning-rate schedule",
+                 .help = "constant, or linear decay from learning_rate to 0 over the run.",
+                 .group = "Optimizer",
+                 .when = ApplyWhen::Live},
                 scheduleKindNames());
-    b.field(nSteps, {.key = "n_steps", .label = "Rollout steps",
+    b.field(nSteps, {.key = "n_steps",
+                     .label = "Rollout steps",
                      .help = "Steps per agent collected before each update; a rollout holds n_steps x n_envs samples.",
-                     .min = 1, .max = 1e6, .unit = "steps", .group = "Rollout"});
-    b.field(batchSize, {.key = "batch_size", .label = "Minibatch size",
+                     .min = 1,
+                     .max = 1e6,
+                     .unit = "steps",
+                     .group = "Rollout"});
+    b.field(batchSize, {.key = "batch_size",
+                        .label = "Minibatch size",
                         .help = "Samples per gradient step; best a divisor of n_steps x n_envs.",
-                        .min = 1, .max = 1e7, .unit = "samples", .group = "Optimizer"});
-    b.field(nEpochs, {.key = "n_epochs", .label = "Epochs",
+                        .min = 1,
+                        .max = 1e7,
+                        .unit = "samples",
+                        .group = "Optimizer"});
+    b.field(nEpochs, {.key = "n_epochs",
+                      .label = "Epochs",
                       .help = "Passes over each rollout per update.",
-                      .min = 1, .max = 1000, .group = "Optimizer", .when = ApplyWhen::Live});
-    b.field(gamma, {.key = "gamma", .label = "Discount",
-                    .help = "Discount factor per step, in [0, 1].", .min = 0.0, .max = 1.0, .step = 0.001,
+                      .min = 1,
+                      .max = 1000,
+                      .group = "Optimizer",
+                      .when = ApplyWhen::Live});
+    b.field(gamma, {.key = "gamma",
+                    .label = "Discount",
+                    .help = "Discount factor per step, in [0, 1].",
+                    .min = 0.0,
+                    .max = 1.0,
+                    .step = 0.001,
                     .group = "Returns"});
-    b.field(gaeLambda, {.key = "gae_lambda", .label = "GAE lambda",
+    b.field(gaeLambda, {.key = "gae_lambda",
+                        .label = "GAE lambda",
                         .help = "Bias/variance trade-off of advantages, in [0, 1]: 0 is one-step TD, 1 Monte-Carlo.",
-                        .min = 0.0, .max = 1.0, .step = 0.01, .group = "Returns", .when = ApplyWhen::Live});
-    b.field(clipRange, {.key = "clip_range", .label = "Clip range",
+                        .min = 0.0,
+                        .max = 1.0,
+                        .step = 0.01,
+                        .group = "Returns",
+                        .when = ApplyWhen::Live});
+    b.field(clipRange, {.key = "clip_range",
+                        .label = "Clip range",
                         .help = "Clipping epsilon of the probability ratio (dimensionless, typically 0.1-0.3).",
-                        .min = 1e-6, .max = 10.0, .step = 0.01, .group = "Loss", .when = ApplyWhen::Live});
-    b.enumField(clipRangeSchedule, {.key = "clip_range_schedule", .label = "Clip-range schedule",
-                                    .help = "constant, or linear decay from clip_range to 0 over the run.",
-                                    .group = "Loss", .when = ApplyWhen::Live},
+                        .min = 1e-6,
+                        .max = 10.0,
+                        .step = 0.01,
+                        .group = "Loss",
+                        .when = ApplyWhen::Live});
+    b.enumField(clipRangeSchedule,
+                {.key = "clip_range_schedule",
+                 .label = "Clip-range schedule",
+                 .help = "constant, or linear decay from clip_range to 0 over the run.",
+                 .group = "Loss",
+                 .when = ApplyWhen::Live},
                 scheduleKindNames());
-    b.field(clipRangeVf, {.key = "clip_range_vf", .label = "Value clip range",
+    b.field(clipRangeVf, {.key = "clip_range_vf",
+                          .label = "Value clip range",
                           .help = "Maximum change of the value prediction per update, in return units; 0 disables it.",
-                          .min = 0.0, .max = 1e6, .group = "Loss"});
-    b.field(normalizeAdvantage, {.key = "normalize_advantage", .label = "Normalize advantages",
+                          .min = 0.0,
+                          .max = 1e6,
+                          .group = "Loss"});
+    b.field(normalizeAdvantage, {.key = "normalize_advantage",
+                                 .label = "Normalize advantages",
                                  .help = "Normalize advantages per minibatch to zero mean and unit variance.",
-                                 .group = "Loss", .when = ApplyWhen::Live});
-    b.field(entCoef, {.key = "ent_coef", .label = "Entropy coefficient",
+                                 .group = "Loss",
+                                 .when = ApplyWhen::Live});
+    b.field(entCoef, {.key = "ent_coef",
+                      .label = "Entropy coefficient",
                       .help = "Weight of the entropy bonus in the loss (0 to 1, typically 0-0.01).",
-                      .min = 0.0, .max = 1.0, .step = 0.001, .group = "Loss", .when = ApplyWhen::Live});
-    b.field(vfCoef, {.key = "vf_coef", .label = "Value coefficient",
-                     .help = "Weight of the value loss in the total loss.", .min = 0.0, .max = 100.0, .step = 0.05,
-                     .group = "Loss", .when = ApplyWhen::Live});
-    b.field(maxGradNorm, {.key = "max_grad_norm", .label = "Max gradient norm",
+                      .min = 0.0,
+                      .max = 1.0,
+                      .step = 0.001,
+                      .group = "Loss",
+                      .when = ApplyWhen::Live});
+    b.field(vfCoef, {.key = "vf_coef",
+                     .label = "Value coefficient",
+                     .help = "Weight of the value loss in the total loss.",
+                     .min = 0.0,
+                     .max = 100.0,
+                     .step = 0.05,
+                     .group = "Loss",
+                     .when = ApplyWhen::Live});
+    b.field(maxGradNorm, {.key = "max_grad_norm",
+                          .label = "Max gradient norm",
                           .help = "Global L2 norm the gradient is clipped to; 0 disables clipping.",
-                          .min = 0.0, .max = 1e6, .step = 0.1, .group = "Optimizer", .when = ApplyWhen::Live});
-    b.field(targetKl, {.key = "target_kl", .label = "Target KL",
+                          .min = 0.0,
+                          .max = 1e6,
+                          .step = 0.1,
+                          .group = "Optimizer",
+                          .when = ApplyWhen::Live});
+    b.field(targetKl, {.key = "target_kl",
+                       .label = "Target KL",
                        .help = "Stops an update's epochs once the approximate KL divergence exceeds 1.5 x target_kl, "
                                "in nats; 0 disables it.",
-                       .min = 0.0, .max = 10.0, .step = 0.005, .group = "Optimizer", .when = ApplyWhen::Live});
-    b.field(netArchPi, {.key = "net_arch_pi", .label = "Policy layers",
-                        .help = "Hidden layer widths of the policy network, e.g. [64, 64].", .min = 1, .max = 4096,
+                       .min = 0.0,
+                       .max = 10.0,
+                       .step = 0.005,
+                       .group = "Optimizer",
+                       .when = ApplyWhen::Live});
+    b.field(netArchPi, {.key = "net_arch_pi",
+                        .label = "Policy layers",
+                        .help = "Hidden layer widths of the policy network, e.g. [64, 64].",
+                        .min = 1,
+                        .max = 4096,
                         .group = "Network"});
-    b.field(netArchVf, {.key = "net_arch_vf", .label = "Value layers",
-                        .help = "Hidden layer widths of the value network, e.g. [64, 64].", .min = 1, .max = 4096,
+    b.field(netArchVf, {.key = "net_arch_vf",
+                        .label = "Value layers",
+                        .help = "Hidden layer widths of the value network, e.g. [64, 64].",
+                        .min = 1,
+                        .max = 4096,
                         .group = "Network"});
-    b.enumField(activationFn, {.key = "activation_fn", .label = "Activation",
-                               .help = "Hidden-layer activation of both networks: tanh or relu.", .group = "Network"},
+    b.enumField(activationFn,
+                {.key = "activation_fn",
+                 .label = "Activation",
+                 .help = "Hidden-layer activation of both networks: tanh or relu.",
+                 .group = "Network"},
                 {{"tanh", nn::Activation::Tanh}, {"relu", nn::Activation::Relu}});
-    b.field(orthoInit, {.key = "ortho_init", .label = "Orthogonal init",
+    b.field(orthoInit, {.key = "ortho_init",
+                        .label = "Orthogonal init",
                         .help = "Orthogonal weights (gain sqrt 2 hidden, 0.01 policy head, 1 value head) instead of "
                                 "PyTorch's default uniform init.",
                         .group = "Network"});
-    b.field(logStdInit, {.key = "log_std_init", .label = "Initial log std",
+    b.field(logStdInit, {.key = "log_std_init",
+                         .label = "Initial log std",
                          .help = "Initial log standard deviation of the Gaussian policy for Box actions, in log "
                                  "action units.",
-                         .min = -20.0, .max = 5.0, .step = 0.1, .group = "Network"});
+                         .min = -20.0,
+                         .max = 5.0,
+                         .step = 0.1,
+                         .group = "Network"});
   }
 };
 

@@ -14,7 +14,9 @@
 namespace dojo::rl {
 
 RandomAlgorithm::RandomAlgorithm(const BehaviourInfo& behaviour, std::uint64_t seed)
-    : m_actionSpace(behaviour.actionSpace), m_params(core::paramSetOf(RandomConfig{})), m_rng(seed),
+    : m_actionSpace(behaviour.actionSpace),
+      m_params(core::paramSetOf(RandomConfig{})),
+      m_rng(seed),
       m_evalRng(seed ^ 0x5DEECE66Dull) {}
 
 void RandomAlgorithm::draw(core::Rng& rng, int agents, Eigen::MatrixXf& actions) const {
@@ -57,14 +59,14 @@ RandomWallAwareAlgorithm::RandomWallAwareAlgorithm(const RandomWallAwareConfig& 
   const int actions = behaviour.actionSpace.nvec.at(0);
   const int features = behaviour.observationSpace.flatSize();
   if (static_cast<int>(config.blockedIndex.size()) != actions)
-    throw core::InputError({.key = "algorithm.blocked_index"},
-                           "needs one index per action (" + std::to_string(actions) + "), got " +
-                               std::to_string(config.blockedIndex.size()));
+    throw core::InputError({.key = "algorithm.blocked_index"}, "needs one index per action (" +
+                                                                   std::to_string(actions) + "), got " +
+                                                                   std::to_string(config.blockedIndex.size()));
   for (int index : config.blockedIndex)
     if (index < 0 || index >= features)
-      throw core::InputError({.key = "algorithm.blocked_index"},
-                             "index " + std::to_string(index) + " is outside the observation (size " +
-                                 std::to_string(features) + ")");
+      throw core::InputError(
+          {.key = "algorithm.blocked_index"},
+          "index " + std::to_string(index) + " is outside the observation (size " + std::to_string(features) + ")");
   m_open.reserve(static_cast<std::size_t>(actions));
 }
 
@@ -75,7 +77,8 @@ void RandomWallAwareAlgorithm::draw(core::Rng& rng, const Eigen::MatrixXf& obser
     // Collect the open actions, then draw one.
     m_open.clear();
     for (int a = 0; a < n; ++a)
-      if (observations(m_config.blockedIndex[static_cast<std::size_t>(a)], i) < m_config.blockedThreshold) m_open.push_back(a);
+      if (observations(m_config.blockedIndex[static_cast<std::size_t>(a)], i) < m_config.blockedThreshold)
+        m_open.push_back(a);
     const int choice = m_open.empty() ? static_cast<int>(rng.integer(static_cast<std::uint64_t>(n)))
                                       : m_open[static_cast<std::size_t>(rng.integer(m_open.size()))];
     actions(0, i) = static_cast<float>(choice);
@@ -111,14 +114,15 @@ void RandomWallAwareAlgorithm::load(core::BinaryReader& in) {
 }
 
 void registerRandom(AlgorithmRegistry& registry) {
-  registry.add({.id = "random",
-                .displayName = "Random actions",
-                .description = "Control: a uniformly random action every step; learns nothing.",
-                .paramSpecs = [] { return core::paramSpecsOf<RandomConfig>(); },
-                .supports = [](const core::Space&, const core::Space&) { return true; },
-                .create = [](const ParamSet&, const BehaviourInfo& behaviour, std::uint64_t seed) -> std::unique_ptr<Algorithm> {
-                  return std::make_unique<RandomAlgorithm>(behaviour, seed);
-                }});
+  registry.add(
+      {.id = "random",
+       .displayName = "Random actions",
+       .description = "Control: a uniformly random action every step; learns nothing.",
+       .paramSpecs = [] { return core::paramSpecsOf<RandomConfig>(); },
+       .supports = [](const core::Space&, const core::Space&) { return true; },
+       .create = [](const ParamSet&, const BehaviourInfo& behaviour, std::uint64_t seed) -> std::unique_ptr<Algorithm> {
+         return std::make_unique<RandomAlgorithm>(behaviour, seed);
+       }});
   registry.add({.id = "random_wall_aware",
                 .displayName = "Random actions (wall heuristic)",
                 .description = "Control: a random action that never walks into a wall, read from the observation's "

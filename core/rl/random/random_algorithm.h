@@ -27,13 +27,20 @@ struct RandomWallAwareConfig {
 
   template <class Binder>
   void describe(Binder& b) {
-    b.field(blockedIndex, {.key = "blocked_index", .label = "Blocked-flag index",
+    b.field(blockedIndex, {.key = "blocked_index",
+                           .label = "Blocked-flag index",
                            .help = "Per action, the observation element that is 1 when that action walks into a "
                                    "wall (maze: [1, 6, 3, 4]).",
-                           .min = 0, .max = 1e6, .group = "Heuristic"});
-    b.field(blockedThreshold, {.key = "blocked_threshold", .label = "Blocked threshold",
+                           .min = 0,
+                           .max = 1e6,
+                           .group = "Heuristic"});
+    b.field(blockedThreshold, {.key = "blocked_threshold",
+                               .label = "Blocked threshold",
                                .help = "An observation element at or above this value marks its action as blocked.",
-                               .min = -1e9, .max = 1e9, .group = "Heuristic", .when = core::ApplyWhen::Live});
+                               .min = -1e9,
+                               .max = 1e9,
+                               .group = "Heuristic",
+                               .when = core::ApplyWhen::Live});
   }
 };
 

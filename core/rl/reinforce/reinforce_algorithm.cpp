@@ -33,8 +33,12 @@ SoftmaxNetworkSpec policySpec(const ReinforceConfig& config, const BehaviourInfo
 }
 }  // namespace
 
-ReinforceAlgorithm::ReinforceAlgorithm(const ReinforceConfig& config, const BehaviourInfo& behaviour, std::uint64_t seed)
-    : m_config(config), m_params(core::paramSetOf(config)), m_behaviour(behaviour), m_rng(seed),
+ReinforceAlgorithm::ReinforceAlgorithm(const ReinforceConfig& config, const BehaviourInfo& behaviour,
+                                       std::uint64_t seed)
+    : m_config(config),
+      m_params(core::paramSetOf(config)),
+      m_behaviour(behaviour),
+      m_rng(seed),
       m_policy(policySpec(config, behaviour), m_rng) {
   const int features = behaviour.observationSpace.flatSize();
   m_trajectories.resize(static_cast<std::size_t>(behaviour.numAgents));
@@ -76,8 +80,8 @@ void ReinforceAlgorithm::observe(const AgentBatch& batch, const TrainingProgress
     Trajectory& t = m_trajectories[i];
     if (t.length == 0) continue;
     t.rewards[t.length - 1] = batch.rewards[static_cast<Eigen::Index>(i)];
-    const bool ended = m_config.episodeSteps > 0 ? t.length >= m_config.episodeSteps
-                                                 : (batch.terminated[i] || batch.truncated[i]);
+    const bool ended =
+        m_config.episodeSteps > 0 ? t.length >= m_config.episodeSteps : (batch.terminated[i] || batch.truncated[i]);
     if (ended && !t.ready) {
       t.ready = true;
       ++m_readyCount;

@@ -90,28 +90,55 @@ void registerReinforce(AlgorithmRegistry& registry);
 template <class Binder>
 void ReinforceConfig::describe(Binder& b) {
   using core::ApplyWhen;
-  b.field(learningRate, {.key = "learning_rate", .label = "Learning rate", .help = "AdamW step size.", .min = 1e-7,
-                         .max = 1.0, .logScale = true, .group = "Optimizer", .when = ApplyWhen::Live});
-  b.field(weightDecay, {.key = "weight_decay", .label = "Weight decay", .help = "AdamW decoupled weight decay per step.",
-                        .min = 0.0, .max = 1.0, .group = "Optimizer"});
-  b.field(gamma, {.key = "gamma", .label = "Discount γ", .help = "Discount factor of the episode returns.", .min = 0.0,
-                  .max = 1.0, .group = "Returns", .when = ApplyWhen::Live});
-  b.field(netArch, {.key = "net_arch", .label = "Hidden layers",
-                    .help = "Hidden layer widths of the policy; empty for a single linear layer.", .min = 1,
-                    .max = 4096, .group = "Network"});
-  b.enumField(normalization, {.key = "normalization", .label = "Normalization",
-                              .help = "Normalization after each hidden linear layer.", .group = "Network"},
+  b.field(learningRate, {.key = "learning_rate",
+                         .label = "Learning rate",
+                         .help = "AdamW step size.",
+                         .min = 1e-7,
+                         .max = 1.0,
+                         .logScale = true,
+                         .group = "Optimizer",
+                         .when = ApplyWhen::Live});
+  b.field(weightDecay, {.key = "weight_decay",
+                        .label = "Weight decay",
+                        .help = "AdamW decoupled weight decay per step.",
+                        .min = 0.0,
+                        .max = 1.0,
+                        .group = "Optimizer"});
+  b.field(gamma, {.key = "gamma",
+                  .label = "Discount γ",
+                  .help = "Discount factor of the episode returns.",
+                  .min = 0.0,
+                  .max = 1.0,
+                  .group = "Returns",
+                  .when = ApplyWhen::Live});
+  b.field(netArch, {.key = "net_arch",
+                    .label = "Hidden layers",
+                    .help = "Hidden layer widths of the policy; empty for a single linear layer.",
+                    .min = 1,
+                    .max = 4096,
+                    .group = "Network"});
+  b.enumField(normalization,
+              {.key = "normalization",
+               .label = "Normalization",
+               .help = "Normalization after each hidden linear layer.",
+               .group = "Network"},
               {{"none", nn::Normalization::None}, {"layer_norm", nn::Normalization::LayerNorm}});
-  b.enumField(activationFn, {.key = "activation_fn", .label = "Activation", .help = "Hidden-layer activation.",
-                             .group = "Network"},
+  b.enumField(activationFn,
+              {.key = "activation_fn", .label = "Activation", .help = "Hidden-layer activation.", .group = "Network"},
               {{"relu", nn::Activation::Relu}, {"tanh", nn::Activation::Tanh}});
-  b.field(normalizeReturns, {.key = "normalize_returns", .label = "Normalize returns",
+  b.field(normalizeReturns, {.key = "normalize_returns",
+                             .label = "Normalize returns",
                              .help = "Standardize each episode's returns (zero mean, unit variance) before the step.",
-                             .group = "Returns", .when = ApplyWhen::Live});
-  b.field(episodeSteps, {.key = "episode_steps", .label = "Episode window",
+                             .group = "Returns",
+                             .when = ApplyWhen::Live});
+  b.field(episodeSteps, {.key = "episode_steps",
+                         .label = "Episode window",
                          .help = "Steps per update window, ignoring the env's episode ends (goal reaches); 0 uses "
                                  "the env's episodes.",
-                         .min = 0, .max = 1e8, .unit = "steps", .group = "Returns"});
+                         .min = 0,
+                         .max = 1e8,
+                         .unit = "steps",
+                         .group = "Returns"});
 }
 
 }  // namespace dojo::rl

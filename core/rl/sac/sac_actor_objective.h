@@ -20,10 +20,10 @@ class SacActorObjective {
                  nn::Network& q2, Eigen::MatrixXf& gradActorOutput);
 
  private:
-  Eigen::MatrixXf m_criticInput;   // [s; a] (obsSize + A) × batch
-  Eigen::MatrixXf m_gradQ1;        // ∂J/∂Q₁ (1 × batch), nonzero where Q₁ is the minimum
+  Eigen::MatrixXf m_criticInput;  // [s; a] (obsSize + A) × batch
+  Eigen::MatrixXf m_gradQ1;       // ∂J/∂Q₁ (1 × batch), nonzero where Q₁ is the minimum
   Eigen::MatrixXf m_gradQ2;
-  Eigen::MatrixXf m_gradActions;   // ∂J/∂a (A × batch)
+  Eigen::MatrixXf m_gradActions;  // ∂J/∂a (A × batch)
   Eigen::RowVectorXf m_gradLogProb;
 };
 

@@ -47,7 +47,8 @@ SacAlgorithm::SacAlgorithm(const SacConfig& config, const BehaviourInfo& behavio
     : OffPolicyAlgorithm(behaviour, config.loopSettings(), seed,
                          std::make_unique<ReplayBuffer>(config.bufferSize, behaviour.observationSpace.flatSize(),
                                                         behaviour.actionSpace.flatSize())),
-      m_config(config), m_params(core::paramSetOf(config)),
+      m_config(config),
+      m_params(core::paramSetOf(config)),
       m_targetEntropy(config.targetEntropy != 0.0 ? static_cast<float>(config.targetEntropy)
                                                   : -static_cast<float>(behaviour.actionSpace.flatSize())),
       m_actor(mlpSpec(config, observationSize(), 2 * actionSize()), rng()),
@@ -145,8 +146,8 @@ UpdateStats SacAlgorithm::train(int gradientSteps, const TrainingProgress& progr
     }
 
     // Actor: gradient of mean(α·log π − min Q) through the updated critics.
-    const float actorLoss = m_actorObjective.evaluate(m_batch.observations, m_policy, alpha, m_q1, m_q2,
-                                                      m_gradActorOutput);
+    const float actorLoss =
+        m_actorObjective.evaluate(m_batch.observations, m_policy, alpha, m_q1, m_q2, m_gradActorOutput);
     m_actor.zeroGradients();
     m_actor.backward(m_gradActorOutput);
     m_actorOptimizer.step(m_actor.parameters(), m_actor.gradients());
@@ -248,8 +249,8 @@ void registerSac(AlgorithmRegistry& registry) {
                    action.low.size() > 0 && action.low.allFinite() && action.high.allFinite() &&
                    (action.low.array() < action.high.array()).all();
           },
-      .create =
-          [](const ParamSet& params, const BehaviourInfo& behaviour, std::uint64_t seed) -> std::unique_ptr<Algorithm> {
+      .create = [](const ParamSet& params, const BehaviourInfo& behaviour,
+                   std::uint64_t seed) -> std::unique_ptr<Algorithm> {
         return std::make_unique<SacAlgorithm>(core::configFrom<SacConfig>(params), behaviour, seed);
       },
   });

@@ -54,48 +54,108 @@ struct SacConfig {
   template <class Binder>
   void describe(Binder& b) {
     using core::ApplyWhen;
-    b.field(learningRate, {.key = "learning_rate", .label = "Learning rate",
+    b.field(learningRate, {.key = "learning_rate",
+                           .label = "Learning rate",
                            .help = "Adam step size of the actor, the critics and the entropy coefficient.",
-                           .min = 1e-7, .max = 1.0, .logScale = true, .group = "Optimizer", .when = ApplyWhen::Live});
-    b.field(bufferSize, {.key = "buffer_size", .label = "Replay size",
-                         .help = "Replay buffer capacity in transitions.", .min = 1, .max = 1e8,
-                         .unit = "transitions", .group = "Replay"});
-    b.field(learningStarts, {.key = "learning_starts", .label = "Learning starts",
-                             .help = "Env steps of uniformly random actions before the first update.", .min = 0,
-                             .max = 1e9, .unit = "steps", .group = "Replay"});
-    b.field(batchSize, {.key = "batch_size", .label = "Batch size", .help = "Transitions per gradient step.",
-                        .min = 1, .max = 1e6, .group = "Replay", .when = ApplyWhen::Live});
-    b.field(tau, {.key = "tau", .label = "Target τ",
-                  .help = "Polyak coefficient of the target critics (1 copies the critics).", .min = 1e-6,
-                  .max = 1.0, .logScale = true, .group = "Targets", .when = ApplyWhen::Live});
-    b.field(gamma, {.key = "gamma", .label = "Discount γ", .help = "Discount factor per step.", .min = 0.0,
-                    .max = 1.0, .group = "Targets"});
-    b.field(trainFreq, {.key = "train_freq", .label = "Train frequency",
-                        .help = "Vector steps between update phases.", .min = 1, .max = 1e7, .unit = "steps",
-                        .group = "Schedule", .when = ApplyWhen::Live});
-    b.field(gradientSteps, {.key = "gradient_steps", .label = "Gradient steps",
+                           .min = 1e-7,
+                           .max = 1.0,
+                           .logScale = true,
+                           .group = "Optimizer",
+                           .when = ApplyWhen::Live});
+    b.field(bufferSize, {.key = "buffer_size",
+                         .label = "Replay size",
+                         .help = "Replay buffer capacity in transitions.",
+                         .min = 1,
+                         .max = 1e8,
+                         .unit = "transitions",
+                         .group = "Replay"});
+    b.field(learningStarts, {.key = "learning_starts",
+                             .label = "Learning starts",
+                             .help = "Env steps of uniformly random actions before the first update.",
+                             .min = 0,
+                             .max = 1e9,
+                             .unit = "steps",
+                             .group = "Replay"});
+    b.field(batchSize, {.key = "batch_size",
+                        .label = "Batch size",
+                        .help = "Transitions per gradient step.",
+                        .min = 1,
+                        .max = 1e6,
+                        .group = "Replay",
+                        .when = ApplyWhen::Live});
+    b.field(tau, {.key = "tau",
+                  .label = "Target τ",
+                  .help = "Polyak coefficient of the target critics (1 copies the critics).",
+                  .min = 1e-6,
+                  .max = 1.0,
+                  .logScale = true,
+                  .group = "Targets",
+                  .when = ApplyWhen::Live});
+    b.field(gamma, {.key = "gamma",
+                    .label = "Discount γ",
+                    .help = "Discount factor per step.",
+                    .min = 0.0,
+                    .max = 1.0,
+                    .group = "Targets"});
+    b.field(trainFreq, {.key = "train_freq",
+                        .label = "Train frequency",
+                        .help = "Vector steps between update phases.",
+                        .min = 1,
+                        .max = 1e7,
+                        .unit = "steps",
+                        .group = "Schedule",
+                        .when = ApplyWhen::Live});
+    b.field(gradientSteps, {.key = "gradient_steps",
+                            .label = "Gradient steps",
                             .help = "Gradient steps per update phase; -1 takes one per env step collected.",
-                            .min = -1, .max = 1e6, .group = "Schedule", .when = ApplyWhen::Live});
-    b.field(logInterval, {.key = "log_interval", .label = "Log interval",
+                            .min = -1,
+                            .max = 1e6,
+                            .group = "Schedule",
+                            .when = ApplyWhen::Live});
+    b.field(logInterval, {.key = "log_interval",
+                          .label = "Log interval",
                           .help = "Update phases averaged into one train.csv row (1 writes every phase).",
-                          .min = 1, .max = 1e6, .unit = "updates", .group = "Schedule", .when = ApplyWhen::Live});
-    b.field(entCoefAuto, {.key = "ent_coef_auto", .label = "Learn α",
+                          .min = 1,
+                          .max = 1e6,
+                          .unit = "updates",
+                          .group = "Schedule",
+                          .when = ApplyWhen::Live});
+    b.field(entCoefAuto, {.key = "ent_coef_auto",
+                          .label = "Learn α",
                           .help = "Learn the entropy coefficient toward the target entropy (SB3's ent_coef='auto').",
                           .group = "Entropy"});
-    b.field(entCoef, {.key = "ent_coef", .label = "Entropy coefficient α",
-                      .help = "The fixed entropy coefficient, or its initial value when it is learned (live only when fixed).",
-                      .min = 1e-8, .max = 1e3, .logScale = true, .group = "Entropy", .when = ApplyWhen::Live});
-    b.field(targetEntropy, {.key = "target_entropy", .label = "Target entropy",
-                            .help = "Entropy the learned α aims for, in nats; 0 uses -dim(A).", .min = -1e3,
-                            .max = 1e3, .unit = "nats", .group = "Entropy"});
-    b.field(targetUpdateInterval, {.key = "target_update_interval", .label = "Target interval",
-                                   .help = "Gradient steps between Polyak updates of the target critics.", .min = 1,
-                                   .max = 1e7, .unit = "updates", .group = "Targets", .when = ApplyWhen::Live});
-    b.field(netArch, {.key = "net_arch", .label = "Hidden layers",
-                      .help = "Hidden layer widths of the actor and of each critic.", .min = 1, .max = 4096,
+    b.field(entCoef,
+            {.key = "ent_coef",
+             .label = "Entropy coefficient α",
+             .help = "The fixed entropy coefficient, or its initial value when it is learned (live only when fixed).",
+             .min = 1e-8,
+             .max = 1e3,
+             .logScale = true,
+             .group = "Entropy",
+             .when = ApplyWhen::Live});
+    b.field(targetEntropy, {.key = "target_entropy",
+                            .label = "Target entropy",
+                            .help = "Entropy the learned α aims for, in nats; 0 uses -dim(A).",
+                            .min = -1e3,
+                            .max = 1e3,
+                            .unit = "nats",
+                            .group = "Entropy"});
+    b.field(targetUpdateInterval, {.key = "target_update_interval",
+                                   .label = "Target interval",
+                                   .help = "Gradient steps between Polyak updates of the target critics.",
+                                   .min = 1,
+                                   .max = 1e7,
+                                   .unit = "updates",
+                                   .group = "Targets",
+                                   .when = ApplyWhen::Live});
+    b.field(netArch, {.key = "net_arch",
+                      .label = "Hidden layers",
+                      .help = "Hidden layer widths of the actor and of each critic.",
+                      .min = 1,
+                      .max = 4096,
                       .group = "Network"});
-    b.enumField(activationFn, {.key = "activation_fn", .label = "Activation", .help = "Hidden-layer activation.",
-                               .group = "Network"},
+    b.enumField(activationFn,
+                {.key = "activation_fn", .label = "Activation", .help = "Hidden-layer activation.", .group = "Network"},
                 activationChoices());
   }
 };
@@ -135,14 +195,14 @@ class SacAlgorithm final : public OffPolicyAlgorithm {
   ParamSet m_params;
   float m_targetEntropy;
 
-  nn::Network m_actor;         // s → [μ; raw log σ] (2A outputs)
-  nn::Network m_actingActor;   // copy of m_actor used by act() and predict(), synced after each phase
-  nn::Network m_q1, m_q2;      // [s; a] → Q
+  nn::Network m_actor;        // s → [μ; raw log σ] (2A outputs)
+  nn::Network m_actingActor;  // copy of m_actor used by act() and predict(), synced after each phase
+  nn::Network m_q1, m_q2;     // [s; a] → Q
   nn::Network m_q1Target, m_q2Target;
   nn::Optimizer m_actorOptimizer;
   nn::Optimizer m_q1Optimizer, m_q2Optimizer;
   nn::Optimizer m_entCoefOptimizer;
-  nn::Vector m_logEntCoef;     // log α (1 element)
+  nn::Vector m_logEntCoef;  // log α (1 element)
   nn::Vector m_logEntCoefGradient;
 
   // Per-update buffers, sized by batch size.
@@ -150,8 +210,8 @@ class SacAlgorithm final : public OffPolicyAlgorithm {
   Eigen::MatrixXf m_noise, m_nextNoise;
   SquashedGaussian m_policy, m_nextPolicy;
   Eigen::MatrixXf m_criticInput, m_nextCriticInput;
-  Eigen::MatrixXf m_targets;    // y (1 × batch)
-  Eigen::MatrixXf m_gradQ;      // ∂L/∂Q (1 × batch)
+  Eigen::MatrixXf m_targets;  // y (1 × batch)
+  Eigen::MatrixXf m_gradQ;    // ∂L/∂Q (1 × batch)
   Eigen::MatrixXf m_gradActorOutput;
   SacActorObjective m_actorObjective;
   // Acting buffers, sized by agent count.

@@ -23,7 +23,8 @@ void randomActions(AgentBatchEnv& env, Rng& rng) {
       if (space.kind == Space::Kind::Box)
         batch.actions(k, i) = static_cast<float>(rng.uniform(space.low[k], space.high[k]));
       else
-        batch.actions(k, i) = static_cast<float>(rng.integer(static_cast<std::uint64_t>(space.nvec[static_cast<std::size_t>(k)])));
+        batch.actions(k, i) =
+            static_cast<float>(rng.integer(static_cast<std::uint64_t>(space.nvec[static_cast<std::size_t>(k)])));
     }
 }
 

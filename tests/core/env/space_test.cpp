@@ -57,10 +57,9 @@ TEST(Space, DiscreteContainsOnlyValidIndices) {
 }
 
 TEST(Space, SamplesLieInsideAndAreDeterministic) {
-  const Space spaces[] = {cartPoleLikeBox(),
-                          Space::box(Eigen::Vector2f(-2, 0), Eigen::Vector2f(2, kInf)),
-                          Space::box(Eigen::Vector2f(-kInf, -1), Eigen::Vector2f(3, -1)),
-                          Space::discrete(3), Space::multiDiscrete({4, 2, 7})};
+  const Space spaces[] = {cartPoleLikeBox(), Space::box(Eigen::Vector2f(-2, 0), Eigen::Vector2f(2, kInf)),
+                          Space::box(Eigen::Vector2f(-kInf, -1), Eigen::Vector2f(3, -1)), Space::discrete(3),
+                          Space::multiDiscrete({4, 2, 7})};
   for (const Space& space : spaces) {
     Rng a(7), b(7);
     for (int i = 0; i < 500; ++i) {
@@ -107,7 +106,8 @@ TEST(Space, Describe) {
             "Box(1,) [-2, 2]");
   EXPECT_EQ(Space::box(Eigen::VectorXf::Constant(4, -4.8f), Eigen::VectorXf::Constant(4, 4.8f)).describe(),
             "Box(4,) [-4.8, 4.8]");
-  EXPECT_EQ(Space::box(Eigen::VectorXf::Zero(4), Eigen::VectorXf::Ones(4), {1, 2, 2}).describe(), "Box(1, 2, 2) [0, 1]");
+  EXPECT_EQ(Space::box(Eigen::VectorXf::Zero(4), Eigen::VectorXf::Ones(4), {1, 2, 2}).describe(),
+            "Box(1, 2, 2) [0, 1]");
   EXPECT_EQ(cartPoleLikeBox().describe(), "Box(4,) low=[-4.8 -inf -0.418879 -inf] high=[4.8 inf 0.418879 inf]");
   EXPECT_EQ(Space::discrete(2).describe(), "Discrete(2)");
   EXPECT_EQ(Space::multiDiscrete({3, 3}).describe(), "MultiDiscrete([3 3])");

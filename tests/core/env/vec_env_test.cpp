@@ -154,7 +154,8 @@ TEST(VecEnv, SaveLoadContinuesIdentically) {
   env.reset(3);
   Rng rng(1);
   auto randomActions = [&](AgentBatch& batch) {
-    for (Eigen::Index i = 0; i < batch.actions.cols(); ++i) batch.actions(0, i) = static_cast<float>(rng.uniform(-1, 1));
+    for (Eigen::Index i = 0; i < batch.actions.cols(); ++i)
+      batch.actions(0, i) = static_cast<float>(rng.uniform(-1, 1));
   };
   for (int i = 0; i < 4; ++i) {
     randomActions(env.batch(0));

@@ -53,7 +53,8 @@ TEST(BatchNormLayer, GradientsMatchFiniteDifferencesInTraining) {
   core::Rng rng(3);
   BatchNormLayer layer(3);
   BoundLayer bound(layer, rng);
-  const auto errors = checkGradients(layer, bound.parameters, bound.gradients, randomMatrix(3, 6, rng), true, 1e-2f, rng);
+  const auto errors =
+      checkGradients(layer, bound.parameters, bound.gradients, randomMatrix(3, 6, rng), true, 1e-2f, rng);
   EXPECT_LT(errors.input, kGradientTolerance);
   EXPECT_LT(errors.parameters, kGradientTolerance);
 }
@@ -63,7 +64,8 @@ TEST(BatchNormLayer, GradientsMatchFiniteDifferencesInEvaluation) {
   BatchNormLayer layer(3);
   BoundLayer bound(layer, rng);
   layer.forward(randomMatrix(3, 6, rng, 2.0), true);  // non-trivial running statistics
-  const auto errors = checkGradients(layer, bound.parameters, bound.gradients, randomMatrix(3, 5, rng), false, 1e-2f, rng);
+  const auto errors =
+      checkGradients(layer, bound.parameters, bound.gradients, randomMatrix(3, 5, rng), false, 1e-2f, rng);
   EXPECT_LT(errors.input, kGradientTolerance);
   EXPECT_LT(errors.parameters, kGradientTolerance);
 }

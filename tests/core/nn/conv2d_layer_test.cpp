@@ -49,7 +49,8 @@ TEST(Conv2dLayer, MatchesADirectConvolution) {
               for (int kx = 0; kx < s.kernel; ++kx) {
                 const int iy = oy * s.stride - s.padding + ky, ix = ox * s.stride - s.padding + kx;
                 if (iy < 0 || iy >= s.inHeight || ix < 0 || ix >= s.inWidth) continue;
-                sum += layer.weight()(o, (c * s.kernel + ky) * s.kernel + kx) * x((c * s.inHeight + iy) * s.inWidth + ix, b);
+                sum += layer.weight()(o, (c * s.kernel + ky) * s.kernel + kx) *
+                       x((c * s.inHeight + iy) * s.inWidth + ix, b);
               }
           EXPECT_NEAR(y((o * s.outHeight() + oy) * s.outWidth() + ox, b), sum, 1e-5);
         }
@@ -59,8 +60,8 @@ TEST(Conv2dLayer, GradientsMatchFiniteDifferences) {
   core::Rng rng(2);
   Conv2dLayer layer(paddedStrided());
   BoundLayer bound(layer, rng);
-  const auto errors =
-      checkGradients(layer, bound.parameters, bound.gradients, randomMatrix(layer.inputSize(), 3, rng), false, 1e-2f, rng);
+  const auto errors = checkGradients(layer, bound.parameters, bound.gradients, randomMatrix(layer.inputSize(), 3, rng),
+                                     false, 1e-2f, rng);
   EXPECT_LT(errors.input, kGradientTolerance);
   EXPECT_LT(errors.parameters, kGradientTolerance);
 }
@@ -84,7 +85,8 @@ TEST(Conv2dLayer, WorksInsideANetworkAndChecksGeometryOnLoad) {
     return network;
   };
   Network first = build(plain);
-  const auto errors = checkGradients(first, first.parameters(), first.gradients(), randomMatrix(25, 2, rng), false, 1e-2f, rng);
+  const auto errors =
+      checkGradients(first, first.parameters(), first.gradients(), randomMatrix(25, 2, rng), false, 1e-2f, rng);
   EXPECT_LT(errors.input, kGradientTolerance);
   EXPECT_LT(errors.parameters, kGradientTolerance);
 

@@ -34,8 +34,8 @@ struct GradientErrors {
 /// Network) with central differences of L = Σ R ⊙ model(x), perturbing x and every entry of `parameters`;
 /// `gradients` must be the vector the model accumulates its parameter gradients into.
 template <class Model>
-GradientErrors checkGradients(Model& model, Vector& parameters, Vector& gradients, const Matrix& input,
-                              bool training, float step, core::Rng& rng) {
+GradientErrors checkGradients(Model& model, Vector& parameters, Vector& gradients, const Matrix& input, bool training,
+                              float step, core::Rng& rng) {
   GradientErrors errors;
   Matrix x = input;
   const Matrix projection = randomMatrix(model.outputSize(), x.cols(), rng);
@@ -47,7 +47,9 @@ GradientErrors checkGradients(Model& model, Vector& parameters, Vector& gradient
   const Matrix inputGradient = model.backward(projection);
   const Vector parameterGradient = gradients;
 
-  auto relative = [](double analytic, double numeric) { return std::abs(analytic - numeric) / (1.0 + std::abs(numeric)); };
+  auto relative = [](double analytic, double numeric) {
+    return std::abs(analytic - numeric) / (1.0 + std::abs(numeric));
+  };
   for (Eigen::Index i = 0; i < x.size(); ++i) {
     const float saved = x.data()[i];
     x.data()[i] = saved + step;
@@ -74,7 +76,8 @@ struct BoundLayer {
   Vector parameters;
   Vector gradients;
   BoundLayer(Layer& layer, core::Rng& rng, double scale = 1.0)
-      : parameters(randomMatrix(layer.parameterCount(), 1, rng, scale)), gradients(Vector::Zero(layer.parameterCount())) {
+      : parameters(randomMatrix(layer.parameterCount(), 1, rng, scale)),
+        gradients(Vector::Zero(layer.parameterCount())) {
     layer.bindParameters(parameters.data(), gradients.data());
   }
 };

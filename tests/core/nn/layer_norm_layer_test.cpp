@@ -49,7 +49,8 @@ TEST(LayerNormLayer, GradientsMatchFiniteDifferences) {
   core::Rng rng(2);
   LayerNormLayer layer(4);
   BoundLayer bound(layer, rng);
-  const auto errors = checkGradients(layer, bound.parameters, bound.gradients, randomMatrix(4, 3, rng), true, 1e-2f, rng);
+  const auto errors =
+      checkGradients(layer, bound.parameters, bound.gradients, randomMatrix(4, 3, rng), true, 1e-2f, rng);
   EXPECT_LT(errors.input, kGradientTolerance);
   EXPECT_LT(errors.parameters, kGradientTolerance);
 }

@@ -19,13 +19,10 @@ TEST(LinearLayer, ComputesWeightsTimesInputPlusBias) {
   parameters << 1, 3, 5, 2, 4, 6, 0.5f, -1, 0;
   layer.bindParameters(parameters.data(), gradients.data());
   Matrix x(2, 2);
-  x << 1, 0,
-      -1, 2;
+  x << 1, 0, -1, 2;
   const Matrix& y = layer.forward(x, false);
   Matrix expected(3, 2);
-  expected << -0.5f, 4.5f,
-              -2.0f, 7.0f,
-              -1.0f, 12.0f;
+  expected << -0.5f, 4.5f, -2.0f, 7.0f, -1.0f, 12.0f;
   EXPECT_TRUE(y.isApprox(expected)) << y;
   EXPECT_EQ(layer.weight()(2, 1), 6.0f);
   EXPECT_EQ(layer.bias()(1), -1.0f);
@@ -35,7 +32,8 @@ TEST(LinearLayer, GradientsMatchFiniteDifferences) {
   core::Rng rng(3);
   LinearLayer layer(4, 3);
   BoundLayer bound(layer, rng);
-  const auto errors = checkGradients(layer, bound.parameters, bound.gradients, randomMatrix(4, 5, rng), false, 1e-2f, rng);
+  const auto errors =
+      checkGradients(layer, bound.parameters, bound.gradients, randomMatrix(4, 5, rng), false, 1e-2f, rng);
   EXPECT_LT(errors.input, kGradientTolerance);
   EXPECT_LT(errors.parameters, kGradientTolerance);
 }

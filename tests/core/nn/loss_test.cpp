@@ -91,7 +91,8 @@ TEST(Loss, GradientsMatchFiniteDifferences) {
 TEST(Loss, ShapeMismatchThrows) {
   Matrix gradient;
   EXPECT_THROW(mseLoss(Matrix::Zero(2, 3), Matrix::Zero(3, 2), gradient), std::invalid_argument);
-  EXPECT_THROW(weightedMseLoss(Matrix::Zero(2, 3), Matrix::Zero(2, 3), Vector::Ones(2), gradient), std::invalid_argument);
+  EXPECT_THROW(weightedMseLoss(Matrix::Zero(2, 3), Matrix::Zero(2, 3), Vector::Ones(2), gradient),
+               std::invalid_argument);
   EXPECT_THROW(huberLoss(Matrix::Zero(1, 1), Matrix::Zero(1, 1), gradient, -1.0f), std::invalid_argument);
 }
 

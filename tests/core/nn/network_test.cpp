@@ -39,7 +39,7 @@ TEST(Network, BuildsTheMlpLayerStack) {
   spec.outputActivation = Activation::Sigmoid;
   const Network network(spec, rng);
   EXPECT_EQ(kinds(network), (std::vector<std::string>{"linear", "layer_norm", "tanh", "linear", "layer_norm", "tanh",
-                                                       "linear", "sigmoid"}));
+                                                      "linear", "sigmoid"}));
   EXPECT_EQ(network.inputSize(), 3);
   EXPECT_EQ(network.outputSize(), 2);
   EXPECT_EQ(network.parameters().size(), (3 * 5 + 5) + 10 + (5 * 4 + 4) + 8 + (4 * 2 + 2));
@@ -75,8 +75,7 @@ TEST(Network, KnownOutputsOfAHandSetLinearTanhNetwork) {
   // W1 = [[0.5, −1], [2, 0.25]], b1 = (0.1, −0.2), W2 = [1.5, −0.5], b2 = 0.3.
   network.parameters() << 0.5f, 2.0f, -1.0f, 0.25f, 0.1f, -0.2f, 1.5f, -0.5f, 0.3f;
   Matrix x(2, 2);
-  x << 1.0f, -0.5f,
-       2.0f, 0.0f;
+  x << 1.0f, -0.5f, 2.0f, 0.0f;
   const Matrix y = network.forward(x);
   for (int c = 0; c < 2; ++c) {
     const double h0 = std::tanh(0.5 * x(0, c) - 1.0 * x(1, c) + 0.1);
@@ -92,8 +91,8 @@ void expectMlpGradients(const MlpSpec& spec, bool training, std::uint64_t seed, 
   Network network(spec, rng);
   // Non-trivial normalization gains and biases, too.
   network.parameters() = randomMatrix(network.parameters().size(), 1, rng, 0.8);
-  const auto errors = checkGradients(network, network.parameters(), network.gradients(), randomMatrix(3, 6, rng),
-                                     training, step, rng);
+  const auto errors =
+      checkGradients(network, network.parameters(), network.gradients(), randomMatrix(3, 6, rng), training, step, rng);
   EXPECT_LT(errors.input, kGradientTolerance);
   EXPECT_LT(errors.parameters, kGradientTolerance);
 }

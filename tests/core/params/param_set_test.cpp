@@ -17,8 +17,13 @@ struct ExampleConfig {
   Schedule schedule = Schedule::Linear;
   template <class B>
   void describe(B& b) {
-    b.field(learningRate, {.key = "learning_rate", .label = "Learning rate", .help = "Step size.", .min = 1e-7,
-                           .max = 1.0, .logScale = true, .when = ApplyWhen::Live});
+    b.field(learningRate, {.key = "learning_rate",
+                           .label = "Learning rate",
+                           .help = "Step size.",
+                           .min = 1e-7,
+                           .max = 1.0,
+                           .logScale = true,
+                           .when = ApplyWhen::Live});
     b.field(batchSize, {.key = "batch_size", .label = "Batch", .help = "Samples per update.", .min = 1, .max = 1e6});
     b.field(normalize, {.key = "normalize", .label = "Normalize", .help = "Normalize inputs."});
     b.field(hidden, {.key = "net_arch", .label = "Hidden", .help = "Widths.", .min = 1, .max = 4096});
@@ -40,7 +45,8 @@ TEST(ParamBinding, SpecsTakeTypesAndDefaultsFromFields) {
 
 TEST(ParamBinding, RoundTripsThroughYamlText) {
   ParamSet set(paramSpecsOf<ExampleConfig>());
-  const YAML::Node node = YAML::Load("learning_rate: 1e-3\nbatch_size: 128\nnet_arch: [32, 16]\nlr_schedule: constant\n");
+  const YAML::Node node =
+      YAML::Load("learning_rate: 1e-3\nbatch_size: 128\nnet_arch: [32, 16]\nlr_schedule: constant\n");
   set.setFromYaml(node, "x.yaml", "algorithm.");
   const auto config = configFrom<ExampleConfig>(set);
   EXPECT_DOUBLE_EQ(config.learningRate, 1e-3);
@@ -61,7 +67,8 @@ TEST(ParamSet, ErrorsNameFileLineAndKey) {
     set.setFromYaml(YAML::Load("batch_size: 64\nlearning_rte: 0.1\n"), "cfg.yaml", "algorithm.");
     FAIL() << "unknown key accepted";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "cfg.yaml:2:1: algorithm.learning_rte: unknown parameter (did you mean 'learning_rate'?)");
+    EXPECT_EQ(std::string(e.what()),
+              "cfg.yaml:2:1: algorithm.learning_rte: unknown parameter (did you mean 'learning_rate'?)");
   }
   EXPECT_THROW(set.setFromYaml(YAML::Load("batch_size: 0\n"), "cfg.yaml", ""), InputError);
   EXPECT_THROW(set.setFromYaml(YAML::Load("batch_size: 1.5\n"), "cfg.yaml", ""), InputError);

@@ -20,8 +20,8 @@ TEST(Ase, OneStepMatchesHandComputedTraceAndWeights) {
   config.logInterval = 1;
   config.eligibilityDecay = 0.9;
   AseAlgorithm ase(config, tinyBehaviour(), 1);
-  ase.weights() << 0.2f, 0.4f,   // action 0
-      0.1f, 0.3f;                // action 1
+  ase.weights() << 0.2f, 0.4f,  // action 0
+      0.1f, 0.3f;               // action 1
   Eigen::MatrixXf obs(2, 1), actions;
   obs << 1.0f, 1.0f;
   // y = (0.6, 0.4): action 0, y_a = 0.6.

@@ -99,12 +99,14 @@ TEST(CaclaAlgorithm, RegistryEntrySupportsBoxSpacesOnly) {
   EXPECT_EQ(std::get<std::string>(algo->params().value("variant")), "cacla");
   for (const auto& spec : entry->paramSpecs()) EXPECT_FALSE(spec.help.empty()) << spec.key;
   EXPECT_EQ(algo->exportPolicy().actionRule, "clip");
-  EXPECT_THROW(CaclaAlgorithm(CaclaConfig{}, [] {
-                 BehaviourInfo b = boxBehaviour(1, 1, 1);
-                 b.actionSpace = core::Space::discrete(2);
-                 return b;
-               }(),
-                                1),
+  EXPECT_THROW(CaclaAlgorithm(
+                   CaclaConfig{},
+                   [] {
+                     BehaviourInfo b = boxBehaviour(1, 1, 1);
+                     b.actionSpace = core::Space::discrete(2);
+                     return b;
+                   }(),
+                   1),
                std::invalid_argument);
 }
 
@@ -572,7 +574,8 @@ double pendulumPresetReturn(long long steps, std::uint64_t seed) {
   normalize.gamma = config.gamma;
   const auto& weightsNode = root["reward"]["weights"];
   Eigen::VectorXd weights(3);
-  weights << weightsNode["angle"].as<double>(), weightsNode["velocity"].as<double>(), weightsNode["torque"].as<double>();
+  weights << weightsNode["angle"].as<double>(), weightsNode["velocity"].as<double>(),
+      weightsNode["torque"].as<double>();
   auto env = core::makeAgentBatchEnv(scene, sceneParams, weights, root["trainer"]["n_envs"].as<int>(), normalize);
   env->reset(seed);
   CaclaAlgorithm algo(config, env->behaviour(0), seed);
@@ -597,8 +600,8 @@ TEST(CaclaAlgorithm, PendulumPresetRuns) {
 // By hand: the preset's full 100,000 steps for three seeds, printing the final training returns.
 TEST(CaclaAlgorithm, DISABLED_PendulumPresetFullRun) {
   for (std::uint64_t seed = 1; seed <= 3; ++seed)
-    std::printf("[cacla pendulum] seed %llu: mean return of the last 10 training episodes %.1f\n", static_cast<unsigned long long>(seed),
-                pendulumPresetReturn(100000, seed));
+    std::printf("[cacla pendulum] seed %llu: mean return of the last 10 training episodes %.1f\n",
+                static_cast<unsigned long long>(seed), pendulumPresetReturn(100000, seed));
 }
 
 }  // namespace

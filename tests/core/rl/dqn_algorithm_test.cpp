@@ -75,7 +75,7 @@ TEST(DqnAlgorithm, RegistryEntryAcceptsDiscreteActionsOnly) {
   params.set("normalization", std::string("layer_norm"));
   auto algo = entry->create(params, loop.behaviour(), 3);
   EXPECT_EQ(algo->updateStatKeys(), (std::vector<std::string>{"train/loss", "train/q_mean", "train/exploration_rate",
-                                                               "train/learning_rate", "train/n_updates"}));
+                                                              "train/learning_rate", "train/n_updates"}));
 }
 
 TEST(DqnAlgorithm, ExplorationRateFollowsTheLinearSchedule) {

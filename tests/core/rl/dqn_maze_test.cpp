@@ -95,7 +95,8 @@ TEST(MazePresets, LoadAndRun) {
     core::ParamSet sceneParams(scene.paramSpecs());
     sceneParams.setFromYaml(root["scene"]["params"], file, "scene.params.");
     // Maze paths are relative to the repository root.
-    sceneParams.set("maze_file", std::string(DOJO_SOURCE_DIR) + "/" + std::get<std::string>(sceneParams.value("maze_file")));
+    sceneParams.set("maze_file",
+                    std::string(DOJO_SOURCE_DIR) + "/" + std::get<std::string>(sceneParams.value("maze_file")));
     core::ParamSet params(entry.paramSpecs());
     params.setFromYaml(root["algorithm"]["params"], file, "algorithm.params.");
     EXPECT_EQ(root["trainer"]["steps"].as<long long>(), 300000) << name;

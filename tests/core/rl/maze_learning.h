@@ -47,8 +47,8 @@ inline BehaviourInfo lMazeBehaviour(int frameStack) {
 }
 
 /// Runs the session protocol for `steps` steps; returns the goal reaches of the last `countLast` steps.
-inline long long trainAndCountReaches(core::AgentBatchEnv& env, Algorithm& learner, long long steps, long long countLast,
-                                      long long totalSteps = 0) {
+inline long long trainAndCountReaches(core::AgentBatchEnv& env, Algorithm& learner, long long steps,
+                                      long long countLast, long long totalSteps = 0) {
   core::AgentBatch& batch = env.batch(0);
   long long reaches = 0;
   for (long long s = 1; s <= steps; ++s) {

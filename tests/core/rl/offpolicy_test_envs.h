@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
+#include <Eigen/Core>
 
 #include "core/base/rng.h"
 #include "core/env/env_factory.h"
@@ -66,7 +66,9 @@ struct ChainEnv {
 struct TargetEnv {
   float target = 0.0f;
 
-  core::Space observationSpace() const { return core::Space::box(Eigen::VectorXf::Constant(1, -1.0f), Eigen::VectorXf::Ones(1)); }
+  core::Space observationSpace() const {
+    return core::Space::box(Eigen::VectorXf::Constant(1, -1.0f), Eigen::VectorXf::Ones(1));
+  }
   core::Space actionSpace() const {
     return core::Space::box(Eigen::VectorXf::Constant(1, -2.0f), Eigen::VectorXf::Constant(1, 2.0f));
   }
@@ -88,7 +90,8 @@ struct TargetEnv {
 template <class Env>
 class TinyLoop {
  public:
-  TinyLoop(Env prototype, int agents, std::uint64_t seed) : m_envs(static_cast<std::size_t>(agents), prototype), m_rng(seed) {
+  TinyLoop(Env prototype, int agents, std::uint64_t seed)
+      : m_envs(static_cast<std::size_t>(agents), prototype), m_rng(seed) {
     const core::Space obsSpace = prototype.observationSpace();
     const core::Space actSpace = prototype.actionSpace();
     m_info.observationSpace = obsSpace;
@@ -248,7 +251,8 @@ inline PresetRun runPreset(const std::string& sceneId, const std::string& algoId
     }
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (progress.steps >= nextEval || progress.steps >= steps) {
-      run.evaluations.emplace_back(progress.steps, evaluateOnScene(scene, sceneParams, *algo, evalEpisodes, 1000 + seed));
+      run.evaluations.emplace_back(progress.steps,
+                                   evaluateOnScene(scene, sceneParams, *algo, evalEpisodes, 1000 + seed));
       nextEval += evalEvery;
     }
   }

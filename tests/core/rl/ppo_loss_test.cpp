@@ -16,8 +16,11 @@ struct LossFixture {
   PpoLoss loss;
 
   LossFixture(const core::Space& actionSpace, core::Rng& rng)
-      : policy(ActorCriticSpec{.piLayers = {5}, .vfLayers = {6, 3}, .activation = nn::Activation::Tanh,
-                               .orthoInit = false, .logStdInit = -0.3f},
+      : policy(ActorCriticSpec{.piLayers = {5},
+                               .vfLayers = {6, 3},
+                               .activation = nn::Activation::Tanh,
+                               .orthoInit = false,
+                               .logStdInit = -0.3f},
                core::Space::box(-Eigen::VectorXf::Ones(3), Eigen::VectorXf::Ones(3)), actionSpace, rng) {
     const int n = 8;
     batch.resize(3, policy.distribution().actionSize(), n);

@@ -8,8 +8,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <chrono>
-#include <ctime>
 #include <cstdio>
+#include <ctime>
 
 #include "core/env/env_factory.h"
 #include "core/env/scene_registry.h"

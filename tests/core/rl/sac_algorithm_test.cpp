@@ -32,10 +32,12 @@ TEST(SacAlgorithm, RegistryEntryAcceptsBoundedBoxActionsOnly) {
   const auto* entry = algorithmRegistry().findOrNull("sac");
   ASSERT_NE(entry, nullptr);
   const core::Space obs = core::Space::box(Eigen::VectorXf::Constant(3, -1), Eigen::VectorXf::Ones(3));
-  EXPECT_TRUE(entry->supports(obs, core::Space::box(Eigen::VectorXf::Constant(1, -2), Eigen::VectorXf::Constant(1, 2))));
+  EXPECT_TRUE(
+      entry->supports(obs, core::Space::box(Eigen::VectorXf::Constant(1, -2), Eigen::VectorXf::Constant(1, 2))));
   EXPECT_FALSE(entry->supports(obs, core::Space::discrete(3)));
   const float inf = std::numeric_limits<float>::infinity();
-  EXPECT_FALSE(entry->supports(obs, core::Space::box(Eigen::VectorXf::Constant(1, -inf), Eigen::VectorXf::Constant(1, inf))));
+  EXPECT_FALSE(
+      entry->supports(obs, core::Space::box(Eigen::VectorXf::Constant(1, -inf), Eigen::VectorXf::Constant(1, inf))));
   // Creating from the registry's defaults works and reports the documented keys.
   TinyLoop<TargetEnv> loop(TargetEnv{}, 1, 1);
   core::ParamSet params(entry->paramSpecs());
@@ -175,7 +177,7 @@ TEST(SacAlgorithm, LiveEditsApplyAndRestartKeysAreIgnored) {
   std::vector<UpdateStats> stats;
   loop.train(algo, 300, 300, &stats);
   ASSERT_FALSE(stats.empty());
-  EXPECT_DOUBLE_EQ(stats.back()[4].second, 1e-4);  // train/learning_rate
+  EXPECT_DOUBLE_EQ(stats.back()[4].second, 1e-4);                      // train/learning_rate
   EXPECT_FLOAT_EQ(static_cast<float>(stats.back()[2].second), 0.05f);  // train/ent_coef
 }
 

@@ -61,7 +61,8 @@ TEST(SquashedGaussian, GradientsMatchFiniteDifferences) {
   auto loss = [&](const Eigen::MatrixXf& out) {
     SquashedGaussian local;
     local.sample(out, noise);
-    return static_cast<double>((c.array() * local.actions().array()).sum() + (d.array() * local.logProb().array()).sum());
+    return static_cast<double>((c.array() * local.actions().array()).sum() +
+                               (d.array() * local.logProb().array()).sum());
   };
   dist.sample(output, noise);
   Eigen::MatrixXf grad;

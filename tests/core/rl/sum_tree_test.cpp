@@ -38,8 +38,8 @@ TEST(SumTree, FindReturnsTheLeafHoldingTheMass) {
   EXPECT_EQ(tree.find(3.999), 2);
   EXPECT_EQ(tree.find(4.0), 3);
   EXPECT_EQ(tree.find(5.999), 3);
-  EXPECT_EQ(tree.find(6.0), 3);   // at the total: the last positive leaf
-  EXPECT_EQ(tree.find(7.5), 3);   // beyond it, too
+  EXPECT_EQ(tree.find(6.0), 3);  // at the total: the last positive leaf
+  EXPECT_EQ(tree.find(7.5), 3);  // beyond it, too
 }
 
 TEST(SumTree, FindNeverReturnsAnEmptyTrailingLeaf) {

@@ -24,7 +24,9 @@ namespace dojo::rl::testing {
 class TargetEnvBase : public core::Env {
  public:
   explicit TargetEnvBase(int episodeLength) : m_episodeLength(episodeLength) {
-    m_terms = {{.key = "match", .label = "Match", .help = "How well the action repeats the observation.",
+    m_terms = {{.key = "match",
+                .label = "Match",
+                .help = "How well the action repeats the observation.",
                 .defaultWeight = 1.0}};
     m_rewardWeights = Eigen::VectorXd::Ones(1);
   }

@@ -72,17 +72,17 @@ std::pair<int, std::string> errorOf(const std::string& body) {
 
 TEST(ConvexMesh, BadVerticesAreRefusedWithLineAndKey) {
   const std::pair<int, std::string> vertices{2, "bodies[0].vertices"};
-  EXPECT_EQ(errorOf("vertices: [[0, 0, 0], [1, 0, 0], [0, 1, 0]]"), vertices);                 // too few
-  EXPECT_EQ(errorOf("vertices: [[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0]]"), vertices);      // coplanar
-  EXPECT_EQ(errorOf("vertices: 3"), vertices);                                                 // not a list
+  EXPECT_EQ(errorOf("vertices: [[0, 0, 0], [1, 0, 0], [0, 1, 0]]"), vertices);             // too few
+  EXPECT_EQ(errorOf("vertices: [[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0]]"), vertices);  // coplanar
+  EXPECT_EQ(errorOf("vertices: 3"), vertices);                                             // not a list
   EXPECT_EQ(errorOf("vertices: [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, .nan]]"),
-            (std::pair<int, std::string>{2, "bodies[0].vertices[3]"}));                        // not finite
+            (std::pair<int, std::string>{2, "bodies[0].vertices[3]"}));  // not finite
   EXPECT_EQ(errorOf("vertices: [[0, 0, 0], [1, 0], [0, 1, 0], [0, 0, 1]]"),
-            (std::pair<int, std::string>{2, "bodies[0].vertices[1]"}));                        // not 3 numbers
+            (std::pair<int, std::string>{2, "bodies[0].vertices[1]"}));  // not 3 numbers
   EXPECT_EQ(errorOf("size: [1, 1, 1], vertices: [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]]"),
             (std::pair<int, std::string>{2, "bodies[0].size"}));
   EXPECT_EQ(errorOf("size: [1, 1, 1]"), (std::pair<int, std::string>{2, "bodies[0].size"}));
-  EXPECT_EQ(errorOf("position: [0, 0, 0]").second, "bodies[0].vertices");                      // missing
+  EXPECT_EQ(errorOf("position: [0, 0, 0]").second, "bodies[0].vertices");  // missing
   // More than 1000 points.
   std::string many = "vertices: [[0, 0, 1]";
   for (int i = 0; i < 1000; ++i) many += ", [" + std::to_string(i) + ", " + std::to_string(i % 7) + ", 0]";

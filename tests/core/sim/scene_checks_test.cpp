@@ -72,8 +72,9 @@ TEST(SceneChecks, MassRatioBetweenTouchingDynamicBodies) {
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_EQ(warnings[0].kind, SceneWarning::Kind::MassRatio);
   EXPECT_EQ(warnings[0].names, (std::vector<std::string>{"box", "crate"}));
-  EXPECT_EQ(warnings[0].message,
-            "crate (50 kg) and box (0.1 kg) touch with a mass ratio of 500 (limit 100); the contact may jitter or sink");
+  EXPECT_EQ(
+      warnings[0].message,
+      "crate (50 kg) and box (0.1 kg) touch with a mass ratio of 500 (limit 100); the contact may jitter or sink");
   SceneCheckOptions options;
   options.maxMassRatio = 1000.0f;
   EXPECT_TRUE(check(text, options).empty());
@@ -92,7 +93,8 @@ TEST(SceneChecks, KindsComeInAStableOrder) {
 }
 
 TEST(SceneChecks, TheShippedBimanualSceneHasNoWarnings) {
-  const auto warnings = checkScene(loadSceneFile(std::string(DOJO_SOURCE_DIR) + "/resources/scenes/bimanual_reach.yaml"));
+  const auto warnings =
+      checkScene(loadSceneFile(std::string(DOJO_SOURCE_DIR) + "/resources/scenes/bimanual_reach.yaml"));
   for (const auto& w : warnings) ADD_FAILURE() << w.message;
 }
 

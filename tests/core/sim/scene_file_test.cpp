@@ -134,10 +134,12 @@ TEST(SceneFile, OtherBadValues) {
             "bodies[0].mass");
   EXPECT_EQ(errorOf("bodies:\n  - {name: a, shape: box, size: [1, 1, 1]}\n").where().key, "bodies[0].mass");
   EXPECT_EQ(errorOf("robots:\n  - {name: r, builder: humanoid}\n").where().key, "robots[0].builder");
-  const auto param = errorOf("robots:\n  - name: r\n    builder: humanoid_upper_body\n    params:\n      forearm_length: -1\n");
+  const auto param =
+      errorOf("robots:\n  - name: r\n    builder: humanoid_upper_body\n    params:\n      forearm_length: -1\n");
   EXPECT_EQ(param.where().key, "robots[0].params.forearm_length");
   EXPECT_EQ(param.where().line, 5);
-  const auto limits = errorOf("robots:\n  - name: r\n    builder: humanoid_upper_body\n    params:\n      elbow_limits: [90, 10]\n");
+  const auto limits =
+      errorOf("robots:\n  - name: r\n    builder: humanoid_upper_body\n    params:\n      elbow_limits: [90, 10]\n");
   EXPECT_EQ(limits.where().key, "robots[0].params.elbow_limits");
   EXPECT_EQ(limits.where().line, 5);
   EXPECT_EQ(errorOf("bodies:\n  - {name: a, shape: sphere, size: 1, mass: 1, rotation: {quaternion: [0, 0, 0, 0]}}\n")

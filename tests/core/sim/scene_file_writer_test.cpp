@@ -91,7 +91,8 @@ SceneDescription everyShape() {
     return &scene.bodies.back();
   };
   add("floor", ShapeKind::Plane, Eigen::Vector3f(4, 3, 0), 0.0f)->pose = Pose{};
-  add("crate", ShapeKind::Box, Eigen::Vector3f(0.1f, 0.2f, 1.0f / 3.0f), 1.5f)->material = {.friction = 0.123f, .restitution = 0.9f};
+  add("crate", ShapeKind::Box, Eigen::Vector3f(0.1f, 0.2f, 1.0f / 3.0f), 1.5f)->material = {.friction = 0.123f,
+                                                                                            .restitution = 0.9f};
   add("ball", ShapeKind::Sphere, Eigen::Vector3f(0.05f, 0, 0), 0.01f)->color = Eigen::Vector4f(0.1f, 0.2f, 0.3f, 0.4f);
   add("pipe", ShapeKind::Cylinder, Eigen::Vector3f(0.02f, 0.7f, 0), 0.3f);
   add("pill", ShapeKind::Capsule, Eigen::Vector3f(0.03f, 0.1f, 0), 0.2f);
@@ -100,7 +101,9 @@ SceneDescription everyShape() {
   rock->shape.vertices << 0, 0.1f, 0, 0, 1.0f / 7.0f, 0, 0, 0.1f, 0, 0, 0, 0, 0.1f, 0.05f, 0.03f;
   rock->shape.size = rock->shape.vertices.rowwise().maxCoeff() - rock->shape.vertices.rowwise().minCoeff();
   SceneMarker goal{.name = "goal", .position = Eigen::Vector3f(0.1f, 0.2f, 0.3f)};
-  SceneMarker area{.name = "spawn", .kind = SceneMarker::Kind::Area, .position = Eigen::Vector3f(0, 0, 1),
+  SceneMarker area{.name = "spawn",
+                   .kind = SceneMarker::Kind::Area,
+                   .position = Eigen::Vector3f(0, 0, 1),
                    .size = Eigen::Vector3f(1, 0.5f, 0)};
   scene.markers = {goal, area};
   // A robot with a changed float, a changed list and a changed vector parameter.
@@ -121,8 +124,10 @@ TEST(SceneFileWriter, EveryShapeBuiltInCodeRoundTrips) {
   expectSameScene(scene, parseSceneText(text, "written.yaml"));
   EXPECT_NE(text.find("static: true"), std::string::npos) << text;
   EXPECT_NE(text.find("shape: convex_mesh, vertices: [[0, 0, 0], [0.1, 0, 0], "), std::string::npos) << text;
-  EXPECT_NE(text.find("params: {forearm_length: 0.30000000000000004, torso_size: [0.1, 0.2, 0.3], elbow_limits: [20.0, 99.5]}"),
-            std::string::npos)
+  EXPECT_NE(
+      text.find(
+          "params: {forearm_length: 0.30000000000000004, torso_size: [0.1, 0.2, 0.3], elbow_limits: [20.0, 99.5]}"),
+      std::string::npos)
       << text;
   EXPECT_NE(text.find("quaternion: ["), std::string::npos) << text;
 }

@@ -21,7 +21,8 @@ RobotSpec humanoid() {
 
 TEST(World, ADroppedBallFallsAndRestsOnThePlane) {
   World world;
-  world.addBody({.name = "floor", .shape = {ShapeKind::Plane, Eigen::Vector3f(2, 2, 0)}, .collisionGroup = collision::kStatic});
+  world.addBody(
+      {.name = "floor", .shape = {ShapeKind::Plane, Eigen::Vector3f(2, 2, 0)}, .collisionGroup = collision::kStatic});
   BodySpec ball{.name = "ball", .shape = {ShapeKind::Sphere, Eigen::Vector3f(0.1f, 0, 0)}, .mass = 1.0f};
   ball.pose.position = Eigen::Vector3f(0, 0, 1);
   const int b = world.addBody(ball);

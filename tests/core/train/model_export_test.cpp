@@ -28,7 +28,8 @@ std::vector<double> evaluateModel(const YAML::Node& behaviour, std::vector<doubl
   if (norm && !norm.IsNull()) {
     const auto mean = readArray(norm["mean"]), var = readArray(norm["var"]);
     const double eps = norm["epsilon"].as<double>(), clip = norm["clip"].as<double>();
-    for (std::size_t i = 0; i < x.size(); ++i) x[i] = std::clamp((x[i] - mean[i]) / std::sqrt(var[i] + eps), -clip, clip);
+    for (std::size_t i = 0; i < x.size(); ++i)
+      x[i] = std::clamp((x[i] - mean[i]) / std::sqrt(var[i] + eps), -clip, clip);
   }
   // Run the layers.
   for (const auto& layer : behaviour["network"]["layers"]) {
@@ -57,8 +58,10 @@ std::vector<double> evaluateModel(const YAML::Node& behaviour, std::vector<doubl
   const auto low = readArray(behaviour["action_space"]["low"]), high = readArray(behaviour["action_space"]["high"]);
   std::vector<double> action(low.size());
   for (std::size_t i = 0; i < low.size(); ++i) {
-    if (rule == "tanh_rescale") action[i] = low[i] + (std::tanh(x[i]) + 1.0) / 2.0 * (high[i] - low[i]);
-    else action[i] = std::clamp(x[i], low[i], high[i]);
+    if (rule == "tanh_rescale")
+      action[i] = low[i] + (std::tanh(x[i]) + 1.0) / 2.0 * (high[i] - low[i]);
+    else
+      action[i] = std::clamp(x[i], low[i], high[i]);
   }
   return action;
 }
@@ -89,15 +92,16 @@ void checkExportMatchesPredict(const std::string& yaml, bool normalized = false)
       const NormalizerStatistics s = normalizer->statistics(0);
       if (s.normalizeObservation)
         for (int i = 0; i < obsSize; ++i)
-          seen(i, 0) = static_cast<float>(std::clamp((raw(i, 0) - s.obsMean[i]) / std::sqrt(s.obsVar[i] + s.epsilon),
-                                                     -s.clipObs, s.clipObs));
+          seen(i, 0) = static_cast<float>(
+              std::clamp((raw(i, 0) - s.obsMean[i]) / std::sqrt(s.obsVar[i] + s.epsilon), -s.clipObs, s.clipObs));
     }
     Eigen::MatrixXf expected;
     run.learners[0]->predict(seen, expected);
     std::vector<double> x(raw.data(), raw.data() + obsSize);
     const auto actual = evaluateModel(behaviour, x);
     ASSERT_EQ(static_cast<Eigen::Index>(actual.size()), expected.rows());
-    for (std::size_t k = 0; k < actual.size(); ++k) EXPECT_NEAR(actual[k], expected(static_cast<Eigen::Index>(k), 0), 1e-4);
+    for (std::size_t k = 0; k < actual.size(); ++k)
+      EXPECT_NEAR(actual[k], expected(static_cast<Eigen::Index>(k), 0), 1e-4);
   }
 }
 
@@ -114,7 +118,8 @@ TEST(ModelExport, DqnReproducesPredict) {
 
 TEST(ModelExport, SacReproducesPredict) {
   checkExportMatchesPredict(
-      "scene: {id: pendulum}\nalgorithm:\n  id: sac\n  params: {learning_starts: 50, batch_size: 16, buffer_size: 1000, "
+      "scene: {id: pendulum}\nalgorithm:\n  id: sac\n  params: {learning_starts: 50, batch_size: 16, buffer_size: "
+      "1000, "
       "net_arch: [16, 16]}\ntrainer: {seed: 3, steps: 150, eval_every: 0, checkpoint_every: 0, log_every: 0}\n");
 }
 

@@ -195,9 +195,11 @@ TEST(ReplayRescore, ParsesWeightLists) {
 // Recording in real sessions.
 
 std::string recordingRun(const std::string& scene, int nEnvs, long long steps, const std::string& rules) {
-  return "scene:\n  id: " + scene + "\n  params: {max_episode_steps: 60}\n"
+  return "scene:\n  id: " + scene +
+         "\n  params: {max_episode_steps: 60}\n"
          "algorithm:\n  id: ppo\n  params: {n_steps: 32, batch_size: 32, n_epochs: 2, learning_rate: 0.001}\n"
-         "trainer:\n  seed: 3\n  steps: " + std::to_string(steps) + "\n  n_envs: " + std::to_string(nEnvs) +
+         "trainer:\n  seed: 3\n  steps: " +
+         std::to_string(steps) + "\n  n_envs: " + std::to_string(nEnvs) +
          "\n  eval_every: 400\n  eval_episodes: 2\n  checkpoint_every: 400\n  log_every: 0\n" + rules;
 }
 
@@ -260,7 +262,8 @@ TEST(EpisodeRecorder, SessionKeepsBestWorstEveryNLatestAndEvaluations) {
     EXPECT_EQ(e.steps(), row.second) << name;
     EXPECT_DOUBLE_EQ(e.rewards.cast<double>().sum(), row.first) << name;
     if (e.header.reasons.find("best") != std::string::npos) bestReturn = std::max(bestReturn, e.header.recordedReturn);
-    if (e.header.reasons.find("worst") != std::string::npos) worstReturn = std::min(worstReturn, e.header.recordedReturn);
+    if (e.header.reasons.find("worst") != std::string::npos)
+      worstReturn = std::min(worstReturn, e.header.recordedReturn);
     if (name.find("_every") != std::string::npos) {
       EXPECT_EQ(e.header.episode % 5, 0) << name;
     }
@@ -280,7 +283,8 @@ TEST(EpisodeRecorder, SessionKeepsBestWorstEveryNLatestAndEvaluations) {
   // The last episode is on disk: as its latest file, or under another reason it was kept for.
   bool lastOnDisk = false;
   for (const auto& [name, e] : replays)
-    lastOnDisk = lastOnDisk || (e.header.source == ReplaySource::Training && e.header.episode == episodes.rbegin()->first);
+    lastOnDisk =
+        lastOnDisk || (e.header.source == ReplaySource::Training && e.header.episode == episodes.rbegin()->first);
   EXPECT_TRUE(lastOnDisk);
   EXPECT_GT(testing::readLines(dir / "run" / "replays" / "index.jsonl").size(), replays.size() - 1);
 }
@@ -300,17 +304,20 @@ TEST(EpisodeRecorder, EvaluationReplayIsTheEvaluationsFirstEpisode) {
   EXPECT_EQ(e.observations, f.observations);
   EXPECT_EQ(e.actions, f.actions);
   // Only evaluation files were kept.
-  for (const auto& [name, r] : replaysIn(dir / "run" / "replays")) EXPECT_EQ(r.header.source, ReplaySource::Evaluation) << name;
+  for (const auto& [name, r] : replaysIn(dir / "run" / "replays"))
+    EXPECT_EQ(r.header.source, ReplaySource::Evaluation) << name;
 
   // With one env and one evaluation episode, eval.csv's mean return is the recorded episode's.
   ScratchDir single;
-  std::string yaml = recordingRun("cartpole", 1, 400, "  record_best: false\n  record_latest: false\n  record_eval: true\n");
+  std::string yaml =
+      recordingRun("cartpole", 1, 400, "  record_best: false\n  record_latest: false\n  record_eval: true\n");
   yaml.replace(yaml.find("eval_episodes: 2"), 16, "eval_episodes: 1");
   runToEnd(yaml, single / "run");
   const ReplayEpisode g = readReplayFile(single / "run" / "replays" / "eval_step0000000400.dreplay");
   const auto evalRows = testing::readLines(single / "run" / "eval.csv");
   ASSERT_EQ(evalRows.size(), 2u);
-  const std::string meanReturn = evalRows[1].substr(evalRows[1].find(',') + 1, evalRows[1].find(',', evalRows[1].find(',') + 1) - evalRows[1].find(',') - 1);
+  const std::string meanReturn = evalRows[1].substr(
+      evalRows[1].find(',') + 1, evalRows[1].find(',', evalRows[1].find(',') + 1) - evalRows[1].find(',') - 1);
   EXPECT_EQ(g.header.recordedReturn, std::stod(meanReturn));
   EXPECT_EQ(g.steps(), static_cast<int>(g.header.recordedReturn));  // cartpole earns 1 per step
 }
@@ -323,7 +330,8 @@ TEST(EpisodeRecorder, RecordingOffWritesNothingAndLeavesTrainingUnchanged) {
   runToEnd(recordingRun("cartpole", 2, 800, on), dir / "on");
   EXPECT_FALSE(std::filesystem::exists(dir / "off" / "replays"));
   EXPECT_TRUE(std::filesystem::exists(dir / "on" / "replays"));
-  EXPECT_EQ(testing::withoutWallTime(dir / "off" / "metrics.csv"), testing::withoutWallTime(dir / "on" / "metrics.csv"));
+  EXPECT_EQ(testing::withoutWallTime(dir / "off" / "metrics.csv"),
+            testing::withoutWallTime(dir / "on" / "metrics.csv"));
   EXPECT_EQ(testing::withoutWallTime(dir / "off" / "eval.csv"), testing::withoutWallTime(dir / "on" / "eval.csv"));
 }
 
@@ -348,7 +356,8 @@ TEST(EpisodeRecorder, BudgetDeletesTheLeastValuableFilesButNeverTheCurrentBestOr
     const bool worst = e.header.reasons.find("worst") != std::string::npos && e.header.recordedReturn == minReturn;
     haveBest = haveBest || best;
     haveWorst = haveWorst || worst;
-    if (!best && !worst && name.find("latest") == std::string::npos) unprotectedBytes += std::filesystem::file_size(folder / name);
+    if (!best && !worst && name.find("latest") == std::string::npos)
+      unprotectedBytes += std::filesystem::file_size(folder / name);
   }
   EXPECT_TRUE(haveBest);
   EXPECT_TRUE(haveWorst);
@@ -392,11 +401,13 @@ TEST(ReplayRescore, SessionReplaysReproduceTheirRewardsExactly) {
     for (const auto& [name, e] : replays) {
       const RescoreResult same = rescoreEpisode(e, std::map<std::string, double>{});
       EXPECT_EQ(same.newReturn, e.header.recordedReturn) << scene << " " << name;
-      for (int t = 0; t < e.steps(); ++t) ASSERT_EQ(static_cast<float>(same.rewards[t]), e.rewards[t]) << scene << " t=" << t;
+      for (int t = 0; t < e.steps(); ++t)
+        ASSERT_EQ(static_cast<float>(same.rewards[t]), e.rewards[t]) << scene << " t=" << t;
       // Doubling every weight doubles the return.
       std::map<std::string, double> doubled;
       for (const auto& term : e.header.terms) doubled[term.key] = 2.0 * term.weight;
-      EXPECT_NEAR(rescoreEpisode(e, doubled).newReturn, 2.0 * e.header.recordedReturn, 1e-9 * std::abs(e.header.recordedReturn) + 1e-12);
+      EXPECT_NEAR(rescoreEpisode(e, doubled).newReturn, 2.0 * e.header.recordedReturn,
+                  1e-9 * std::abs(e.header.recordedReturn) + 1e-12);
     }
     EXPECT_EQ(replays.begin()->second.header.timeStepSeconds, std::string(scene) == "pendulum" ? 0.05 : 0.02);
   }
@@ -409,8 +420,8 @@ TEST(EpisodeRecorder, SceneTimeStepComesFromItsParameters) {
 
 TEST(EpisodeRecorder, LiveWeightEditIsFlaggedAndUsedByLaterEpisodes) {
   ScratchDir dir;
-  Session session(testing::configFromText(recordingRun("cartpole", 1, 1000,
-                                                       "  record_best: false\n  record_latest: false\n  record_every_n: 1\n")),
+  Session session(testing::configFromText(recordingRun(
+                      "cartpole", 1, 1000, "  record_best: false\n  record_latest: false\n  record_every_n: 1\n")),
                   dir / "run");
   session.start(true);
   session.step(301);

@@ -32,7 +32,8 @@ TEST(RunConfig, PresetThenFileThenOverridesWinKeyByKey) {
   ScratchDir presets;
   writePreset(presets);
   ScratchDir files;
-  writeFileAtomically(files / "run.yaml", "scene: {id: cartpole}\nalgorithm: {params: {n_steps: 32}}\ntrainer: {seed: 5}\n");
+  writeFileAtomically(files / "run.yaml",
+                      "scene: {id: cartpole}\nalgorithm: {params: {n_steps: 32}}\ntrainer: {seed: 5}\n");
 
   RunConfigSources sources;
   sources.file = files / "run.yaml";
@@ -41,14 +42,14 @@ TEST(RunConfig, PresetThenFileThenOverridesWinKeyByKey) {
   const RunConfig config = resolveRunConfig(sources);
 
   EXPECT_EQ(config.sceneId, "cartpole");
-  EXPECT_EQ(config.algorithmId, "ppo");  // the scene's default algorithm
-  EXPECT_EQ(std::get<long long>(config.scene.value("max_episode_steps")), 321);   // preset
-  EXPECT_EQ(std::get<long long>(config.algorithm.value("n_steps")), 32);          // file over preset
-  EXPECT_EQ(std::get<long long>(config.algorithm.value("n_epochs")), 7);          // override over preset
-  EXPECT_EQ(config.trainerConfig().steps, 1000);                                  // flag over preset
-  EXPECT_EQ(config.trainerConfig().nEnvs, 3);                                     // preset
-  EXPECT_EQ(config.trainerConfig().seed, 5);                                      // file
-  EXPECT_DOUBLE_EQ(config.reward.number("alive"), 1.0);                           // spec default
+  EXPECT_EQ(config.algorithmId, "ppo");                                          // the scene's default algorithm
+  EXPECT_EQ(std::get<long long>(config.scene.value("max_episode_steps")), 321);  // preset
+  EXPECT_EQ(std::get<long long>(config.algorithm.value("n_steps")), 32);         // file over preset
+  EXPECT_EQ(std::get<long long>(config.algorithm.value("n_epochs")), 7);         // override over preset
+  EXPECT_EQ(config.trainerConfig().steps, 1000);                                 // flag over preset
+  EXPECT_EQ(config.trainerConfig().nEnvs, 3);                                    // preset
+  EXPECT_EQ(config.trainerConfig().seed, 5);                                     // file
+  EXPECT_DOUBLE_EQ(config.reward.number("alive"), 1.0);                          // spec default
 }
 
 TEST(RunConfig, FlagsChooseSceneAndAlgorithmOverTheFile) {
@@ -99,24 +100,35 @@ TEST(RunConfig, AmbiguousBareKeyListsTheCandidates) {
 
 TEST(RunConfig, UnknownNamesGetDidYouMeanWithFileLineAndKey) {
   EXPECT_EQ(errorOf([] { testing::configFromText("scene: {id: cartpole}\ntrainr: {steps: 5}\n"); }),
-            "test.yaml:2:1: trainr: unknown section (did you mean 'trainer'?); expected one of: scene, algorithm, reward, trainer");
+            "test.yaml:2:1: trainr: unknown section (did you mean 'trainer'?); expected one of: scene, algorithm, "
+            "reward, trainer");
   EXPECT_EQ(errorOf([] { testing::configFromText("scene:\n  id: cartpole\ntrainer:\n  stepz: 5\n"); }),
             "test.yaml:4:3: trainer.stepz: unknown parameter (did you mean 'steps'?)");
   const std::string scene = errorOf([] { testing::configFromText("scene:\n  id: cartpol\n"); });
-  EXPECT_NE(scene.find("test.yaml:2:7: scene.id: unknown scene 'cartpol' (did you mean 'cartpole'?)"), std::string::npos) << scene;
+  EXPECT_NE(scene.find("test.yaml:2:7: scene.id: unknown scene 'cartpol' (did you mean 'cartpole'?)"),
+            std::string::npos)
+      << scene;
   const std::string algo = errorOf([] { testing::configFromText("scene: {id: cartpole}\nalgorithm:\n  id: ppx\n"); });
-  EXPECT_NE(algo.find("test.yaml:3:7: algorithm.id: unknown algorithm 'ppx' (did you mean 'ppo'?)"), std::string::npos) << algo;
-  const std::string bare = errorOf([] { testing::configFromText("scene: {id: cartpole}\n", {parseOverride("lerning_rate=1")}); });
-  EXPECT_NE(bare.find("--set lerning_rate: unknown parameter 'lerning_rate' (did you mean 'learning_rate'?)"), std::string::npos) << bare;
+  EXPECT_NE(algo.find("test.yaml:3:7: algorithm.id: unknown algorithm 'ppx' (did you mean 'ppo'?)"), std::string::npos)
+      << algo;
+  const std::string bare =
+      errorOf([] { testing::configFromText("scene: {id: cartpole}\n", {parseOverride("lerning_rate=1")}); });
+  EXPECT_NE(bare.find("--set lerning_rate: unknown parameter 'lerning_rate' (did you mean 'learning_rate'?)"),
+            std::string::npos)
+      << bare;
 }
 
 TEST(RunConfig, BadValuesAndBadYamlAreInputErrors) {
-  EXPECT_NE(errorOf([] { testing::configFromText("scene: {id: cartpole}\ntrainer:\n  steps: -1\n"); }).find("test.yaml:3:10: trainer.steps:"),
+  EXPECT_NE(errorOf([] {
+              testing::configFromText("scene: {id: cartpole}\ntrainer:\n  steps: -1\n");
+            }).find("test.yaml:3:10: trainer.steps:"),
             std::string::npos);
   EXPECT_NE(errorOf([] { testing::configFromText("scene: {id: cartpole\n"); }).find("test.yaml:"), std::string::npos);
-  EXPECT_NE(errorOf([] { testing::configFromText("scene: {id: cartpole}\nalgorithm: {id: sac}\n"); }).find("cannot act"),
+  EXPECT_NE(
+      errorOf([] { testing::configFromText("scene: {id: cartpole}\nalgorithm: {id: sac}\n"); }).find("cannot act"),
+      std::string::npos);
+  EXPECT_NE(errorOf([] { testing::configFromText("trainer: {steps: 5}\n"); }).find("no scene given"),
             std::string::npos);
-  EXPECT_NE(errorOf([] { testing::configFromText("trainer: {steps: 5}\n"); }).find("no scene given"), std::string::npos);
   EXPECT_NE(errorOf([] { parseOverride("novalue"); }).find("--set novalue: expected key=value"), std::string::npos);
   RunConfigSources missing;
   missing.file = "/nonexistent/run.yaml";
@@ -134,11 +146,13 @@ TEST(RunConfig, ResolvedYamlListsEveryKeyAndRoundTrips) {
 }
 
 TEST(RunConfig, SceneConfigTakesOnlySceneAndRewardKeys) {
-  const RunConfig config = resolveSceneConfig("cartpole", {}, {parseOverride("max_episode_steps=10"), parseOverride("alive=2")});
+  const RunConfig config =
+      resolveSceneConfig("cartpole", {}, {parseOverride("max_episode_steps=10"), parseOverride("alive=2")});
   EXPECT_EQ(std::get<long long>(config.scene.value("max_episode_steps")), 10);
   EXPECT_DOUBLE_EQ(config.reward.number("alive"), 2.0);
-  EXPECT_NE(errorOf([] { resolveSceneConfig("cartpole", {}, {parseOverride("learning_rate=1")}); }).find("unknown parameter"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf([] { resolveSceneConfig("cartpole", {}, {parseOverride("learning_rate=1")}); }).find("unknown parameter"),
+      std::string::npos);
 }
 
 }  // namespace

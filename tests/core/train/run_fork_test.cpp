@@ -15,9 +15,9 @@
 namespace dojo::core {
 namespace {
 
-using testing::ScratchDir;
 using testing::configFromText;
 using testing::readLines;
+using testing::ScratchDir;
 using testing::smallRunYaml;
 using testing::withoutWallTime;
 
@@ -48,7 +48,8 @@ TEST(RunFork, WithoutEditsReproducesTheParentsRows) {
     EXPECT_EQ(withoutWallTime(dir / "parent" / log), withoutWallTime(dir / "fork" / log)) << log;
   const std::string parent = text(dir / "fork/parent.json");
   EXPECT_NE(parent.find("\"run\":\"parent\""), std::string::npos) << parent;
-  EXPECT_NE(parent.find("\"checkpoint\":\"checkpoints/step_400.ckpt\",\"step\":400,\"edits\":[]"), std::string::npos) << parent;
+  EXPECT_NE(parent.find("\"checkpoint\":\"checkpoints/step_400.ckpt\",\"step\":400,\"edits\":[]"), std::string::npos)
+      << parent;
 }
 
 TEST(RunFork, LogsItsEditsAsParamEventsAndAppliesThem) {
@@ -68,8 +69,10 @@ TEST(RunFork, LogsItsEditsAsParamEventsAndAppliesThem) {
   EXPECT_NE(events[parentEvents.size()].find("\"type\":\"fork\""), std::string::npos);
   std::string all;
   for (const auto& line : events) all += line + "\n";
-  EXPECT_NE(all.find("\"step\":800,\"type\":\"param\",\"section\":\"algorithm\",\"key\":\"learning_rate\",\"old\":0.001,\"new\":0.00025"),
-            std::string::npos) << all;
+  EXPECT_NE(all.find("\"step\":800,\"type\":\"param\",\"section\":\"algorithm\",\"key\":\"learning_rate\",\"old\":0."
+                     "001,\"new\":0.00025"),
+            std::string::npos)
+      << all;
   EXPECT_NE(all.find("\"key\":\"steps\",\"old\":800,\"new\":1600"), std::string::npos);
   EXPECT_NE(text(dir / "fork/summary.json").find("\"steps\":1600"), std::string::npos);
   EXPECT_NE(text(dir / "fork/config.yaml").find("learning_rate: 0.00025"), std::string::npos);
@@ -109,8 +112,9 @@ TEST(RunFork, ContinueFromAnOlderCheckpointReplaysTheSameRows) {
   finish(continueRun(dir / "run", dir / "run/checkpoints/step_400.ckpt"));
   for (const char* log : {"metrics.csv", "train.csv", "eval.csv"})
     EXPECT_EQ(withoutWallTime(dir / "reference" / log), withoutWallTime(dir / "run" / log)) << log;
-  EXPECT_NE(text(dir / "run/events.jsonl").find("\"resume_from_checkpoint\",\"checkpoint\":\"checkpoints/step_400.ckpt\""),
-            std::string::npos);
+  EXPECT_NE(
+      text(dir / "run/events.jsonl").find("\"resume_from_checkpoint\",\"checkpoint\":\"checkpoints/step_400.ckpt\""),
+      std::string::npos);
 }
 
 TEST(RunLock, HeldWhileItsProcessLivesAndStaleAfterACrash) {

@@ -28,7 +28,8 @@ TEST(SessionSceneFile, TheRunFolderHoldsACopyOfTheSceneFile) {
       readWholeFile(std::string(DOJO_SOURCE_DIR) + "/resources/scenes/bimanual_reach.yaml") + "# my copy\n";
   writeFileAtomically(sceneFile, text);
   const RunConfig config = testing::configFromText(
-      "scene:\n  id: bimanual_reach\n  params: {scene_file: '" + sceneFile.string() + "', action_substeps: 4}\n"
+      "scene:\n  id: bimanual_reach\n  params: {scene_file: '" + sceneFile.string() +
+      "', action_substeps: 4}\n"
       "algorithm:\n  id: cacla\n"
       "trainer:\n  seed: 3\n  steps: 300\n  n_envs: 1\n  eval_every: 0\n  checkpoint_every: 0\n  log_every: 0\n");
   runToEnd(config, dir / "run");
@@ -42,7 +43,8 @@ TEST(SessionSceneFile, AResumedRunBuildsFromItsCopyWhenTheOriginalIsGone) {
   const auto sceneFile = dir / "my_scene.yaml";
   writeFileAtomically(sceneFile, readWholeFile(std::string(DOJO_SOURCE_DIR) + "/resources/scenes/bimanual_reach.yaml"));
   const RunConfig config = testing::configFromText(
-      "scene:\n  id: bimanual_reach\n  params: {scene_file: '" + sceneFile.string() + "', action_substeps: 4}\n"
+      "scene:\n  id: bimanual_reach\n  params: {scene_file: '" + sceneFile.string() +
+      "', action_substeps: 4}\n"
       "algorithm:\n  id: cacla\n"
       "trainer:\n  seed: 3\n  steps: 300\n  n_envs: 1\n  eval_every: 0\n  checkpoint_every: 150\n  log_every: 0\n");
   runToEnd(config, dir / "run");
@@ -58,7 +60,8 @@ TEST(SessionSceneFile, AResumedRunBuildsFromItsCopyWhenTheOriginalIsGone) {
   EXPECT_NE(summary.find("\"scene_file\":\"" + copy + "\""), std::string::npos) << summary;
 
   // Forks and evaluations of its checkpoints read the copy too.
-  const auto checkpoint = RunDirectory(dir / "run").stepCheckpoints().back().second;  // the oldest: stored before the resume
+  const auto checkpoint =
+      RunDirectory(dir / "run").stepCheckpoints().back().second;  // the oldest: stored before the resume
   ASSERT_NE(readCheckpoint(checkpoint).configYaml.find(sceneFile.string()), std::string::npos);  // names the gone file
   const RunConfig forkConfig = checkpointConfig(checkpoint);
   EXPECT_EQ(std::get<std::string>(forkConfig.scene.value("scene_file")), copy);

@@ -83,11 +83,17 @@ TEST(Session, PauseStepResumeAndStopFromAnotherThread) {
 
   // Three vectorized steps of two agents each, then paused again.
   session.step(3);
-  ASSERT_TRUE(waitUntil([&] { auto s = session.state(); return s.steps == 6 && s.phase == SessionState::Phase::Paused; }));
+  ASSERT_TRUE(waitUntil([&] {
+    auto s = session.state();
+    return s.steps == 6 && s.phase == SessionState::Phase::Paused;
+  }));
 
   // Until the first update (a rollout of 32 steps per agent), then paused.
   session.stepUpdate();
-  ASSERT_TRUE(waitUntil([&] { auto s = session.state(); return s.updates == 1 && s.phase == SessionState::Phase::Paused; }));
+  ASSERT_TRUE(waitUntil([&] {
+    auto s = session.state();
+    return s.updates == 1 && s.phase == SessionState::Phase::Paused;
+  }));
   EXPECT_EQ(session.state().steps, 64);
 
   // Free running, then a pause that really holds.
@@ -117,7 +123,10 @@ TEST(Session, LiveEditsApplyAtTheNextSafePointAndAreRecorded) {
   Session session(testing::configFromText(testing::smallRunYaml(100000)), dir / "run");
   session.start(true);
   session.step(2);
-  ASSERT_TRUE(waitUntil([&] { auto s = session.state(); return s.steps == 4 && s.phase == SessionState::Phase::Paused; }));
+  ASSERT_TRUE(waitUntil([&] {
+    auto s = session.state();
+    return s.steps == 4 && s.phase == SessionState::Phase::Paused;
+  }));
 
   // Validated at once: Restart keys, unknown keys and bad values are refused.
   EXPECT_THROW(session.submit("trainer", "n_envs", "4"), InputError);
@@ -143,11 +152,15 @@ TEST(Session, LiveEditsApplyAtTheNextSafePointAndAreRecorded) {
   session.wait();
 
   const std::string events = allEvents(dir / "run");
-  EXPECT_NE(events.find("{\"step\":4,\"type\":\"param\",\"section\":\"algorithm\",\"key\":\"learning_rate\",\"old\":0.001,\"new\":0.0005,"),
-            std::string::npos) << events;
+  EXPECT_NE(events.find("{\"step\":4,\"type\":\"param\",\"section\":\"algorithm\",\"key\":\"learning_rate\",\"old\":0."
+                        "001,\"new\":0.0005,"),
+            std::string::npos)
+      << events;
   EXPECT_NE(events.find("{\"step\":4,\"type\":\"param\",\"section\":\"reward\",\"key\":\"alive\",\"old\":1,\"new\":2,"),
-            std::string::npos) << events;
-  EXPECT_NE(events.find("\"section\":\"scene\",\"key\":\"max_episode_steps\",\"old\":60,\"new\":30"), std::string::npos);
+            std::string::npos)
+      << events;
+  EXPECT_NE(events.find("\"section\":\"scene\",\"key\":\"max_episode_steps\",\"old\":60,\"new\":30"),
+            std::string::npos);
 
   // Episodes started after the edits pay 2 per step and last at most 30 steps.
   const auto rows = testing::readLines(dir / "run" / "metrics.csv");
@@ -175,7 +188,10 @@ TEST(Session, ResumeAfterStopEqualsAnUninterruptedRun) {
     Session session(config, dir / "cut");
     session.start(true);
     session.step(350);  // 700 steps: between two periodic checkpoints
-    ASSERT_TRUE(waitUntil([&] { auto s = session.state(); return s.steps == 700 && s.phase == SessionState::Phase::Paused; }));
+    ASSERT_TRUE(waitUntil([&] {
+      auto s = session.state();
+      return s.steps == 700 && s.phase == SessionState::Phase::Paused;
+    }));
     session.stop();
     session.wait();
   }
@@ -184,8 +200,9 @@ TEST(Session, ResumeAfterStopEqualsAnUninterruptedRun) {
   resumed->wait();
   EXPECT_EQ(resumed->state().status, RunStatus::Finished);
   expectSameRows(dir / "full", dir / "cut");
-  EXPECT_NE(allEvents(dir / "cut").find("\"type\":\"resume_from_checkpoint\",\"checkpoint\":\"checkpoints/step_700.ckpt\""),
-            std::string::npos);
+  EXPECT_NE(
+      allEvents(dir / "cut").find("\"type\":\"resume_from_checkpoint\",\"checkpoint\":\"checkpoints/step_700.ckpt\""),
+      std::string::npos);
 }
 
 TEST(Session, ResumeAfterACrashDropsTornLinesAndSkipsACorruptCheckpoint) {

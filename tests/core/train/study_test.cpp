@@ -22,7 +22,8 @@ std::string tinyStudy(const std::string& extra = "") {
          "seeds: [3, 4]\n"
          "base:\n"
          "  scene: {id: cartpole, params: {max_episode_steps: 60}}\n"
-         "  trainer: {steps: 1200, n_envs: 2, eval_every: 400, eval_episodes: 2, checkpoint_every: 400, keep_checkpoints: 5, log_every: 0}\n"
+         "  trainer: {steps: 1200, n_envs: 2, eval_every: 400, eval_episodes: 2, checkpoint_every: 400, "
+         "keep_checkpoints: 5, log_every: 0}\n"
          "axes:\n"
          "  method:\n"
          "    ppo: {algorithm: ppo, set: {n_steps: 32, batch_size: 32, n_epochs: 2, algorithm.learning_rate: 0.001}}\n"
@@ -46,7 +47,8 @@ InputError errorOf(const std::string& text) {
 }
 
 TEST(StudyFile, ParsesSeedsAxesLevelsAndMetrics) {
-  const StudyFile f = parse(tinyStudy("metrics:\n  - {name: goals, source: metrics_sum, column: reward/goal}\nspread: 2sem\n"));
+  const StudyFile f =
+      parse(tinyStudy("metrics:\n  - {name: goals, source: metrics_sum, column: reward/goal}\nspread: 2sem\n"));
   EXPECT_EQ(f.name, "tiny");
   EXPECT_EQ(f.seeds, (std::vector<long long>{3, 4}));
   ASSERT_EQ(f.axes.size(), 1u);
@@ -79,8 +81,9 @@ TEST(StudyFile, SeedCountMeansOneToN) {
 }
 
 TEST(StudyFile, PlaceholdersExpand) {
-  const StudyFile f = parseStudyText("seeds: 1\naxes:\n  maze:\n    m1: {set: {scene.maze_file: '${resources}/mazes/a.txt'}}\n",
-                                     "s.yaml", "/studies", "/res");
+  const StudyFile f =
+      parseStudyText("seeds: 1\naxes:\n  maze:\n    m1: {set: {scene.maze_file: '${resources}/mazes/a.txt'}}\n",
+                     "s.yaml", "/studies", "/res");
   EXPECT_EQ(f.axes[0].levels[0].overrides[0].value, "\"/res/mazes/a.txt\"");
   // Plain scalars stay plain; quoted ones stay quoted so the resolver reads them as strings.
   const StudyFile g = parse("seeds: 1\naxes:\n  a:\n    x: {set: {p: 1e-3, q: \"a #b\", r: plain}}\n");
@@ -98,10 +101,12 @@ TEST(StudyFile, StructureErrorsNameLineAndKey) {
       {"seeds: 0\n", "study.yaml:1:8: seeds", "out of range"},
       {"seeds: [1, 1]\n", "study.yaml:1:12: seeds", "given twice"},
       {"seeds: [1, x]\n", "study.yaml:1:12: seeds", "expected an integer"},
-      {"seeds: 2\naxes:\n  m:\n    a: {algoritm: ppo}\n", "study.yaml:4:9: axes.m.a.algoritm", "did you mean 'algorithm'?"},
+      {"seeds: 2\naxes:\n  m:\n    a: {algoritm: ppo}\n", "study.yaml:4:9: axes.m.a.algoritm",
+       "did you mean 'algorithm'?"},
       {"seeds: 2\naxes:\n  m:\n    a b: {}\n", "study.yaml:4:5: axes.m", "not a valid name"},
       {"seeds: 2\nbase: {trainr: {steps: 1}}\n", "study.yaml:2:8: base.trainr", "did you mean 'trainer'?"},
-      {"seeds: 2\nmetrics:\n  - {source: sumary, column: x}\n", "study.yaml:3:14: metrics[0].source", "did you mean 'summary'?"},
+      {"seeds: 2\nmetrics:\n  - {source: sumary, column: x}\n", "study.yaml:3:14: metrics[0].source",
+       "did you mean 'summary'?"},
       {"seeds: 2\nspread: 2sigmas\n", "study.yaml:2:9: spread", "did you mean '2sigma'?"},
       {"seeds: 2\nbase_config: nowhere.yaml\n", "study.yaml:2:14: base_config", "cannot read run config"},
       {"seeds: [1\n", "study.yaml:", "invalid YAML"},
@@ -178,8 +183,12 @@ TEST(StudyPlan, GridIsTheProductOfAxesTimesSeeds) {
 TEST(StudyPlan, ConfigFilesLayerUnderTheSetOverrides) {
   ScratchDir dir;
   // Layers: the level's config file, then the inline base, then the level's set.
-  writeFileAtomically(dir / "ppo.yaml", "algorithm:\n  id: ppo\n  params: {gamma: 0.9, n_steps: 64}\ntrainer: {steps: 500, n_envs: 2, seed: 9}\n");
-  writeFileAtomically(dir / "s.yaml", "seeds: 1\nbase: {scene: {id: cartpole}, trainer: {n_envs: 3}}\naxes:\n  m:\n    p: {config: ppo.yaml, set: {gamma: 0.8}}\n");
+  writeFileAtomically(
+      dir / "ppo.yaml",
+      "algorithm:\n  id: ppo\n  params: {gamma: 0.9, n_steps: 64}\ntrainer: {steps: 500, n_envs: 2, seed: 9}\n");
+  writeFileAtomically(dir / "s.yaml",
+                      "seeds: 1\nbase: {scene: {id: cartpole}, trainer: {n_envs: 3}}\naxes:\n  m:\n    p: {config: "
+                      "ppo.yaml, set: {gamma: 0.8}}\n");
   const StudyPlan p = planStudy(readStudyFile(dir / "s.yaml"), {});
   EXPECT_EQ(p.cells[0].config.algorithmId, "ppo");
   EXPECT_DOUBLE_EQ(p.cells[0].config.algorithm.number("gamma"), 0.8);
@@ -215,16 +224,18 @@ TEST(StudyAggregate, MeanAndTwoSigma) {
 void fakeRun(const std::filesystem::path& dir, double wall, const std::vector<double>& returns,
              const std::vector<double>& evals, const char* status = "finished") {
   std::filesystem::create_directories(dir);
-  writeFileAtomically(dir / "summary.json", std::string("{\"status\":\"") + status + "\",\"steps\":100,\"episodes\":" +
-                                                std::to_string(returns.size()) + ",\"wall_time\":" + std::to_string(wall) +
-                                                ",\"last_eval\":{\"mean_return\":" + std::to_string(evals.back()) + "}}\n");
+  writeFileAtomically(dir / "summary.json",
+                      std::string("{\"status\":\"") + status + "\",\"steps\":100,\"episodes\":" +
+                          std::to_string(returns.size()) + ",\"wall_time\":" + std::to_string(wall) +
+                          ",\"last_eval\":{\"mean_return\":" + std::to_string(evals.back()) + "}}\n");
   std::string metrics = "step,episode,behaviour,agent,return,length,wall_time,reward/goal\n";
   for (std::size_t i = 0; i < returns.size(); ++i)
-    metrics += std::to_string(10 * (i + 1)) + "," + std::to_string(i + 1) + ",\"a,b\",0," + std::to_string(returns[i]) + ",10,0.1," +
-               (i % 2 == 0 ? "1" : "") + "\n";
+    metrics += std::to_string(10 * (i + 1)) + "," + std::to_string(i + 1) + ",\"a,b\",0," + std::to_string(returns[i]) +
+               ",10,0.1," + (i % 2 == 0 ? "1" : "") + "\n";
   writeFileAtomically(dir / "metrics.csv", metrics + "999,torn");
   std::string eval = "step,mean_return,std_return,mean_length\n";
-  for (std::size_t i = 0; i < evals.size(); ++i) eval += std::to_string(50 * (i + 1)) + "," + std::to_string(evals[i]) + ",0,10\n";
+  for (std::size_t i = 0; i < evals.size(); ++i)
+    eval += std::to_string(50 * (i + 1)) + "," + std::to_string(evals[i]) + ",0,10\n";
   writeFileAtomically(dir / "eval.csv", eval);
 }
 
@@ -280,7 +291,8 @@ TEST(StudyAggregate, MatchesHandComputedValuesFromRunFolders) {
   // The files: CSV columns and values, a Markdown row, a curve per cell.
   const auto csv = testing::readLines(dir / "aggregate.csv");
   ASSERT_EQ(csv.size(), 3u);
-  EXPECT_EQ(csv[0].rfind("cell,m,runs,final_eval_return_mean,final_eval_return_pm,final_eval_return_n,", 0), 0u) << csv[0];
+  EXPECT_EQ(csv[0].rfind("cell,m,runs,final_eval_return_mean,final_eval_return_pm,final_eval_return_n,", 0), 0u)
+      << csv[0];
   EXPECT_EQ(csv[2].rfind("b,b,1,7,0,1,", 0), 0u) << csv[2];
   const std::string md = readWholeFile(dir / "aggregate.md");
   EXPECT_NE(md.find("| a | a | 3/3 | 33.33 ± 50.33 |"), std::string::npos) << md;
@@ -297,7 +309,8 @@ TEST(StudyAggregate, MatchesHandComputedValuesFromRunFolders) {
   EXPECT_EQ(back.cells[1].levels, (std::vector<std::string>{"b"}));
   EXPECT_EQ(back.cells[0].finishedRuns, 3);
   EXPECT_DOUBLE_EQ(back.cells[0].metrics[index("final_eval_return")].mean, a.metrics[index("final_eval_return")].mean);
-  EXPECT_DOUBLE_EQ(back.cells[0].metrics[index("final_eval_return")].spread, a.metrics[index("final_eval_return")].spread);
+  EXPECT_DOUBLE_EQ(back.cells[0].metrics[index("final_eval_return")].spread,
+                   a.metrics[index("final_eval_return")].spread);
   EXPECT_EQ(back.cells[0].metrics[index("missing")].n, 0);
   EXPECT_TRUE(std::isnan(back.cells[0].metrics[index("missing")].mean));
   const auto curve = readCurveCsv(dir / "curves/a.csv");
@@ -420,7 +433,8 @@ TEST(StudyRunner, StopLeavesRunsResumable) {
   const StudyPlan p = plan(text);
   StudyRunner runner(p, dir.path(), 2);
   runner.start();
-  ASSERT_TRUE(testing::waitUntil([&] { return std::filesystem::exists(dir / "runs/ppo/seed3/checkpoints/step_400.ckpt"); }));
+  ASSERT_TRUE(
+      testing::waitUntil([&] { return std::filesystem::exists(dir / "runs/ppo/seed3/checkpoints/step_400.ckpt"); }));
   runner.stop();
   runner.wait();
   const StudyProgress progress = runner.progress();

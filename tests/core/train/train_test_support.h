@@ -42,9 +42,11 @@ class ScratchDir {
 inline std::string smallRunYaml(long long steps = 1200, const std::string& extraTrainer = "") {
   return "scene:\n  id: cartpole\n  params: {max_episode_steps: 60}\n"
          "algorithm:\n  id: ppo\n  params: {n_steps: 32, batch_size: 32, n_epochs: 2, learning_rate: 0.001}\n"
-         "trainer:\n  seed: 7\n  steps: " + std::to_string(steps) +
+         "trainer:\n  seed: 7\n  steps: " +
+         std::to_string(steps) +
          "\n  n_envs: 2\n  eval_every: 400\n  eval_episodes: 2\n  checkpoint_every: 400\n  keep_checkpoints: 5\n"
-         "  log_every: 0\n" + extraTrainer;
+         "  log_every: 0\n" +
+         extraTrainer;
 }
 
 /// Resolves YAML text into a RunConfig (no preset folder).
