@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "core/base/folder_path.h"
 #include "core/base/input_error.h"
 #include "core/base/resource_dir.h"
 
@@ -13,6 +14,8 @@ namespace dojo::app {
 std::filesystem::path resourceDir() { return core::resourceDir(); }
 
 std::filesystem::path presetDir() { return resourceDir() / "configs"; }
+
+std::filesystem::path folderArgument(const std::string& text) { return core::folderPath(text); }
 
 long long parseIntegerFlag(const std::string& text, const std::string& flag, long long min, long long max) {
   // Whole-text decimal integers only, then the range.

@@ -10,6 +10,9 @@ namespace dojo::app {
 std::filesystem::path resourceDir();
 /// The preset configs folder (<resources>/configs).
 std::filesystem::path presetDir();
+/// A folder (or folder-or-file) argument as typed: "RUN/" names the same run as "RUN" (shell
+/// completion adds the slash); see core::folderPath. Every subcommand takes its folders through it.
+std::filesystem::path folderArgument(const std::string& text);
 /// Parses an integer flag value within [min, max]; throws core::InputError naming the flag.
 long long parseIntegerFlag(const std::string& text, const std::string& flag, long long min, long long max);
 /// True when standard output is an interactive terminal.

@@ -33,7 +33,7 @@ class EvalCommand final : public Command {
     // Flags first (cheap to check), then the checkpoint, then the episodes on a fresh env copy.
     const long long episodes = m_episodes.empty() ? -1 : parseIntegerFlag(m_episodes, "--episodes", 1, 1000000);
     const long long seed = m_seed.empty() ? -1 : parseIntegerFlag(m_seed, "--seed", 0, 4611686018427387904LL);
-    core::RestoredRun run = core::restoreRun(m_target);
+    core::RestoredRun run = core::restoreRun(folderArgument(m_target));
     const core::TrainerConfig trainer = run.config.trainerConfig();
     core::Evaluator evaluator([&] { return core::makeRunEnv(run.config); });
     const core::EvalResult result =

@@ -1,6 +1,7 @@
 // robodojo heatmap RUN_DIR|CHECKPOINT [--visits N] [--seed N] --out FILE.csv
 #include <iostream>
 
+#include "app/cli/cli_support.h"
 #include "app/cli/command.h"
 #include "core/base/atomic_file.h"
 #include "core/base/input_error.h"
@@ -26,9 +27,10 @@ class HeatmapCommand final : public Command {
 
   int run() override {
     // The run, then its value map (shared with the studio's maze editor), then one atomic write.
-    const core::RestoredRun run = core::restoreRun(m_target);
+    const std::filesystem::path target = folderArgument(m_target);
+    const core::RestoredRun run = core::restoreRun(target);
     const scenes::MazeRunValueMap result =
-        scenes::computeRunValueMap(run, m_target, {.visits = m_visits, .seed = m_seed});
+        scenes::computeRunValueMap(run, target.string(), {.visits = m_visits, .seed = m_seed});
     try {
       core::writeFileAtomically(m_out, scenes::mazeValueMapCsv(result.maze, result.map));
     } catch (const std::runtime_error&) {

@@ -59,12 +59,17 @@ void ProgressPrinter::draw(const core::SessionState& state) {
   m_barShown = true;
 }
 
-void ProgressPrinter::printFinal(const core::SessionState& state, const std::string& runDir) {
+void ProgressPrinter::printFinal(const core::SessionState& state, const std::string& runDir, int stepsPerEnvStep) {
   std::lock_guard lock(m_mutex);
   clearBar();
-  m_out << core::runStatusName(state.status) << ": " << state.steps << " steps, " << state.episodes
-        << " episodes, mean return " << meanReturnText(state) << " (last " << state.recentEpisodes << " episodes), "
-        << fixed(state.wallTime, 1) << " s; run folder " << runDir << std::endl;
+  m_out << core::runStatusName(state.status) << ": " << state.steps << " steps";
+  // A finished run overshoots the request to the next whole env step of every agent.
+  if (state.steps > state.totalSteps && state.status == core::RunStatus::Finished)
+    m_out << " (requested " << state.totalSteps << "; every env step advances all " << stepsPerEnvStep
+          << " agents, so the run ended at the next multiple of " << stepsPerEnvStep << ")";
+  m_out << ", " << state.episodes << " episodes, mean return " << meanReturnText(state) << " (last "
+        << state.recentEpisodes << " episodes), " << fixed(state.wallTime, 1) << " s; run folder " << runDir
+        << std::endl;
 }
 
 void ProgressPrinter::clearBar() {

@@ -20,8 +20,9 @@ class ProgressPrinter final : public core::SessionCallback {
   void onEvaluation(const core::EvalResult& result, bool best) override;
   /// Redraws the status line (terminal mode only; does nothing otherwise).
   void draw(const core::SessionState& state);
-  /// Prints the closing line of a run.
-  void printFinal(const core::SessionState& state, const std::string& runDir);
+  /// Prints the closing line of a run; `stepsPerEnvStep` (the agents every env step advances)
+  /// explains a step count above the requested one ("16 steps (requested 10; ...)").
+  void printFinal(const core::SessionState& state, const std::string& runDir, int stepsPerEnvStep = 1);
 
  private:
   void clearBar();

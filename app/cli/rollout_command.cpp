@@ -153,7 +153,7 @@ class RolloutCommand final : public Command {
     std::unique_ptr<core::AgentBatchEnv> env;
     core::RestoredRun policy;
     if (!m_policy.empty()) {
-      policy = core::restoreRun(m_policy);
+      policy = core::restoreRun(folderArgument(m_policy));
       if (!m_scene.empty() && m_scene != policy.config.sceneId)
         throw core::InputError({"", 0, 0, "--scene"}, "the policy was trained on scene '" + policy.config.sceneId +
                                                           "', not '" + m_scene + "'");

@@ -71,7 +71,7 @@ class StudyCommand final : public Command {
     options.buildCheck = !m_aggregateOnly;
     const core::StudyPlan plan = core::planStudy(file, options);
     const std::filesystem::path studyDir =
-        m_out.empty() ? std::filesystem::path("studies") / file.name : std::filesystem::path(m_out);
+        m_out.empty() ? std::filesystem::path("studies") / file.name : folderArgument(m_out);
     const int jobs = jobsFlag > 0 ? jobsFlag : file.jobs;
 
     if (m_dryRun) {

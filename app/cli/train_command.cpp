@@ -101,7 +101,9 @@ class TrainCommand final : public Command {
       printer.draw(session->state());
     }
     const core::SessionState state = session->state();
-    printer.printFinal(state, runDir);
+    int stepsPerEnvStep = 0;
+    for (const core::BehaviourInfo& behaviour : session->behaviours()) stepsPerEnvStep += behaviour.numAgents;
+    printer.printFinal(state, runDir, stepsPerEnvStep);
     if (state.status == core::RunStatus::Failed) {
       std::cerr << "robodojo train: training failed: " << oneLine(state.error) << std::endl;
       return kExitInternal;
@@ -142,7 +144,7 @@ class TrainCommand final : public Command {
     sources.overrides = overrides(true);
     sources.presetDir = presetDir();
     core::RunConfig config = core::resolveRunConfig(sources);
-    const std::filesystem::path out = m_out.empty() ? defaultRunFolder(config) : std::filesystem::path(m_out);
+    const std::filesystem::path out = m_out.empty() ? defaultRunFolder(config) : folderArgument(m_out);
     return std::make_unique<core::Session>(std::move(config), out);
   }
 
@@ -159,7 +161,7 @@ class TrainCommand final : public Command {
       throw core::InputError({"", 0, 0, "--resume"},
                              std::string("continues a run with the config stored in its checkpoint; ") + conflicting +
                                  " cannot be combined with it (only --steps can)");
-    return core::Session::resumeRun(m_resume, overrides(false));
+    return core::Session::resumeRun(folderArgument(m_resume), overrides(false));
   }
 
   std::string m_configFile, m_scene, m_algorithm, m_steps, m_seed, m_out, m_resume;

@@ -11,6 +11,7 @@
 
 #include "app/studio/main_window.h"
 #include "app/studio/study_steps_to_goal_export.h"
+#include "core/base/folder_path.h"
 #include "widgets/plots/plot_panel.h"
 #include "widgets/plots/plot_settings.h"
 
@@ -69,7 +70,8 @@ int runPlotExport(int argc, char** argv) {
     } else if (arg.starts_with("--")) {
       return fail(arg + ": unknown option (robodojo plots RUN_DIR... --out DIR)");
     } else {
-      runs << QFileInfo(QString::fromLocal8Bit(argv[i])).absoluteFilePath();
+      // "RUN/" names the same run as "RUN" (QFileInfo would keep the slash and give no folder name).
+      runs << QFileInfo(QString::fromLocal8Bit(core::folderPath(argv[i]).c_str())).absoluteFilePath();
     }
   }
   if (runs.isEmpty()) return fail("plots: expected at least one run folder");

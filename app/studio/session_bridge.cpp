@@ -1,17 +1,31 @@
 #include "app/studio/session_bridge.h"
 
 #include <filesystem>
+#include <string_view>
+
+#include "core/train/run_log_schema.h"
 
 #include "app/studio/training_controller.h"
 
 namespace dojo::app {
 
+namespace {
+
+// The metric key of a run log column, as the run folder's reader gives it (core/train/run_log_schema).
+QString keyOf(core::RunLog log, std::string_view column) {
+  return QString::fromStdString(core::metricKeyOf(log, column));
+}
+
+}  // namespace
+
 SessionBridge::SessionBridge(const std::vector<core::BehaviourInfo>& behaviours) {
-  // One key suffix per behaviour ("" for a single one) and its reward term keys.
+  // Per behaviour: its name (a key suffix when there are several) and its reward term keys.
+  m_several = behaviours.size() > 1;
   for (const core::BehaviourInfo& info : behaviours) {
-    m_suffixes.push_back(behaviours.size() > 1 ? "/" + QString::fromStdString(info.name) : QString());
+    m_names.push_back(info.name);
     QStringList terms;
-    for (const core::RewardTermSpec& term : info.rewardTerms) terms << QString::fromStdString(term.key);
+    for (const core::RewardTermSpec& term : info.rewardTerms)
+      terms << keyOf(core::RunLog::Metrics, std::string(core::kRewardColumnPrefix) + term.key);
     m_termKeys.push_back(terms);
   }
 }
@@ -23,8 +37,9 @@ void SessionBridge::take(Pending& out) {
 }
 
 QString SessionBridge::keyFor(const QString& key, int behaviour) const {
-  if (behaviour < 0 || behaviour >= static_cast<int>(m_suffixes.size())) return key;
-  return key + m_suffixes[static_cast<std::size_t>(behaviour)];
+  if (behaviour < 0 || behaviour >= static_cast<int>(m_names.size())) return key;
+  return QString::fromStdString(
+      core::behaviourMetricKey(key.toStdString(), m_names[static_cast<std::size_t>(behaviour)], m_several));
 }
 
 void SessionBridge::add(const QString& key, const widgets::MetricPoint& point) {
@@ -43,28 +58,27 @@ void SessionBridge::onEpisode(const core::EpisodeRecord& record) {
   widgets::MetricPoint point{static_cast<double>(record.step), static_cast<double>(record.episode), record.wallTime,
                              record.summary.episodeReturn};
   std::lock_guard lock(m_mutex);
-  add(keyFor("rollout/ep_return", record.behaviour), point);
+  add(keyFor(keyOf(core::RunLog::Metrics, core::kColumnReturn), record.behaviour), point);
   point.value = static_cast<double>(record.summary.length);
-  add(keyFor("rollout/ep_length", record.behaviour), point);
+  add(keyFor(keyOf(core::RunLog::Metrics, core::kColumnLength), record.behaviour), point);
   if (record.behaviour >= 0 && record.behaviour < static_cast<int>(m_termKeys.size())) {
     const QStringList& terms = m_termKeys[static_cast<std::size_t>(record.behaviour)];
     for (int i = 0; i < terms.size() && i < record.summary.termSums.size(); ++i) {
       point.value = record.summary.termSums[i];
-      add(keyFor("reward/" + terms[i], record.behaviour), point);
+      add(keyFor(terms[i], record.behaviour), point);
     }
   }
 }
 
 void SessionBridge::onUpdate(const core::UpdateRecord& record) {
-  // Every statistic of the update, under train/ unless the learner namespaced it already.
+  // Every statistic of the update, under its train.csv column's key (train/ unless namespaced).
   m_wallTime = record.wallTime;
   widgets::MetricPoint point{static_cast<double>(record.step), static_cast<double>(m_episodes.load()), record.wallTime,
                              0.0};
   std::lock_guard lock(m_mutex);
   for (const auto& [key, value] : record.stats) {
     point.value = value;
-    const QString name = QString::fromStdString(key);
-    add(keyFor(name.contains('/') ? name : "train/" + name, record.behaviour), point);
+    add(keyFor(keyOf(core::RunLog::Train, key), record.behaviour), point);
   }
 }
 
@@ -74,10 +88,10 @@ void SessionBridge::onEvaluation(const core::EvalResult& result, bool best) {
                              m_wallTime.load(), result.meanReturn};
   {
     std::lock_guard lock(m_mutex);
-    add("eval/mean_return", point);
+    add(keyOf(core::RunLog::Eval, core::kColumnMeanReturn), point);
     if (result.definesSuccess) {
       point.value = result.successRate;
-      add("eval/success_rate", point);
+      add(keyOf(core::RunLog::Eval, core::kColumnSuccessRate), point);
     }
   }
   log(QString("Evaluation at step %1: mean return %2 ± %3 over %4 episodes%5")

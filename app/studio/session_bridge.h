@@ -52,7 +52,9 @@ class SessionBridge : public core::SessionCallback {
   void add(const QString& key, const widgets::MetricPoint& point);
   void log(const QString& line, bool error);
 
-  std::vector<QString> m_suffixes;
+  // Behaviour names (key suffixes when m_several) and each behaviour's reward term keys.
+  bool m_several = false;
+  std::vector<std::string> m_names;
   std::vector<QStringList> m_termKeys;
   std::atomic<long long> m_episodes{0};
   std::atomic<double> m_wallTime{0.0};

@@ -2,13 +2,16 @@
 #include "widgets/common/fail_with.h"
 
 #include <QDir>
-#include <QFile>
 #include <QFileInfo>
 
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+
+#include "core/base/input_error.h"
+#include "core/train/run_log_reader.h"
 
 namespace dojo::app {
 
@@ -16,41 +19,28 @@ using widgets::failWith;
 
 bool readGoalReaches(const QString& runDir, GoalReachSeries& out, QString* error) {
   out = GoalReachSeries{};
-  const QString path = QDir(runDir).filePath("metrics.csv");
-  QFile file(path);
-  if (!file.open(QIODevice::ReadOnly | QIODevice::Text)) return failWith(error, path + ": cannot read");
+  const std::string column = std::string(core::kRewardColumnPrefix) + "steps_to_goal";
+  try {
+    // metrics.csv through core's one reader (quoting, torn last line, file:line errors).
+    const core::CsvTable metrics = core::readRunLog(std::filesystem::path(runDir.toStdString()), core::RunLog::Metrics);
+    if (!metrics.exists()) return failWith(error, QString::fromStdString(metrics.path().string()) + ": cannot read");
+    const int stepColumn = metrics.column(core::kColumnStep), reachColumn = metrics.column(column);
+    if (stepColumn < 0 || reachColumn < 0)
+      return failWith(error, QString::fromStdString(metrics.path().string()) +
+                                 ":1: no 'step' or 'reward/steps_to_goal' column (not a maze run?)");
 
-  // The header names the step and steps_to_goal columns.
-  const QStringList header = QString::fromUtf8(file.readLine()).trimmed().split(',');
-  const int stepColumn = static_cast<int>(header.indexOf("step"));
-  const int reachColumn = static_cast<int>(header.indexOf("reward/steps_to_goal"));
-  if (stepColumn < 0 || reachColumn < 0)
-    return failWith(error, path + ":1: no 'step' or 'reward/steps_to_goal' column (not a maze run?)");
-
-  // Rows: a reach wherever steps_to_goal > 0; a short or unterminated last line is a torn write.
-  int line = 1;
-  while (!file.atEnd()) {
-    const QByteArray raw = file.readLine();
-    ++line;
-    const bool lastLine = file.atEnd();
-    const QList<QByteArray> fields = raw.trimmed().split(',');
-    if (raw.trimmed().isEmpty()) continue;
-    if (fields.size() != header.size()) {
-      if (lastLine) break;
-      return failWith(error,
-                      path + ":" + QString::number(line) + ": expected " + QString::number(header.size()) + " fields");
+    // A reach wherever steps_to_goal > 0, in step order.
+    for (std::size_t r = 0; r < metrics.rowCount(); ++r) {
+      const auto step = metrics.number(r, stepColumn);
+      const double taken = metrics.number(r, reachColumn).value_or(0.0);
+      if (!step) throw core::InputError({metrics.path().string(), metrics.line(r), stepColumn + 1, "step"}, "no step");
+      if (taken > 0.0 && (out.steps.empty() || *step >= out.steps.back())) {
+        out.steps.push_back(*step);
+        out.stepsTaken.push_back(taken);
+      }
     }
-    bool stepOk = false, reachOk = false;
-    const double step = fields[stepColumn].toDouble(&stepOk);
-    const double taken = fields[reachColumn].isEmpty() ? 0.0 : fields[reachColumn].toDouble(&reachOk);
-    if (!stepOk || (!fields[reachColumn].isEmpty() && !reachOk)) {
-      if (lastLine) break;
-      return failWith(error, path + ":" + QString::number(line) + ": not a number");
-    }
-    if (taken > 0.0 && (out.steps.empty() || step >= out.steps.back())) {
-      out.steps.push_back(step);
-      out.stepsTaken.push_back(taken);
-    }
+  } catch (const core::InputError& e) {
+    return failWith(error, QString::fromStdString(e.what()));
   }
   return true;
 }
@@ -83,7 +73,7 @@ bool computeStepsToGoal(const std::vector<StepsToGoalGroup>& groups, const Steps
   // Per run: its reaches, their trailing running median, and the run's length and task layout.
   for (std::size_t g = 0; g < groups.size(); ++g) {
     for (const QString& runDir : groups[g].runDirs) {
-      if (!QFileInfo(QDir(runDir).filePath("metrics.csv")).isFile()) {
+      if (!QFileInfo(QDir(runDir).filePath(core::runLogFileName(core::RunLog::Metrics))).isFile()) {
         out.notes << runDir + ": no metrics.csv yet";
         continue;
       }

@@ -3,12 +3,11 @@
 #include <algorithm>
 #include <system_error>
 
+#include "core/base/folder_path.h"
 #include "core/base/input_error.h"
 
 namespace dojo::core {
 namespace {
-
-constexpr std::array<const char*, kRunLogCount> kLogNames = {"metrics.csv", "train.csv", "eval.csv", "events.jsonl"};
 
 std::size_t index(RunLog log) { return static_cast<std::size_t>(log); }
 
@@ -21,7 +20,7 @@ std::uint64_t countLines(const std::filesystem::path& path) {
 
 }  // namespace
 
-RunDirectory::RunDirectory(std::filesystem::path root) : m_root(std::move(root)) {}
+RunDirectory::RunDirectory(std::filesystem::path root) : m_root(folderPath(root)) {}
 
 void RunDirectory::requireFreshFolder(const std::filesystem::path& root, const std::string& flag) {
   std::error_code error;
@@ -37,7 +36,7 @@ void RunDirectory::create(const std::array<std::string, kRunLogCount>& headers) 
   // Folders first, then each log with its header as line 1.
   std::filesystem::create_directories(checkpointsDir());
   for (std::size_t i = 0; i < m_logs.size(); ++i) {
-    m_logs[i] = LineAppender(m_root / kLogNames[i]);
+    m_logs[i] = LineAppender(logPath(static_cast<RunLog>(i)));
     m_lines[i] = 0;
     if (!headers[i].empty()) {
       m_logs[i].appendLine(headers[i]);
@@ -50,7 +49,7 @@ void RunDirectory::reopen(const LogLineCounts& counts) {
   // Roll back to the recorded lines, drop a torn tail if the file was shorter, then count what is left.
   std::filesystem::create_directories(checkpointsDir());
   for (std::size_t i = 0; i < m_logs.size(); ++i) {
-    const auto path = m_root / kLogNames[i];
+    const auto path = logPath(static_cast<RunLog>(i));
     truncateToLines(path, static_cast<std::size_t>(counts[i]));
     truncateTornTail(path);
     m_lines[i] = countLines(path);
@@ -71,7 +70,7 @@ std::filesystem::path RunDirectory::stepCheckpointPath(long long step) const {
   return checkpointsDir() / ("step_" + std::to_string(step) + ".ckpt");
 }
 
-std::filesystem::path RunDirectory::logPath(RunLog log) const { return m_root / kLogNames[index(log)]; }
+std::filesystem::path RunDirectory::logPath(RunLog log) const { return m_root / runLogFileName(log); }
 
 std::vector<std::pair<long long, std::filesystem::path>> RunDirectory::stepCheckpoints() const {
   // Every file named step_<digits>.ckpt, sorted by step, newest first.

@@ -10,13 +10,10 @@
 #include <vector>
 
 #include "core/base/atomic_file.h"
+#include "core/train/run_log_schema.h"
 
 namespace dojo::core {
 
-/// The append-only logs of a run, in the order their line counts are stored in checkpoints.
-enum class RunLog { Metrics = 0, Train = 1, Eval = 2, Events = 3 };
-/// Number of RunLog values.
-inline constexpr int kRunLogCount = 4;
 /// Complete lines in each log (header included), indexed by RunLog.
 using LogLineCounts = std::array<std::uint64_t, kRunLogCount>;
 
@@ -24,7 +21,7 @@ using LogLineCounts = std::array<std::uint64_t, kRunLogCount>;
 /// counted, so a checkpoint can record them and a resume can roll them back exactly.
 class RunDirectory {
  public:
-  /// A run folder at `root` (nothing is created or opened yet).
+  /// A run folder at `root`, trailing separators dropped (nothing is created or opened yet).
   explicit RunDirectory(std::filesystem::path root);
 
   /// Throws InputError naming `root` and `flag` unless the folder is missing or empty.

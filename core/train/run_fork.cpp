@@ -109,7 +109,7 @@ std::unique_ptr<Session> forkRun(const std::filesystem::path& parentDir, const s
       if (log == RunLog::Events) {
         JsonObject o;
         o.integer("step", data.steps).string("type", "fork");
-        o.string("parent_run", std::filesystem::absolute(parentDir, error).filename().string());
+        o.string("parent_run", std::filesystem::absolute(parent.root(), error).filename().string());
         o.string("parent_checkpoint", relativeCheckpoint.string());
         o.number("wall_time", data.wallTime);
         text += o.str() + "\n";
@@ -122,8 +122,8 @@ std::unique_ptr<Session> forkRun(const std::filesystem::path& parentDir, const s
     // What the fork is and where it comes from.
     writeFileAtomically(fork.configPath(), config.toYaml());
     JsonObject p;
-    p.string("run", std::filesystem::absolute(parentDir, error).filename().string());
-    p.string("run_path", std::filesystem::absolute(parentDir, error).string());
+    p.string("run", std::filesystem::absolute(parent.root(), error).filename().string());
+    p.string("run_path", std::filesystem::absolute(parent.root(), error).string());
     p.string("checkpoint", relativeCheckpoint.string()).integer("step", data.steps);
     p.raw("edits", editsJson(edits));
     writeFileAtomically(forkDir / kParentFileName, p.str() + "\n");

@@ -20,7 +20,6 @@
 
 #include <cctype>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -37,20 +36,6 @@ namespace {
 // True when a counter moving from `before` to `after` passed a multiple of `every`.
 bool crossed(long long before, long long after, long long every) {
   return every > 0 && before / every != after / every;
-}
-
-std::string seconds3(double seconds) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3f", seconds);
-  return buffer;
-}
-
-// A CSV field, quoted only when it needs to be.
-std::string csvField(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
 }
 
 std::string evalJson(const std::optional<EvalResult>& eval) {
@@ -110,7 +95,7 @@ Session::Session(RunConfig config, std::filesystem::path runDir)
   m_recorder->markEpisodeStart();
 
   // The run folder: resolved config, log headers, first summary and the start event.
-  m_run.create(logHeaders());
+  m_run.create(m_logWriter->headers());
   writeFileAtomically(m_run.configPath(), m_config.toYaml());
   // A scene built from a file keeps a copy of it, so the run folder alone reproduces the run.
   if (const auto sceneFile = sceneFileOf(m_config); !sceneFile.empty())
@@ -243,31 +228,9 @@ void Session::buildRun() {
   m_recorder->setRules(recordingRules());
   m_recorder->setWeights(recordedWeights());
 
-  // metrics.csv columns: the union of every behaviour's reward terms, in first-seen order.
-  m_termKeys.clear();
-  m_termColumns.assign(static_cast<std::size_t>(m_env->numBehaviours()), {});
-  m_definesSuccess = false;
-  for (int b = 0; b < m_env->numBehaviours(); ++b) {
-    const BehaviourInfo& info = m_env->behaviour(b);
-    m_definesSuccess = m_definesSuccess || info.definesSuccess;
-    for (const auto& term : info.rewardTerms) {
-      auto it = std::find(m_termKeys.begin(), m_termKeys.end(), term.key);
-      if (it == m_termKeys.end()) it = m_termKeys.insert(m_termKeys.end(), term.key);
-      m_termColumns[static_cast<std::size_t>(b)].push_back(static_cast<int>(it - m_termKeys.begin()));
-    }
-  }
-}
-
-std::array<std::string, kRunLogCount> Session::logHeaders() const {
-  std::string metrics = "step,episode,behaviour,agent,return,length";
-  if (m_definesSuccess) metrics += ",success";
-  metrics += ",wall_time";
-  for (const auto& key : m_termKeys) metrics += ",reward/" + key;
-  std::string train = "step,update,behaviour,wall_time";
-  for (const auto& key : m_learners.front()->updateStatKeys()) train += "," + csvField(key);
-  std::string eval = "step,mean_return,std_return,mean_length";
-  if (m_definesSuccess) eval += ",success_rate";
-  return {metrics, train, eval, ""};
+  // The CSV logs' columns: the behaviours' reward terms and the learners' declared statistics.
+  m_logWriter = std::make_unique<RunLogWriter>(RunLogSchema(m_behaviours, m_learners.front()->updateStatKeys()),
+                                               m_config.algorithmId);
 }
 
 void Session::addCallback(SessionCallback* callback) {
@@ -528,10 +491,7 @@ bool Session::stepOnce() {
     record.behaviour = b;
     record.behaviourName = m_env->behaviour(b).name;
     record.wallTime = wallTime();
-    std::string row = std::to_string(record.step) + "," + std::to_string(record.update) + "," +
-                      csvField(record.behaviourName) + "," + seconds3(record.wallTime);
-    for (const auto& [key, value] : record.stats) row += "," + formatNumber(value);
-    m_run.append(RunLog::Train, row);
+    m_run.append(RunLog::Train, m_logWriter->updateRow(record));
     for (auto* callback : m_callbacks) callback->onUpdate(record);
   }
 
@@ -562,17 +522,7 @@ void Session::logEpisode(int behaviour, const EpisodeSummary& summary) {
   }
 
   // One metrics.csv row; term columns this behaviour lacks stay empty.
-  std::string row = std::to_string(record.step) + "," + std::to_string(record.episode) + "," +
-                    csvField(record.behaviourName) + "," + std::to_string(summary.agent) + "," +
-                    formatNumber(summary.episodeReturn) + "," + std::to_string(summary.length);
-  if (m_definesSuccess) row += summary.success ? ",1" : ",0";
-  row += "," + seconds3(record.wallTime);
-  std::vector<std::string> terms(m_termKeys.size());
-  const auto& columns = m_termColumns[static_cast<std::size_t>(behaviour)];
-  for (std::size_t k = 0; k < columns.size() && static_cast<Eigen::Index>(k) < summary.termSums.size(); ++k)
-    terms[static_cast<std::size_t>(columns[k])] = formatNumber(summary.termSums[static_cast<Eigen::Index>(k)]);
-  for (const auto& term : terms) row += "," + term;
-  m_run.append(RunLog::Metrics, row);
+  m_run.append(RunLog::Metrics, m_logWriter->episodeRow(record));
   m_recorder->episodeFinished(record);
   for (auto* callback : m_callbacks) callback->onEpisode(record);
 }
@@ -582,10 +532,7 @@ void Session::runEvaluation() {
   EvalResult result = m_evaluator->evaluate(m_learnerPointers, m_trainer.evalEpisodes,
                                             static_cast<std::uint64_t>(m_trainer.evalSeed), m_env.get());
   result.step = m_steps;
-  std::string row = std::to_string(result.step) + "," + formatNumber(result.meanReturn) + "," +
-                    formatNumber(result.stdReturn) + "," + formatNumber(result.meanLength);
-  if (m_definesSuccess) row += "," + formatNumber(result.successRate);
-  m_run.append(RunLog::Eval, row);
+  m_run.append(RunLog::Eval, m_logWriter->evalRow(result));
   if (m_recorder->rules().eval) recordEvaluationEpisode();
 
   // Remember it, and keep the state that produced the best mean return so far.
@@ -723,7 +670,9 @@ void Session::publishState() {
 void Session::writeSummary(RunStatus status, const std::string& error) {
   JsonObject o;
   o.string("status", runStatusName(status)).string("scene", m_config.sceneId).string("algorithm", m_config.algorithmId);
-  o.integer("steps", m_steps).integer("total_steps", m_trainer.steps).integer("episodes", m_episodes);
+  // steps run and requested; a run ends at the first multiple of steps_per_env_step ≥ total_steps.
+  o.integer("steps", m_steps).integer("total_steps", m_trainer.steps);
+  o.integer("steps_per_env_step", m_totalAgents).integer("episodes", m_episodes);
   o.integer("updates", m_updates).number("wall_time", std::round(wallTime() * 1000.0) / 1000.0);
   double sum = 0.0;
   for (double r : m_recentReturns) sum += r;

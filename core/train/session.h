@@ -23,6 +23,7 @@
 #include "core/train/run_config.h"
 #include "core/train/run_directory.h"
 #include "core/train/run_lock.h"
+#include "core/train/run_log_writer.h"
 #include "core/train/session_callback.h"
 
 namespace dojo::core {
@@ -111,7 +112,6 @@ class Session {
 
   // Construction shared by new and resumed runs.
   void buildRun();
-  std::array<std::string, kRunLogCount> logHeaders() const;
   void validateEdit(const std::string& section, const std::string& key, const std::function<void(ParamSet&)>& set);
 
   // The worker.
@@ -151,10 +151,8 @@ class Session {
   std::unique_ptr<RunLock> m_runLock;
   Rng m_rng;
   int m_totalAgents = 0;
-  bool m_definesSuccess = false;
-  // Per behaviour: the metrics.csv column of each of its reward terms.
-  std::vector<std::vector<int>> m_termColumns;
-  std::vector<std::string> m_termKeys;
+  // The lines of metrics.csv, train.csv and eval.csv (the schema fixed by the env and learners).
+  std::unique_ptr<RunLogWriter> m_logWriter;
 
   // Counters and results, owned by the worker.
   long long m_envSteps = 0;

@@ -1,5 +1,6 @@
-// Study aggregation: per run, each metric from summary.json, metrics.csv or eval.csv; per cell,
-// mean ± 2σ (or 2 standard errors) over the finished seeds; per cell, a binned mean learning curve.
+// Study aggregation: per run, each metric from summary.json, metrics.csv or eval.csv (the logs read
+// by run_log_reader); per cell, mean ± 2σ (or 2 standard errors) over the finished seeds; per cell,
+// a binned mean learning curve.
 #include "core/train/study_aggregate.h"
 
 #include <yaml-cpp/yaml.h>
@@ -12,62 +13,14 @@
 
 #include "core/base/atomic_file.h"
 #include "core/base/input_error.h"
+#include "core/train/csv_text.h"
 #include "core/train/json_text.h"
+#include "core/train/run_log_reader.h"
 
 namespace dojo::core {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// A CSV file: the header's column names and the rows' fields (quoted fields unquoted).
-struct CsvTable {
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-
-  int column(const std::string& name) const {
-    const auto it = std::find(header.begin(), header.end(), name);
-    return it == header.end() ? -1 : static_cast<int>(it - header.begin());
-  }
-};
-
-std::vector<std::string> splitCsvLine(const std::string& line) {
-  std::vector<std::string> fields(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-      fields.back() += '"';
-      ++i;
-    } else if (c == '"') {
-      quoted = !quoted;
-    } else if (c == ',' && !quoted) {
-      fields.emplace_back();
-    } else if (c != '\r') {
-      fields.back() += c;
-    }
-  }
-  return fields;
-}
-
-// Reads a run log; a missing file is an empty table. A torn last line (no '\n') is ignored.
-CsvTable readCsv(const std::filesystem::path& path) {
-  CsvTable table;
-  std::string text;
-  try {
-    text = readWholeFile(path);
-  } catch (const std::exception&) {
-    return table;
-  }
-  if (!text.empty() && text.back() != '\n')
-    text.erase(text.find_last_of('\n') == std::string::npos ? 0 : text.find_last_of('\n') + 1);
-  std::stringstream lines(text);
-  std::string line;
-  if (!std::getline(lines, line)) return table;
-  table.header = splitCsvLine(line);
-  while (std::getline(lines, line))
-    if (!line.empty()) table.rows.push_back(splitCsvLine(line));
-  return table;
-}
 
 // A finite number from a field, or nothing for empty or non-numeric text.
 std::optional<double> number(const std::string& text) {
@@ -78,14 +31,11 @@ std::optional<double> number(const std::string& text) {
   return value;
 }
 
-// The numbers of one column, in row order.
-std::optional<std::vector<double>> columnValues(const CsvTable& table, const std::string& name) {
-  const int c = table.column(name);
-  if (c < 0) return std::nullopt;
-  std::vector<double> values;
-  for (const auto& row : table.rows)
-    if (static_cast<std::size_t>(c) < row.size())
-      if (const auto v = number(row[static_cast<std::size_t>(c)])) values.push_back(*v);
+// The finite numbers of one run log column, in row order; nothing when the log lacks the column.
+std::optional<std::vector<double>> finiteColumn(const std::filesystem::path& runDir, RunLog log,
+                                                const std::string& column) {
+  auto values = readRunLog(runDir, log).numbers(column);
+  if (values) std::erase_if(*values, [](double v) { return !std::isfinite(v); });
   return values;
 }
 
@@ -120,13 +70,6 @@ std::string shortNumber(double value) {
   else
     std::snprintf(buffer, sizeof buffer, "%.4g", value);
   return buffer;
-}
-
-std::string csvField(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
 }
 
 std::string csvNumber(double value) { return std::isfinite(value) ? formatNumber(value) : ""; }
@@ -165,7 +108,7 @@ std::optional<double> readRunMetric(const std::filesystem::path& runDir, const S
     case MetricSource::MetricsFinal:
     case MetricSource::MetricsSum:
     case MetricSource::MetricsMean: {
-      const auto values = columnValues(readCsv(runDir / "metrics.csv"), metric.column);
+      const auto values = finiteColumn(runDir, RunLog::Metrics, metric.column);
       if (!values) return std::nullopt;
       double sum = 0.0;
       for (double v : *values) sum += v;
@@ -176,7 +119,7 @@ std::optional<double> readRunMetric(const std::filesystem::path& runDir, const S
     }
     case MetricSource::EvalLast:
     case MetricSource::EvalBest: {
-      const auto values = columnValues(readCsv(runDir / "eval.csv"), metric.column);
+      const auto values = finiteColumn(runDir, RunLog::Eval, metric.column);
       if (!values || values->empty()) return std::nullopt;
       if (metric.source == MetricSource::EvalLast) return values->back();
       return *std::max_element(values->begin(), values->end());
@@ -279,16 +222,15 @@ std::vector<CurvePoint> meanCurve(const std::vector<std::filesystem::path>& runD
   // Per run: the mean of the column over the episodes ending in each bin, carried forward over empty bins.
   std::vector<std::vector<double>> perRun;
   for (const auto& dir : runDirs) {
-    const CsvTable table = readCsv(dir / "metrics.csv");
-    const int stepColumn = table.column("step"), valueColumn = table.column(curve.column);
+    const CsvTable table = readRunLog(dir, RunLog::Metrics);
+    const int stepColumn = table.column(kColumnStep), valueColumn = table.column(curve.column);
     if (stepColumn < 0 || valueColumn < 0) continue;
     std::vector<double> sum(static_cast<std::size_t>(bins), 0.0);
     std::vector<int> count(static_cast<std::size_t>(bins), 0);
-    for (const auto& row : table.rows) {
-      if (row.size() <= static_cast<std::size_t>(std::max(stepColumn, valueColumn))) continue;
-      const auto step = number(row[static_cast<std::size_t>(stepColumn)]);
-      const auto value = number(row[static_cast<std::size_t>(valueColumn)]);
-      if (!step || !value) continue;
+    for (std::size_t r = 0; r < table.rowCount(); ++r) {
+      const auto step = table.number(r, stepColumn);
+      const auto value = table.number(r, valueColumn);
+      if (!step || !value || !std::isfinite(*step) || !std::isfinite(*value)) continue;
       long long bin = (static_cast<long long>(*step) * bins + total - 1) / total - 1;
       bin = std::clamp(bin, 0LL, static_cast<long long>(bins - 1));
       sum[static_cast<std::size_t>(bin)] += *value;
@@ -319,41 +261,39 @@ std::vector<CurvePoint> meanCurve(const std::vector<std::filesystem::path>& runD
 StudyAggregate readAggregateCsv(const std::filesystem::path& path) {
   // The header: cell, the axes, runs, then one triple per metric.
   if (!std::filesystem::exists(path)) throw InputError({path.string()}, "no such file");
-  const CsvTable table = readCsv(path);
-  const auto runs = std::find(table.header.begin(), table.header.end(), "runs");
-  if (table.header.empty() || table.header.front() != "cell" || runs == table.header.end())
+  const CsvTable table = CsvTable::read(path);
+  const std::vector<std::string>& header = table.header();
+  const auto runs = std::find(header.begin(), header.end(), "runs");
+  if (header.empty() || header.front() != "cell" || runs == header.end())
     throw InputError({path.string(), 1, 0, ""},
                      "not a study aggregate: expected a header cell,<axes>,runs,<metric>_mean,...");
   StudyAggregate aggregate;
-  aggregate.axes.assign(table.header.begin() + 1, runs);
-  const std::size_t first = static_cast<std::size_t>(runs - table.header.begin()) + 1;
-  if ((table.header.size() - first) % 3 != 0)
+  aggregate.axes.assign(header.begin() + 1, runs);
+  const std::size_t first = static_cast<std::size_t>(runs - header.begin()) + 1;
+  if ((header.size() - first) % 3 != 0)
     throw InputError({path.string(), 1, 0, ""}, "metric columns must come in _mean, _pm, _n triples");
-  for (std::size_t c = first; c < table.header.size(); c += 3) {
-    const std::string& mean = table.header[c];
+  for (std::size_t c = first; c < header.size(); c += 3) {
+    const std::string& mean = header[c];
     if (mean.size() < 6 || mean.compare(mean.size() - 5, 5, "_mean") != 0)
       throw InputError({path.string(), 1, static_cast<int>(c + 1), mean}, "expected a <metric>_mean column");
     aggregate.metrics.push_back({mean.substr(0, mean.size() - 5), MetricSource::Summary, ""});
   }
 
-  // One row per cell; empty values are NaN.
-  for (std::size_t r = 0; r < table.rows.size(); ++r) {
-    const auto& row = table.rows[r];
-    const int line = static_cast<int>(r) + 2;
-    if (row.size() != table.header.size())
-      throw InputError({path.string(), line, 0, ""}, "expected " + std::to_string(table.header.size()) +
-                                                         " fields, got " + std::to_string(row.size()));
+  // One row per cell (the table checked the field counts); empty values are NaN.
+  for (std::size_t r = 0; r < table.rowCount(); ++r) {
+    const int line = table.line(r);
     CellAggregate cell;
-    cell.cell = row.front();
-    cell.levels.assign(row.begin() + 1, row.begin() + static_cast<std::ptrdiff_t>(first) - 1);
-    const auto count = number(row[first - 1]);
+    cell.cell = table.field(r, 0);
+    for (std::size_t c = 1; c + 1 < first; ++c) cell.levels.push_back(table.field(r, static_cast<int>(c)));
+    const auto count = table.number(r, static_cast<int>(first - 1));
     if (!count) throw InputError({path.string(), line, static_cast<int>(first), "runs"}, "expected a run count");
     cell.finishedRuns = static_cast<int>(*count);
     cell.plannedRuns = cell.finishedRuns;
-    for (std::size_t c = first; c < row.size(); c += 3) {
-      const auto n = number(row[c + 2]);
-      if (!n) throw InputError({path.string(), line, static_cast<int>(c + 3), table.header[c + 2]}, "expected a count");
-      cell.metrics.push_back({number(row[c]).value_or(kNaN), number(row[c + 1]).value_or(kNaN), static_cast<int>(*n)});
+    for (std::size_t c = first; c < header.size(); c += 3) {
+      const auto n = table.number(r, static_cast<int>(c + 2));
+      if (!n) throw InputError({path.string(), line, static_cast<int>(c + 3), header[c + 2]}, "expected a count");
+      cell.metrics.push_back({table.number(r, static_cast<int>(c)).value_or(kNaN),
+                              table.number(r, static_cast<int>(c + 1)).value_or(kNaN), static_cast<int>(*n)});
     }
     aggregate.cells.push_back(std::move(cell));
   }
@@ -362,16 +302,15 @@ StudyAggregate readAggregateCsv(const std::filesystem::path& path) {
 
 std::vector<CurvePoint> readCurveCsv(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) throw InputError({path.string()}, "no such file");
-  const CsvTable table = readCsv(path);
-  if (table.header != std::vector<std::string>{"step", "mean", "lo", "hi", "n"})
+  const CsvTable table = CsvTable::read(path);
+  if (table.header() != std::vector<std::string>{"step", "mean", "lo", "hi", "n"})
     throw InputError({path.string(), 1, 0, ""}, "not a study curve: expected the header step,mean,lo,hi,n");
   std::vector<CurvePoint> points;
-  for (std::size_t r = 0; r < table.rows.size(); ++r) {
-    const auto& row = table.rows[r];
+  for (std::size_t r = 0; r < table.rowCount(); ++r) {
     std::optional<double> v[5];
-    for (std::size_t c = 0; c < 5 && c < row.size(); ++c) v[c] = number(row[c]);
-    if (row.size() != 5 || !v[0] || !v[1] || !v[2] || !v[3] || !v[4])
-      throw InputError({path.string(), static_cast<int>(r) + 2, 0, ""}, "expected five numbers step,mean,lo,hi,n");
+    for (int c = 0; c < 5; ++c) v[c] = table.number(r, c);
+    if (!v[0] || !v[1] || !v[2] || !v[3] || !v[4])
+      throw InputError({path.string(), table.line(r), 0, ""}, "expected five numbers step,mean,lo,hi,n");
     points.push_back({static_cast<long long>(*v[0]), *v[1], *v[2], *v[3], static_cast<int>(*v[4])});
   }
   return points;

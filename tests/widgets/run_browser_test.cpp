@@ -282,7 +282,7 @@ class RunBrowserTest : public QObject {
     metrics.close();
     QVERIFY(!m_window->openRunPlots({m_finished}));
     QCOMPARE(m_messages.size(), 1);
-    QVERIFY2(m_messages.front().contains("metrics.csv line"), qPrintable(m_messages.front()));
+    QVERIFY2(m_messages.front().contains("metrics.csv:"), qPrintable(m_messages.front()));
   }
 };
 

@@ -190,7 +190,7 @@ class StudioExportTest : public QObject {
     }
     QVERIFY(!m_window->openRunPlots({run}));
     QCOMPARE(seen.size(), 3);
-    QVERIFY2(seen.last().contains("metrics.csv line 2"), qPrintable(seen.last()));
+    QVERIFY2(seen.last().contains("metrics.csv:2"), qPrintable(seen.last()));
 
     // The studio still works: the current session's config is intact and another export succeeds.
     QCOMPARE(QString::fromStdString(m_window->controller()->config().sceneId), QString("cartpole"));

@@ -7,12 +7,12 @@
 
 namespace dojo::widgets {
 
-/// Reads the logs of `runDir` into one batch for run `runId`, with the keys the studio uses live:
-/// rollout/ep_return, rollout/ep_length, reward/<term> (metrics.csv), the train.csv columns
-/// (train/... as logged), eval/mean_return and eval/success_rate (eval.csv), and one marker per
-/// "param" event. Keys get a "/<behaviour>" suffix when metrics.csv names several behaviours.
+/// Reads the logs of `runDir` into one batch for run `runId`: the CSV logs' metric series as
+/// core::readRunMetricSeries gives them (the keys the studio uses live: rollout/ep_return,
+/// rollout/ep_length, reward/<term>, train/..., eval/mean_return, eval/success_rate, suffixed with
+/// "/<behaviour>" when a log names several behaviours), and one marker per "param" event.
 /// Missing files are empty; a malformed file gives false with *error naming the file, the line
-/// and the problem (a torn last line after a crash is skipped).
+/// and the problem ("<path>/metrics.csv:7: ..."; a torn last line after a crash is skipped).
 bool loadRunMetrics(const QString& runDir, const QString& runId, MetricBatch& out, QString* error = nullptr);
 
 /// Loads a run folder into `model` as run id = folder name, replacing what the model held for that

@@ -16,6 +16,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/train/run_log_schema.h"
+
 namespace dojo::widgets {
 namespace {
 
@@ -118,8 +120,11 @@ RunRecord readRunRecord(const QString& runDir) {
   const QFileInfo summaryInfo(dir.filePath("summary.json"));
   const QFileInfo configInfo(dir.filePath("config.yaml"));
   qint64 newest = 0;
-  for (const char* name : {"summary.json", "metrics.csv", "train.csv", "eval.csv", "events.jsonl", "run.lock"}) {
-    const QFileInfo info(dir.filePath(QString::fromLatin1(name)));
+  QStringList watched{"summary.json", "run.lock"};
+  for (int log = 0; log < core::kRunLogCount; ++log)
+    watched << QString::fromLatin1(core::runLogFileName(static_cast<core::RunLog>(log)));
+  for (const QString& name : watched) {
+    const QFileInfo info(dir.filePath(name));
     if (!info.exists()) continue;
     newest = std::max(newest, info.lastModified().toMSecsSinceEpoch());
     record.fingerprint = record.fingerprint * 31 + info.size() + info.lastModified().toMSecsSinceEpoch();
@@ -234,7 +239,8 @@ QStringList findRunFolders(const QString& folder) {
 
 QString runDisplayName(const QString& runDir) {
   static const QRegularExpression seedFolder("^seed\\d+$");
-  const QFileInfo info(runDir);
+  // "RUN/" (as shell completion types it) names the same run as "RUN".
+  const QFileInfo info(QDir::cleanPath(runDir));
   if (!seedFolder.match(info.fileName()).hasMatch()) return info.fileName();
   return QFileInfo(info.absolutePath()).fileName() + "/" + info.fileName();
 }
