@@ -20,11 +20,11 @@ double requiredNumber(const CsvTable& table, std::size_t row, int column) {
       "expected a number, the field is empty");
 }
 
-// Whether a log's rows name more than one behaviour (then its keys get the behaviour suffix).
-bool severalBehaviours(const CsvTable& table, int behaviourColumn) {
-  std::set<std::string> names;
-  for (std::size_t r = 0; r < table.rowCount(); ++r) names.insert(table.field(r, behaviourColumn));
-  return names.size() > 1;
+// Adds the behaviour names of a log's rows to `names` (a log without the column adds none).
+void collectBehaviours(const CsvTable& table, std::set<std::string>& names) {
+  const int c = table.column(kColumnBehaviour);
+  if (c < 0) return;
+  for (std::size_t r = 0; r < table.rowCount(); ++r) names.insert(table.field(r, c));
 }
 
 // Every metric column of a table: {column, metric key}.
@@ -44,16 +44,23 @@ CsvTable readRunLog(const std::filesystem::path& runDir, RunLog log) {
 
 std::vector<RunMetricSeries> readRunMetricSeries(const std::filesystem::path& runDir) {
   std::map<std::string, std::vector<RunMetricPoint>> points;
+  const CsvTable metrics = readRunLog(runDir, RunLog::Metrics);
+  const CsvTable train = readRunLog(runDir, RunLog::Train);
+  const CsvTable eval = readRunLog(runDir, RunLog::Eval);
+
+  // Keys get the behaviour suffix when the logs name several behaviours.
+  std::set<std::string> behaviours;
+  collectBehaviours(metrics, behaviours);
+  collectBehaviours(train, behaviours);
+  const bool several = behaviours.size() > 1;
 
   // metrics.csv: per episode, every metric column of the row's behaviour (empty: a term it lacks).
-  const CsvTable metrics = readRunLog(runDir, RunLog::Metrics);
   std::vector<std::pair<double, double>> episodeAt;  // (step, wall time) of each episode end
   if (!metrics.header().empty()) {
     const int step = metrics.requireColumn(kColumnStep), episode = metrics.requireColumn(kColumnEpisode);
     const int behaviour = metrics.requireColumn(kColumnBehaviour), wall = metrics.requireColumn(kColumnWallTime);
     metrics.requireColumn(kColumnReturn);
     metrics.requireColumn(kColumnLength);
-    const bool several = severalBehaviours(metrics, behaviour);
     const auto columns = metricColumns(metrics, RunLog::Metrics);
     for (std::size_t r = 0; r < metrics.rowCount(); ++r) {
       RunMetricPoint point{requiredNumber(metrics, r, step), requiredNumber(metrics, r, episode),
@@ -77,11 +84,9 @@ std::vector<RunMetricSeries> readRunMetricSeries(const std::filesystem::path& ru
   };
 
   // train.csv: per update, every statistic column.
-  const CsvTable train = readRunLog(runDir, RunLog::Train);
   if (!train.header().empty()) {
     const int step = train.requireColumn(kColumnStep), behaviour = train.requireColumn(kColumnBehaviour);
     const int wall = train.requireColumn(kColumnWallTime);
-    const bool several = severalBehaviours(train, behaviour);
     const auto columns = metricColumns(train, RunLog::Train);
     for (std::size_t r = 0; r < train.rowCount(); ++r) {
       RunMetricPoint point{requiredNumber(train, r, step), 0.0, requiredNumber(train, r, wall), 0.0};
@@ -96,7 +101,6 @@ std::vector<RunMetricSeries> readRunMetricSeries(const std::filesystem::path& ru
   }
 
   // eval.csv: per evaluation (over all behaviours, so without a suffix).
-  const CsvTable eval = readRunLog(runDir, RunLog::Eval);
   if (!eval.header().empty()) {
     const int step = eval.requireColumn(kColumnStep);
     eval.requireColumn(kColumnMeanReturn);

@@ -39,8 +39,8 @@ struct RunMetricSeries {
 /// Every metric of the run folder's CSV logs under the keys the studio shows live: per episode
 /// rollout/ep_return, rollout/ep_length and reward/<term> (metrics.csv), per update every
 /// statistic (train.csv), per evaluation eval/mean_return and eval/success_rate (eval.csv).
-/// metrics.csv and train.csv keys get a "/<behaviour>" suffix when the file names several
-/// behaviours. Train and eval points get the episodes and wall time of the last episode ended by
+/// metrics.csv and train.csv keys get a "/<behaviour>" suffix when the two files together name
+/// several behaviours. Train and eval points get the episodes and wall time of the last episode ended by
 /// their step. Series are sorted by key. Missing files and optional columns (success, terms) are
 /// fine; a log without one of its fixed columns, a malformed row or a field that is no number
 /// throws InputError naming the file and line.
