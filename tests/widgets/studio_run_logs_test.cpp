@@ -1,13 +1,15 @@
 // The studio's readers of run folders sit on core's one run log reader: a folder written by a
-// real Session, and one whose behaviour name holds a comma and quotes, load into the plots
-// (openRunInModel: the run browser's "open plots" and `robodojo plots`) and into the
-// steps-to-goal figure, with the keys the live plots use.
+// real Session (one and two behaviours), and one whose behaviour name holds a comma and quotes,
+// load into the plots (openRunInModel: the run browser's "open plots" and `robodojo plots`) and
+// into the steps-to-goal figure, with the keys the live plots (SessionBridge) use.
 
 #include <QtTest>
 
 #include <QDir>
 #include <QTemporaryDir>
 
+#include "app/studio/new_session_dialog.h"
+#include "app/studio/session_bridge.h"
 #include "app/studio/study_steps_to_goal.h"
 #include "core/train/run_directory.h"
 #include "core/train/run_log_writer.h"
@@ -92,6 +94,38 @@ class StudioRunLogsTest : public QObject {
     QVERIFY(model.series("run", "reward/alive"));
     QVERIFY(model.series("run", "train/value_loss"));
     QCOMPARE(static_cast<int>(model.series("run", "eval/mean_return")->size()), 2);
+  }
+
+  void liveKeysAreTheKeysReadBack() {
+    // Two behaviours (left_hand, right_hand): the plots of a live run and of its folder agree.
+    QTemporaryDir dir;
+    core::RunConfig config = app::presetConfig("bimanual_reach", "cacla");
+    for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
+             {"trainer.steps", "600"}, {"trainer.eval_every", "300"}, {"trainer.eval_episodes", "1"}})
+      core::applyOverride(config, {key, value});
+    app::SessionBridge::Pending live;
+    {
+      core::Session session(config, dir.filePath("run").toStdString());
+      app::SessionBridge bridge(session.behaviours());
+      session.addCallback(&bridge);
+      session.start();
+      session.wait();
+      QCOMPARE(session.state().status, core::RunStatus::Finished);
+      bridge.take(live);
+    }
+    QStringList liveKeys;
+    for (const auto& [key, points] : live.points) liveKeys << key;
+    widgets::MetricSeriesModel model;
+    QString error;
+    QVERIFY2(widgets::openRunInModel(model, dir.filePath("run"), {}, &error), qPrintable(error));
+    QStringList fileKeys = model.keysOfRun("run");
+    fileKeys.sort();
+    liveKeys.sort();
+    QCOMPARE(fileKeys, liveKeys);
+    QVERIFY2(fileKeys.contains("rollout/ep_return/left_hand"), qPrintable(fileKeys.join(" | ")));
+    QVERIFY(fileKeys.contains("eval/success_rate"));
+    for (const auto& [key, points] : live.points)
+      QCOMPARE(static_cast<int>(model.series("run", key)->size()), static_cast<int>(points.size()));
   }
 
   void aBehaviourNameWithACommaLoadsWhole() {
