@@ -2,8 +2,8 @@
 //
 // 1. Per env step: every behaviour's learner acts on its batch, the env steps (auto-resetting
 //    finished agents), then every learner observes the outcome and updates when it wants to.
-// 2. Finished episodes go to metrics.csv, updates to train.csv; both rows depend only on the
-//    seed, the config and the edits, never on timing (wall_time aside).
+// 2. Finished episodes go to metrics.csv, updates to train.csv (lines from RunLogWriter); both
+//    rows depend only on the seed, the config and the edits, never on timing (wall_time aside).
 // 3. Evaluations run on a fresh env copy reset with trainer.eval_seed every time and use
 //    predict(), so they never touch a training stream; an improvement writes best.ckpt.
 // 4. At a step where several things are due the order is: progress, evaluation, checkpoint; so a
