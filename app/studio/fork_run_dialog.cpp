@@ -5,34 +5,28 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
+#include "app/studio/run_config_sections.h"
 #include "widgets/params/param_panel.h"
 
 namespace dojo::app {
 
-const std::vector<std::pair<QString, std::string>>& configSectionTitles() {
-  static const std::vector<std::pair<QString, std::string>> titles = {
-      {"Scene", "scene"}, {"Algorithm", "algorithm"}, {"Reward", "reward"}, {"Trainer", "trainer"}};
-  return titles;
-}
-
 ForkRunDialog::ForkRunDialog(const core::RunConfig& base, const QString& title, QWidget* parent)
     : QDialog(parent), m_base(base) {
-  setWindowTitle("Fork run");
+  setWindowTitle(tr("Fork run"));
   auto* heading = new QLabel(title, this);
   heading->setWordWrap(true);
-  auto* note = new QLabel(
-      "The fork continues from the checkpoint with these values; each change is applied at "
-      "its first step and logged as an edit. Locked fields need a new run.",
-      this);
+  auto* note = new QLabel(tr("The fork continues from the checkpoint with these values; each change is applied at "
+                             "its first step and logged as an edit. Locked fields need a new run."),
+                          this);
   note->setWordWrap(true);
 
   // One section per config section; Restart fields locked as during training.
   m_panel = new widgets::ParamPanel(this);
-  for (const auto& [sectionTitle, name] : configSectionTitles()) m_panel->addSection(sectionTitle, base.section(name));
+  showRunConfig(*m_panel, base);
   m_panel->setTrainingActive(true);
 
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
-  buttons->button(QDialogButtonBox::Ok)->setText("Fork and train");
+  buttons->button(QDialogButtonBox::Ok)->setText(tr("Fork and train"));
   connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
   auto* layout = new QVBoxLayout(this);
@@ -43,11 +37,6 @@ ForkRunDialog::ForkRunDialog(const core::RunConfig& base, const QString& title, 
   resize(460, 640);
 }
 
-core::RunConfig ForkRunDialog::config() const {
-  core::RunConfig config = m_base;
-  for (const auto& [sectionTitle, name] : configSectionTitles())
-    if (const core::ParamSet* edited = m_panel->params(sectionTitle)) config.section(name) = *edited;
-  return config;
-}
+core::RunConfig ForkRunDialog::config() const { return runConfigFromPanel(*m_panel, m_base); }
 
 }  // namespace dojo::app

@@ -30,7 +30,4 @@ class ForkRunDialog : public QDialog {
   widgets::ParamPanel* m_panel = nullptr;
 };
 
-/// The panel section titles of a run config and the config sections they edit, in display order.
-const std::vector<std::pair<QString, std::string>>& configSectionTitles();
-
 }  // namespace dojo::app

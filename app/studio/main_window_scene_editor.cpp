@@ -1,4 +1,4 @@
-// MainWindow, part 4: the Edit scene tab — the scene editor beside the training view, following
+// MainWindow, part 2: the Edit scene tab — the scene editor beside the training view, following
 // the session's scene file, locked while a run trains, and feeding saved files back to the session.
 #include <filesystem>
 
@@ -30,9 +30,9 @@ void MainWindow::buildCentralTabs() {
   m_centralTabs = new QTabWidget(this);
   m_centralTabs->setObjectName("centralTabs");
   m_centralTabs->setDocumentMode(true);
-  m_centralTabs->addTab(m_viewport, "Train");
+  m_centralTabs->addTab(m_viewport, tr("Train"));
   m_sceneEditor = new widgets::SceneEditorWidget(this);
-  m_centralTabs->addTab(m_sceneEditor, "Edit scene");
+  m_centralTabs->addTab(m_sceneEditor, tr("Edit scene"));
   setCentralWidget(m_centralTabs);
 
   // The editor gets the whole window: the training docks step aside while it is shown and come
@@ -66,7 +66,9 @@ QString MainWindow::sessionSceneFile() const {
 void MainWindow::connectSceneEditor() {
   // Autosave copies live in the workspace, so each workspace recovers its own edits.
   m_sceneEditor->document()->setAutosaveDir(QDir(m_controller->workspace()).filePath("autosave"));
-  auto updateTabTitle = [this] { m_centralTabs->setTabText(kEditTab, "Edit scene — " + m_sceneEditor->title()); };
+  auto updateTabTitle = [this] {
+    m_centralTabs->setTabText(kEditTab, tr("Edit scene — %1").arg(m_sceneEditor->title()));
+  };
   connect(m_sceneEditor, &widgets::SceneEditorWidget::titleChanged, this, updateTabTitle);
   connect(m_sceneEditor, &widgets::SceneEditorWidget::saved, this, &MainWindow::useSavedScene);
 
@@ -74,10 +76,10 @@ void MainWindow::connectSceneEditor() {
   connect(m_controller, &TrainingController::phaseChanged, this,
           [this] { m_sceneEditor->setReadOnly(m_controller->isSessionActive()); });
   connect(m_controller, &TrainingController::configChanged, this, &MainWindow::followSessionScene);
-  connect(m_trainAction, &QAction::triggered, this, [this] {
+  connect(trainAction(), &QAction::triggered, this, [this] {
     if (m_sceneEditor->document()->isDirty() &&
         QFileInfo(m_sceneEditor->currentFile()) == QFileInfo(sessionSceneFile()))
-      appendLog("The scene editor has unsaved edits; this run uses the file as last saved", true);
+      appendLog(tr("The scene editor has unsaved edits; this run uses the file as last saved"), true);
   });
   followSessionScene();
   updateTabTitle();
@@ -96,20 +98,20 @@ void MainWindow::followSessionScene() {
   if (file.isEmpty() || m_sceneEditor->document()->isDirty()) return;
   if (QFileInfo(file) == QFileInfo(m_sceneEditor->currentFile())) return;
   QString error;
-  if (!m_sceneEditor->openFile(file, &error)) appendLog("Scene editor: " + error, true);
+  if (!m_sceneEditor->openFile(file, &error)) appendLog(tr("Scene editor: %1").arg(error), true);
 }
 
 void MainWindow::useSavedScene(const QString& path) {
   // A saved scene becomes the session's scene file when its scene reads one.
   if (!m_controller->config().section("scene").has("scene_file")) {
-    appendLog(QString("Scene saved to %1 (the %2 scene is not built from a scene file)")
+    appendLog(tr("Scene saved to %1 (the %2 scene is not built from a scene file)")
                   .arg(path, QString::fromStdString(m_controller->config().sceneId)),
               false);
     return;
   }
   const QString absolute = QFileInfo(path).absoluteFilePath();
   if (m_controller->editParam("scene", "scene_file", core::ParamValue(absolute.toStdString())))
-    appendLog(QString("Scene saved to %1; the next run trains on it (scene.scene_file)").arg(absolute), false);
+    appendLog(tr("Scene saved to %1; the next run trains on it (scene.scene_file)").arg(absolute), false);
 }
 
 }  // namespace dojo::app

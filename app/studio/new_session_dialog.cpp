@@ -21,7 +21,7 @@ core::RunConfig presetConfig(const std::string& sceneId, const std::string& algo
 
 NewSessionDialog::NewSessionDialog(const QString& sceneId, const QString& algorithmId, QWidget* parent)
     : QDialog(parent) {
-  setWindowTitle("New session");
+  setWindowTitle(tr("New session"));
   m_scenes = new QComboBox(this);
   m_algorithms = new QComboBox(this);
   m_description = new QLabel(this);
@@ -37,8 +37,8 @@ NewSessionDialog::NewSessionDialog(const QString& sceneId, const QString& algori
   fillAlgorithms(algorithmId);
 
   auto* form = new QFormLayout;
-  form->addRow("Scene", m_scenes);
-  form->addRow("Algorithm", m_algorithms);
+  form->addRow(tr("Scene"), m_scenes);
+  form->addRow(tr("Algorithm"), m_algorithms);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
   connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);

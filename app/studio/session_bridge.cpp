@@ -80,12 +80,12 @@ void SessionBridge::onEvaluation(const core::EvalResult& result, bool best) {
       add("eval/success_rate", point);
     }
   }
-  log(QString("Evaluation at step %1: mean return %2 ± %3 over %4 episodes%5")
+  log(tr("Evaluation at step %1: mean return %2 ± %3 over %4 episodes%5")
           .arg(result.step)
           .arg(result.meanReturn, 0, 'f', 1)
           .arg(result.stdReturn, 0, 'f', 1)
           .arg(result.episodes)
-          .arg(best ? " (best so far)" : ""),
+          .arg(best ? tr(" (best so far)") : QString()),
       false);
 }
 
@@ -94,11 +94,11 @@ void SessionBridge::onEvent(const core::SessionEvent& event) {
   if (auto marker = paramEventMarker(event.json)) {
     std::lock_guard lock(m_mutex);
     m_pending.markers.push_back(*marker);
-    m_pending.log.emplace_back(QString("Step %1: %2").arg(event.step).arg(marker->tooltip), false);
+    m_pending.log.emplace_back(tr("Step %1: %2").arg(event.step).arg(marker->tooltip), false);
     return;
   }
   const bool error = event.type == "error";
-  QString line = QString("Step %1: %2").arg(event.step).arg(QString::fromStdString(event.type));
+  QString line = tr("Step %1: %2").arg(event.step).arg(QString::fromStdString(event.type));
   if (error) line += "  " + QString::fromStdString(event.json);
   log(line, error);
 }
@@ -106,13 +106,13 @@ void SessionBridge::onEvent(const core::SessionEvent& event) {
 void SessionBridge::onCheckpoint(const std::string& path, long long step) {
   // The file name is enough; the run folder is logged when the run starts.
   const QString name = QString::fromStdString(std::filesystem::path(path).filename().string());
-  log(QString("Checkpoint at step %1: %2").arg(step).arg(name), false);
+  log(tr("Checkpoint at step %1: %2").arg(step).arg(name), false);
 }
 
 void SessionBridge::onFinished(const core::SessionState& state) {
   // How the run ended, with the error when it failed.
   const bool failed = state.status == core::RunStatus::Failed;
-  QString line = QString("Run %1 at step %2").arg(core::runStatusName(state.status)).arg(state.steps);
+  QString line = tr("Run %1 at step %2").arg(core::runStatusName(state.status)).arg(state.steps);
   if (failed) line += ": " + QString::fromStdString(state.error);
   log(line, failed);
 }

@@ -8,6 +8,7 @@
 #include <mutex>
 #include <vector>
 
+#include <QCoreApplication>
 #include <QString>
 #include <QStringList>
 
@@ -19,6 +20,8 @@ namespace dojo::app {
 /// Runs on the session's worker: appends each episode, update, evaluation and event to pending
 /// points, markers and log lines under a mutex; the GUI thread takes them all at once with take().
 class SessionBridge : public core::SessionCallback {
+  Q_DECLARE_TR_FUNCTIONS(SessionBridge)
+
  public:
   /// What the GUI thread takes per tick.
   struct Pending {

@@ -19,10 +19,12 @@ QString resolveWorkspace(const QStringList& arguments) {
   return QDir::home().filePath("RoboDojo");
 }
 
+QString workspaceRunsFolder(const QString& workspace) { return QDir(workspace).filePath("runs"); }
+
 QString freshRunDirectory(const QString& workspace, const QString& sceneId, const QString& algorithmId) {
   // Name by scene, algorithm and local time; count up while the name is taken.
   const QString stem = sceneId + "-" + algorithmId + "-" + QDateTime::currentDateTime().toString("yyyyMMdd-hhmmss");
-  const QDir runs(QDir(workspace).filePath("runs"));
+  const QDir runs(workspaceRunsFolder(workspace));
   QString candidate = runs.filePath(stem);
   for (int n = 2; QFileInfo::exists(candidate); ++n) candidate = runs.filePath(stem + "-" + QString::number(n));
   return candidate;

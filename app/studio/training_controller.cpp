@@ -97,7 +97,7 @@ void TrainingController::buildPreview() {
     m_renderDescription = env->renderDescription();
     env->poses(poses);
   } catch (const std::exception& e) {
-    emit message(QString("Cannot preview the scene: %1").arg(e.what()), true);
+    emit message(tr("Cannot preview the scene: %1").arg(e.what()), true);
   }
   publishPoses(poses);
 }
@@ -118,11 +118,11 @@ bool TrainingController::ensureSession() {
     QDir().mkpath(QFileInfo(runDir).absolutePath());
     session = std::make_unique<core::Session>(m_config, std::filesystem::path(runDir.toStdString()));
   } catch (const std::exception& e) {
-    emit message(QString("Cannot start a run in %1: %2").arg(runDir, e.what()), true);
+    emit message(tr("Cannot start a run in %1: %2").arg(runDir, e.what()), true);
     return false;
   }
   attachSession(std::move(session));
-  emit message(QString("New run in %1").arg(runDir), false);
+  emit message(tr("New run in %1").arg(runDir), false);
   return true;
 }
 
@@ -157,10 +157,10 @@ bool TrainingController::adoptSession(std::unique_ptr<core::Session> session) {
   const QString id = QFileInfo(runDir).fileName();
   QString error;
   if (!widgets::openRunInModel(*m_model, runDir, id, &error))
-    emit message(QString("Cannot load the plots of %1: %2").arg(id, error), true);
+    emit message(tr("Cannot load the plots of %1: %2").arg(id, error), true);
   attachSession(std::move(session));
   setPhase(Phase::Paused);
-  emit message(QString("Continuing %1 at step %2").arg(runDir).arg(m_lastState.steps), false);
+  emit message(tr("Continuing %1 at step %2").arg(runDir).arg(m_lastState.steps), false);
   return true;
 }
 
@@ -236,7 +236,7 @@ bool TrainingController::editParam(const QString& section, const QString& key, c
     emit paramChanged(section, key, value);
     return true;
   } catch (const std::exception& e) {
-    emit message(QString("Edit refused: %1").arg(e.what()), true);
+    emit message(tr("Edit refused: %1").arg(e.what()), true);
     return false;
   }
 }

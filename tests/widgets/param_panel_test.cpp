@@ -14,6 +14,7 @@
 #include <QSpinBox>
 #include <QToolButton>
 
+#include "screenshot_checks.h"
 #include "widgets/params/collapsible_section_widget.h"
 #include "widgets/params/param_field_controller.h"
 #include "widgets/params/param_panel.h"
@@ -84,8 +85,8 @@ class ParamPanelTest : public QObject {
 
   void init() {
     m_panel = std::make_unique<ParamPanel>();
-    m_panel->addSection(QStringLiteral("Scene"), sceneParams());
-    m_panel->addSection(QStringLiteral("Algorithm"), algorithmParams());
+    m_panel->addSection(QStringLiteral("scene"), QStringLiteral("Scene"), sceneParams());
+    m_panel->addSection(QStringLiteral("algorithm"), QStringLiteral("Algorithm"), algorithmParams());
     m_panel->resize(480, 640);
     m_panel->show();
     QVERIFY(QTest::qWaitForWindowExposed(m_panel.get()));
@@ -99,59 +100,62 @@ class ParamPanelTest : public QObject {
   }
 
   void buildsSectionsAndGroups() {
-    QCOMPARE(m_panel->sections(), (QStringList{QStringLiteral("Scene"), QStringLiteral("Algorithm")}));
+    QCOMPARE(m_panel->sectionKeys(), (QStringList{QStringLiteral("scene"), QStringLiteral("algorithm")}));
+    QCOMPARE(m_panel->sectionTitle(QStringLiteral("algorithm")), QStringLiteral("Algorithm"));
+    QCOMPARE(m_panel->sectionWidget(QStringLiteral("algorithm"))->title(), QStringLiteral("Algorithm"));
+    QVERIFY(m_panel->sectionWidget(QStringLiteral("Algorithm")) == nullptr);  // titles are not keys
     QStringList groups;
     for (auto* box :
-         m_panel->sectionWidget(QStringLiteral("Algorithm"))->findChildren<dojo::widgets::CollapsibleSectionWidget*>())
+         m_panel->sectionWidget(QStringLiteral("algorithm"))->findChildren<dojo::widgets::CollapsibleSectionWidget*>())
       groups << box->title();
     QCOMPARE(groups, (QStringList{QStringLiteral("Optimizer"), QStringLiteral("Rollout"), QStringLiteral("Network"),
                                   QStringLiteral("General")}));
     // Tooltips carry the help; units and apply marks are shown.
-    ParamFieldController* steps = m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("n_steps"));
+    ParamFieldController* steps = m_panel->field(QStringLiteral("algorithm"), QStringLiteral("n_steps"));
     QVERIFY(steps->editor()->toolTip().contains(QStringLiteral("Help for n_steps.")));
     QCOMPARE(steps->markLabel()->text(), QStringLiteral("restart"));
-    QCOMPARE(m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("clip_range"))->markLabel()->text(),
+    QCOMPARE(m_panel->field(QStringLiteral("algorithm"), QStringLiteral("clip_range"))->markLabel()->text(),
              QStringLiteral("live"));
-    QVERIFY(m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("nope")) == nullptr);
+    QVERIFY(m_panel->field(QStringLiteral("algorithm"), QStringLiteral("nope")) == nullptr);
     // One editor per type.
     QVERIFY(steps->editor()->findChild<QSpinBox*>());
-    QVERIFY(m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("use_sde"))->editor()->findChild<QCheckBox*>());
-    QCOMPARE(m_panel->field(QStringLiteral("Scene"), QStringLiteral("gravity"))
+    QVERIFY(m_panel->field(QStringLiteral("algorithm"), QStringLiteral("use_sde"))->editor()->findChild<QCheckBox*>());
+    QCOMPARE(m_panel->field(QStringLiteral("scene"), QStringLiteral("gravity"))
                  ->editor()
                  ->findChildren<QDoubleSpinBox*>()
                  .size(),
              3);
     QVERIFY(
-        m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("learning_rate"))->editor()->findChild<QSlider*>());
+        m_panel->field(QStringLiteral("algorithm"), QStringLiteral("learning_rate"))->editor()->findChild<QSlider*>());
   }
 
   void editingAFloatEmitsNewAndOldValues() {
     QSignalSpy spy(m_panel.get(), &ParamPanel::paramEdited);
-    QLineEdit* edit = lineEdit("Algorithm", "clip_range");
+    QLineEdit* edit = lineEdit("algorithm", "clip_range");
     QVERIFY(edit);
     QCOMPARE(edit->text(), QStringLiteral("0.2"));
     typeInto(edit, QStringLiteral("0.35"));
     QCOMPARE(spy.count(), 1);
     const QList<QVariant> args = spy.takeFirst();
-    QCOMPARE(args.at(0).toString(), QStringLiteral("Algorithm"));
+    QCOMPARE(args.at(0).toString(), QStringLiteral("algorithm"));
     QCOMPARE(args.at(1).toString(), QStringLiteral("clip_range"));
     QVERIFY(argValue(args, 2) == ParamValue(0.35));
     QVERIFY(argValue(args, 3) == ParamValue(0.2));
-    QVERIFY(m_panel->params(QStringLiteral("Algorithm"))->value("clip_range") == ParamValue(0.35));
+    QVERIFY(m_panel->params(QStringLiteral("algorithm"))->value("clip_range") == ParamValue(0.35));
     // Committing the same value again (focus loss) is not an edit.
     typeInto(edit, QStringLiteral("0.35"));
     QCOMPARE(spy.count(), 0);
     // YAML number forms are accepted and shown canonically.
-    typeInto(lineEdit("Algorithm", "learning_rate"), QStringLiteral("1e-3"));
+    typeInto(lineEdit("algorithm", "learning_rate"), QStringLiteral("1e-3"));
     QCOMPARE(spy.count(), 1);
     QVERIFY(argValue(spy.takeFirst(), 2) == ParamValue(1e-3));
-    QCOMPARE(lineEdit("Algorithm", "learning_rate")->text(), QStringLiteral("0.001"));
+    QCOMPARE(lineEdit("algorithm", "learning_rate")->text(), QStringLiteral("0.001"));
   }
 
   void outOfRangeInputIsRefusedWithTheReason() {
     QSignalSpy spy(m_panel.get(), &ParamPanel::paramEdited);
-    ParamFieldController* field = m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("clip_range"));
-    QLineEdit* edit = lineEdit("Algorithm", "clip_range");
+    ParamFieldController* field = m_panel->field(QStringLiteral("algorithm"), QStringLiteral("clip_range"));
+    QLineEdit* edit = lineEdit("algorithm", "clip_range");
     typeInto(edit, QStringLiteral("1.5"));
     QCOMPARE(spy.count(), 0);
     QVERIFY(field->hasError());
@@ -162,7 +166,7 @@ class ParamPanelTest : public QObject {
     QVERIFY(edit->styleSheet().contains(QStringLiteral("border")));
     // The refused text stays for fixing; the value is unchanged.
     QCOMPARE(edit->text(), QStringLiteral("1.5"));
-    QVERIFY(m_panel->params(QStringLiteral("Algorithm"))->value("clip_range") == ParamValue(0.2));
+    QVERIFY(m_panel->params(QStringLiteral("algorithm"))->value("clip_range") == ParamValue(0.2));
     // Unparsable text gets the parser's reason.
     typeInto(edit, QStringLiteral("1e"));
     QCOMPARE(spy.count(), 0);
@@ -177,28 +181,28 @@ class ParamPanelTest : public QObject {
 
   void listsAreParsedLikeYaml() {
     QSignalSpy spy(m_panel.get(), &ParamPanel::paramEdited);
-    QLineEdit* edit = lineEdit("Algorithm", "net_arch");
+    QLineEdit* edit = lineEdit("algorithm", "net_arch");
     QCOMPARE(edit->text(), QStringLiteral("[64, 64]"));
     typeInto(edit, QStringLiteral("[32, 32, 16]"));
     QCOMPARE(spy.count(), 1);
     QVERIFY(argValue(spy.takeFirst(), 2) == ParamValue(std::vector<long long>{32, 32, 16}));
     typeInto(edit, QStringLiteral("[32, x]"));
     QCOMPARE(spy.count(), 0);
-    QVERIFY(m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("net_arch"))
+    QVERIFY(m_panel->field(QStringLiteral("algorithm"), QStringLiteral("net_arch"))
                 ->errorText()
                 .contains(QStringLiteral("element 1")));
     typeInto(edit, QStringLiteral("[0]"));
     QCOMPARE(spy.count(), 0);
-    QVERIFY(m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("net_arch"))
+    QVERIFY(m_panel->field(QStringLiteral("algorithm"), QStringLiteral("net_arch"))
                 ->errorText()
                 .contains(QStringLiteral("out of range")));
   }
 
   void restartFieldsLockWhileTraining() {
-    ParamFieldController* steps = m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("n_steps"));
-    ParamFieldController* clip = m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("clip_range"));
-    ParamFieldController* sde = m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("use_sde"));
-    ParamFieldController* gravity = m_panel->field(QStringLiteral("Scene"), QStringLiteral("gravity"));
+    ParamFieldController* steps = m_panel->field(QStringLiteral("algorithm"), QStringLiteral("n_steps"));
+    ParamFieldController* clip = m_panel->field(QStringLiteral("algorithm"), QStringLiteral("clip_range"));
+    ParamFieldController* sde = m_panel->field(QStringLiteral("algorithm"), QStringLiteral("use_sde"));
+    ParamFieldController* gravity = m_panel->field(QStringLiteral("scene"), QStringLiteral("gravity"));
     m_panel->setTrainingActive(true);
     QVERIFY(m_panel->trainingActive());
     QVERIFY(steps->isLocked() && !steps->editor()->isEnabled());
@@ -208,15 +212,15 @@ class ParamPanelTest : public QObject {
     QVERIFY(!sde->isLocked());
     // A locked field refuses even a programmatic reset, without emitting.
     QSignalSpy spy(m_panel.get(), &ParamPanel::paramEdited);
-    m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("n_steps"))
+    m_panel->field(QStringLiteral("algorithm"), QStringLiteral("n_steps"))
         ->editor()
         ->findChild<QSpinBox*>()
         ->setValue(256);
     QCOMPARE(spy.count(), 0);
-    QVERIFY(m_panel->params(QStringLiteral("Algorithm"))->value("n_steps") == ParamValue(128LL));
+    QVERIFY(m_panel->params(QStringLiteral("algorithm"))->value("n_steps") == ParamValue(128LL));
     // Sections added while training start locked too.
-    m_panel->addSection(QStringLiteral("Scene"), sceneParams());
-    QVERIFY(m_panel->field(QStringLiteral("Scene"), QStringLiteral("gravity"))->isLocked());
+    m_panel->addSection(QStringLiteral("scene"), QStringLiteral("Scene"), sceneParams());
+    QVERIFY(m_panel->field(QStringLiteral("scene"), QStringLiteral("gravity"))->isLocked());
     m_panel->setTrainingActive(false);
     QVERIFY(!steps->isLocked() && steps->editor()->isEnabled());
     QCOMPARE(steps->markLabel()->text(), QStringLiteral("restart"));
@@ -224,9 +228,9 @@ class ParamPanelTest : public QObject {
 
   void resetButtonRestoresTheDefault() {
     QSignalSpy spy(m_panel.get(), &ParamPanel::paramEdited);
-    ParamFieldController* field = m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("clip_range"));
+    ParamFieldController* field = m_panel->field(QStringLiteral("algorithm"), QStringLiteral("clip_range"));
     QVERIFY(!field->resetButton()->isEnabled());
-    typeInto(lineEdit("Algorithm", "clip_range"), QStringLiteral("0.6"));
+    typeInto(lineEdit("algorithm", "clip_range"), QStringLiteral("0.6"));
     QCOMPARE(spy.count(), 1);
     spy.clear();
     QVERIFY(field->resetButton()->isEnabled());
@@ -234,13 +238,13 @@ class ParamPanelTest : public QObject {
     QCOMPARE(spy.count(), 1);
     QVERIFY(argValue(spy.at(0), 2) == ParamValue(0.2));
     QVERIFY(argValue(spy.at(0), 3) == ParamValue(0.6));
-    QCOMPARE(lineEdit("Algorithm", "clip_range")->text(), QStringLiteral("0.2"));
-    QVERIFY(m_panel->params(QStringLiteral("Algorithm"))->value("clip_range") == ParamValue(0.2));
+    QCOMPARE(lineEdit("algorithm", "clip_range")->text(), QStringLiteral("0.2"));
+    QVERIFY(m_panel->params(QStringLiteral("algorithm"))->value("clip_range") == ParamValue(0.2));
     QVERIFY(!field->resetButton()->isEnabled());
     // Reset also clears refused input.
-    typeInto(lineEdit("Algorithm", "clip_range"), QStringLiteral("7"));
+    typeInto(lineEdit("algorithm", "clip_range"), QStringLiteral("7"));
     QVERIFY(field->hasError());
-    m_panel->resetToDefault(QStringLiteral("Algorithm"), QStringLiteral("clip_range"));
+    m_panel->resetToDefault(QStringLiteral("algorithm"), QStringLiteral("clip_range"));
     QVERIFY(!field->hasError());
     QCOMPARE(spy.count(), 1);
   }
@@ -248,7 +252,7 @@ class ParamPanelTest : public QObject {
   void enumComboListsTheChoices() {
     QSignalSpy spy(m_panel.get(), &ParamPanel::paramEdited);
     auto* combo =
-        m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("activation"))->editor()->findChild<QComboBox*>();
+        m_panel->field(QStringLiteral("algorithm"), QStringLiteral("activation"))->editor()->findChild<QComboBox*>();
     QVERIFY(combo);
     QStringList items;
     for (int i = 0; i < combo->count(); ++i) items << combo->itemText(i);
@@ -262,15 +266,15 @@ class ParamPanelTest : public QObject {
 
   void typedEditorsEmit() {
     QSignalSpy spy(m_panel.get(), &ParamPanel::paramEdited);
-    m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("n_steps"))
+    m_panel->field(QStringLiteral("algorithm"), QStringLiteral("n_steps"))
         ->editor()
         ->findChild<QSpinBox*>()
         ->setValue(256);
-    m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("use_sde"))
+    m_panel->field(QStringLiteral("algorithm"), QStringLiteral("use_sde"))
         ->editor()
         ->findChild<QCheckBox*>()
         ->setChecked(true);
-    m_panel->field(QStringLiteral("Scene"), QStringLiteral("gravity"))
+    m_panel->field(QStringLiteral("scene"), QStringLiteral("gravity"))
         ->editor()
         ->findChildren<QDoubleSpinBox*>()[2]
         ->setValue(-1.62);
@@ -278,24 +282,24 @@ class ParamPanelTest : public QObject {
     QVERIFY(argValue(spy.at(0), 2) == ParamValue(256LL) && argValue(spy.at(0), 3) == ParamValue(128LL));
     QVERIFY(argValue(spy.at(1), 2) == ParamValue(true));
     QVERIFY(argValue(spy.at(2), 2) == ParamValue(std::array<double, 3>{0, 0, -1.62}));
-    QCOMPARE(spy.at(2).at(0).toString(), QStringLiteral("Scene"));
+    QCOMPARE(spy.at(2).at(0).toString(), QStringLiteral("scene"));
   }
 
   void setValueUpdatesWithoutEmitting() {
     QSignalSpy spy(m_panel.get(), &ParamPanel::paramEdited);
-    QVERIFY(m_panel->setValue(QStringLiteral("Algorithm"), QStringLiteral("clip_range"), 0.7));
-    QVERIFY(m_panel->setValue(QStringLiteral("Algorithm"), QStringLiteral("n_steps"), 512LL));
-    QCOMPARE(lineEdit("Algorithm", "clip_range")->text(), QStringLiteral("0.7"));
-    QCOMPARE(m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("n_steps"))
+    QVERIFY(m_panel->setValue(QStringLiteral("algorithm"), QStringLiteral("clip_range"), 0.7));
+    QVERIFY(m_panel->setValue(QStringLiteral("algorithm"), QStringLiteral("n_steps"), 512LL));
+    QCOMPARE(lineEdit("algorithm", "clip_range")->text(), QStringLiteral("0.7"));
+    QCOMPARE(m_panel->field(QStringLiteral("algorithm"), QStringLiteral("n_steps"))
                  ->editor()
                  ->findChild<QSpinBox*>()
                  ->value(),
              512);
-    QVERIFY(m_panel->params(QStringLiteral("Algorithm"))->value("clip_range") == ParamValue(0.7));
+    QVERIFY(m_panel->params(QStringLiteral("algorithm"))->value("clip_range") == ParamValue(0.7));
     // Invalid values and unknown keys are refused.
-    QVERIFY(!m_panel->setValue(QStringLiteral("Algorithm"), QStringLiteral("clip_range"), 3.0));
-    QVERIFY(!m_panel->setValue(QStringLiteral("Algorithm"), QStringLiteral("clip_range"), std::string("x")));
-    QVERIFY(!m_panel->setValue(QStringLiteral("Algorithm"), QStringLiteral("nope"), 1.0));
+    QVERIFY(!m_panel->setValue(QStringLiteral("algorithm"), QStringLiteral("clip_range"), 3.0));
+    QVERIFY(!m_panel->setValue(QStringLiteral("algorithm"), QStringLiteral("clip_range"), std::string("x")));
+    QVERIFY(!m_panel->setValue(QStringLiteral("algorithm"), QStringLiteral("nope"), 1.0));
     QVERIFY(!m_panel->setValue(QStringLiteral("Nope"), QStringLiteral("clip_range"), 0.1));
     QCOMPARE(spy.count(), 0);
   }
@@ -303,7 +307,7 @@ class ParamPanelTest : public QObject {
   void logSliderCommitsOnALogScale() {
     QSignalSpy spy(m_panel.get(), &ParamPanel::paramEdited);
     auto* slider =
-        m_panel->field(QStringLiteral("Algorithm"), QStringLiteral("learning_rate"))->editor()->findChild<QSlider*>();
+        m_panel->field(QStringLiteral("algorithm"), QStringLiteral("learning_rate"))->editor()->findChild<QSlider*>();
     QVERIFY(slider);
     // log10(3e-4) ≈ −3.52 lies 41 % of the way from −6 to 0.
     QVERIFY2(slider->value() > 400 && slider->value() < 420, qPrintable(QString::number(slider->value())));
@@ -311,27 +315,30 @@ class ParamPanelTest : public QObject {
     slider->setValue(500);
     QCOMPARE(spy.count(), 1);
     QVERIFY(std::fabs(std::get<double>(argValue(spy.at(0), 2)) - 1e-3) < 1e-12);
-    QCOMPARE(lineEdit("Algorithm", "learning_rate")->text(), QStringLiteral("0.001"));
+    QCOMPARE(lineEdit("algorithm", "learning_rate")->text(), QStringLiteral("0.001"));
   }
 
   void screenshotForArtifacts() {
     m_panel->setTrainingActive(true);
-    typeInto(lineEdit("Algorithm", "clip_range"), QStringLiteral("1.5"));
+    typeInto(lineEdit("algorithm", "clip_range"), QStringLiteral("1.5"));
     QDir().mkpath(QStringLiteral(DOJO_ARTIFACT_DIR));
     const QImage image = m_panel->grab().toImage();
-    QVERIFY(!image.isNull());
-    QVERIFY(image.save(QStringLiteral(DOJO_ARTIFACT_DIR "/param_panel.png")));
+    const QString saved =
+        dojo::widgets_test::saveScreenshot(image, QStringLiteral(DOJO_ARTIFACT_DIR "/param_panel.png"));
+    QVERIFY2(saved.isEmpty(), qPrintable(saved));
+    const QString shown = dojo::widgets_test::checkNotBlank(image, image.rect(), 16, 0.03);
+    QVERIFY2(shown.isEmpty(), qPrintable(shown));
   }
 
   void sectionsCollapseAndClear() {
-    auto* section = m_panel->sectionWidget(QStringLiteral("Algorithm"));
+    auto* section = m_panel->sectionWidget(QStringLiteral("algorithm"));
     QVERIFY(section->isExpanded());
     QTest::mouseClick(section->header(), Qt::LeftButton);
     QVERIFY(!section->isExpanded());
     QVERIFY(!section->content()->isVisible());
     m_panel->clear();
-    QVERIFY(m_panel->sections().isEmpty());
-    QVERIFY(m_panel->params(QStringLiteral("Algorithm")) == nullptr);
+    QVERIFY(m_panel->sectionKeys().isEmpty());
+    QVERIFY(m_panel->params(QStringLiteral("algorithm")) == nullptr);
   }
 
  private:

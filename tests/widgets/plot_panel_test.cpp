@@ -10,6 +10,7 @@
 #include <cmath>
 #include <random>
 
+#include "screenshot_checks.h"
 #include "widgets/plots/metric_series_model.h"
 #include "widgets/plots/plot_controls_widget.h"
 #include "widgets/plots/plot_panel.h"
@@ -150,6 +151,16 @@ class PlotPanelTest : public QObject {
     QCOMPARE(panel.shownKeys(), (QStringList{"rollout/ep_return", "eval/mean_return"}));
     QCOMPARE(panel.keyTree()->topLevelItem(0)->checkState(0), Qt::PartiallyChecked);
     QCOMPARE(panel.currentPlot()->metricKey(), QStringLiteral("rollout/ep_return"));
+    // A plot is selected by its metric key; exports then act on it.
+    QVERIFY(panel.selectPlot("eval/mean_return"));
+    QCOMPARE(panel.currentPlot()->metricKey(), QStringLiteral("eval/mean_return"));
+    QVERIFY(!panel.selectPlot("nope"));
+    // The key list folds away through the API as through its button.
+    QVERIFY(panel.isKeyListVisible());
+    panel.setKeyListVisible(false);
+    QVERIFY(!panel.isKeyListVisible() && !panel.keyTree()->isVisible());
+    panel.setKeyListVisible(true);
+    QVERIFY(panel.keyTree()->isVisible());
     panel.setColumns(1);
     QCOMPARE(panel.columns(), 1);
 
@@ -181,18 +192,17 @@ class PlotPanelTest : public QObject {
     const QImage image = panel.grab().toImage();
     QVERIFY(!image.isNull());
     QCOMPARE(image.size(), panel.size() * panel.devicePixelRatio());
-    QVERIFY(QDir().mkpath(DOJO_ARTIFACT_DIR));
-    const QString path = QStringLiteral(DOJO_ARTIFACT_DIR "/plot_panel.png");
-    QVERIFY(image.save(path));
-    QVERIFY(QFileInfo(path).size() > 10000);
-    // The picture is not blank: the run colours appear in it.
-    int coloured = 0;
-    for (int y = 0; y < image.height(); y += 3)
-      for (int x = 0; x < image.width(); x += 3) {
-        const QColor c = image.pixelColor(x, y);
-        if (c.saturation() > 120 && c.value() > 80) ++coloured;
-      }
-    QVERIFY2(coloured > 500, qPrintable(QString::number(coloured)));
+    const QString saved =
+        dojo::widgets_test::saveScreenshot(image, QStringLiteral(DOJO_ARTIFACT_DIR "/plot_panel.png"));
+    QVERIFY2(saved.isEmpty(), qPrintable(saved));
+    // The picture is not blank: every plot drew each run's curve inside its axis rect, and the
+    // three-run legends sit outside the data.
+    for (PlotWidget* plot : panel.shownPlots()) {
+      const QString curves = dojo::widgets_test::checkPlotCurves(*plot, image, &panel);
+      QVERIFY2(curves.isEmpty(), qPrintable(curves));
+      QVERIFY(plot->isLegendShown());
+      QVERIFY(!plot->customPlot()->legend->outerRect().intersects(plot->customPlot()->axisRect()->rect()));
+    }
   }
 };
 

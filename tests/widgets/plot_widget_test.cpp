@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "widgets/plots/metric_series_model.h"
+#include "widgets/plots/plot_axis_ticker.h"
 #include "widgets/plots/plot_widget.h"
 
 using namespace dojo::widgets;
@@ -71,6 +72,78 @@ class PlotWidgetTest : public QObject {
     plot.replotNow();
     QCOMPARE(qcp->legend->itemCount(), 1);
     QCOMPARE(qcp->graph(3)->dataCount(), 0);
+  }
+
+  void legendSitsOutsideTheDataAndOnlyForSeveralRuns() {
+    MetricSeriesModel model;
+    fill(model);
+    PlotWidget plot(&model, kKey);
+    showAndDraw(plot);
+    QCustomPlot* qcp = plot.customPlot();
+
+    // Two runs: a legend row above the axis rect, not overlapping the data area.
+    QVERIFY(plot.isLegendShown());
+    QCOMPARE(plot.legendNames(), (QStringList{QStringLiteral("PPO seed 1"), QStringLiteral("PPO seed 2")}));
+    QVERIFY(qcp->legend->layout() == qcp->plotLayout());
+    const QRect legendRect = qcp->legend->outerRect();
+    const QRect dataRect = qcp->axisRect()->rect();
+    QVERIFY2(!legendRect.intersects(dataRect), qPrintable(QString("legend %1,%2 %3x%4 over data top %5")
+                                                              .arg(legendRect.x())
+                                                              .arg(legendRect.y())
+                                                              .arg(legendRect.width())
+                                                              .arg(legendRect.height())
+                                                              .arg(dataRect.top())));
+    QVERIFY(legendRect.bottom() <= dataRect.top());
+
+    // One run: no legend at all, and the data area grows into its row.
+    model.setRunVisible(QStringLiteral("b"), false);
+    plot.replotNow();
+    QVERIFY(!plot.isLegendShown());
+    QCOMPARE(plot.legendNames(), QStringList{QStringLiteral("PPO seed 1")});
+    QVERIFY(qcp->axisRect()->rect().top() < dataRect.top());
+    model.setRunVisible(QStringLiteral("b"), true);
+    plot.replotNow();
+    QVERIFY(plot.isLegendShown());
+  }
+
+  void stepTicksAreThinnedToTheAxisWidthWithSiLabels() {
+    QCOMPARE(dojo::widgets::formatSiNumber(0.0), QStringLiteral("0"));
+    QCOMPARE(dojo::widgets::formatSiNumber(950.0), QStringLiteral("950"));
+    QCOMPARE(dojo::widgets::formatSiNumber(20000.0), QStringLiteral("20k"));
+    QCOMPARE(dojo::widgets::formatSiNumber(1500000.0), QStringLiteral("1.5M"));
+    QCOMPARE(dojo::widgets::formatSiNumber(-2500.0), QStringLiteral("-2.5k"));
+    QCOMPARE(dojo::widgets::formatSiNumber(2.5e9), QStringLiteral("2.5G"));
+    QCOMPARE(dojo::widgets::tickCountForWidth(10, 40), 2);
+    QCOMPARE(dojo::widgets::tickCountForWidth(400, 40), 5);
+
+    // A plot as narrow as one of the studio's at 1280 × 800, over 1.2M steps.
+    MetricSeriesModel model;
+    model.addRun({QStringLiteral("a"), QStringLiteral("run"), QColor(31, 119, 180)});
+    std::vector<MetricPoint> points;
+    for (int i = 0; i <= 600; ++i) points.push_back({i * 2000.0, double(i), i * 0.5, std::sin(i * 0.05)});
+    model.appendBatch(QStringLiteral("a"), kKey, points);
+    for (const int width : {300, 420, 900}) {
+      PlotWidget plot(&model, kKey);
+      plot.resize(width, 260);
+      plot.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&plot));
+      plot.replotNow();
+      QCPAxis* x = plot.customPlot()->xAxis;
+      const QVector<double> ticks = x->tickVector();
+      const QVector<QString> labels = x->tickVectorLabels();
+      QVERIFY(ticks.size() >= 2);
+      // SI labels (e.g. 400k, 1.2M) that never run into each other.
+      const QFontMetrics metrics(x->tickLabelFont());
+      QVERIFY2(labels.join(' ').contains('k') || labels.join(' ').contains('M'), qPrintable(labels.join(' ')));
+      for (int i = 1; i < ticks.size(); ++i) {
+        const double gap = x->coordToPixel(ticks[i]) - x->coordToPixel(ticks[i - 1]);
+        const double needed = (metrics.horizontalAdvance(labels[i]) + metrics.horizontalAdvance(labels[i - 1])) / 2.0;
+        QVERIFY2(
+            gap > needed + 8,
+            qPrintable(
+                QString("width %1: %2 and %3 only %4 px apart").arg(width).arg(labels[i - 1], labels[i]).arg(gap)));
+      }
+    }
   }
 
   void eventMarkersAreDrawnWithTooltips() {

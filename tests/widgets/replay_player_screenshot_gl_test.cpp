@@ -7,6 +7,7 @@
 #include <QTemporaryDir>
 
 #include "replay_test_episode.h"
+#include "screenshot_checks.h"
 #include "widgets/replay/replay_player_widget.h"
 #include "widgets/viewport/viewport_widget.h"
 
@@ -34,10 +35,13 @@ class ReplayPlayerScreenshotTest : public QObject {
     // The whole widget, the GL viewport included.
     const QImage image = player.grab().toImage();
     QCOMPARE(image.size(), QSize(1280, 800) * player.devicePixelRatio());
-    QVERIFY(QDir().mkpath(DOJO_ARTIFACT_DIR));
-    const QString path = QDir(DOJO_ARTIFACT_DIR).filePath("replay_player.png");
-    QVERIFY(image.save(path));
-    QVERIFY(QFileInfo(path).size() > 10000);
+    const QString saved =
+        dojo::widgets_test::saveScreenshot(image, QDir(DOJO_ARTIFACT_DIR).filePath("replay_player.png"));
+    QVERIFY2(saved.isEmpty(), qPrintable(saved));
+    // The 3D view shows the episode (track, cart, pole), not an empty clear colour.
+    const QString view =
+        dojo::widgets_test::checkNotBlank(image, dojo::widgets_test::regionIn(image, player.viewport(), &player));
+    QVERIFY2(view.isEmpty(), qPrintable("viewport: " + view));
   }
 };
 

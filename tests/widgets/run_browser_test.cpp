@@ -24,8 +24,6 @@
 #include "widgets/runs/run_details_widget.h"
 #include "widgets/runs/run_record.h"
 
-#include <qcustomplot.h>
-
 using dojo::app::MainWindow;
 using dojo::widgets::RunStatus;
 
@@ -258,10 +256,8 @@ class RunBrowserTest : public QObject {
     dojo::widgets::PlotWidget* plot = m_window->plotPanel()->plotForKey("rollout/ep_return");
     QVERIFY(plot);
     plot->replotNow();
-    QStringList names;
-    for (int i = 0; i < plot->customPlot()->legend->itemCount(); ++i)
-      if (auto* item = qobject_cast<QCPPlottableLegendItem*>(plot->customPlot()->legend->item(i)))
-        names << item->plottable()->name();
+    const QStringList names = plot->legendNames();
+    QVERIFY(plot->isLegendShown());
     QVERIFY2(names.join(' ').contains("a-finished") && names.join(' ').contains("b-crashed"),
              qPrintable(names.join(", ")));
   }

@@ -10,6 +10,7 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 
+#include "screenshot_checks.h"
 #include "widgets/editor/scene_commands.h"
 #include "widgets/editor/scene_document.h"
 #include "widgets/editor/scene_editor_widget.h"
@@ -106,9 +107,13 @@ class SceneEditorScreenshotTest : public QObject {
     const QImage image = editor.grab().toImage();
     QCOMPARE(image.size(), QSize(1280, 800) * editor.devicePixelRatio());
     QVERIFY(QDir().mkpath(DOJO_ARTIFACT_DIR));
-    const QString shot = QDir(DOJO_ARTIFACT_DIR).filePath("scene_editor.png");
-    QVERIFY(image.save(shot));
-    QVERIFY(QFileInfo(shot).size() > 10000);
+    const QString saved =
+        dojo::widgets_test::saveScreenshot(image, QDir(DOJO_ARTIFACT_DIR).filePath("scene_editor.png"));
+    QVERIFY2(saved.isEmpty(), qPrintable(saved));
+    // The editor's 3D view shows the scene with its gizmo, the inspector its form.
+    const QString viewCheck =
+        dojo::widgets_test::checkNotBlank(image, dojo::widgets_test::regionIn(image, view, &editor));
+    QVERIFY2(viewCheck.isEmpty(), qPrintable("viewport: " + viewCheck));
   }
 };
 

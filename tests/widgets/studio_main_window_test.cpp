@@ -13,6 +13,7 @@
 
 #include "app/studio/main_window.h"
 #include "app/studio/new_session_dialog.h"
+#include "app/studio/session_status_controller.h"
 #include "app/studio/studio_workspace.h"
 #include "widgets/params/param_editor.h"
 #include "widgets/params/param_field_controller.h"
@@ -74,8 +75,9 @@ class StudioMainWindowTest : public QObject {
     const auto& config = m_window->controller()->config();
     QCOMPARE(QString::fromStdString(config.sceneId), QStringLiteral("bimanual_reach"));
     QCOMPARE(QString::fromStdString(config.algorithmId), QStringLiteral("cacla"));
-    QCOMPARE(m_window->paramPanel()->sections(), (QStringList{"Scene", "Algorithm", "Reward", "Trainer"}));
-    QCOMPARE(std::get<double>(m_window->paramPanel()->params("Algorithm")->value("alpha")), 0.1);
+    QCOMPARE(m_window->paramPanel()->sectionKeys(), (QStringList{"scene", "algorithm", "reward", "trainer"}));
+    QCOMPARE(m_window->paramPanel()->sectionTitle("algorithm"), QStringLiteral("Algorithm"));
+    QCOMPARE(std::get<double>(m_window->paramPanel()->params("algorithm")->value("alpha")), 0.1);
     QVERIFY(m_window->trainAction()->isEnabled());
     QVERIFY(!m_window->pauseAction()->isEnabled());
     QVERIFY(!m_window->stopAction()->isEnabled());
@@ -88,7 +90,7 @@ class StudioMainWindowTest : public QObject {
     QCOMPARE(QString::fromStdString(config.sceneId), QStringLiteral("cartpole"));
     QCOMPARE(QString::fromStdString(config.algorithmId), QStringLiteral("ppo"));
     // The preset's learning rate, not the spec default.
-    QCOMPARE(std::get<double>(m_window->paramPanel()->params("Algorithm")->value("learning_rate")), 1e-3);
+    QCOMPARE(std::get<double>(m_window->paramPanel()->params("algorithm")->value("learning_rate")), 1e-3);
   }
 
   void trainPauseStepStopFromTheToolbar() {
@@ -96,7 +98,7 @@ class StudioMainWindowTest : public QObject {
     m_window->trainAction()->trigger();
     QCOMPARE(controller->phase(), Phase::Running);
     QVERIFY(controller->runDirectory().startsWith(QDir(m_workspace->path()).filePath("runs")));
-    QVERIFY(m_window->paramPanel()->field("Algorithm", "n_steps")->isLocked());
+    QVERIFY(m_window->paramPanel()->field("algorithm", "n_steps")->isLocked());
 
     // Episodes arrive in the plot model.
     QTRY_VERIFY_WITH_TIMEOUT(pointCount(*m_window, "rollout/ep_return") >= 3, kWaitMs);
@@ -126,7 +128,7 @@ class StudioMainWindowTest : public QObject {
     QVERIFY(!controller->isSessionActive());
     QVERIFY(runFile(*m_window, "summary.json").contains("interrupted"));
     QVERIFY(!QDir(QDir(controller->runDirectory()).filePath("checkpoints")).entryList(QDir::Files).isEmpty());
-    QVERIFY(!m_window->paramPanel()->field("Algorithm", "n_steps")->isLocked());
+    QVERIFY(!m_window->paramPanel()->field("algorithm", "n_steps")->isLocked());
     QVERIFY(m_window->logView()->toPlainText().contains("interrupted"));
   }
 
@@ -151,7 +153,7 @@ class StudioMainWindowTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(pointCount(*m_window, "rollout/ep_return") >= 1, kWaitMs);
 
     // Type a new learning rate into the panel as a user would.
-    auto* field = m_window->paramPanel()->field("Algorithm", "learning_rate");
+    auto* field = m_window->paramPanel()->field("algorithm", "learning_rate");
     QVERIFY(field);
     QVERIFY(!field->isLocked());
     if (auto* edit = field->editor()->findChild<QLineEdit*>()) {
@@ -172,7 +174,7 @@ class StudioMainWindowTest : public QObject {
 
     // Edits made elsewhere show in the panel too.
     QVERIFY(m_window->controller()->editParam("algorithm", "learning_rate", dojo::core::ParamValue(2e-4)));
-    QCOMPARE(std::get<double>(m_window->paramPanel()->params("Algorithm")->value("learning_rate")), 2e-4);
+    QCOMPARE(std::get<double>(m_window->paramPanel()->params("algorithm")->value("learning_rate")), 2e-4);
 
     // A Restart key is refused by the controller while training, with a message in the log.
     QVERIFY(!m_window->controller()->editParam("algorithm", "n_steps", dojo::core::ParamValue(64LL)));
@@ -211,7 +213,7 @@ class StudioMainWindowTest : public QObject {
     file.close();
     QVERIFY(m_window->openConfig(path));
     QVERIFY(m_messages.isEmpty());
-    QCOMPARE(std::get<double>(m_window->paramPanel()->params("Algorithm")->value("learning_rate")), 2e-4);
+    QCOMPARE(std::get<double>(m_window->paramPanel()->params("algorithm")->value("learning_rate")), 2e-4);
     QCOMPARE(m_window->controller()->config().trainerConfig().steps, 5000LL);
   }
 

@@ -19,6 +19,7 @@
 #include "app/studio/study_steps_to_goal_panel.h"
 #include "app/studio/study_window.h"
 #include "core/train/session.h"
+#include "screenshot_checks.h"
 #include "test_files.h"
 #include "widgets/study/study_browser_widget.h"
 #include "widgets/viewport/viewport_widget.h"
@@ -97,7 +98,11 @@ class StudioMazeHeatmapGlTest : public QObject {
     QDir().mkpath(DOJO_ARTIFACT_DIR);
     const QString path = QString(DOJO_ARTIFACT_DIR) + "/maze_heatmap.png";
     QVERIFY2(editor.exportPng(path, &error), qPrintable(error));
-    QVERIFY(QImage(path).width() > 100);
+    const QImage heatmap(path);
+    QVERIFY(heatmap.width() > 100);
+    // Heat colours on the floor tiles, walls and markers: not an empty frame.
+    const QString shown = dojo::widgets_test::checkNotBlank(heatmap, heatmap.rect());
+    QVERIFY2(shown.isEmpty(), qPrintable(shown));
     QVERIFY(editor.exportHeatmapCsv(QString(DOJO_ARTIFACT_DIR) + "/maze_heatmap.csv"));
     // Clicking a floor tile through the viewport toggles it (the picking path of the editor).
     const int before = editor.undoStack()->count();
@@ -133,8 +138,11 @@ class StudioMazeHeatmapGlTest : public QObject {
     if (qEnvironmentVariableIsSet("DOJO_SCREENSHOT_STEPS_TAB")) window.browser()->plotTabs()->setCurrentIndex(1);
     QTest::qWait(200);
     QVERIFY(!window.browser()->selectedCells().isEmpty());
-    QDir().mkpath(DOJO_ARTIFACT_DIR);
-    QVERIFY(window.grab().save(QString(DOJO_ARTIFACT_DIR) + "/study_browser.png"));
+    const QImage image = window.grab().toImage();
+    const QString saved = dojo::widgets_test::saveScreenshot(image, QString(DOJO_ARTIFACT_DIR) + "/study_browser.png");
+    QVERIFY2(saved.isEmpty(), qPrintable(saved));
+    const QString shown = dojo::widgets_test::checkNotBlank(image, image.rect(), 24, 0.03);
+    QVERIFY2(shown.isEmpty(), qPrintable(shown));
   }
 };
 

@@ -17,12 +17,45 @@
 #include "app/studio/new_session_dialog.h"
 #include "core/base/resource_dir.h"
 #include "core/train/session.h"
+#include "screenshot_checks.h"
 #include "widgets/editor/scene_document.h"
 #include "widgets/editor/scene_editor_widget.h"
 #include "widgets/plots/metric_series_model.h"
+#include "widgets/plots/plot_panel.h"
+#include "widgets/plots/plot_widget.h"
 #include "widgets/runs/run_browser_widget.h"
 #include "widgets/runs/run_details_widget.h"
 #include "widgets/viewport/viewport_widget.h"
+
+namespace {
+
+using dojo::widgets_test::checkNotBlank;
+using dojo::widgets_test::checkPlotCurves;
+using dojo::widgets_test::regionIn;
+
+// Saves a window grab as DOJO_ARTIFACT_DIR/<name> and checks that the 3D view shows a scene and
+// that every plot shown in the plot dock has drawn its curves.
+QString checkStudioShot(const dojo::app::MainWindow& window, const QImage& image, const QString& name) {
+  QStringList problems;
+  const QString saved = dojo::widgets_test::saveScreenshot(image, QDir(DOJO_ARTIFACT_DIR).filePath(name));
+  if (!saved.isEmpty()) problems << saved;
+  if (window.viewport()->isVisible()) {
+    const QString view = checkNotBlank(image, regionIn(image, window.viewport(), &window));
+    if (!view.isEmpty()) problems << "viewport: " + view;
+  }
+  int plots = 0;
+  for (dojo::widgets::PlotWidget* plot : window.plotPanel()->shownPlots()) {
+    if (!plot->isVisible() || plot->visibleRegion().isEmpty()) continue;
+    ++plots;
+    const QString curves = checkPlotCurves(*plot, image, &window);
+    if (!curves.isEmpty()) problems << curves;
+  }
+  if (window.plotDock()->isVisible() && !window.plotDock()->visibleRegion().isEmpty() && plots == 0)
+    problems << "the plot dock shows no plot";
+  return problems.join('\n');
+}
+
+}  // namespace
 
 class StudioScreenshotTest : public QObject {
   Q_OBJECT
@@ -55,11 +88,10 @@ class StudioScreenshotTest : public QObject {
         count("rollout/ep_return/right_hand") >= 150 && count("rollout/ep_return/left_hand") >= 150, 90000);
     QTest::qWait(300);
 
+    for (dojo::widgets::PlotWidget* plot : window.plotPanel()->shownPlots()) plot->replotNow();
     const QImage image = window.grab().toImage();
-    QVERIFY(QDir().mkpath(DOJO_ARTIFACT_DIR));
-    const QString path = QDir(DOJO_ARTIFACT_DIR).filePath("studio_bimanual.png");
-    QVERIFY(image.save(path));
-    QVERIFY(QFileInfo(path).size() > 10000);
+    const QString check = checkStudioShot(window, image, "studio_bimanual.png");
+    QVERIFY2(check.isEmpty(), qPrintable(check));
     window.controller()->stopAndWait();
   }
 
@@ -98,12 +130,13 @@ class StudioScreenshotTest : public QObject {
     QVERIFY(last.episode <= static_cast<double>(state.episodes));
 
     // Grab the whole window (the GL viewport included) and keep it as an artifact.
+    for (dojo::widgets::PlotWidget* plot : window.plotPanel()->shownPlots()) plot->replotNow();
     const QImage image = window.grab().toImage();
     QCOMPARE(image.size(), QSize(1280, 800) * window.devicePixelRatio());
-    QVERIFY(QDir().mkpath(DOJO_ARTIFACT_DIR));
-    const QString path = QDir(DOJO_ARTIFACT_DIR).filePath("studio_training.png");
-    QVERIFY(image.save(path));
-    QVERIFY(QFileInfo(path).size() > 10000);
+    const QString check = checkStudioShot(window, image, "studio_training.png");
+    QVERIFY2(check.isEmpty(), qPrintable(check));
+    // One run per plot: no legend over the data; the step ticks fit their axis.
+    for (dojo::widgets::PlotWidget* plot : window.plotPanel()->shownPlots()) QVERIFY(!plot->isLegendShown());
     window.controller()->stopAndWait();
   }
 
@@ -172,19 +205,30 @@ class StudioScreenshotTest : public QObject {
     // Compare the two finished runs in the plots, then show the browser with the edited run selected.
     window.runBrowser()->selectRuns({runs.filePath("cartpole-ppo-lr1e-3"), runs.filePath("cartpole-ppo-lr3e-4")});
     window.runBrowser()->openPlotsOfSelection();
-    auto* dock = window.findChild<QDockWidget*>("runsDock");
-    QVERIFY(dock);
+    QDockWidget* dock = window.runsDock();
     dock->raise();
-    if (auto* log = window.findChild<QDockWidget*>("logDock")) log->hide();
+    window.logDock()->hide();
     window.resizeDocks({dock}, {window.height() * 55 / 100}, Qt::Vertical);
     QTest::qWait(300);
     QVERIFY(window.runBrowser()->details()->timelineTable()->rowCount() > 0);
     QCOMPARE(window.runBrowser()->interruptedRuns().size(), std::size_t{1});
     const QImage image = window.grab().toImage();
-    QVERIFY(QDir().mkpath(DOJO_ARTIFACT_DIR));
-    const QString path = QDir(DOJO_ARTIFACT_DIR).filePath("run_browser.png");
-    QVERIFY(image.save(path));
-    QVERIFY(QFileInfo(path).size() > 10000);
+    const QString check = checkStudioShot(window, image, "run_browser.png");
+    QVERIFY2(check.isEmpty(), qPrintable(check));
+    const QString browser = checkNotBlank(image, regionIn(image, window.runBrowser(), &window), 24, 0.03);
+    QVERIFY2(browser.isEmpty(), qPrintable("run browser: " + browser));
+
+    // The two runs overlaid in the plots: both curves drawn, named in a legend outside the data.
+    window.plotDock()->raise();
+    QTest::qWait(300);
+    dojo::widgets::PlotWidget* returns = window.plotPanel()->plotForKey("rollout/ep_return");
+    QVERIFY(returns);
+    returns->replotNow();
+    QVERIFY(returns->isLegendShown());
+    QCOMPARE(returns->legendNames().size(), 2);
+    const QImage compared = window.grab().toImage();
+    const QString curves = checkStudioShot(window, compared, "studio_two_runs.png");
+    QVERIFY2(curves.isEmpty(), qPrintable(curves));
   }
   void editedSceneTrainsInTheStudio() {
     // The Edit scene tab opens the session's scene file; a saved edit becomes the session's
@@ -217,11 +261,14 @@ class StudioScreenshotTest : public QObject {
     QCOMPARE(QFileInfo(QString::fromStdString(std::get<std::string>(sceneParams.value("scene_file")))),
              QFileInfo(copy));
     QTest::qWait(300);
-    auto* plotDock = window.findChild<QDockWidget*>("plotsDock");
-    QVERIFY(plotDock && !plotDock->isVisible());  // the editor has the window to itself
+    QDockWidget* plotDock = window.plotDock();
+    QVERIFY(!plotDock->isVisible());  // the editor has the window to itself
     const QImage image = window.grab().toImage();
-    QVERIFY(QDir().mkpath(DOJO_ARTIFACT_DIR));
-    QVERIFY(image.save(QDir(DOJO_ARTIFACT_DIR).filePath("studio_scene_editor.png")));
+    const QString saved =
+        dojo::widgets_test::saveScreenshot(image, QDir(DOJO_ARTIFACT_DIR).filePath("studio_scene_editor.png"));
+    QVERIFY2(saved.isEmpty(), qPrintable(saved));
+    const QString editorView = checkNotBlank(image, regionIn(image, window.sceneEditor()->viewport(), &window));
+    QVERIFY2(editorView.isEmpty(), qPrintable("scene editor view: " + editorView));
     window.centralTabs()->setCurrentIndex(0);
     QVERIFY(plotDock->isVisible());
 

@@ -12,7 +12,7 @@ namespace dojo::widgets {
 
 namespace {
 
-// The main section's title for an item kind.
+// The main section's key for an item kind.
 QString sectionFor(SceneItem::Kind kind) {
   switch (kind) {
     case SceneItem::Kind::Body:
@@ -25,6 +25,15 @@ QString sectionFor(SceneItem::Kind kind) {
       break;
   }
   return {};
+}
+
+// The display title of a section key.
+QString sectionTitle(const QString& key) {
+  if (key == SceneInspectorWidget::kBodySection) return SceneInspectorWidget::tr("Body");
+  if (key == SceneInspectorWidget::kRobotSection) return SceneInspectorWidget::tr("Robot");
+  if (key == SceneInspectorWidget::kRobotParamsSection) return SceneInspectorWidget::tr("Robot parameters");
+  if (key == SceneInspectorWidget::kMarkerSection) return SceneInspectorWidget::tr("Marker");
+  return key;
 }
 
 // True when the panel's section holds exactly these keys (then values can be updated in place).
@@ -66,7 +75,8 @@ void SceneInspectorWidget::refresh() {
       m_panel->setValue(section, QString::fromStdString(key), props.value(key));
     for (const std::string& key : robotParams.keys())
       m_panel->setValue(kRobotParamsSection, QString::fromStdString(key), robotParams.value(key));
-    m_title->setText(QString::fromStdString(sceneItemName(scene, item)) + "  (" + section.toLower() + ")");
+    m_title->setText(QString::fromStdString(sceneItemName(scene, item)) + "  (" + sectionTitle(section).toLower() +
+                     ")");
     return;
   }
   // Otherwise build the form anew, later when the panel itself is emitting (its editor would go away under it).
@@ -88,14 +98,16 @@ void SceneInspectorWidget::rebuild() {
   }
   m_title->setWordWrap(false);
   const QString section = sectionFor(item.kind);
-  m_title->setText(QString::fromStdString(sceneItemName(scene, item)) + "  (" + section.toLower() + ")");
-  m_panel->addSection(section, sceneItemProperties(scene, item));
-  if (item.kind == SceneItem::Kind::Robot) m_panel->addSection(kRobotParamsSection, sceneRobotParams(scene, item));
+  m_title->setText(QString::fromStdString(sceneItemName(scene, item)) + "  (" + sectionTitle(section).toLower() + ")");
+  m_panel->addSection(section, sectionTitle(section), sceneItemProperties(scene, item));
+  if (item.kind == SceneItem::Kind::Robot)
+    m_panel->addSection(kRobotParamsSection, sectionTitle(kRobotParamsSection), sceneRobotParams(scene, item));
   m_panel->setTrainingActive(m_readOnly);
   // The live / restart badges are about training runs; a scene edit always applies to the next run.
-  for (const QString& title : m_panel->sections())
-    for (const std::string& key : m_panel->params(title)->keys())
-      if (ParamFieldController* field = m_panel->field(title, QString::fromStdString(key))) field->markLabel()->hide();
+  for (const QString& sectionKey : m_panel->sectionKeys())
+    for (const std::string& key : m_panel->params(sectionKey)->keys())
+      if (ParamFieldController* field = m_panel->field(sectionKey, QString::fromStdString(key)))
+        field->markLabel()->hide();
 }
 
 void SceneInspectorWidget::onParamEdited(const QString& section, const QString& key, const core::ParamValue& newValue,

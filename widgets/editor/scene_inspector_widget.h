@@ -20,11 +20,11 @@ class SceneInspectorWidget : public QWidget {
   Q_OBJECT
 
  public:
-  /// Section titles.
-  static constexpr const char* kBodySection = "Body";
-  static constexpr const char* kRobotSection = "Robot";
-  static constexpr const char* kRobotParamsSection = "Robot parameters";
-  static constexpr const char* kMarkerSection = "Marker";
+  /// Section keys of the form (their titles are translated: "Body", "Robot", ...).
+  static constexpr const char* kBodySection = "body";
+  static constexpr const char* kRobotSection = "robot";
+  static constexpr const char* kRobotParamsSection = "robot_params";
+  static constexpr const char* kMarkerSection = "marker";
 
   /// Shows `document` (not owned; it must outlive the widget).
   explicit SceneInspectorWidget(SceneDocument* document, QWidget* parent = nullptr);

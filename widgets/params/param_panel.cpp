@@ -10,8 +10,8 @@
 namespace dojo::widgets {
 namespace {
 
-// Specs without a group are shown under this name.
-const char* const kDefaultGroup = "General";
+// Specs without a group are shown under this name (translated for display).
+const char* const kDefaultGroup = QT_TRANSLATE_NOOP("dojo::widgets::ParamPanel", "General");
 
 }  // namespace
 
@@ -32,9 +32,9 @@ ParamPanel::ParamPanel(QWidget* parent) : QWidget(parent) {
 
 ParamPanel::~ParamPanel() = default;
 
-void ParamPanel::addSection(const QString& title, const core::ParamSet& params) {
-  // Replace in place when the title exists, else append before the stretch.
-  Section* section = find(title);
+void ParamPanel::addSection(const QString& key, const QString& title, const core::ParamSet& params) {
+  // Replace in place when the key exists, else append before the stretch.
+  Section* section = find(key);
   int position = m_sectionLayout->count() - 1;
   if (section) {
     position = m_sectionLayout->indexOf(section->widget);
@@ -43,8 +43,9 @@ void ParamPanel::addSection(const QString& title, const core::ParamSet& params) 
   } else {
     m_sections.push_back(std::make_unique<Section>());
     section = m_sections.back().get();
-    section->title = title;
+    section->key = key;
   }
+  section->title = title;
   section->params = params;
   m_sectionLayout->insertWidget(position, buildSection(*section));
 }
@@ -61,7 +62,8 @@ CollapsibleSectionWidget* ParamPanel::buildSection(Section& section) {
     const std::string group = spec.group.empty() ? kDefaultGroup : spec.group;
     QGridLayout*& grid = grids[group];
     if (!grid) {
-      auto* box = new CollapsibleSectionWidget(QString::fromStdString(group), 1, section.widget->content());
+      const QString groupTitle = spec.group.empty() ? tr(kDefaultGroup) : QString::fromStdString(group);
+      auto* box = new CollapsibleSectionWidget(groupTitle, 1, section.widget->content());
       grid = new QGridLayout(box->content());
       grid->setContentsMargins(4, 0, 0, 4);
       grid->setHorizontalSpacing(6);
@@ -75,13 +77,13 @@ CollapsibleSectionWidget* ParamPanel::buildSection(Section& section) {
     field->setLocked(m_trainingActive && spec.when == core::ApplyWhen::Restart);
     section.fields[spec.key] = field;
 
-    // A valid edit updates the section's values, then is reported with the section and key.
-    const QString title = section.title, key = QString::fromStdString(spec.key);
+    // A valid edit updates the section's values, then is reported with the section key and field key.
+    const QString sectionKey = section.key, key = QString::fromStdString(spec.key);
     Section* owner = &section;
     connect(field, &ParamFieldController::edited, this,
-            [this, owner, title, key](const core::ParamValue& newValue, const core::ParamValue& oldValue) {
+            [this, owner, sectionKey, key](const core::ParamValue& newValue, const core::ParamValue& oldValue) {
               owner->params.set(key.toStdString(), newValue);
-              emit paramEdited(title, key, newValue, oldValue);
+              emit paramEdited(sectionKey, key, newValue, oldValue);
             });
   }
   return section.widget;
@@ -92,10 +94,15 @@ void ParamPanel::clear() {
   m_sections.clear();
 }
 
-QStringList ParamPanel::sections() const {
-  QStringList titles;
-  for (const auto& section : m_sections) titles << section->title;
-  return titles;
+QStringList ParamPanel::sectionKeys() const {
+  QStringList keys;
+  for (const auto& section : m_sections) keys << section->key;
+  return keys;
+}
+
+QString ParamPanel::sectionTitle(const QString& key) const {
+  const Section* s = find(key);
+  return s ? s->title : QString();
 }
 
 const core::ParamSet* ParamPanel::params(const QString& section) const {
@@ -140,9 +147,9 @@ CollapsibleSectionWidget* ParamPanel::sectionWidget(const QString& section) cons
   return s ? s->widget : nullptr;
 }
 
-ParamPanel::Section* ParamPanel::find(const QString& title) const {
+ParamPanel::Section* ParamPanel::find(const QString& key) const {
   for (const auto& section : m_sections)
-    if (section->title == title) return section.get();
+    if (section->key == key) return section.get();
   return nullptr;
 }
 

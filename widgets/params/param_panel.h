@@ -1,5 +1,6 @@
 #pragma once
-// ParamPanel: editors for one or more titled ParamSets ("Scene", "Algorithm", ...), grouped by spec group.
+// ParamPanel: editors for one or more ParamSets, each a section with a stable key ("scene",
+// "algorithm", ...) and a display title, grouped by spec group.
 
 #include <map>
 #include <memory>
@@ -23,7 +24,8 @@ class ParamFieldController;
 /// group per ParamSpec::group, one row per spec with an editor for its type, unit, tooltip (the
 /// help), a Live / NextEpisode / Restart mark and a reset button. Invalid input is refused in
 /// place with the reason; only valid user edits emit paramEdited. While training is active,
-/// Restart fields are locked.
+/// Restart fields are locked. Sections are addressed by their key (never by the translated
+/// title), so callers and tests do not depend on the display language.
 class ParamPanel : public QWidget {
   Q_OBJECT
 
@@ -33,18 +35,21 @@ class ParamPanel : public QWidget {
   /// Destroys the sections and their editors.
   ~ParamPanel() override;
 
-  /// Adds a section showing a copy of `params`, after the existing ones; a section with the same
-  /// title is replaced in place.
-  void addSection(const QString& title, const core::ParamSet& params);
+  /// Adds a section `key` titled `title` showing a copy of `params`, after the existing ones; a
+  /// section with the same key is replaced in place (with the new title).
+  void addSection(const QString& key, const QString& title, const core::ParamSet& params);
   /// Removes every section.
   void clear();
-  /// Section titles in display order.
-  QStringList sections() const;
-  /// The section's current values, or nullptr for an unknown section.
+  /// Section keys in display order.
+  QStringList sectionKeys() const;
+  /// The display title of a section, or an empty string for an unknown key.
+  QString sectionTitle(const QString& key) const;
+  /// The section's current values, or nullptr for an unknown section key.
   const core::ParamSet* params(const QString& section) const;
 
-  /// Sets a value without emitting paramEdited (for values changed elsewhere, e.g. by a schedule);
-  /// false when the section or key is unknown or the value is invalid for the spec.
+  /// Sets a value of section `section` (a key) without emitting paramEdited (for values changed
+  /// elsewhere, e.g. by a schedule); false when the section or key is unknown or the value is
+  /// invalid for the spec.
   bool setValue(const QString& section, const QString& key, const core::ParamValue& value);
   /// Resets a field to its default as its reset button does (emits paramEdited when it changes).
   void resetToDefault(const QString& section, const QString& key);
@@ -54,25 +59,27 @@ class ParamPanel : public QWidget {
   /// True while Restart fields are locked.
   bool trainingActive() const { return m_trainingActive; }
 
-  /// The field of a key, or nullptr (for tests and for focusing a field from an error message).
+  /// The field of `key` in section `section` (a section key), or nullptr (for tests and for
+  /// focusing a field from an error message).
   ParamFieldController* field(const QString& section, const QString& key) const;
-  /// The collapsible widget of a section, or nullptr.
+  /// The collapsible widget of a section key, or nullptr.
   CollapsibleSectionWidget* sectionWidget(const QString& section) const;
 
  signals:
-  /// The user changed `key` of `section` to a valid value.
+  /// The user changed `key` of the section with key `section` to a valid value.
   void paramEdited(const QString& section, const QString& key, const dojo::core::ParamValue& newValue,
                    const dojo::core::ParamValue& oldValue);
 
  private:
   struct Section {
+    QString key;
     QString title;
     core::ParamSet params;
     CollapsibleSectionWidget* widget = nullptr;
     std::map<std::string, ParamFieldController*> fields;
   };
 
-  Section* find(const QString& title) const;
+  Section* find(const QString& key) const;
   CollapsibleSectionWidget* buildSection(Section& section);
 
   std::vector<std::unique_ptr<Section>> m_sections;

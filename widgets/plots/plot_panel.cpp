@@ -266,6 +266,29 @@ PlotWidget* PlotPanel::currentPlot() const {
   return plots.isEmpty() ? nullptr : plots.front();
 }
 
+bool PlotPanel::selectPlot(const QString& key) {
+  if (!m_plots.count(key)) return false;
+  m_currentKey = key;
+  return true;
+}
+
+void PlotPanel::setKeyListVisible(bool visible) {
+  // The button and the tree stay in step whichever is used.
+  m_keysButton->setChecked(visible);
+  m_tree->setVisible(visible);
+}
+
+bool PlotPanel::isKeyListVisible() const { return m_keysButton->isChecked(); }
+
+bool PlotPanel::exportCurrentCsv(const QString& path, QString* error) {
+  PlotWidget* plot = currentPlot();
+  if (!plot) {
+    if (error) *error = tr("no plot is shown");
+    return false;
+  }
+  return plot->saveCsv(path, error);
+}
+
 bool PlotPanel::exportCurrent(const QString& path, ImageFormat format, QSize size, QString* error) {
   PlotWidget* plot = currentPlot();
   if (!plot) {

@@ -67,8 +67,15 @@ class PlotPanel : public QWidget {
   PlotWidget* plotForKey(const QString& key) const;
   /// The shown plots, in display order.
   QList<PlotWidget*> shownPlots() const;
-  /// The plot last clicked (or the first shown one); nullptr when nothing is shown.
+  /// The plot last clicked or selected (or the first shown one); nullptr when nothing is shown.
   PlotWidget* currentPlot() const;
+  /// Makes the plot of `key` the current one (what exports act on); false for an unknown key.
+  bool selectPlot(const QString& key);
+
+  /// Shows or hides the key list beside the plots (what the Keys button toggles).
+  void setKeyListVisible(bool visible);
+  /// True when the key list is shown.
+  bool isKeyListVisible() const;
 
   /// The model the plots show (nullptr once it was destroyed).
   MetricSeriesModel* model() const;
@@ -80,6 +87,8 @@ class PlotPanel : public QWidget {
 
   /// Writes the current plot as an image of the given size; false (with *error) on failure.
   bool exportCurrent(const QString& path, ImageFormat format, QSize size = QSize(900, 560), QString* error = nullptr);
+  /// Writes the current plot's data as CSV (see writePlotCsv); false (with *error) on failure.
+  bool exportCurrentCsv(const QString& path, QString* error = nullptr);
   /// Writes every shown plot as <stem>.png/.pdf/.svg/.csv, plus metrics_long.csv and events.csv,
   /// into `folder` (created if missing); <stem> is the key with '/' etc. replaced by '_'.
   PlotExportReport exportAll(const QString& folder, QSize size = QSize(900, 560));

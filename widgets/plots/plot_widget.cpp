@@ -16,6 +16,7 @@
 #include "widgets/plots/envelope_decimation.h"
 #include "widgets/plots/metric_key.h"
 #include "widgets/plots/metric_series_model.h"
+#include "widgets/plots/plot_axis_ticker.h"
 #include "widgets/plots/plot_controls_widget.h"
 #include "widgets/plots/smoothed_trace.h"
 
@@ -32,6 +33,12 @@ constexpr double kMarkerHitPixels = 4.0;
 const QString kMarkerLayer = QStringLiteral("markers");
 const QString kRawLayer = QStringLiteral("raw");
 const QString kOverlayLayer = QStringLiteral("overlay");
+// Plot layout rows: the title, then (with two or more runs) the legend, then the axis rect.
+constexpr int kLegendRow = 1;
+// Widest usual x tick label ("-88.8k", "8888.8"), measured to thin the ticks to the axis width.
+const QString kWidestTickLabel = QStringLiteral("-88.8k");
+// Width one legend entry takes at most (icon, run name, spacing), to choose the legend's columns.
+constexpr int kLegendEntryPixels = 170;
 
 // A series with no points, for runs that never logged this key.
 const MetricSeries& emptySeries() {
@@ -99,20 +106,31 @@ PlotWidget::PlotWidget(MetricSeriesModel* model, const QString& key, QWidget* pa
   layout->addWidget(m_controls);
   layout->addWidget(m_plot, 1);
 
-  // Chart furniture: title row, axis labels, legend in the top-left corner.
+  // Chart furniture: title row, axis labels; the legend waits (hidden) until a second run appears.
   m_plot->plotLayout()->insertRow(0);
   QFont titleFont = font();
   titleFont.setBold(true);
   m_plot->plotLayout()->addElement(0, 0, new QCPTextElement(m_plot, m_key, titleFont));
   m_plot->xAxis->setLabel(xAxisModeTitle(m_settings.xMode));
   m_plot->yAxis->setLabel(metricLeaf(m_key));
-  m_plot->legend->setVisible(true);
   QFont legendFont = font();
   legendFont.setPointSizeF(std::max(6.0, legendFont.pointSizeF() * 0.85));
   m_plot->legend->setFont(legendFont);
-  m_plot->legend->setBrush(QColor(255, 255, 255, 200));
-  m_plot->legend->setBorderPen(QPen(QColor(200, 200, 200)));
-  m_plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+  m_plot->legend->setVisible(false);
+
+  // The legend, when shown, is a row of entries between the title and the data, never over a curve.
+  m_plot->legend->setBrush(Qt::NoBrush);
+  m_plot->legend->setBorderPen(Qt::NoPen);
+  m_plot->legend->setIconSize(18, 8);
+  m_plot->legend->setMargins(QMargins(4, 0, 4, 0));
+  m_plot->legend->setRowSpacing(0);
+  m_plot->legend->setColumnSpacing(10);
+  m_plot->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+
+  // Steps and episodes read 20k, 1.5M; the tick count follows the axis width (set before each replot).
+  m_ticker = QSharedPointer<PlotAxisTicker>(new PlotAxisTicker);
+  m_ticker->setSiLabels(m_settings.xMode != XAxisMode::WallTime);
+  m_plot->xAxis->setTicker(m_ticker);
 
   // Layers, bottom to top: grid, event lines, raw traces, smoothed traces (main), ..., read-out.
   m_plot->addLayer(kMarkerLayer, m_plot->layer(QStringLiteral("main")), QCustomPlot::limBelow);
@@ -155,8 +173,13 @@ PlotWidget::PlotWidget(MetricSeriesModel* model, const QString& key, QWidget* pa
   // Decimate for the current view right before every replot.
   connect(m_plot, &QCustomPlot::beforeReplot, this, [this] {
     // Lay out first so the axis rect width (= pixel columns) matches the tick labels of the new ranges.
-    for (auto phase : {QCPLayoutElement::upPreparation, QCPLayoutElement::upMargins, QCPLayoutElement::upLayout})
-      m_plot->plotLayout()->update(phase);
+    const auto layOut = [this] {
+      for (auto phase : {QCPLayoutElement::upPreparation, QCPLayoutElement::upMargins, QCPLayoutElement::upLayout})
+        m_plot->plotLayout()->update(phase);
+    };
+    layOut();
+    // As many x ticks as labels fit side by side; a changed count changes the margins, so lay out again.
+    if (fitTicksToWidth()) layOut();
     int columns = m_plot->axisRect()->width();
     if (columns < 16) columns = std::max(m_plot->width(), 16);
     updateDrawData(columns, m_forceRedecimate);
@@ -231,6 +254,7 @@ void PlotWidget::syncRuns() {
     ordered.push_back(std::move(trace));
   }
   m_traces = std::move(ordered);
+  placeLegend();
 
   if (m_following) fitRanges();
   scheduleReplot();
@@ -350,6 +374,7 @@ void PlotWidget::setSettings(const PlotSettings& requested) {
   // A new x unit moves the markers and needs fresh ranges; so does a new y scale.
   if (settings.xMode != old.xMode) {
     m_plot->xAxis->setLabel(xAxisModeTitle(settings.xMode));
+    m_ticker->setSiLabels(settings.xMode != XAxisMode::WallTime);
     for (auto& trace : m_traces) positionMarkers(*trace);
   }
   if (settings.logY != old.logY) applyLogScale();
@@ -382,6 +407,58 @@ void PlotWidget::setLogScale(bool on) {
 
 void PlotWidget::setControlsVisible(bool visible) { m_controls->setVisible(visible); }
 
+void PlotWidget::placeLegend() {
+  // One run needs no legend (the title names the key, the colour is the run's); two or more get a
+  // row of entries above the axis rect, so the legend never covers the data.
+  int visibleRuns = 0;
+  for (const auto& trace : m_traces) visibleRuns += trace->info.visible ? 1 : 0;
+  const bool shown = visibleRuns >= 2;
+  QCPLegend* legend = m_plot->legend;
+  QCPLayoutGrid* layout = m_plot->plotLayout();
+  if (shown && legend->layout() != layout) {
+    m_plot->axisRect()->insetLayout()->take(legend);
+    layout->insertRow(kLegendRow);
+    layout->addElement(kLegendRow, 0, legend);
+    layout->setRowStretchFactor(kLegendRow, 0.001);
+  } else if (!shown && legend->layout() == layout) {
+    // Out of the grid (the empty row collapses), parked hidden in the axis rect's inset layout.
+    layout->take(legend);
+    layout->simplify();
+    m_plot->axisRect()->insetLayout()->addElement(legend, Qt::AlignTop | Qt::AlignRight);
+  }
+  legend->setVisible(shown);
+  fitLegendColumns();
+}
+
+void PlotWidget::fitLegendColumns() {
+  // Entries fill a row, wrapping when the plot is too narrow for all of them.
+  QCPLegend* legend = m_plot->legend;
+  const int wrap = std::clamp(m_plot->width() / kLegendEntryPixels, 1, std::max(legend->itemCount(), 1));
+  if (legend->wrap() == wrap) return;
+  legend->setWrap(wrap);
+  legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, true);
+}
+
+bool PlotWidget::fitTicksToWidth() {
+  fitLegendColumns();
+  const QFontMetrics metrics(m_plot->xAxis->tickLabelFont());
+  const int count = tickCountForWidth(m_plot->axisRect()->width(), metrics.horizontalAdvance(kWidestTickLabel));
+  if (count == m_ticker->tickCount()) return false;
+  m_ticker->setTickCount(count);
+  return true;
+}
+
+bool PlotWidget::isLegendShown() const { return m_plot->legend->visible(); }
+
+QStringList PlotWidget::legendNames() const {
+  QStringList names;
+  for (const auto& trace : m_traces)
+    if (trace->info.visible) names << trace->info.displayName;
+  return names;
+}
+
+int PlotWidget::xTickCount() const { return m_ticker->tickCount(); }
+
 void PlotWidget::applyLogScale() {
   m_settingRange = true;
   if (m_settings.logY) {
@@ -408,7 +485,6 @@ void PlotWidget::fitRanges() {
   // Data bounds from the min/max trees: O(log n) per run, however long the series.
   double xLo = kInf, xHi = -kInf, yLo = kInf, yHi = -kInf, positiveLo = kInf;
   const bool rawShown = m_settings.smoothing > 0.0;
-  int trend = 0;  // rising runs minus falling runs
   for (const auto& trace : m_traces) {
     const std::size_t n = trace->cache.size();
     const MetricSeries* series = m_model ? m_model->series(trace->runId, m_key) : nullptr;
@@ -425,13 +501,7 @@ void PlotWidget::fitRanges() {
     if (rawShown) include(trace->cache.rawPyramid(), series->values());
     include(trace->cache.smoothedPyramid(), trace->cache.smoothed());
     positiveLo = std::min(positiveLo, trace->cache.minPositive());
-    const double first = trace->cache.smoothed().front(), last = trace->cache.smoothed()[n - 1];
-    if (last > first) ++trend;
-    if (last < first) --trend;
   }
-
-  // The legend goes to the top corner the curves leave free: left for rising, right for falling ones.
-  m_plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | (trend >= 0 ? Qt::AlignLeft : Qt::AlignRight));
 
   // x: the data span, or a unit window around a single point / an empty plot.
   if (!(xLo <= xHi)) xLo = 0.0, xHi = 1.0;

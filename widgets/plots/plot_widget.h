@@ -1,6 +1,8 @@
 #pragma once
 
 #include <QPointer>
+#include <QSharedPointer>
+#include <QStringList>
 #include <QWidget>
 
 #include <memory>
@@ -18,6 +20,7 @@ class QMouseEvent;
 namespace dojo::widgets {
 
 class MetricSeriesModel;
+class PlotAxisTicker;
 class PlotControlsWidget;
 
 /// What the hover read-out shows for the point nearest the cursor.
@@ -81,6 +84,14 @@ class PlotWidget : public QWidget {
   /// The text of the read-out label, empty when hidden.
   QString readoutText() const;
 
+  /// True when the legend is drawn: with two or more visible runs, as a row above the axis rect.
+  bool isLegendShown() const;
+  /// The names the legend lists: the display names of the visible runs, in model order (also
+  /// when one run hides the legend).
+  QStringList legendNames() const;
+  /// The number of x ticks asked of the ticker, fitted to the axis width at the last replot.
+  int xTickCount() const;
+
   /// Number of event marker lines currently drawn.
   int markerCount() const;
   /// Tooltip of the event markers within a few pixels of `pixel`; empty when none.
@@ -112,6 +123,9 @@ class PlotWidget : public QWidget {
   Trace* findTrace(const QString& runId) const;
   void styleTrace(Trace& trace);
   void rebuildMarkers(Trace& trace);
+  void placeLegend();
+  void fitLegendColumns();
+  bool fitTicksToWidth();
   void positionMarkers(Trace& trace);
   void fitRanges();
   void applyLogScale();
@@ -129,6 +143,7 @@ class PlotWidget : public QWidget {
   PlotControlsWidget* m_controls = nullptr;
   QCPItemTracer* m_tracer = nullptr;
   QCPItemText* m_readoutLabel = nullptr;
+  QSharedPointer<PlotAxisTicker> m_ticker;
   std::vector<std::unique_ptr<Trace>> m_traces;
   bool m_following = true;
   bool m_settingRange = false;
