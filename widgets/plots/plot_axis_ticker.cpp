@@ -27,7 +27,7 @@ int tickCountForWidth(int axisPixels, int labelPixels) {
 }
 
 PlotAxisTicker::PlotAxisTicker() {
-  setTickStepStrategy(QCPAxisTicker::tssReadability);
+  setTickStepStrategy(QCPAxisTicker::tssMeetTickCount);
   setTickCount(5);
 }
 

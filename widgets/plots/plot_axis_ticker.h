@@ -16,8 +16,9 @@ QString formatSiNumber(double value);
 /// equal gap: in [2, 10], so even a tiny axis keeps both ends labelled.
 int tickCountForWidth(int axisPixels, int labelPixels);
 
-/// A readable QCPAxisTicker whose labels may carry SI suffixes (for steps and episodes) and whose
-/// tick count the plot sets from the axis width before each replot, so labels never run together.
+/// A QCPAxisTicker whose labels may carry SI suffixes (for steps and episodes) and whose tick
+/// count the plot sets from the axis width before each replot; its steps stay close to that count
+/// (tssMeetTickCount: 1, 1.5, 2, 2.5, 3, 4, 5, ... × 10^n), so labels never run together.
 class PlotAxisTicker : public QCPAxisTicker {
  public:
   /// Creates a ticker with SI labels on and 5 ticks until the first layout.
