@@ -39,6 +39,23 @@ inline QRect regionIn(const QImage& image, const QWidget* widget, const QWidget*
       .intersected(image.rect());
 }
 
+/// The part of `widget` not clipped away by its ancestors up to `window` (scroll areas, docks), in
+/// `window` coordinates; empty when the widget or an ancestor is hidden.
+inline QRect visibleRectIn(const QWidget* widget, const QWidget* window) {
+  if (!widget->isVisible()) return {};
+  QRect visible(widget->mapTo(window, QPoint(0, 0)), widget->size());
+  for (const QWidget* p = widget->parentWidget(); p && p != window; p = p->parentWidget())
+    visible &= QRect(p->mapTo(window, QPoint(0, 0)), p->size());
+  return visible;
+}
+
+/// True when the whole axis rect of `plot` shows in `window` (not scrolled away or covered).
+inline bool plotDataVisibleIn(const widgets::PlotWidget& plot, const QWidget* window) {
+  QCustomPlot* qcp = plot.customPlot();
+  const QRect axis = qcp->axisRect()->rect().translated(qcp->mapTo(window, QPoint(0, 0)));
+  return !axis.isEmpty() && visibleRectIn(qcp, window).contains(axis);
+}
+
 /// True when two colours differ by more than `tolerance` in some channel.
 inline bool coloursDiffer(QRgb a, QRgb b, int tolerance) {
   return std::abs(qRed(a) - qRed(b)) > tolerance || std::abs(qGreen(a) - qGreen(b)) > tolerance ||

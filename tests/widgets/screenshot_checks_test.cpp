@@ -113,6 +113,24 @@ class ScreenshotChecksTest : public QObject {
     QVERIFY2(onEmpty.contains("no data"), qPrintable(onEmpty));
   }
 
+  void plotsScrolledAwayAreNotChecked() {
+    // A plot taller than the frame that holds it: its axis rect is not wholly on screen.
+    MetricSeriesModel model;
+    fillOneRun(model, QColor(31, 119, 180));
+    QWidget frame;
+    frame.resize(480, 120);
+    PlotWidget plot(&model, QStringLiteral("rollout/ep_return"), &frame);
+    plot.setGeometry(0, 0, 480, 320);
+    frame.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&frame));
+    plot.replotNow();
+    QVERIFY(!plotDataVisibleIn(plot, &frame));
+    frame.resize(480, 320);
+    QVERIFY(plotDataVisibleIn(plot, &frame));
+    plot.hide();
+    QVERIFY(visibleRectIn(&plot, &frame).isEmpty());
+  }
+
   void savedScreenshotsReadBack() {
     QTemporaryDir dir;
     const QImage scene = scenePicture();

@@ -32,6 +32,7 @@ namespace {
 using dojo::widgets_test::checkNotBlank;
 using dojo::widgets_test::checkPlotCurves;
 using dojo::widgets_test::regionIn;
+using dojo::widgets_test::visibleRectIn;
 
 // Saves a window grab as DOJO_ARTIFACT_DIR/<name> and checks that the 3D view shows a scene and
 // that every plot shown in the plot dock has drawn its curves.
@@ -45,13 +46,12 @@ QString checkStudioShot(const dojo::app::MainWindow& window, const QImage& image
   }
   int plots = 0;
   for (dojo::widgets::PlotWidget* plot : window.plotPanel()->shownPlots()) {
-    if (!plot->isVisible() || plot->visibleRegion().isEmpty()) continue;
+    if (!dojo::widgets_test::plotDataVisibleIn(*plot, &window)) continue;
     ++plots;
     const QString curves = checkPlotCurves(*plot, image, &window);
     if (!curves.isEmpty()) problems << curves;
   }
-  if (window.plotDock()->isVisible() && !window.plotDock()->visibleRegion().isEmpty() && plots == 0)
-    problems << "the plot dock shows no plot";
+  if (!visibleRectIn(window.plotDock(), &window).isEmpty() && plots == 0) problems << "the plot dock shows no plot";
   return problems.join('\n');
 }
 
