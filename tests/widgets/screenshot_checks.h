@@ -46,7 +46,7 @@ inline QRect visibleRectIn(const QWidget* widget, const QWidget* window) {
   QRect visible(widget->mapTo(window, QPoint(0, 0)), widget->size());
   for (const QWidget* p = widget->parentWidget(); p && p != window; p = p->parentWidget())
     visible &= QRect(p->mapTo(window, QPoint(0, 0)), p->size());
-  return visible;
+  return visible & window->rect();
 }
 
 /// True when the whole axis rect of `plot` shows in `window` (not scrolled away or covered).

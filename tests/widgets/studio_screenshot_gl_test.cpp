@@ -32,11 +32,15 @@ namespace {
 using dojo::widgets_test::checkNotBlank;
 using dojo::widgets_test::checkPlotCurves;
 using dojo::widgets_test::regionIn;
-using dojo::widgets_test::visibleRectIn;
 
-// Saves a window grab as DOJO_ARTIFACT_DIR/<name> and checks that the 3D view shows a scene and
-// that every plot shown in the plot dock has drawn its curves.
-QString checkStudioShot(const dojo::app::MainWindow& window, const QImage& image, const QString& name) {
+// Which dock holds the bottom area in a shot: the plots (then they must show curves) or the runs.
+enum class BottomDock { Plots, Runs };
+
+// Saves a window grab as DOJO_ARTIFACT_DIR/<name> and checks that the 3D view shows a scene and,
+// with the plot dock in front, that at least one plot is on screen and each one on screen has
+// drawn its curves.
+QString checkStudioShot(const dojo::app::MainWindow& window, const QImage& image, const QString& name,
+                        BottomDock bottom = BottomDock::Plots) {
   QStringList problems;
   const QString saved = dojo::widgets_test::saveScreenshot(image, QDir(DOJO_ARTIFACT_DIR).filePath(name));
   if (!saved.isEmpty()) problems << saved;
@@ -44,6 +48,7 @@ QString checkStudioShot(const dojo::app::MainWindow& window, const QImage& image
     const QString view = checkNotBlank(image, regionIn(image, window.viewport(), &window));
     if (!view.isEmpty()) problems << "viewport: " + view;
   }
+  if (bottom != BottomDock::Plots) return problems.join('\n');
   int plots = 0;
   for (dojo::widgets::PlotWidget* plot : window.plotPanel()->shownPlots()) {
     if (!dojo::widgets_test::plotDataVisibleIn(*plot, &window)) continue;
@@ -51,7 +56,7 @@ QString checkStudioShot(const dojo::app::MainWindow& window, const QImage& image
     const QString curves = checkPlotCurves(*plot, image, &window);
     if (!curves.isEmpty()) problems << curves;
   }
-  if (!visibleRectIn(window.plotDock(), &window).isEmpty() && plots == 0) problems << "the plot dock shows no plot";
+  if (plots == 0) problems << "the plot dock shows no plot";
   return problems.join('\n');
 }
 
@@ -213,7 +218,7 @@ class StudioScreenshotTest : public QObject {
     QVERIFY(window.runBrowser()->details()->timelineTable()->rowCount() > 0);
     QCOMPARE(window.runBrowser()->interruptedRuns().size(), std::size_t{1});
     const QImage image = window.grab().toImage();
-    const QString check = checkStudioShot(window, image, "run_browser.png");
+    const QString check = checkStudioShot(window, image, "run_browser.png", BottomDock::Runs);
     QVERIFY2(check.isEmpty(), qPrintable(check));
     const QString browser = checkNotBlank(image, regionIn(image, window.runBrowser(), &window), 24, 0.03);
     QVERIFY2(browser.isEmpty(), qPrintable("run browser: " + browser));
