@@ -31,6 +31,7 @@ class ViewportWidget;
 namespace dojo::app {
 
 class ExportController;
+class SceneEditController;
 class SessionActionsController;
 class SessionStatusController;
 
@@ -38,7 +39,8 @@ class SessionStatusController;
 /// preset ready, so one click on Train starts learning. It lays out the docks, tabs, toolbar and
 /// menus and wires the controllers: SessionActionsController (train, pause, step, stop and their
 /// enabling), RunActionsController (the run browser's open plots, continue, fork, play recording),
-/// ExportController (the Export menu) and SessionStatusController (the status bar). Parameter
+/// ExportController (the Export menu), SessionStatusController (the status bar) and
+/// SceneEditController (the Edit scene tab's editor on the session's scene file). Parameter
 /// edits go to the session (Restart fields are locked while it runs); problems are reported
 /// through the message hook and the log.
 class MainWindow : public QMainWindow {
@@ -82,6 +84,8 @@ class MainWindow : public QMainWindow {
   SessionActionsController* sessionActions() const { return m_sessionActions; }
   /// The status bar's session read-out.
   SessionStatusController* sessionStatus() const { return m_status; }
+  /// The Edit scene tab's link to the session.
+  SceneEditController* sceneEdit() const { return m_sceneEdit; }
 
   /// As RunActionsController::openRunPlots.
   bool openRunPlots(const QStringList& runDirs);
@@ -123,8 +127,7 @@ class MainWindow : public QMainWindow {
   widgets::SceneEditorWidget* sceneEditor() const { return m_sceneEditor; }
   /// The central tabs: Train (the 3D view of the session) and Edit scene.
   QTabWidget* centralTabs() const { return m_centralTabs; }
-  /// The scene file the session's scene reads (its `scene_file` parameter, or the scene's default
-  /// file in resources/scenes/), or empty for scenes not built from a scene file.
+  /// As SceneEditController::sessionSceneFile.
   QString sessionSceneFile() const;
   /// The log dock's text.
   QPlainTextEdit* logView() const { return m_log; }
@@ -157,8 +160,6 @@ class MainWindow : public QMainWindow {
   void buildToolbarAndMenus();
   void buildCentralTabs();
   void connectSceneEditor();
-  void followSessionScene();
-  void useSavedScene(const QString& path);
   void buildDocks();
   void connectControllers();
   void rebuildParams();
@@ -176,6 +177,7 @@ class MainWindow : public QMainWindow {
   RunActionsController* m_runActions = nullptr;
   ExportController* m_exports = nullptr;
   SessionStatusController* m_status = nullptr;
+  SceneEditController* m_sceneEdit = nullptr;
 
   widgets::ViewportWidget* m_viewport = nullptr;
   widgets::SceneEditorWidget* m_sceneEditor = nullptr;
