@@ -8,6 +8,7 @@
 #include <QTemporaryDir>
 #include <cmath>
 
+#include "screenshot_checks.h"
 #include "widgets/plots/metric_series_model.h"
 #include "widgets/plots/plot_export.h"
 #include "widgets/plots/plot_panel.h"
@@ -156,6 +157,13 @@ class PlotExportTest : public QObject {
     QCOMPARE(report.files.size(), 2 * 4 + 2);
     for (const QString& path : report.files) QVERIFY2(QFileInfo(path).size() > 0, qPrintable(path));
     QVERIFY(isPng(readAll(folder + "/rollout_ep_return.png")));
+    // The exported picture shows both runs' curves, not just the axes.
+    const QImage exported(folder + "/rollout_ep_return.png");
+    QCOMPARE(exported.size(), QSize(800, 500));
+    for (const QColor& colour : {QColor(31, 119, 180), QColor(214, 39, 40)}) {
+      const QString drawn = dojo::widgets_test::checkCurveDrawn(exported, exported.rect(), colour);
+      QVERIFY2(drawn.isEmpty(), qPrintable(drawn));
+    }
     QVERIFY(readAll(folder + "/train_policy_loss.pdf").startsWith("%PDF"));
     QVERIFY(readAll(folder + "/train_policy_loss.svg").contains("<svg"));
     QCOMPARE(lines(folder + "/rollout_ep_return.csv").size(), 1 + 50 + 30);

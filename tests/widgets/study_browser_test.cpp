@@ -13,6 +13,7 @@
 
 #include <qcustomplot.h>
 
+#include "screenshot_checks.h"
 #include "test_files.h"
 #include "widgets/plots/metric_series_model.h"
 #include "widgets/plots/plot_panel.h"
@@ -118,7 +119,10 @@ class StudyBrowserTest : public QObject {
     browser.selectCells({"a"});
     QVERIFY(browser.curvePlot()->csvText().startsWith("curve,x,y,lo,hi\na,100,5,4,6\n"));
     QVERIFY(browser.curvePlot()->saveImage(dir.filePath("curves.png"), dojo::widgets::ImageFormat::Png, 400, 300));
-    QVERIFY(QFileInfo(dir.filePath("curves.png")).size() > 0);
+    const QImage curves(dir.filePath("curves.png"));
+    QCOMPARE(curves.size(), QSize(400, 300));
+    const QString shown = dojo::widgets_test::checkNotBlank(curves, curves.rect(), 8, 0.01);
+    QVERIFY2(shown.isEmpty(), qPrintable(shown));
   }
 
   void openRunPlotsLoadsTheSelectedCellsRuns() {
