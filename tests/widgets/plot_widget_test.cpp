@@ -113,6 +113,8 @@ class PlotWidgetTest : public QObject {
     QCOMPARE(dojo::widgets::formatSiNumber(1500000.0), QStringLiteral("1.5M"));
     QCOMPARE(dojo::widgets::formatSiNumber(-2500.0), QStringLiteral("-2.5k"));
     QCOMPARE(dojo::widgets::formatSiNumber(2.5e9), QStringLiteral("2.5G"));
+    QCOMPARE(dojo::widgets::formatSiNumber(999999.0), QStringLiteral("1M"));
+    QCOMPARE(dojo::widgets::formatSiNumber(125000.0), QStringLiteral("125k"));
     QCOMPARE(dojo::widgets::tickCountForWidth(10, 40), 2);
     QCOMPARE(dojo::widgets::tickCountForWidth(400, 40), 5);
 

@@ -7,17 +7,20 @@ namespace dojo::widgets {
 
 QString formatSiNumber(double value) {
   if (!std::isfinite(value)) return QString::number(value);
-  // The largest suffix whose unit the value reaches; ticks near zero print as 0.
+  // Plain below a thousand (ticks near zero print as 0); else the smallest suffix that keeps the
+  // scaled value under 1000 after rounding to three digits (999,999 → "1M", not "1e+03k").
+  const double magnitude = std::abs(value);
+  if (magnitude < 1e-12) return QStringLiteral("0");
+  if (magnitude < 999.5) return QString::number(value, 'g', 4);
   struct Unit {
     double scale;
     const char* suffix;
   };
-  static constexpr Unit kUnits[] = {{1e12, "T"}, {1e9, "G"}, {1e6, "M"}, {1e3, "k"}};
-  const double magnitude = std::abs(value);
+  static constexpr Unit kUnits[] = {{1e3, "k"}, {1e6, "M"}, {1e9, "G"}, {1e12, "T"}};
   for (const Unit& unit : kUnits)
-    if (magnitude >= unit.scale) return QString::number(value / unit.scale, 'g', 3) + QLatin1String(unit.suffix);
-  if (magnitude < 1e-12) return QStringLiteral("0");
-  return QString::number(value, 'g', 4);
+    if (magnitude / unit.scale < 999.5 || unit.scale == 1e12)
+      return QString::number(value / unit.scale, 'g', 3) + QLatin1String(unit.suffix);
+  return QString::number(value, 'g', 3);
 }
 
 int tickCountForWidth(int axisPixels, int labelPixels) {

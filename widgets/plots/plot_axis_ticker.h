@@ -8,8 +8,8 @@
 namespace dojo::widgets {
 
 /// `value` with an SI suffix once it reaches a thousand: 950 → "950", 20000 → "20k",
-/// 1500000 → "1.5M", 2.5e9 → "2.5G"; at most three significant digits after scaling, so tick
-/// labels stay short. Values below 1000 in magnitude print with up to four significant digits.
+/// 1500000 → "1.5M", 999999 → "1M", 2.5e9 → "2.5G"; at most three significant digits after
+/// scaling, so tick labels stay short. Smaller values print with up to four significant digits.
 QString formatSiNumber(double value);
 
 /// How many ticks fit on an axis `axisPixels` wide when each label needs `labelPixels` plus an
