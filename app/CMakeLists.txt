@@ -1,8 +1,14 @@
 # The robodojo executable: CLI subcommands (cli/) and, when built with the GUI, the studio.
+
+# The one catalog (scenes + algorithms) the CLI and the studio share; core/ itself never links scenes/.
+add_library(dojo_app_catalog STATIC app_catalog.cpp)
+target_include_directories(dojo_app_catalog PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dojo_app_catalog PUBLIC dojo_train dojo_scenes PRIVATE dojo_warnings)
+
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_library(dojo_cli STATIC ${cli_sources})
 target_include_directories(dojo_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(dojo_cli PUBLIC dojo_train dojo_scenes CLI11::CLI11 PRIVATE dojo_warnings)
+target_link_libraries(dojo_cli PUBLIC dojo_app_catalog dojo_train dojo_scenes CLI11::CLI11 PRIVATE dojo_warnings)
 target_compile_definitions(dojo_cli PUBLIC DOJO_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")
 
 add_executable(robodojo main.cpp)
@@ -16,7 +22,7 @@ if(DOJO_BUILD_GUI)
     add_library(dojo_studio STATIC ${studio_sources})
     set_target_properties(dojo_studio PROPERTIES AUTOMOC ON)
     target_include_directories(dojo_studio PUBLIC ${PROJECT_SOURCE_DIR})
-    target_link_libraries(dojo_studio PUBLIC dojo_widgets dojo_train dojo_scenes PRIVATE dojo_warnings)
+    target_link_libraries(dojo_studio PUBLIC dojo_app_catalog dojo_widgets dojo_train dojo_scenes PRIVATE dojo_warnings)
     target_compile_definitions(dojo_studio PUBLIC DOJO_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")
     target_link_libraries(robodojo PRIVATE dojo_studio)
     target_compile_definitions(robodojo PRIVATE DOJO_HAS_STUDIO)

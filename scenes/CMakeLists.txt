@@ -1,4 +1,4 @@
-# Scenes: one folder each, no Qt. registerAllScenes (all_scenes.cpp) calls each folder's register function.
+# Scenes: one folder each, no Qt. scenes::registerAll (all_scenes.cpp) calls each folder's register function.
 file(GLOB scene_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
 add_library(dojo_scenes STATIC ${scene_sources})
 target_include_directories(dojo_scenes PUBLIC ${PROJECT_SOURCE_DIR})

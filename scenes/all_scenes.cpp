@@ -1,22 +1,18 @@
 // Every scene of this build, one line each. This is the only list of scenes.
-#include "core/env/scene_registry.h"
+#include "scenes/all_scenes.h"
+
 #include "scenes/bimanual_reach/bimanual_reach_env.h"
 #include "scenes/cartpole/cartpole_env.h"
 #include "scenes/maze/maze_env.h"
 #include "scenes/pendulum/pendulum_env.h"
 
-namespace dojo::core {
+namespace dojo::scenes {
 
-const SceneRegistry& sceneRegistry() {
-  static const SceneRegistry registry = [] {
-    SceneRegistry r;
-    scenes::registerCartPole(r);
-    scenes::registerBimanualReach(r);
-    scenes::registerMaze(r);
-    scenes::registerPendulum(r);
-    return r;
-  }();
-  return registry;
+void registerAll(core::SceneRegistry& registry) {
+  registerCartPole(registry);
+  registerBimanualReach(registry);
+  registerMaze(registry);
+  registerPendulum(registry);
 }
 
-}  // namespace dojo::core
+}  // namespace dojo::scenes

@@ -17,16 +17,23 @@ function(dojo_test_folder name folder labels)
   gtest_discover_tests(${name} TEST_FILTER "*Slow*-*DISABLED_*" PROPERTIES LABELS "slow" TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# Core tests link core libraries only, so the linker itself proves core/ needs nothing from scenes/;
+# they use tiny test envs and test-only catalogs. Tests that need real scenes live in integration/.
 dojo_test_folder(test_core_base core/base unit dojo_base)
 dojo_test_folder(test_core_params core/params unit dojo_params)
-dojo_test_folder(test_core_env core/env unit dojo_env dojo_scenes)
+dojo_test_folder(test_core_env core/env unit dojo_env)
 dojo_test_folder(test_core_nn core/nn unit dojo_nn)
 dojo_test_folder(test_core_sim core/sim unit dojo_sim)
-dojo_test_folder(test_core_rl core/rl unit dojo_rl dojo_scenes)
-dojo_test_folder(test_core_train core/train unit dojo_train dojo_scenes)
-dojo_test_folder(test_scenes scenes unit dojo_scenes dojo_rl)
+dojo_test_folder(test_core_rl core/rl unit dojo_rl)
+dojo_test_folder(test_core_train core/train unit dojo_train)
+dojo_test_folder(test_scenes scenes unit dojo_scenes dojo_train)
+dojo_test_folder(test_integration "integration/*" unit dojo_train dojo_scenes)
 dojo_test_folder(test_cli cli unit dojo_cli)
-dojo_test_folder(test_alloc alloc unit dojo_rl dojo_scenes)
+dojo_test_folder(test_alloc alloc unit dojo_train dojo_scenes)
+
+# core/ includes nothing from scenes/, widgets/ or app/ (scripts/check_core_includes.sh).
+add_test(NAME structure.core_includes COMMAND sh ${PROJECT_SOURCE_DIR}/scripts/check_core_includes.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(structure.core_includes PROPERTIES LABELS unit)
 
 # The CLI's end-to-end tests call the real binary.
 if(TARGET test_cli)

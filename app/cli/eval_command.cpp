@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "app/app_catalog.h"
 #include "app/cli/cli_support.h"
 #include "app/cli/command.h"
 #include "core/train/evaluator.h"
@@ -33,9 +34,9 @@ class EvalCommand final : public Command {
     // Flags first (cheap to check), then the checkpoint, then the episodes on a fresh env copy.
     const long long episodes = m_episodes.empty() ? -1 : parseIntegerFlag(m_episodes, "--episodes", 1, 1000000);
     const long long seed = m_seed.empty() ? -1 : parseIntegerFlag(m_seed, "--seed", 0, 4611686018427387904LL);
-    core::RestoredRun run = core::restoreRun(m_target);
+    core::RestoredRun run = core::restoreRun(appCatalog(), m_target);
     const core::TrainerConfig trainer = run.config.trainerConfig();
-    core::Evaluator evaluator([&] { return core::makeRunEnv(run.config); });
+    core::Evaluator evaluator([&] { return core::makeRunEnv(appCatalog(), run.config); });
     const core::EvalResult result =
         evaluator.evaluate(run.learnerPointers(), static_cast<int>(episodes > 0 ? episodes : trainer.evalEpisodes),
                            static_cast<std::uint64_t>(seed >= 0 ? seed : trainer.evalSeed), run.env.get());

@@ -1,6 +1,7 @@
 // robodojo export RUN_DIR|CHECKPOINT --format json --out FILE
 #include <iostream>
 
+#include "app/app_catalog.h"
 #include "app/cli/command.h"
 #include "core/base/atomic_file.h"
 #include "core/base/input_error.h"
@@ -24,7 +25,7 @@ class ExportCommand final : public Command {
     // The format first, then the checkpoint, then one atomic write.
     if (m_format != "json")
       throw core::InputError({"", 0, 0, "--format"}, "unknown format '" + m_format + "' (known: json)");
-    const core::RestoredRun run = core::restoreRun(m_target);
+    const core::RestoredRun run = core::restoreRun(appCatalog(), m_target);
     const std::string text = core::exportModelJson(run);
     try {
       core::writeFileAtomically(m_out, text);

@@ -1,6 +1,7 @@
 // robodojo heatmap RUN_DIR|CHECKPOINT [--visits N] [--seed N] --out FILE.csv
 #include <iostream>
 
+#include "app/app_catalog.h"
 #include "app/cli/command.h"
 #include "core/base/atomic_file.h"
 #include "core/base/input_error.h"
@@ -26,7 +27,7 @@ class HeatmapCommand final : public Command {
 
   int run() override {
     // The run, then its value map (shared with the studio's maze editor), then one atomic write.
-    const core::RestoredRun run = core::restoreRun(m_target);
+    const core::RestoredRun run = core::restoreRun(appCatalog(), m_target);
     const scenes::MazeRunValueMap result =
         scenes::computeRunValueMap(run, m_target, {.visits = m_visits, .seed = m_seed});
     try {

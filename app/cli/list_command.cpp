@@ -3,6 +3,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "app/app_catalog.h"
 #include "app/cli/command.h"
 #include "core/base/text_match.h"
 #include "core/env/scene_registry.h"
@@ -75,12 +76,12 @@ class ListCommand final : public Command {
     std::vector<Row> rows;
     if (m_scenes->parsed()) {
       rows.push_back({"id", "name", "default algo", "description"});
-      for (const auto& scene : core::sceneRegistry().entries())
+      for (const auto& scene : appCatalog().scenes.entries())
         rows.push_back({scene.id, scene.displayName, scene.defaultAlgorithm.empty() ? "-" : scene.defaultAlgorithm,
                         scene.description});
     } else if (m_algos->parsed()) {
       rows.push_back({"id", "name", "description"});
-      for (const auto& algo : rl::algorithmRegistry().entries())
+      for (const auto& algo : appCatalog().algorithms.entries())
         rows.push_back({algo.id, algo.displayName, algo.description});
     } else {
       rows.push_back({"key", "type", "default", "range", "when", "help"});
@@ -94,16 +95,16 @@ class ListCommand final : public Command {
   void appendParams(std::vector<Row>& rows) const {
     // A scene lists its parameters and its reward weights; an algorithm its hyperparameters.
     if (m_name == "trainer") return addParamRows(rows, "trainer", core::paramSpecsOf<core::TrainerConfig>());
-    if (const core::SceneEntry* scene = core::sceneRegistry().findOrNull(m_name)) {
+    if (const core::SceneEntry* scene = appCatalog().scenes.findOrNull(m_name)) {
       const auto specs = scene->paramSpecs ? scene->paramSpecs() : std::vector<core::ParamSpec>{};
       addParamRows(rows, "scene", specs);
       addParamRows(rows, "reward", core::rewardWeightSpecs(core::sceneRewardTerms(*scene, core::ParamSet(specs))));
       return;
     }
-    if (const rl::AlgorithmEntry* algo = rl::algorithmRegistry().findOrNull(m_name))
+    if (const rl::AlgorithmEntry* algo = appCatalog().algorithms.findOrNull(m_name))
       return addParamRows(rows, "algorithm", algo->paramSpecs ? algo->paramSpecs() : std::vector<core::ParamSpec>{});
-    std::vector<std::string> names = core::sceneRegistry().ids();
-    for (const auto& id : rl::algorithmRegistry().ids()) names.push_back(id);
+    std::vector<std::string> names = appCatalog().scenes.ids();
+    for (const auto& id : appCatalog().algorithms.ids()) names.push_back(id);
     names.push_back("trainer");
     std::string known;
     for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;

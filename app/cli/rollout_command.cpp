@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "app/app_catalog.h"
 #include "app/cli/cli_support.h"
 #include "app/cli/command.h"
 #include "core/env/env_factory.h"
@@ -153,13 +154,13 @@ class RolloutCommand final : public Command {
     std::unique_ptr<core::AgentBatchEnv> env;
     core::RestoredRun policy;
     if (!m_policy.empty()) {
-      policy = core::restoreRun(m_policy);
+      policy = core::restoreRun(appCatalog(), m_policy);
       if (!m_scene.empty() && m_scene != policy.config.sceneId)
         throw core::InputError({"", 0, 0, "--scene"}, "the policy was trained on scene '" + policy.config.sceneId +
                                                           "', not '" + m_scene + "'");
       core::RunConfig config = policy.config;
       for (const auto& o : overrides) core::applyOverride(config, o, {"scene", "reward"});
-      env = core::makeRunEnv(config);
+      env = core::makeRunEnv(appCatalog(), config);
       if (core::VecNormalize* normalizer = core::findNormalizer(*env)) {
         normalizer->setTraining(false);
         if (core::VecNormalize* trained = core::findNormalizer(*policy.env))
@@ -167,9 +168,8 @@ class RolloutCommand final : public Command {
       }
     } else {
       if (m_scene.empty()) throw core::InputError({"", 0, 0, "--scene"}, "is required with --actions");
-      const core::RunConfig config = core::resolveSceneConfig(m_scene, {"", 0, 0, "--scene"}, overrides);
-      env = core::makeAgentBatchEnv(core::sceneRegistry().find(config.sceneId, {"", 0, 0, "--scene"}, "scene"),
-                                    config.scene, {}, 1);
+      const core::RunConfig config = core::resolveSceneConfig(appCatalog(), m_scene, {"", 0, 0, "--scene"}, overrides);
+      env = core::makeAgentBatchEnv(appCatalog().scene(config.sceneId, {"", 0, 0, "--scene"}), config.scene, {}, 1);
       core::applyRewardWeights(*env, config.reward);
       if (env->numBehaviours() != 1)
         throw core::InputError({"", 0, 0, "--actions"},

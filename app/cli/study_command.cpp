@@ -7,6 +7,7 @@
 #include <iostream>
 #include <mutex>
 
+#include "app/app_catalog.h"
 #include "app/cli/cli_support.h"
 #include "app/cli/command.h"
 #include "core/base/atomic_file.h"
@@ -69,7 +70,7 @@ class StudyCommand final : public Command {
     core::StudyPlanOptions options;
     options.presetDir = presetDir();
     options.buildCheck = !m_aggregateOnly;
-    const core::StudyPlan plan = core::planStudy(file, options);
+    const core::StudyPlan plan = core::planStudy(appCatalog(), file, options);
     const std::filesystem::path studyDir =
         m_out.empty() ? std::filesystem::path("studies") / file.name : std::filesystem::path(m_out);
     const int jobs = jobsFlag > 0 ? jobsFlag : file.jobs;
@@ -119,7 +120,7 @@ class StudyCommand final : public Command {
   }
 
   static int runStudy(const core::StudyPlan& plan, const std::filesystem::path& studyDir, int jobs) {
-    core::StudyRunner runner(plan, studyDir, jobs);
+    core::StudyRunner runner(appCatalog(), plan, studyDir, jobs);
     const core::StudyProgress before = runner.progress();
     std::cout << "study " << plan.file.name << ": " << before.total << " runs (" << before.finished
               << " finished already) on " << runner.jobs() << " job(s) in " << studyDir.string() << std::endl;

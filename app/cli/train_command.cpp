@@ -7,6 +7,7 @@
 #include <ctime>
 #include <iostream>
 
+#include "app/app_catalog.h"
 #include "app/cli/cli_support.h"
 #include "app/cli/command.h"
 #include "app/cli/progress_printer.h"
@@ -141,7 +142,7 @@ class TrainCommand final : public Command {
     sources.algorithmId = m_algorithm;
     sources.overrides = overrides(true);
     sources.presetDir = presetDir();
-    core::RunConfig config = core::resolveRunConfig(sources);
+    core::RunConfig config = core::resolveRunConfig(appCatalog(), sources);
     const std::filesystem::path out = m_out.empty() ? defaultRunFolder(config) : std::filesystem::path(m_out);
     return std::make_unique<core::Session>(std::move(config), out);
   }
@@ -159,7 +160,7 @@ class TrainCommand final : public Command {
       throw core::InputError({"", 0, 0, "--resume"},
                              std::string("continues a run with the config stored in its checkpoint; ") + conflicting +
                                  " cannot be combined with it (only --steps can)");
-    return core::Session::resumeRun(m_resume, overrides(false));
+    return core::Session::resumeRun(appCatalog(), m_resume, overrides(false));
   }
 
   std::string m_configFile, m_scene, m_algorithm, m_steps, m_seed, m_out, m_resume;

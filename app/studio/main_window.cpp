@@ -25,6 +25,7 @@
 #include <QToolButton>
 #include <QTreeWidget>
 
+#include "app/app_catalog.h"
 #include "app/studio/maze_editor_widget.h"
 #include "app/studio/new_session_dialog.h"
 #include "app/studio/replay_window.h"
@@ -100,7 +101,7 @@ MainWindow::MainWindow(const QString& workspace, QWidget* parent) : QMainWindow(
     setConfig(presetConfig("bimanual_reach", "cacla"));
   } catch (const std::exception& e) {
     appendLog(QString("Cannot load the bimanual_reach + CACLA preset: %1").arg(e.what()), true);
-    for (const core::SceneEntry& scene : core::sceneRegistry().entries()) {
+    for (const core::SceneEntry& scene : appCatalog().scenes.entries()) {
       try {
         setConfig(presetConfig(scene.id, ""));
         break;
@@ -363,7 +364,7 @@ bool MainWindow::openConfig(const QString& path) {
   sources.file = path.toStdString();
   sources.presetDir = DOJO_RESOURCE_DIR "/configs";
   try {
-    core::RunConfig config = core::resolveRunConfig(sources);
+    core::RunConfig config = core::resolveRunConfig(appCatalog(), sources);
     setConfig(config);
     appendLog(QString("Opened %1").arg(path), false);
     return true;

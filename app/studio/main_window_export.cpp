@@ -7,6 +7,7 @@
 #include <QMenuBar>
 #include <QSaveFile>
 
+#include "app/app_catalog.h"
 #include "app/studio/main_window.h"
 #include "core/train/checkpoint.h"
 #include "core/train/model_export.h"
@@ -122,7 +123,7 @@ bool MainWindow::exportModel(const QString& source, const QString& path) {
   if (source == m_runs->currentRunPath() && !m_runs->details()->selectedCheckpoint().isEmpty())
     from = m_runs->details()->selectedCheckpoint();
   try {
-    const core::RestoredRun run = core::restoreRun(from.toStdString());
+    const core::RestoredRun run = core::restoreRun(appCatalog(), from.toStdString());
     const std::string json = core::exportModelJson(run);
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly) || file.write(json.data(), static_cast<qint64>(json.size())) < 0 ||

@@ -4,6 +4,7 @@
 #include <QFileInfo>
 #include <QMessageBox>
 
+#include "app/app_catalog.h"
 #include "app/studio/fork_run_dialog.h"
 #include "app/studio/main_window.h"
 #include "core/train/checkpoint.h"
@@ -98,7 +99,7 @@ bool MainWindow::continueRun(const QString& runDir, const QString& checkpoint) {
   m_controller->stopAndWait();
   try {
     std::unique_ptr<core::Session> session =
-        core::continueRun(runDir.toStdString(), checkpoint.toStdString(), overrides);
+        core::continueRun(appCatalog(), runDir.toStdString(), checkpoint.toStdString(), overrides);
     if (!m_controller->adoptSession(std::move(session))) return false;
   } catch (const std::exception& e) {
     showMessage("Cannot continue the run", QString("%1\n\n%2").arg(runDir, QString::fromUtf8(e.what())));
@@ -123,7 +124,7 @@ bool MainWindow::forkRunInteractively(const QString& runDir, const QString& chec
   // The checkpoint's own config is the starting point of the edits.
   core::RunConfig base;
   try {
-    base = core::checkpointConfig(checkpoint.toStdString());
+    base = core::checkpointConfig(appCatalog(), checkpoint.toStdString());
   } catch (const std::exception& e) {
     showMessage("Cannot fork the run", QString("%1\n\n%2").arg(checkpoint, QString::fromUtf8(e.what())));
     return false;
@@ -149,7 +150,7 @@ bool MainWindow::forkRun(const QString& runDir, const QString& checkpoint, const
   try {
     QDir().mkpath(runsFolder());
     std::unique_ptr<core::Session> session =
-        core::forkRun(runDir.toStdString(), checkpoint.toStdString(), config, forkDir.toStdString());
+        core::forkRun(appCatalog(), runDir.toStdString(), checkpoint.toStdString(), config, forkDir.toStdString());
     if (!m_controller->adoptSession(std::move(session))) return false;
   } catch (const std::exception& e) {
     showMessage("Cannot fork the run", QString("%1\n\n%2").arg(checkpoint, QString::fromUtf8(e.what())));

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/env/render_description.h"
+#include "core/base/render_description.h"
 #include "scenes/maze/maze_value_map.h"
 
 namespace dojo::app {

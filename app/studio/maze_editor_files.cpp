@@ -15,6 +15,7 @@
 
 #include <exception>
 
+#include "app/app_catalog.h"
 #include "app/studio/maze_editor_widget.h"
 #include "core/train/restored_run.h"
 #include "scenes/maze/maze_run_value_map.h"
@@ -70,7 +71,7 @@ bool MazeEditorWidget::loadHeatmap(const QString& runOrCheckpoint, QString* erro
   std::optional<scenes::MazeRunValueMap> result;
   QString problem;
   try {
-    const core::RestoredRun run = core::restoreRun(runOrCheckpoint.toStdString());
+    const core::RestoredRun run = core::restoreRun(appCatalog(), runOrCheckpoint.toStdString());
     result = scenes::computeRunValueMap(run, runOrCheckpoint.toStdString());
   } catch (const std::exception& e) {
     problem = QString::fromStdString(e.what());

@@ -6,6 +6,7 @@
 #include <QLabel>
 #include <QVBoxLayout>
 
+#include "app/app_catalog.h"
 #include "core/base/input_error.h"
 #include "core/rl/common/algorithm.h"
 
@@ -16,7 +17,7 @@ core::RunConfig presetConfig(const std::string& sceneId, const std::string& algo
   sources.sceneId = sceneId;
   sources.algorithmId = algorithmId;
   sources.presetDir = DOJO_RESOURCE_DIR "/configs";
-  return core::resolveRunConfig(sources);
+  return core::resolveRunConfig(appCatalog(), sources);
 }
 
 NewSessionDialog::NewSessionDialog(const QString& sceneId, const QString& algorithmId, QWidget* parent)
@@ -29,7 +30,7 @@ NewSessionDialog::NewSessionDialog(const QString& sceneId, const QString& algori
   m_description->setMinimumWidth(360);
 
   // Every registered scene, by display name.
-  for (const core::SceneEntry& scene : core::sceneRegistry().entries())
+  for (const core::SceneEntry& scene : appCatalog().scenes.entries())
     m_scenes->addItem(QString::fromStdString(scene.displayName), QString::fromStdString(scene.id));
   const int sceneIndex = m_scenes->findData(sceneId);
   if (sceneIndex >= 0) m_scenes->setCurrentIndex(sceneIndex);
@@ -52,9 +53,9 @@ void NewSessionDialog::fillAlgorithms(const QString& preferred) {
   // Only algorithms whose config resolves for this scene (spaces they can act in) are offered.
   m_algorithms->clear();
   const std::string sceneId = m_scenes->currentData().toString().toStdString();
-  const core::SceneEntry* scene = core::sceneRegistry().findOrNull(sceneId);
+  const core::SceneEntry* scene = appCatalog().scenes.findOrNull(sceneId);
   if (!scene) return;
-  for (const rl::AlgorithmEntry& algorithm : rl::algorithmRegistry().entries()) {
+  for (const rl::AlgorithmEntry& algorithm : appCatalog().algorithms.entries()) {
     try {
       presetConfig(sceneId, algorithm.id);
     } catch (const std::exception&) {

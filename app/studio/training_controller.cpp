@@ -9,6 +9,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include "app/app_catalog.h"
 #include "app/studio/session_bridge.h"
 #include "app/studio/studio_workspace.h"
 #include "core/base/input_error.h"
@@ -92,7 +93,7 @@ void TrainingController::buildPreview() {
   m_renderDescription = {};
   core::PoseSnapshot poses;
   try {
-    std::unique_ptr<core::AgentBatchEnv> env = core::makeRunEnv(m_config);
+    std::unique_ptr<core::AgentBatchEnv> env = core::makeRunEnv(appCatalog(), m_config);
     env->reset(static_cast<std::uint64_t>(m_config.trainerConfig().seed));
     m_renderDescription = env->renderDescription();
     env->poses(poses);
@@ -116,7 +117,7 @@ bool TrainingController::ensureSession() {
   std::unique_ptr<core::Session> session;
   try {
     QDir().mkpath(QFileInfo(runDir).absolutePath());
-    session = std::make_unique<core::Session>(m_config, std::filesystem::path(runDir.toStdString()));
+    session = std::make_unique<core::Session>(appCatalog(), m_config, std::filesystem::path(runDir.toStdString()));
   } catch (const std::exception& e) {
     emit message(QString("Cannot start a run in %1: %2").arg(runDir, e.what()), true);
     return false;

@@ -10,7 +10,7 @@
 #include <QString>
 #include <QTimer>
 
-#include "core/env/render_description.h"
+#include "core/base/render_description.h"
 #include "core/train/run_config.h"
 #include "core/train/session.h"
 #include "widgets/plots/metric_series_model.h"

@@ -1,5 +1,5 @@
 #pragma once
-// The scene registry: the only list of scenes; the CLI, dialogs and tests enumerate it.
+// The scene registry type: the list of scenes the CLI, dialogs and tests enumerate.
 
 #include <functional>
 #include <memory>
@@ -33,9 +33,8 @@ struct SceneEntry {
   bool resetDependsOnSeed = true;
 };
 
+/// The scenes a program offers; app/ and the tests fill one with scenes::registerAll
+/// (scenes/all_scenes.h) and pass it down inside a core::Catalog (core/train/catalog.h).
 using SceneRegistry = Registry<SceneEntry>;
-
-/// The registry with every scene of this build (filled once, on first use, by registerAllScenes).
-const SceneRegistry& sceneRegistry();
 
 }  // namespace dojo::core

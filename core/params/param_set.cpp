@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/base/text_match.h"
+#include "core/params/yaml_load.h"
 
 namespace dojo::core {
 namespace {
@@ -134,7 +135,7 @@ void ParamSet::setFromText(const std::string& key, const std::string& text, Inpu
   if (!s) throw InputError(where, "unknown parameter" + didYouMean(key, keys()));
   YAML::Node node;
   try {
-    node = YAML::Load(text);
+    node = loadYamlText(text, where.file, where.key);
   } catch (const YAML::Exception& e) {
     throw InputError(where, "cannot parse value '" + text + "': " + e.msg);
   }

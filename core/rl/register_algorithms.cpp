@@ -1,4 +1,6 @@
 // Every algorithm of this build, one line each. This is the only list of algorithms.
+#include "core/rl/register_algorithms.h"
+
 #include "core/rl/a2c/a2c_algorithm.h"
 #include "core/rl/ase/ase_algorithm.h"
 #include "core/rl/cacla/cacla_algorithm.h"
@@ -11,20 +13,15 @@
 
 namespace dojo::rl {
 
-const AlgorithmRegistry& algorithmRegistry() {
-  static const AlgorithmRegistry registry = [] {
-    AlgorithmRegistry r;
-    registerPpo(r);
-    registerSac(r);
-    registerDqn(r);
-    registerReinforce(r);
-    registerA2c(r);
-    registerAse(r);
-    registerRandom(r);
-    registerCacla(r);
-    return r;
-  }();
-  return registry;
+void registerAll(AlgorithmRegistry& registry) {
+  registerPpo(registry);
+  registerSac(registry);
+  registerDqn(registry);
+  registerReinforce(registry);
+  registerA2c(registry);
+  registerAse(registry);
+  registerRandom(registry);
+  registerCacla(registry);
 }
 
 }  // namespace dojo::rl

@@ -20,6 +20,7 @@
 #include <sstream>
 
 #include "core/base/text_match.h"
+#include "core/params/yaml_load.h"
 #include "core/sim/convex_hull.h"
 #include "core/sim/robot_builder.h"
 
@@ -369,7 +370,7 @@ int SceneDescription::findBody(const std::string& name) const {
 SceneDescription parseSceneText(const std::string& text, const std::string& source) {
   YAML::Node root;
   try {
-    root = YAML::Load(text);
+    root = loadYamlText(text, source);
   } catch (const YAML::Exception& e) {
     throw InputError({.file = source,
                       .line = e.mark.line >= 0 ? e.mark.line + 1 : 0,

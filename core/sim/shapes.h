@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "core/env/render_description.h"
+#include "core/base/render_description.h"
 
 namespace dojo::sim {
 

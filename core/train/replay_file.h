@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-#include "core/env/render_description.h"
+#include "core/base/render_description.h"
 
 namespace dojo::core {
 

@@ -11,15 +11,15 @@ std::vector<rl::Algorithm*> RestoredRun::learnerPointers() const {
   return out;
 }
 
-RestoredRun restoreCheckpoint(const std::filesystem::path& checkpointPath) {
+RestoredRun restoreCheckpoint(const Catalog& catalog, const std::filesystem::path& checkpointPath) {
   // The container and its stored config first.
   RestoredRun run;
   run.checkpointPath = checkpointPath;
   run.checkpoint = readCheckpoint(checkpointPath);
-  run.config = resolveStoredConfig(run.checkpoint, checkpointPath);
+  run.config = resolveStoredConfig(catalog, run.checkpoint, checkpointPath);
 
   // Then a fresh env and learners, overwritten with the stored states.
-  run.env = makeRunEnv(run.config);
+  run.env = makeRunEnv(catalog, run.config);
   BinaryReader envState(run.checkpoint.envState, checkpointPath.string());
   run.env->load(envState);
   if (static_cast<int>(run.checkpoint.algorithmStates.size()) != run.env->numBehaviours())
@@ -27,8 +27,8 @@ RestoredRun restoreCheckpoint(const std::filesystem::path& checkpointPath) {
                                                     std::to_string(run.checkpoint.algorithmStates.size()) +
                                                     " learner states but the scene has " +
                                                     std::to_string(run.env->numBehaviours()) + " behaviours");
-  const rl::AlgorithmEntry& algorithm = rl::algorithmRegistry().find(
-      run.config.algorithmId, {checkpointPath.string(), 0, 0, "algorithm.id"}, "algorithm");
+  const rl::AlgorithmEntry& algorithm =
+      catalog.algorithm(run.config.algorithmId, {checkpointPath.string(), 0, 0, "algorithm.id"});
   for (int b = 0; b < run.env->numBehaviours(); ++b) {
     run.learners.push_back(algorithm.create(run.config.algorithm, run.env->behaviour(b), 0));
     BinaryReader learnerState(run.checkpoint.algorithmStates[static_cast<std::size_t>(b)], checkpointPath.string());
@@ -37,17 +37,17 @@ RestoredRun restoreCheckpoint(const std::filesystem::path& checkpointPath) {
   return run;
 }
 
-RestoredRun restoreRun(const std::filesystem::path& path) {
+RestoredRun restoreRun(const Catalog& catalog, const std::filesystem::path& path) {
   std::error_code error;
   if (!std::filesystem::exists(path, error)) throw InputError({path.string()}, "no such file or run folder");
-  if (!std::filesystem::is_directory(path, error)) return restoreCheckpoint(path);
+  if (!std::filesystem::is_directory(path, error)) return restoreCheckpoint(catalog, path);
 
   // A run folder: newest periodic checkpoint first, older ones when it does not load.
   const RunDirectory folder(path);
   std::string reasons;
   for (const auto& [step, file] : folder.stepCheckpoints()) {
     try {
-      return restoreCheckpoint(file);
+      return restoreCheckpoint(catalog, file);
     } catch (const InputError& e) {
       reasons += (reasons.empty() ? "" : "; ") + std::string(e.what());
     }

@@ -31,11 +31,11 @@ struct RestoredRun {
 };
 
 /// Restores one checkpoint file; throws InputError naming it when it is unreadable or does not fit
-/// this build (unknown scene or algorithm, mismatched states).
-RestoredRun restoreCheckpoint(const std::filesystem::path& checkpointPath);
+/// `catalog` (unknown scene or algorithm, mismatched states).
+RestoredRun restoreCheckpoint(const Catalog& catalog, const std::filesystem::path& checkpointPath);
 
 /// Restores `path`: a checkpoint file, or a run folder (its newest periodic checkpoint that loads,
 /// falling back to older ones). Throws InputError naming the path when nothing loads.
-RestoredRun restoreRun(const std::filesystem::path& path);
+RestoredRun restoreRun(const Catalog& catalog, const std::filesystem::path& path);
 
 }  // namespace dojo::core

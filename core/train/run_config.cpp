@@ -6,6 +6,7 @@
 
 #include "core/base/atomic_file.h"
 #include "core/base/text_match.h"
+#include "core/params/yaml_load.h"
 #include "core/rl/common/algorithm.h"
 
 namespace dojo::core {
@@ -52,7 +53,7 @@ RunDocument parseDocument(const std::string& text, const std::string& file) {
   // Parse the YAML itself; a syntax error carries its own line and column.
   YAML::Node root;
   try {
-    root = YAML::Load(text);
+    root = loadYamlText(text, file);
   } catch (const YAML::Exception& e) {
     InputLocation where{file, e.mark.line >= 0 ? e.mark.line + 1 : 0, e.mark.column >= 0 ? e.mark.column + 1 : 0, ""};
     throw InputError(where, "invalid YAML: " + e.msg);
@@ -248,7 +249,7 @@ std::vector<RewardTermSpec> sceneRewardTerms(const SceneEntry& scene, const Para
   return probeScene(scene, params).terms;
 }
 
-RunConfig resolveRunConfig(const RunConfigSources& sources) {
+RunConfig resolveRunConfig(const Catalog& catalog, const RunConfigSources& sources) {
   // The user's document (file or text), structure-checked before anything else.
   RunDocument doc;
   if (sources.text)
@@ -262,7 +263,7 @@ RunConfig resolveRunConfig(const RunConfigSources& sources) {
   if (sceneChoice.id.empty())
     throw InputError({doc.file, 0, 0, "scene.id"},
                      "no scene given: pass --scene ID or set scene.id in the config file");
-  const SceneEntry& scene = sceneRegistry().find(sceneChoice.id, sceneChoice.where, "scene");
+  const SceneEntry& scene = catalog.scene(sceneChoice.id, sceneChoice.where);
   config.sceneId = scene.id;
 
   // The algorithm id: --algo, else --set algorithm.id, else the file's, else the scene's default.
@@ -272,7 +273,7 @@ RunConfig resolveRunConfig(const RunConfigSources& sources) {
   if (algoChoice.id.empty())
     throw InputError({doc.file, 0, 0, "algorithm.id"}, "no algorithm given and scene '" + scene.id +
                                                            "' has no default: pass --algo ID or set algorithm.id");
-  const rl::AlgorithmEntry& algorithm = rl::algorithmRegistry().find(algoChoice.id, algoChoice.where, "algorithm");
+  const rl::AlgorithmEntry& algorithm = catalog.algorithm(algoChoice.id, algoChoice.where);
   config.algorithmId = algorithm.id;
 
   // The preset for this scene and algorithm, when the folder has one.
@@ -316,10 +317,10 @@ RunConfig resolveRunConfig(const RunConfigSources& sources) {
   return config;
 }
 
-RunConfig resolveSceneConfig(const std::string& sceneId, const InputLocation& sceneWhere,
+RunConfig resolveSceneConfig(const Catalog& catalog, const std::string& sceneId, const InputLocation& sceneWhere,
                              const std::vector<ConfigOverride>& overrides) {
   // Defaults of the scene and its reward terms, then the overrides of those two sections.
-  const SceneEntry& scene = sceneRegistry().find(sceneId, sceneWhere, "scene");
+  const SceneEntry& scene = catalog.scene(sceneId, sceneWhere);
   RunConfig config;
   config.sceneId = scene.id;
   config.scene = ParamSet(scene.paramSpecs ? scene.paramSpecs() : std::vector<ParamSpec>{});

@@ -10,6 +10,7 @@
 
 #include "core/env/scene_registry.h"
 #include "core/params/param_set.h"
+#include "core/train/catalog.h"
 #include "core/train/trainer_config.h"
 
 namespace dojo::core {
@@ -76,8 +77,8 @@ struct RunConfig {
 
 /// Resolves and validates a run config; throws InputError naming file, line and key on any bad
 /// input (malformed YAML, unknown section/key/scene/algorithm, wrong type, out of range, an
-/// algorithm that cannot act in the scene's spaces).
-RunConfig resolveRunConfig(const RunConfigSources& sources);
+/// algorithm that cannot act in the scene's spaces). Scene and algorithm ids are looked up in `catalog`.
+RunConfig resolveRunConfig(const Catalog& catalog, const RunConfigSources& sources);
 
 /// Resolves a possibly bare key ("learning_rate") to {section, key} among `sections` (all when
 /// empty); a bare key found in several sections is an error listing the qualified candidates.
@@ -93,7 +94,8 @@ std::vector<RewardTermSpec> sceneRewardTerms(const SceneEntry& scene, const Para
 
 /// A config holding only a scene and its reward weights (defaults, then overrides of the sections
 /// scene and reward); used where no learner is involved, such as `robodojo rollout --actions`.
-RunConfig resolveSceneConfig(const std::string& sceneId, const InputLocation& sceneWhere,
+/// The scene is looked up in `catalog`.
+RunConfig resolveSceneConfig(const Catalog& catalog, const std::string& sceneId, const InputLocation& sceneWhere,
                              const std::vector<ConfigOverride>& overrides);
 
 }  // namespace dojo::core

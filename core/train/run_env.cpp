@@ -15,8 +15,8 @@ NormalizeOptions normalizeOptionsOf(const RunConfig& config) {
   return options;
 }
 
-std::unique_ptr<AgentBatchEnv> makeRunEnv(const RunConfig& config) {
-  const SceneEntry& scene = sceneRegistry().find(config.sceneId, {"", 0, 0, "scene.id"}, "scene");
+std::unique_ptr<AgentBatchEnv> makeRunEnv(const Catalog& catalog, const RunConfig& config) {
+  const SceneEntry& scene = catalog.scene(config.sceneId, {"", 0, 0, "scene.id"});
   auto env = makeAgentBatchEnv(scene, config.scene, {}, config.trainerConfig().nEnvs, normalizeOptionsOf(config));
   applyRewardWeights(*env, config.reward);
   return env;

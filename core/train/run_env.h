@@ -14,8 +14,9 @@ namespace dojo::core {
 NormalizeOptions normalizeOptionsOf(const RunConfig& config);
 
 /// A fresh env for `config`: trainer.n_envs copies of the scene through the env pipeline, with the
-/// run's normalization and reward weights. Not reset yet. Throws InputError when the scene refuses.
-std::unique_ptr<AgentBatchEnv> makeRunEnv(const RunConfig& config);
+/// run's normalization and reward weights, the scene taken from `catalog`. Not reset yet. Throws
+/// InputError when the scene is unknown or refuses.
+std::unique_ptr<AgentBatchEnv> makeRunEnv(const Catalog& catalog, const RunConfig& config);
 
 /// Sets each behaviour's weights from a `reward` section (terms it lacks keep their default weight).
 void applyRewardWeights(AgentBatchEnv& env, const ParamSet& reward);

@@ -43,8 +43,8 @@ std::string firstLines(const std::filesystem::path& path, std::uint64_t lines) {
 }
 
 // The config stored in an already read checkpoint.
-RunConfig storedConfig(const CheckpointData& data, const std::filesystem::path& path) {
-  return resolveStoredConfig(data, path);
+RunConfig storedConfig(const Catalog& catalog, const CheckpointData& data, const std::filesystem::path& path) {
+  return resolveStoredConfig(catalog, data, path);
 }
 
 // The JSON array of the edits for parent.json.
@@ -72,16 +72,17 @@ std::vector<ConfigEdit> configDifferences(const RunConfig& from, const RunConfig
   return edits;
 }
 
-RunConfig checkpointConfig(const std::filesystem::path& checkpoint) {
-  return storedConfig(readCheckpoint(checkpoint), checkpoint);
+RunConfig checkpointConfig(const Catalog& catalog, const std::filesystem::path& checkpoint) {
+  return storedConfig(catalog, readCheckpoint(checkpoint), checkpoint);
 }
 
-std::unique_ptr<Session> forkRun(const std::filesystem::path& parentDir, const std::filesystem::path& checkpoint,
-                                 const RunConfig& config, const std::filesystem::path& forkDir) {
+std::unique_ptr<Session> forkRun(const Catalog& catalog, const std::filesystem::path& parentDir,
+                                 const std::filesystem::path& checkpoint, const RunConfig& config,
+                                 const std::filesystem::path& forkDir) {
   // Check everything that can be checked before a file is written.
   RunDirectory::requireFreshFolder(forkDir, "fork folder");
   CheckpointData data = readCheckpoint(checkpoint);
-  const RunConfig parentConfig = storedConfig(data, checkpoint);
+  const RunConfig parentConfig = storedConfig(catalog, data, checkpoint);
   if (config.sceneId != parentConfig.sceneId || config.algorithmId != parentConfig.algorithmId)
     throw InputError({checkpoint.string()}, "a fork keeps the scene and algorithm of its parent (" +
                                                 parentConfig.sceneId + " / " + parentConfig.algorithmId + ")");
@@ -132,7 +133,7 @@ std::unique_ptr<Session> forkRun(const std::filesystem::path& parentDir, const s
       writeFileAtomically(forkDir / "scene.yaml", readWholeFile(parentDir / "scene.yaml"));
 
     // Resume it and queue the edits; the worker applies them before its first step.
-    std::unique_ptr<Session> session = Session::resumeRun(forkDir);
+    std::unique_ptr<Session> session = Session::resumeRun(catalog, forkDir);
     for (const ConfigEdit& edit : edits) session->submitValue(edit.section, edit.key, edit.newValue);
     return session;
   } catch (...) {
@@ -141,9 +142,10 @@ std::unique_ptr<Session> forkRun(const std::filesystem::path& parentDir, const s
   }
 }
 
-std::unique_ptr<Session> continueRun(const std::filesystem::path& runDir, const std::filesystem::path& checkpoint,
+std::unique_ptr<Session> continueRun(const Catalog& catalog, const std::filesystem::path& runDir,
+                                     const std::filesystem::path& checkpoint,
                                      const std::vector<ConfigOverride>& overrides) {
-  if (checkpoint.empty()) return Session::resumeRun(runDir, overrides);
+  if (checkpoint.empty()) return Session::resumeRun(catalog, runDir, overrides);
 
   // The chosen checkpoint must be intact before anything newer is given up.
   const CheckpointData data = readCheckpoint(checkpoint);
@@ -156,7 +158,7 @@ std::unique_ptr<Session> continueRun(const std::filesystem::path& runDir, const 
     std::filesystem::copy_file(checkpoint, asStep, std::filesystem::copy_options::overwrite_existing, error);
     if (error) throw InputError({asStep.string()}, "cannot copy the checkpoint: " + error.message());
   }
-  return Session::resumeRun(runDir, overrides);
+  return Session::resumeRun(catalog, runDir, overrides);
 }
 
 }  // namespace dojo::core

@@ -100,8 +100,8 @@ const char* runStatusName(RunStatus status) {
   return "?";
 }
 
-Session::Session(RunConfig config, std::filesystem::path runDir)
-    : m_initialConfig(config), m_config(std::move(config)), m_run(runDir) {
+Session::Session(const Catalog& catalog, RunConfig config, std::filesystem::path runDir)
+    : m_catalog(catalog), m_initialConfig(config), m_config(std::move(config)), m_run(runDir) {
   // Refuse a used folder before doing anything, then build (which validates) before creating files.
   RunDirectory::requireFreshFolder(runDir, "--out");
   m_rng.reseed(static_cast<std::uint64_t>(m_config.trainerConfig().seed));
@@ -122,9 +122,10 @@ Session::Session(RunConfig config, std::filesystem::path runDir)
   publishState();
 }
 
-Session::Session(ResumeTag, const CheckpointData& checkpoint, const std::filesystem::path& checkpointPath,
-                 const std::filesystem::path& runDir, const RunConfig& config)
-    : m_initialConfig(config), m_config(config), m_run(runDir) {
+Session::Session(ResumeTag, const Catalog& catalog, const CheckpointData& checkpoint,
+                 const std::filesystem::path& checkpointPath, const std::filesystem::path& runDir,
+                 const RunConfig& config)
+    : m_catalog(catalog), m_initialConfig(config), m_config(config), m_run(runDir) {
   // Rebuild from the checkpoint's config, then overwrite every state with the stored one.
   buildRun();
   BinaryReader envState(checkpoint.envState, checkpointPath.string());
@@ -152,7 +153,7 @@ Session::Session(ResumeTag, const CheckpointData& checkpoint, const std::filesys
   m_pendingConfig = m_config;
 }
 
-std::unique_ptr<Session> Session::resumeRun(const std::filesystem::path& runDir,
+std::unique_ptr<Session> Session::resumeRun(const Catalog& catalog, const std::filesystem::path& runDir,
                                             const std::vector<ConfigOverride>& overrides) {
   std::error_code error;
   if (!std::filesystem::is_directory(runDir, error))
@@ -169,7 +170,7 @@ std::unique_ptr<Session> Session::resumeRun(const std::filesystem::path& runDir,
     try {
       // A run that kept its scene file as scene.yaml is rebuilt from that copy.
       data = readCheckpoint(path);
-      config = resolveStoredConfig(data, path);
+      config = resolveStoredConfig(catalog, data, path);
     } catch (const InputError& e) {
       reasons += (reasons.empty() ? "" : "; ") + std::string(e.what());
       continue;
@@ -177,7 +178,7 @@ std::unique_ptr<Session> Session::resumeRun(const std::filesystem::path& runDir,
     // Overrides are the user's input: their errors are reported, not skipped over.
     for (const auto& o : overrides) applyOverride(config, o);
     try {
-      session.reset(new Session(ResumeTag{}, data, path, runDir, config));
+      session.reset(new Session(ResumeTag{}, catalog, data, path, runDir, config));
       used = path;
       break;
     } catch (const InputError& e) {
@@ -212,11 +213,11 @@ Session::~Session() {
 void Session::buildRun() {
   // Registry entries of the scene and the algorithm.
   m_trainer = m_config.trainerConfig();
-  m_algorithmEntry = &rl::algorithmRegistry().find(m_config.algorithmId, {"", 0, 0, "algorithm.id"}, "algorithm");
+  m_algorithmEntry = &m_catalog.algorithm(m_config.algorithmId, {"", 0, 0, "algorithm.id"});
 
   // The training env and its evaluation twin, with the run's reward weights.
-  m_env = makeRunEnv(m_config);
-  m_evaluator = std::make_unique<Evaluator>([this] { return makeRunEnv(m_config); });
+  m_env = makeRunEnv(m_catalog, m_config);
+  m_evaluator = std::make_unique<Evaluator>([this] { return makeRunEnv(m_catalog, m_config); });
 
   // One learner per behaviour, seeded from a stream split off the session's (whose next value seeds the env).
   Rng seeds = m_rng.split();
@@ -604,7 +605,7 @@ void Session::runEvaluation() {
 void Session::recordEvaluationEpisode() {
   // The evaluation's first episode of agent 0, played again on an identical fresh env: same
   // config, same frozen normalizer statistics, same seed, the same deterministic policy.
-  const std::unique_ptr<AgentBatchEnv> env = makeRunEnv(m_config);
+  const std::unique_ptr<AgentBatchEnv> env = makeRunEnv(m_catalog, m_config);
   if (VecNormalize* normalizer = findNormalizer(*env)) {
     normalizer->setTraining(false);
     if (VecNormalize* source = findNormalizer(*m_env))

@@ -36,14 +36,16 @@ class Session {
  public:
   /// Prepares a new run of `config` in `runDir`, which must be missing or empty: builds the env
   /// and learners (InputError when they refuse the config), then creates the folder with
-  /// config.yaml, the log headers and summary.json. Training starts with start().
-  Session(RunConfig config, std::filesystem::path runDir);
+  /// config.yaml, the log headers and summary.json. Training starts with start(). The scene and
+  /// algorithm come from `catalog`, which the session keeps a reference to (it must outlive it).
+  Session(const Catalog& catalog, RunConfig config, std::filesystem::path runDir);
 
   /// Prepares to continue the run in `runDir` from its newest checkpoint that loads (older ones
   /// are tried when newer ones are corrupt): logs are rolled back to that checkpoint's line counts
   /// and a resume event is appended. `overrides` (such as trainer.steps) are applied to the
-  /// checkpoint's config. Throws InputError when the folder has no usable checkpoint.
-  static std::unique_ptr<Session> resumeRun(const std::filesystem::path& runDir,
+  /// checkpoint's config. Throws InputError when the folder has no usable checkpoint. The session
+  /// keeps a reference to `catalog`.
+  static std::unique_ptr<Session> resumeRun(const Catalog& catalog, const std::filesystem::path& runDir,
                                             const std::vector<ConfigOverride>& overrides = {});
 
   /// Stops the worker (checkpointing like stop()) and waits for it.
@@ -96,8 +98,8 @@ class Session {
 
  private:
   struct ResumeTag {};
-  Session(ResumeTag, const CheckpointData& checkpoint, const std::filesystem::path& checkpointPath,
-          const std::filesystem::path& runDir, const RunConfig& config);
+  Session(ResumeTag, const Catalog& catalog, const CheckpointData& checkpoint,
+          const std::filesystem::path& checkpointPath, const std::filesystem::path& runDir, const RunConfig& config);
 
   enum class CommandKind { Pause, Resume, Step, StepUpdate, Stop };
   struct Command {
@@ -133,6 +135,7 @@ class Session {
   double wallTime() const;
 
   // Configuration: the initial one, the worker's current one, and the one edits are validated against.
+  const Catalog& m_catalog;
   RunConfig m_initialConfig;
   RunConfig m_config;
   TrainerConfig m_trainer;

@@ -4,6 +4,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/base/input_error.h"
+#include "core/params/yaml_load.h"
+
 namespace dojo::core {
 
 namespace {
@@ -11,7 +14,7 @@ namespace {
 // The stored config text with its scene.params.scene_file replaced (when it has one).
 std::string withSceneFile(const std::string& configYaml, const std::filesystem::path& sceneFile) {
   try {
-    YAML::Node root = YAML::Load(configYaml);
+    YAML::Node root = loadYamlText(configYaml, "");
     YAML::Node params = root["scene"]["params"];
     if (!params.IsMap() || !params["scene_file"]) return configYaml;
     params["scene_file"] = sceneFile.string();
@@ -20,6 +23,8 @@ std::string withSceneFile(const std::string& configYaml, const std::filesystem::
     return out.c_str();
   } catch (const YAML::Exception&) {
     return configYaml;  // resolveRunConfig reports the bad text with its line
+  } catch (const InputError&) {
+    return configYaml;  // a duplicate key, likewise reported there with its line
   }
 }
 
@@ -35,12 +40,13 @@ std::filesystem::path sceneCopyOf(const std::filesystem::path& checkpointPath) {
 
 }  // namespace
 
-RunConfig resolveStoredConfig(const CheckpointData& data, const std::filesystem::path& checkpointPath) {
+RunConfig resolveStoredConfig(const Catalog& catalog, const CheckpointData& data,
+                              const std::filesystem::path& checkpointPath) {
   RunConfigSources sources;
   const std::filesystem::path sceneCopy = sceneCopyOf(checkpointPath);
   sources.text = sceneCopy.empty() ? data.configYaml : withSceneFile(data.configYaml, sceneCopy);
   sources.textName = checkpointPath.string() + " (stored config)";
-  return resolveRunConfig(sources);
+  return resolveRunConfig(catalog, sources);
 }
 
 }  // namespace dojo::core

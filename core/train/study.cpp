@@ -33,8 +33,8 @@ const char* studyRunOutcomeName(StudyRunOutcome outcome) {
   return "?";
 }
 
-StudyRunner::StudyRunner(StudyPlan plan, std::filesystem::path studyDir, int jobs)
-    : m_plan(std::move(plan)), m_studyDir(std::move(studyDir)) {
+StudyRunner::StudyRunner(const Catalog& catalog, StudyPlan plan, std::filesystem::path studyDir, int jobs)
+    : m_catalog(catalog), m_plan(std::move(plan)), m_studyDir(std::move(studyDir)) {
   // Worker count: as asked, else the hardware's, never more than there are runs.
   const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   m_jobs = std::clamp(jobs > 0 ? jobs : hardware, 1, std::max(1, static_cast<int>(m_plan.runs.size())));
@@ -177,7 +177,7 @@ StudyRunReport StudyRunner::runOne(int index) {
     std::error_code error;
     if (std::filesystem::is_directory(dir / "checkpoints", error) && !RunDirectory(dir).stepCheckpoints().empty()) {
       try {
-        session = Session::resumeRun(dir);
+        session = Session::resumeRun(m_catalog, dir);
         report.resumed = true;
       } catch (const InputError&) {
         session.reset();
@@ -186,7 +186,7 @@ StudyRunReport StudyRunner::runOne(int index) {
     if (!session) {
       std::filesystem::remove_all(dir, error);
       std::filesystem::create_directories(dir.parent_path());
-      session = std::make_unique<Session>(m_plan.runConfig(run), dir);
+      session = std::make_unique<Session>(m_catalog, m_plan.runConfig(run), dir);
     }
 
     // Train, passing a stop on to the session.

@@ -75,7 +75,8 @@ class StudyRunner {
   /// Prepares `plan` in `studyDir` with `jobs` worker threads (0: the machine's hardware threads).
   /// Checks the existing run folders first: one whose config.yaml differs from the plan's config
   /// for it is an InputError (the study file changed), so nothing is overwritten by accident.
-  StudyRunner(StudyPlan plan, std::filesystem::path studyDir, int jobs);
+  /// The runs' sessions use `catalog`, which must outlive the runner.
+  StudyRunner(const Catalog& catalog, StudyPlan plan, std::filesystem::path studyDir, int jobs);
   /// Stops and joins the workers.
   ~StudyRunner();
   StudyRunner(const StudyRunner&) = delete;
@@ -103,6 +104,7 @@ class StudyRunner {
   StudyRunReport runOne(int index);
   void writeStudyJson();
 
+  const Catalog& m_catalog;
   StudyPlan m_plan;
   std::filesystem::path m_studyDir;
   int m_jobs = 1;

@@ -12,6 +12,7 @@
 
 #include "core/base/atomic_file.h"
 #include "core/base/input_error.h"
+#include "core/params/yaml_load.h"
 #include "core/train/json_text.h"
 
 namespace dojo::core {
@@ -93,7 +94,7 @@ std::optional<std::vector<double>> columnValues(const CsvTable& table, const std
 std::optional<double> summaryField(const std::filesystem::path& path, const std::string& key) {
   YAML::Node root;
   try {
-    root = YAML::Load(readWholeFile(path));
+    root = loadYamlText(readWholeFile(path), path.string());
   } catch (const std::exception&) {
     return std::nullopt;
   }
@@ -151,7 +152,7 @@ MetricStats meanAndSpread(const std::vector<double>& values, StudySpread spread)
 
 bool runFinished(const std::filesystem::path& runDir) {
   try {
-    const YAML::Node root = YAML::Load(readWholeFile(runDir / "summary.json"));
+    const YAML::Node root = loadYamlText(readWholeFile(runDir / "summary.json"), (runDir / "summary.json").string());
     return root.IsMap() && root["status"] && root["status"].IsScalar() && root["status"].Scalar() == "finished";
   } catch (const std::exception&) {
     return false;

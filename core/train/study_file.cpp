@@ -10,6 +10,7 @@
 
 #include "core/base/atomic_file.h"
 #include "core/base/text_match.h"
+#include "core/params/yaml_load.h"
 
 namespace dojo::core {
 namespace {
@@ -140,7 +141,7 @@ struct Reader {
 
 YAML::Node loadYaml(const std::string& text, const std::string& file) {
   try {
-    return YAML::Load(text);
+    return loadYamlText(text, file);
   } catch (const YAML::Exception& e) {
     throw InputError({file, e.mark.line >= 0 ? e.mark.line + 1 : 0, e.mark.column >= 0 ? e.mark.column + 1 : 0, ""},
                      "invalid YAML: " + e.msg);

@@ -27,7 +27,8 @@ InputError relocated(const InputError& e, const std::vector<StudyOverride>& over
 // True for keys that would set trainer.seed, which the study's `seeds` owns.
 bool setsSeed(const std::string& key) { return key == "seed" || key == "trainer.seed"; }
 
-StudyCell resolveCell(const StudyFile& file, const StudyPlanOptions& options, const std::vector<int>& choice) {
+StudyCell resolveCell(const Catalog& catalog, const StudyFile& file, const StudyPlanOptions& options,
+                      const std::vector<int>& choice) {
   // The cell's name and overrides, later layers winning: base_config, the levels' config files,
   // the inline base, then the levels' own settings (axes in order within each layer).
   StudyCell cell;
@@ -57,7 +58,7 @@ StudyCell resolveCell(const StudyFile& file, const StudyPlanOptions& options, co
   }
   RunConfig first;
   try {
-    first = resolveRunConfig(sources);
+    first = resolveRunConfig(catalog, sources);
   } catch (const InputError& e) {
     throw relocated(e, located, studyFile, cell.name);
   }
@@ -69,7 +70,7 @@ StudyCell resolveCell(const StudyFile& file, const StudyPlanOptions& options, co
     RunConfigSources again;
     again.text = first.toYaml();
     again.textName = textName;
-    cell.config = resolveRunConfig(again);
+    cell.config = resolveRunConfig(catalog, again);
     cell.config.trainer.setFromText("seed", std::to_string(file.seeds.front()));
   } catch (const InputError& e) {
     if (!e.where().file.empty() && e.where().file != textName) throw;
@@ -80,8 +81,8 @@ StudyCell resolveCell(const StudyFile& file, const StudyPlanOptions& options, co
   // Build the env and learners once: whatever a run would refuse is refused now.
   if (options.buildCheck) {
     try {
-      const auto env = makeRunEnv(cell.config);
-      const rl::AlgorithmEntry& algorithm = rl::algorithmRegistry().find(cell.config.algorithmId, {}, "algorithm");
+      const auto env = makeRunEnv(catalog, cell.config);
+      const rl::AlgorithmEntry& algorithm = catalog.algorithm(cell.config.algorithmId);
       for (int b = 0; b < env->numBehaviours(); ++b) algorithm.create(cell.config.algorithm, env->behaviour(b), 0);
     } catch (const InputError& e) {
       if (!e.where().file.empty()) throw;
@@ -100,14 +101,14 @@ RunConfig StudyPlan::runConfig(const StudyRun& run) const {
   return config;
 }
 
-StudyPlan planStudy(const StudyFile& file, const StudyPlanOptions& options) {
+StudyPlan planStudy(const Catalog& catalog, const StudyFile& file, const StudyPlanOptions& options) {
   StudyPlan plan;
   plan.file = file;
 
   // Every combination of levels, the last axis changing fastest.
   std::vector<int> choice(file.axes.size(), 0);
   for (bool more = true; more;) {
-    plan.cells.push_back(resolveCell(file, options, choice));
+    plan.cells.push_back(resolveCell(catalog, file, options, choice));
     more = false;
     for (std::size_t a = file.axes.size(); a-- > 0;) {
       if (++choice[a] < static_cast<int>(file.axes[a].levels.size())) {

@@ -58,6 +58,7 @@ struct StudyPlan {
 /// the levels' config files → base → the levels' scene/algorithm/set (InputError at the override's file, line and key
 /// for an unknown key, a bad value, an unknown scene or algorithm or a scene the algorithm cannot act in), then builds
 /// its env and learners once so that nothing a run would refuse is left to be found later.
-StudyPlan planStudy(const StudyFile& file, const StudyPlanOptions& options);
+/// Scenes and algorithms are looked up in `catalog`.
+StudyPlan planStudy(const Catalog& catalog, const StudyFile& file, const StudyPlanOptions& options);
 
 }  // namespace dojo::core

@@ -6,7 +6,6 @@
 #include <stdexcept>
 
 #include "core/base/input_error.h"
-#include "core/env/scene_registry.h"
 #include "core/env/vec_normalize.h"
 #include "scenes/maze/maze_env.h"
 
@@ -18,7 +17,10 @@ MazeRunValueMap computeRunValueMap(const core::RestoredRun& run, const std::stri
   if (run.config.sceneId != "maze")
     throw core::InputError({source, 0, 0, "scene"},
                            "heatmap needs a maze run, this one is '" + run.config.sceneId + "'");
-  const auto sceneEnv = core::sceneRegistry().find("maze", {}, "scene").create(run.config.scene);
+  // The maze folder registers its own entry into a local registry, so no catalog is needed.
+  core::SceneRegistry mazeOnly;
+  registerMaze(mazeOnly);
+  const auto sceneEnv = mazeOnly.find("maze", {}, "scene").create(run.config.scene);
   const auto* mazeEnv = dynamic_cast<const MazeEnv*>(sceneEnv.get());
   if (!mazeEnv) throw std::logic_error("the maze scene did not create a MazeEnv");
 

@@ -8,6 +8,7 @@
 
 #include "core/env/env_factory.h"
 #include "core/rl/common/algorithm.h"
+#include "tests/support/test_catalog.h"
 
 // The replacements pair malloc with free on purpose; GCC cannot see that and warns.
 #pragma GCC diagnostic ignored "-Wmismatched-new-delete"
@@ -32,7 +33,7 @@ namespace {
 
 // Builds a scene's batch env with its default parameters.
 std::unique_ptr<core::AgentBatchEnv> makeScene(const std::string& id, int numEnvs) {
-  const auto& entry = core::sceneRegistry().find(id, {}, "scene");
+  const auto& entry = core::testing::catalog().scenes.find(id, {}, "scene");
   return core::makeAgentBatchEnv(entry, core::ParamSet(entry.paramSpecs()), Eigen::VectorXd(), numEnvs);
 }
 
@@ -65,7 +66,7 @@ LoopAllocations runLoop(core::AgentBatchEnv& env, rl::Algorithm& algo, long long
 }
 
 TEST(SteadyStateAllocation, EnvSteppingAllocatesNothing) {
-  for (const auto& entry : core::sceneRegistry().entries()) {
+  for (const auto& entry : core::testing::catalog().scenes.entries()) {
     auto env = makeScene(entry.id, 4);
     env->reset(1);
     core::Rng rng(2);
@@ -95,7 +96,7 @@ TEST(SteadyStateAllocation, TrainingLoopAllocatesNothingAfterWarmUp) {
                                    {"sac", "pendulum", 200, 100},
                                    {"cacla", "pendulum", 1500, 3000}};
   for (const auto& c : cases) {
-    const auto* algoEntry = rl::algorithmRegistry().findOrNull(c.algo);
+    const auto* algoEntry = core::testing::catalog().algorithms.findOrNull(c.algo);
     ASSERT_NE(algoEntry, nullptr) << c.algo;
     auto env = makeScene(c.scene, c.algo == "sac" ? 1 : 4);
     env->reset(3);

@@ -32,8 +32,8 @@
 #include <string>
 #include <vector>
 
+#include "app/app_catalog.h"
 #include "core/env/env_factory.h"
-#include "core/env/scene_registry.h"
 #include "core/rl/common/algorithm.h"
 #include "core/sim/humanoid_upper_body.h"
 #include "core/sim/world.h"
@@ -101,7 +101,7 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
-const core::SceneEntry& scene() { return core::sceneRegistry().find("bimanual_reach", {}, "scene"); }
+const core::SceneEntry& scene() { return app::appCatalog().scene("bimanual_reach"); }
 
 // The scene's default parameters with the run's scene file.
 core::ParamSet sceneParams() {
@@ -115,7 +115,7 @@ core::ParamSet sceneParams() {
 // values except the exploration degradation (0.999 instead of 0.99 per episode) and the reward rule
 // for N = 150 episodes (the thesis's Figure 5.1 value instead of its final 50); see the README.
 core::ParamSet caclaParams() {
-  const rl::AlgorithmEntry& entry = rl::algorithmRegistry().find("cacla", {}, "algorithm");
+  const rl::AlgorithmEntry& entry = app::appCatalog().algorithm("cacla");
   core::ParamSet params(entry.paramSpecs());
   params.set("alpha", 0.1);
   params.set("beta", 0.1);
@@ -138,7 +138,7 @@ struct Trained {
 Trained train(int seed, long long steps) {
   Trained out;
   auto env = core::makeAgentBatchEnv(scene(), sceneParams(), {}, 1);
-  const rl::AlgorithmEntry& entry = rl::algorithmRegistry().find("cacla", {}, "algorithm");
+  const rl::AlgorithmEntry& entry = app::appCatalog().algorithm("cacla");
   for (int b = 0; b < 2; ++b)
     out.learners.push_back(entry.create(caclaParams(), env->behaviour(b), static_cast<std::uint64_t>(seed) * 7 + b));
   env->reset(static_cast<std::uint64_t>(seed));
@@ -492,7 +492,7 @@ void speedTable() {
 
   // One hand with CACLA acting and learning every step.
   auto batch = core::makeAgentBatchEnv(scene(), params, {}, 1);
-  const rl::AlgorithmEntry& entry = rl::algorithmRegistry().find("cacla", {}, "algorithm");
+  const rl::AlgorithmEntry& entry = app::appCatalog().algorithm("cacla");
   auto learner = entry.create(caclaParams(), batch->behaviour(1), 1);
   batch->reset(1);
   start = nowSeconds();

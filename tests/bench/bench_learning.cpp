@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "app/app_catalog.h"
 #include "bench_helpers.h"
 #include "core/train/session.h"
 
@@ -51,7 +52,7 @@ SeedResult trainSeed(const Case& c, int seed) {
   SeedResult out;
   const double start = nowSeconds();
   {
-    core::Session session(core::resolveRunConfig(sources), dir);
+    core::Session session(app::appCatalog(), core::resolveRunConfig(app::appCatalog(), sources), dir);
     session.addCallback(&recorder);
     session.start();
     session.wait();

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <string>
 
+#include "app/app_catalog.h"
 #include "bench_helpers.h"
 #include "core/train/replay_file.h"
 #include "core/train/run_config.h"
@@ -33,7 +34,7 @@ Speed train(const std::string& yaml, const std::filesystem::path& dir) {
   core::RunConfigSources sources;
   sources.text = yaml;
   sources.textName = "bench.yaml";
-  core::Session session(core::resolveRunConfig(sources), dir);
+  core::Session session(app::appCatalog(), core::resolveRunConfig(app::appCatalog(), sources), dir);
   const double start = nowSeconds();
   session.start();
   session.wait();

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "app/app_catalog.h"
 #include "bench_helpers.h"
 #include "core/env/env_factory.h"
 #include "core/train/session.h"
@@ -18,7 +19,7 @@ namespace {
 
 // Random-action stepping of one scene copy through the full pipeline (time limit included).
 double envStepsPerSecond(const std::string& sceneId, double seconds) {
-  const auto& entry = core::sceneRegistry().find(sceneId, {}, "scene");
+  const auto& entry = app::appCatalog().scene(sceneId);
   auto env = core::makeEnv(entry, core::ParamSet(entry.paramSpecs()));
   core::Rng rng(1);
   Eigen::VectorXf observation, action(env->actionSpace().flatSize());
@@ -99,7 +100,7 @@ TrainingSpeed trainingSpeed(const std::string& sceneId, const std::string& algoI
                        core::parseOverride("trainer.log_every=0")};
   for (const auto& e : extra) sources.overrides.push_back(core::parseOverride(e));
   const auto dir = freshTempDir(sceneId + "_" + algoId);
-  core::Session session(core::resolveRunConfig(sources), dir);
+  core::Session session(app::appCatalog(), core::resolveRunConfig(app::appCatalog(), sources), dir);
   const double start = nowSeconds();
   session.start();
   session.wait();

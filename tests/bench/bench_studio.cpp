@@ -23,9 +23,9 @@
 #include <cstdlib>
 #include <ctime>
 
+#include "app/app_catalog.h"
 #include "app/studio/main_window.h"
 #include "app/studio/new_session_dialog.h"
-#include "core/env/scene_registry.h"
 #include "core/train/run_env.h"
 #include "core/train/session.h"
 #include "tests/bench/bench_helpers.h"
@@ -46,7 +46,7 @@ dojo::core::RunConfig benchConfig(const std::string& scene, const std::string& a
 
 // Steps per second of a headless session.
 double headlessRate(const dojo::core::RunConfig& config, const std::filesystem::path& dir) {
-  dojo::core::Session session(config, dir);
+  dojo::core::Session session(dojo::app::appCatalog(), config, dir);
   const double start = nowSeconds();
   session.start();
   session.wait();
@@ -119,9 +119,9 @@ double viewportFps(const dojo::core::RunConfig& config, const QString& workspace
 // The registered scene whose render description has the most bodies (with its preset algorithm).
 std::pair<std::string, std::size_t> heaviestScene() {
   std::pair<std::string, std::size_t> best{"cartpole", 0};
-  for (const dojo::core::SceneEntry& scene : dojo::core::sceneRegistry().entries()) {
+  for (const dojo::core::SceneEntry& scene : dojo::app::appCatalog().scenes.entries()) {
     try {
-      const auto env = dojo::core::makeRunEnv(dojo::app::presetConfig(scene.id, ""));
+      const auto env = dojo::core::makeRunEnv(dojo::app::appCatalog(), dojo::app::presetConfig(scene.id, ""));
       const std::size_t bodies = env->renderDescription().bodies.size();
       if (bodies > best.second) best = {scene.id, bodies};
     } catch (const std::exception&) {
@@ -176,7 +176,7 @@ int main(int argc, char** argv) {
     Table fps({"viewport while training", "bodies", "FPS (studio, poses at <= 30 Hz)", "FPS (unthrottled)"});
     for (const std::string& scene : {std::string("cartpole"), heavy}) {
       const dojo::core::RunConfig sceneConfig = benchConfig(scene, "", 10000000);
-      const auto env = dojo::core::makeRunEnv(sceneConfig);
+      const auto env = dojo::core::makeRunEnv(dojo::app::appCatalog(), sceneConfig);
       const double paced = viewportFps(sceneConfig, workspace.path(), false, 4.0);
       const double free = viewportFps(sceneConfig, workspace.path(), true, 4.0);
       fps.row({scene + " / " + sceneConfig.algorithmId, std::to_string(env->renderDescription().bodies.size()),

@@ -13,13 +13,14 @@
 #include "core/sim/humanoid_upper_body.h"
 #include "scenes/bimanual_reach/bimanual_grasp.h"
 #include "scenes/bimanual_reach/bimanual_reach_env.h"
+#include "tests/support/test_catalog.h"
 
 namespace dojo::scenes {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-const core::SceneEntry& entry() { return core::sceneRegistry().find("bimanual_reach", {}, "scene"); }
+const core::SceneEntry& entry() { return core::testing::catalog().scenes.find("bimanual_reach", {}, "scene"); }
 
 std::unique_ptr<BimanualReachEnv> makeEnv(core::ParamSet params = core::ParamSet(entry().paramSpecs())) {
   sim::SceneDescription scene;

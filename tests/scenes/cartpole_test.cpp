@@ -8,6 +8,7 @@
 
 #include "core/env/env_factory.h"
 #include "scenes/cartpole/cartpole_env.h"
+#include "tests/support/test_catalog.h"
 
 namespace dojo::scenes {
 namespace {
@@ -166,7 +167,7 @@ TEST(CartPole, ParamsChangePhysicsButNotThresholds) {
 }
 
 TEST(CartPole, BalancingControllerIsTruncatedAtFiveHundredSteps) {
-  const core::SceneEntry& entry = core::sceneRegistry().find("cartpole", {}, "scene");
+  const core::SceneEntry& entry = core::testing::catalog().scenes.find("cartpole", {}, "scene");
   auto env = core::makeAgentBatchEnv(entry, core::ParamSet(entry.paramSpecs()), {}, 2);
   env->reset(0);
   core::AgentBatch& batch = env->batch(0);

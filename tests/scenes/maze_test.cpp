@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "core/base/input_error.h"
-#include "core/env/scene_registry.h"
 #include "scenes/maze/maze_env.h"
+#include "tests/support/test_catalog.h"
 
 namespace dojo::scenes {
 namespace {
@@ -326,7 +326,7 @@ TEST(MazeEnv, SameSeedSameLifetimeAndSnapshotRestores) {
 }
 
 TEST(MazeEnv, RegisteredWithItsParameters) {
-  const auto& entry = core::sceneRegistry().find("maze", {}, "scene");
+  const auto& entry = core::testing::catalog().scenes.find("maze", {}, "scene");
   std::set<std::string> keys;
   for (const auto& spec : entry.paramSpecs()) keys.insert(spec.key);
   for (const char* key : {"maze_file", "frame_stack", "steps_per_task", "task", "max_episode_steps"})

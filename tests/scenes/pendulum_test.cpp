@@ -7,6 +7,7 @@
 
 #include "core/env/env_factory.h"
 #include "scenes/pendulum/pendulum_env.h"
+#include "tests/support/test_catalog.h"
 
 namespace dojo::scenes {
 namespace {
@@ -104,7 +105,7 @@ TEST(Pendulum, NeverTerminates) {
 }
 
 TEST(Pendulum, TruncatedAfterTwoHundredStepsByThePipeline) {
-  const core::SceneEntry& entry = core::sceneRegistry().find("pendulum", {}, "scene");
+  const core::SceneEntry& entry = core::testing::catalog().scenes.find("pendulum", {}, "scene");
   auto env = core::makeAgentBatchEnv(entry, core::ParamSet(entry.paramSpecs()), {}, 2);
   env->reset(5);
   for (int step = 1; step <= 200; ++step) {

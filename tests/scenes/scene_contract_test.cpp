@@ -8,13 +8,14 @@
 #include "core/base/binary_io.h"
 #include "core/env/env_factory.h"
 #include "core/env/scene_registry.h"
+#include "tests/support/test_catalog.h"
 
 namespace dojo::core {
 namespace {
 
 class SceneContract : public ::testing::TestWithParam<std::string> {
  protected:
-  const SceneEntry& entry() const { return sceneRegistry().find(GetParam(), {}, "scene"); }
+  const SceneEntry& entry() const { return testing::catalog().scenes.find(GetParam(), {}, "scene"); }
   ParamSet params() const { return ParamSet(entry().paramSpecs()); }
   // One copy as the pipeline builds it (with the scene's time limit).
   std::unique_ptr<Env> makeSingle() const { return makeEnv(entry(), params()); }
@@ -279,7 +280,7 @@ TEST_P(SceneContract, PosesMatchTheRenderDescription) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllScenes, SceneContract, ::testing::ValuesIn(sceneRegistry().ids()),
+INSTANTIATE_TEST_SUITE_P(AllScenes, SceneContract, ::testing::ValuesIn(testing::catalog().scenes.ids()),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 
+#include "app/app_catalog.h"
 #include "app/studio/main_window.h"
 #include "app/studio/new_session_dialog.h"
 #include "core/train/session.h"
@@ -91,14 +92,14 @@ class RunBrowserTest : public QObject {
 
     // A finished run with a live learning-rate edit.
     {
-      dojo::core::Session session(shortConfig(2048), m_finished.toStdString());
+      dojo::core::Session session(dojo::app::appCatalog(), shortConfig(2048), m_finished.toStdString());
       session.submit("algorithm", "learning_rate", "5.0e-4");
       session.start();
       session.wait();
     }
     // A run stopped after its first checkpoint, then made to look like its process died.
     {
-      dojo::core::Session session(shortConfig(3072), m_crashed.toStdString());
+      dojo::core::Session session(dojo::app::appCatalog(), shortConfig(3072), m_crashed.toStdString());
       session.start(true);
       session.step(128);
       QTRY_VERIFY_WITH_TIMEOUT(

@@ -14,6 +14,7 @@
 
 #include <cmath>
 
+#include "app/app_catalog.h"
 #include "app/studio/maze_editor_widget.h"
 #include "app/studio/new_session_dialog.h"
 #include "app/studio/study_steps_to_goal_panel.h"
@@ -35,7 +36,7 @@ void trainTinyMazeRun(const QString& runDir) {
            {"trainer.checkpoint_every", "2000"},
            {"algorithm.exploration_steps", "1000"}})
     dojo::core::applyOverride(config, {key, value});
-  dojo::core::Session session(config, runDir.toStdString());
+  dojo::core::Session session(dojo::app::appCatalog(), config, runDir.toStdString());
   session.start();
   session.wait();
 }

@@ -13,6 +13,7 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 
+#include "app/app_catalog.h"
 #include "app/studio/main_window.h"
 #include "app/studio/new_session_dialog.h"
 #include "core/base/resource_dir.h"
@@ -125,19 +126,22 @@ class StudioScreenshotTest : public QObject {
       return c;
     };
     {
-      dojo::core::Session session(config(8192, "1e-3"), runs.filePath("cartpole-ppo-lr1e-3").toStdString());
+      dojo::core::Session session(dojo::app::appCatalog(), config(8192, "1e-3"),
+                                  runs.filePath("cartpole-ppo-lr1e-3").toStdString());
       session.start();
       QTest::qWait(20);
       session.submit("algorithm", "learning_rate", "5.0e-4");
       session.wait();
     }
     {
-      dojo::core::Session session(config(8192, "3e-4"), runs.filePath("cartpole-ppo-lr3e-4").toStdString());
+      dojo::core::Session session(dojo::app::appCatalog(), config(8192, "3e-4"),
+                                  runs.filePath("cartpole-ppo-lr3e-4").toStdString());
       session.start();
       session.wait();
     }
     {
-      dojo::core::Session session(config(16384, "1e-3"), runs.filePath("cartpole-ppo-crashed").toStdString());
+      dojo::core::Session session(dojo::app::appCatalog(), config(16384, "1e-3"),
+                                  runs.filePath("cartpole-ppo-crashed").toStdString());
       session.start(true);
       session.step(256);
       QTRY_VERIFY_WITH_TIMEOUT(session.state().steps == 2048, 60000);

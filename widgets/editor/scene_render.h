@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/env/render_description.h"
+#include "core/base/render_description.h"
 #include "core/sim/scene_file.h"
 #include "widgets/editor/scene_edits.h"
 #include "widgets/viewport/edit_target.h"

@@ -6,7 +6,7 @@
 #include <QObject>
 #include <QTimer>
 
-#include "core/env/render_description.h"
+#include "core/base/render_description.h"
 
 namespace dojo::widgets {
 

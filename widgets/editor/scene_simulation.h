@@ -4,7 +4,7 @@
 #include <memory>
 #include <vector>
 
-#include "core/env/render_description.h"
+#include "core/base/render_description.h"
 #include "core/sim/scene_file.h"
 #include "core/sim/world.h"
 

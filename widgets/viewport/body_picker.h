@@ -3,7 +3,7 @@
 
 #include <limits>
 
-#include "core/env/render_description.h"
+#include "core/base/render_description.h"
 #include "widgets/viewport/ray.h"
 
 namespace dojo::widgets {

@@ -5,7 +5,7 @@
 
 #include <Eigen/Geometry>
 
-#include "core/env/render_description.h"
+#include "core/base/render_description.h"
 #include "widgets/viewport/ray.h"
 
 namespace dojo::widgets {

@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "core/env/render_description.h"
+#include "core/base/render_description.h"
 
 namespace dojo::widgets {
 

@@ -7,7 +7,7 @@
 
 #include <Eigen/Geometry>
 
-#include "core/env/render_description.h"
+#include "core/base/render_description.h"
 #include "widgets/viewport/edit_gizmo.h"
 #include "widgets/viewport/edit_target.h"
 #include "widgets/viewport/orbit_camera.h"

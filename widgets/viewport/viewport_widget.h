@@ -7,7 +7,7 @@
 #include <QOpenGLWidget>
 #include <QPoint>
 
-#include "core/env/render_description.h"
+#include "core/base/render_description.h"
 #include "widgets/viewport/edit_target.h"
 #include "widgets/viewport/orbit_camera.h"
 #include "widgets/viewport/scene_draw_list.h"

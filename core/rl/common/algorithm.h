@@ -108,9 +108,7 @@ struct AlgorithmEntry {
       create;
 };
 
+/// The algorithms a program offers; filled by rl::registerAll (core/rl/register_algorithms.h).
 using AlgorithmRegistry = core::Registry<AlgorithmEntry>;
-
-/// The registry with every algorithm of this build (filled once by registerAllAlgorithms).
-const AlgorithmRegistry& algorithmRegistry();
 
 }  // namespace dojo::rl

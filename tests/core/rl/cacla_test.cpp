@@ -1,9 +1,8 @@
 // CaclaAlgorithm: the TD critic step and the actor step against hand computations on a 1-1-1 tanh
 // network, the δ > 0 and reward rules, σ decay, Var-CACLA's repeated updates, live edits, an exact
-// save/load resume, learning a 1-D reaching task with the thesis's reward shape, and a short run
-// of the pendulum preset.
+// save/load resume and learning a 1-D reaching task with the thesis's reward shape (the pendulum
+// preset run is in tests/integration/rl/cacla_preset_test.cpp).
 #include <gtest/gtest.h>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
@@ -12,8 +11,8 @@
 
 #include "core/base/binary_io.h"
 #include "core/env/env_factory.h"
-#include "core/env/scene_registry.h"
 #include "core/rl/cacla/cacla_algorithm.h"
+#include "tests/core/rl/test_algorithms.h"
 #include "tests/core/rl/test_envs.h"
 
 namespace dojo::rl {
@@ -80,7 +79,7 @@ CaclaConfig tinyConfig() {
 }
 
 TEST(CaclaAlgorithm, RegistryEntrySupportsBoxSpacesOnly) {
-  const auto* entry = algorithmRegistry().findOrNull("cacla");
+  const auto* entry = testAlgorithms().findOrNull("cacla");
   ASSERT_NE(entry, nullptr);
   const BehaviourInfo info = boxBehaviour(3, 2, 2);
   EXPECT_TRUE(entry->supports(info.observationSpace, info.actionSpace));
@@ -554,54 +553,6 @@ TEST(CaclaAlgorithm, SameSeedGivesIdenticalTraining) {
   };
   EXPECT_EQ(train(3), train(3));
   EXPECT_NE(train(3), train(4));
-}
-
-// The preset resources/configs/pendulum/cacla.yaml loads with CACLA's specs and trains on the real
-// scene with its normalization; the run stays finite (the preset does not claim to solve it).
-double pendulumPresetReturn(long long steps, std::uint64_t seed) {
-  const std::string file = std::string(DOJO_SOURCE_DIR) + "/resources/configs/pendulum/cacla.yaml";
-  const YAML::Node root = YAML::LoadFile(file);
-  EXPECT_EQ(root["algorithm"]["id"].as<std::string>(), "cacla");
-  const auto& scene = core::sceneRegistry().find(root["scene"]["id"].as<std::string>(), {.file = file}, "scene");
-  core::ParamSet sceneParams(scene.paramSpecs());
-  sceneParams.setFromYaml(root["scene"]["params"], file, "scene.params.");
-  core::ParamSet params(algorithmRegistry().find("cacla", {.file = file}, "algorithm").paramSpecs());
-  params.setFromYaml(root["algorithm"]["params"], file, "algorithm.params.");
-  const CaclaConfig config = core::configFrom<CaclaConfig>(params);
-  core::NormalizeOptions normalize;
-  normalize.observation = root["trainer"]["normalize_observation"].as<bool>();
-  normalize.reward = root["trainer"]["normalize_reward"].as<bool>();
-  normalize.gamma = config.gamma;
-  const auto& weightsNode = root["reward"]["weights"];
-  Eigen::VectorXd weights(3);
-  weights << weightsNode["angle"].as<double>(), weightsNode["velocity"].as<double>(),
-      weightsNode["torque"].as<double>();
-  auto env = core::makeAgentBatchEnv(scene, sceneParams, weights, root["trainer"]["n_envs"].as<int>(), normalize);
-  env->reset(seed);
-  CaclaAlgorithm algo(config, env->behaviour(0), seed);
-  // Train, then report the raw (unnormalized) return of the episodes of the last 2,000 steps.
-  long long done = 0;
-  testing::runTraining(*env, algo, steps - 2000, steps, done);
-  const auto result = testing::runTraining(*env, algo, 2000, steps, done);
-  EXPECT_GT(result.updates, 0);
-  for (const auto& [key, value] : result.lastUpdate) EXPECT_TRUE(std::isfinite(value)) << key;
-  EXPECT_TRUE(algo.actor().parameters().allFinite());
-  EXPECT_TRUE(algo.critic().parameters().allFinite());
-  EXPECT_EQ(result.episodes, 10);
-  return result.meanReturn;
-}
-
-TEST(CaclaAlgorithm, PendulumPresetRuns) {
-  const double meanReturn = pendulumPresetReturn(4000, 1);
-  EXPECT_TRUE(std::isfinite(meanReturn));
-  EXPECT_LT(meanReturn, 0.0);
-}
-
-// By hand: the preset's full 100,000 steps for three seeds, printing the final training returns.
-TEST(CaclaAlgorithm, DISABLED_PendulumPresetFullRun) {
-  for (std::uint64_t seed = 1; seed <= 3; ++seed)
-    std::printf("[cacla pendulum] seed %llu: mean return of the last 10 training episodes %.1f\n",
-                static_cast<unsigned long long>(seed), pendulumPresetReturn(100000, seed));
 }
 
 }  // namespace

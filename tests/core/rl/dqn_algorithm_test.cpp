@@ -5,6 +5,7 @@
 #include "core/rl/dqn/dqn_algorithm.h"
 #include "core/rl/dqn/dqn_targets.h"
 #include "tests/core/rl/offpolicy_test_envs.h"
+#include "tests/core/rl/test_algorithms.h"
 
 namespace dojo::rl {
 namespace {
@@ -62,7 +63,7 @@ TEST(DqnTargets, PlainAndDoubleTargetsMatchHandValues) {
 }
 
 TEST(DqnAlgorithm, RegistryEntryAcceptsDiscreteActionsOnly) {
-  const auto* entry = algorithmRegistry().findOrNull("dqn");
+  const auto* entry = testAlgorithms().findOrNull("dqn");
   ASSERT_NE(entry, nullptr);
   const core::Space obs = core::Space::box(Eigen::VectorXf::Zero(4), Eigen::VectorXf::Ones(4));
   EXPECT_TRUE(entry->supports(obs, core::Space::discrete(2)));

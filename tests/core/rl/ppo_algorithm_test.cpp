@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "core/rl/ppo/ppo_algorithm.h"
+#include "tests/core/rl/test_algorithms.h"
 #include "tests/core/rl/test_envs.h"
 
 namespace dojo::rl {
@@ -38,7 +39,7 @@ double trainAndEvaluate(const PpoConfig& config, int envs, long long steps, std:
 }
 
 TEST(PpoAlgorithm, IsRegisteredWithSb3KeyNames) {
-  const AlgorithmEntry& entry = algorithmRegistry().find("ppo", {}, "algorithm");
+  const AlgorithmEntry& entry = testAlgorithms().find("ppo", {}, "algorithm");
   const ParamSet params(entry.paramSpecs());
   for (const char* key : {"learning_rate", "n_steps", "batch_size", "n_epochs", "gamma", "gae_lambda", "clip_range",
                           "clip_range_vf", "normalize_advantage", "ent_coef", "vf_coef", "max_grad_norm", "target_kl",

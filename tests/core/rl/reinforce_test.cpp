@@ -1,17 +1,14 @@
-// REINFORCE: one policy step against hand-computed values, learning the L maze, exact resume.
+// REINFORCE: one policy step against hand-computed values, standardized returns, the registered
+// defaults (the L-maze learning and resume checks are in tests/integration/rl/).
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "core/rl/reinforce/reinforce_algorithm.h"
-#include "tests/core/rl/maze_learning.h"
+#include "tests/core/rl/test_algorithms.h"
 
 namespace dojo::rl {
 namespace {
-
-using maze_testing::lMazeBehaviour;
-using maze_testing::makeLMaze;
-using maze_testing::trainAndCountReaches;
 
 BehaviourInfo tinyBehaviour() {
   BehaviourInfo info;
@@ -96,30 +93,8 @@ TEST(Reinforce, StandardizedReturnsCenterTheEpisode) {
   EXPECT_GT(algo.policy().network().parameters().norm(), 0.0f);
 }
 
-ReinforceConfig mazeConfig() {
-  ReinforceConfig config;
-  config.netArch = {32};
-  config.learningRate = 3e-3;
-  config.weightDecay = 0.0;
-  config.gamma = 0.95;
-  return config;
-}
-
-TEST(Reinforce, LearnsTheLMazeBetterThanRandom) {
-  const long long randomReaches = maze_testing::randomLMazeReaches(5);
-  auto env = makeLMaze(1);
-  ReinforceAlgorithm algo(mazeConfig(), env->behaviour(0), 5);
-  const long long reaches = trainAndCountReaches(*env, algo, 30000, 10000);
-  EXPECT_GT(reaches, 8 * randomReaches) << "random " << randomReaches;
-}
-
-TEST(Reinforce, ResumesExactlyMidEpisode) {
-  maze_testing::expectExactResume(
-      [] { return std::make_unique<ReinforceAlgorithm>(mazeConfig(), lMazeBehaviour(2), 13); }, 2, 1500, 1500);
-}
-
 TEST(Reinforce, RegisteredWithThePapersDefaults) {
-  const auto& entry = algorithmRegistry().find("reinforce", {}, "algorithm");
+  const auto& entry = testAlgorithms().find("reinforce", {}, "algorithm");
   const ParamSet params(entry.paramSpecs());
   EXPECT_DOUBLE_EQ(params.number("learning_rate"), 1e-3);
   EXPECT_DOUBLE_EQ(params.number("weight_decay"), 0.01);

@@ -4,6 +4,7 @@
 
 #include "core/rl/sac/sac_algorithm.h"
 #include "tests/core/rl/offpolicy_test_envs.h"
+#include "tests/core/rl/test_algorithms.h"
 
 namespace dojo::rl {
 namespace {
@@ -29,7 +30,7 @@ std::vector<double> flatten(const std::vector<UpdateStats>& stats) {
 }
 
 TEST(SacAlgorithm, RegistryEntryAcceptsBoundedBoxActionsOnly) {
-  const auto* entry = algorithmRegistry().findOrNull("sac");
+  const auto* entry = testAlgorithms().findOrNull("sac");
   ASSERT_NE(entry, nullptr);
   const core::Space obs = core::Space::box(Eigen::VectorXf::Constant(3, -1), Eigen::VectorXf::Ones(3));
   EXPECT_TRUE(

@@ -163,5 +163,17 @@ TEST(SceneFile, SceneParamsFillOnlyDefaults) {
   EXPECT_THROW(applySceneParams(scene, other), core::InputError);
 }
 
+TEST(SceneFile, RefusesAKeyGivenTwice) {
+  try {
+    parseSceneText("bodies:\n  - {name: crate, shape: box, mass: 1.0, mass: 2.0}\n", "s.yaml");
+    FAIL() << "no error";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(e.where().file, "s.yaml");
+    EXPECT_EQ(e.where().line, 2);
+    EXPECT_EQ(e.where().key, "bodies[0].mass");
+    EXPECT_NE(std::string(e.what()).find("duplicate key 'mass'"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace dojo::sim

@@ -1,5 +1,6 @@
 #pragma once
-// Shared helpers of the core/train tests: scratch folders, a small fast run config, CSV comparison.
+// Shared helpers of the core/train tests (and of tests/integration/train, which runs them on the real
+// scenes): scratch folders, a small fast run config, CSV comparison.
 
 #include <gtest/gtest.h>
 
@@ -37,8 +38,8 @@ class ScratchDir {
   std::filesystem::path m_path;
 };
 
-/// A cartpole PPO run small enough to train in a fraction of a second; `extra` YAML lines are
-/// appended to the trainer section. No presets are involved, so the test does not depend on them.
+/// A cartpole PPO run (real scene: for catalogs with scenes/) small enough to train in a fraction of a second; `extra`
+/// YAML lines are appended to the trainer section. No presets are involved, so the test does not depend on them.
 inline std::string smallRunYaml(long long steps = 1200, const std::string& extraTrainer = "") {
   return "scene:\n  id: cartpole\n  params: {max_episode_steps: 60}\n"
          "algorithm:\n  id: ppo\n  params: {n_steps: 32, batch_size: 32, n_epochs: 2, learning_rate: 0.001}\n"
@@ -49,13 +50,14 @@ inline std::string smallRunYaml(long long steps = 1200, const std::string& extra
          extraTrainer;
 }
 
-/// Resolves YAML text into a RunConfig (no preset folder).
-inline RunConfig configFromText(const std::string& text, std::vector<ConfigOverride> overrides = {}) {
+/// Resolves YAML text into a RunConfig with the scenes and algorithms of `catalog` (no preset folder).
+inline RunConfig configFromText(const Catalog& catalog, const std::string& text,
+                                std::vector<ConfigOverride> overrides = {}) {
   RunConfigSources sources;
   sources.text = text;
   sources.textName = "test.yaml";
   sources.overrides = std::move(overrides);
-  return resolveRunConfig(sources);
+  return resolveRunConfig(catalog, sources);
 }
 
 /// The lines of a text file.

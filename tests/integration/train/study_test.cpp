@@ -9,7 +9,8 @@
 #include "core/train/study_aggregate.h"
 #include "core/train/study_file.h"
 #include "core/train/study_plan.h"
-#include "train_test_support.h"
+#include "tests/core/train/train_test_support.h"
+#include "tests/support/test_catalog.h"
 
 namespace dojo::core {
 namespace {
@@ -33,7 +34,7 @@ std::string tinyStudy(const std::string& extra = "") {
 
 StudyFile parse(const std::string& text) { return parseStudyText(text, "study.yaml", {}); }
 
-StudyPlan plan(const std::string& text) { return planStudy(parse(text), {}); }
+StudyPlan plan(const std::string& text) { return planStudy(testing::catalog(), parse(text), {}); }
 
 // The InputError a study text raises, parsing and planning it.
 InputError errorOf(const std::string& text) {
@@ -189,7 +190,7 @@ TEST(StudyPlan, ConfigFilesLayerUnderTheSetOverrides) {
   writeFileAtomically(dir / "s.yaml",
                       "seeds: 1\nbase: {scene: {id: cartpole}, trainer: {n_envs: 3}}\naxes:\n  m:\n    p: {config: "
                       "ppo.yaml, set: {gamma: 0.8}}\n");
-  const StudyPlan p = planStudy(readStudyFile(dir / "s.yaml"), {});
+  const StudyPlan p = planStudy(testing::catalog(), readStudyFile(dir / "s.yaml"), {});
   EXPECT_EQ(p.cells[0].config.algorithmId, "ppo");
   EXPECT_DOUBLE_EQ(p.cells[0].config.algorithm.number("gamma"), 0.8);
   EXPECT_DOUBLE_EQ(p.cells[0].config.algorithm.number("n_steps"), 64);
@@ -200,7 +201,7 @@ TEST(StudyPlan, ConfigFilesLayerUnderTheSetOverrides) {
   // A bad key in the config file is reported in that file.
   writeFileAtomically(dir / "ppo.yaml", "algorithm:\n  id: ppo\n  params: {gama: 0.9}\n");
   try {
-    planStudy(readStudyFile(dir / "s.yaml"), {});
+    planStudy(testing::catalog(), readStudyFile(dir / "s.yaml"), {});
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
     EXPECT_EQ(e.where().file, (dir / "ppo.yaml").string());
@@ -345,7 +346,7 @@ TEST(StudyRunner, RefusesRunFoldersMadeWithAnotherConfig) {
   std::filesystem::create_directories(dir / "runs/ppo/seed3");
   writeFileAtomically(dir / "runs/ppo/seed3/config.yaml", "something else\n");
   try {
-    StudyRunner runner(p, dir.path(), 1);
+    StudyRunner runner(testing::catalog(), p, dir.path(), 1);
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("different config"), std::string::npos) << e.what();
@@ -355,7 +356,7 @@ TEST(StudyRunner, RefusesRunFoldersMadeWithAnotherConfig) {
 // Runs a study to the end and returns the reports.
 std::vector<StudyRunReport> runStudy(const StudyPlan& p, const std::filesystem::path& dir, int jobs) {
   std::vector<StudyRunReport> reports;
-  StudyRunner runner(p, dir, jobs);
+  StudyRunner runner(testing::catalog(), p, dir, jobs);
   runner.setRunCallback([&](const StudyRunReport& r) { reports.push_back(r); });
   runner.start();
   runner.wait();
@@ -431,7 +432,7 @@ TEST(StudyRunner, StopLeavesRunsResumable) {
   std::string text = tinyStudy();
   text.replace(text.find("steps: 1200"), 11, "steps: 200000");
   const StudyPlan p = plan(text);
-  StudyRunner runner(p, dir.path(), 2);
+  StudyRunner runner(testing::catalog(), p, dir.path(), 2);
   runner.start();
   ASSERT_TRUE(
       testing::waitUntil([&] { return std::filesystem::exists(dir / "runs/ppo/seed3/checkpoints/step_400.ckpt"); }));

@@ -3,7 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include "train_test_support.h"
+#include "tests/core/train/train_test_support.h"
+#include "tests/support/test_catalog.h"
 
 namespace dojo::core {
 namespace {
@@ -39,7 +40,7 @@ TEST(RunConfig, PresetThenFileThenOverridesWinKeyByKey) {
   sources.file = files / "run.yaml";
   sources.presetDir = presets.path();
   sources.overrides = {parseOverride("n_epochs=7"), {"trainer.steps", "1000", "--steps"}};
-  const RunConfig config = resolveRunConfig(sources);
+  const RunConfig config = resolveRunConfig(testing::catalog(), sources);
 
   EXPECT_EQ(config.sceneId, "cartpole");
   EXPECT_EQ(config.algorithmId, "ppo");                                          // the scene's default algorithm
@@ -59,13 +60,13 @@ TEST(RunConfig, FlagsChooseSceneAndAlgorithmOverTheFile) {
   sources.file = files / "run.yaml";
   sources.sceneId = "cartpole";
   sources.algorithmId = "dqn";
-  const RunConfig config = resolveRunConfig(sources);
+  const RunConfig config = resolveRunConfig(testing::catalog(), sources);
   EXPECT_EQ(config.sceneId, "cartpole");
   EXPECT_EQ(config.algorithmId, "dqn");
 }
 
 TEST(RunConfig, SetAcceptsQualifiedYamlPathAndBareKeys) {
-  RunConfig config = testing::configFromText(testing::smallRunYaml());
+  RunConfig config = testing::configFromText(testing::catalog(), testing::smallRunYaml());
   applyOverride(config, parseOverride("algorithm.learning_rate=0.002"));
   applyOverride(config, parseOverride("algorithm.params.n_epochs=4"));
   applyOverride(config, parseOverride("scene.params.max_episode_steps=90"));
@@ -99,20 +100,23 @@ TEST(RunConfig, AmbiguousBareKeyListsTheCandidates) {
 }
 
 TEST(RunConfig, UnknownNamesGetDidYouMeanWithFileLineAndKey) {
-  EXPECT_EQ(errorOf([] { testing::configFromText("scene: {id: cartpole}\ntrainr: {steps: 5}\n"); }),
+  EXPECT_EQ(errorOf([] { testing::configFromText(testing::catalog(), "scene: {id: cartpole}\ntrainr: {steps: 5}\n"); }),
             "test.yaml:2:1: trainr: unknown section (did you mean 'trainer'?); expected one of: scene, algorithm, "
             "reward, trainer");
-  EXPECT_EQ(errorOf([] { testing::configFromText("scene:\n  id: cartpole\ntrainer:\n  stepz: 5\n"); }),
-            "test.yaml:4:3: trainer.stepz: unknown parameter (did you mean 'steps'?)");
-  const std::string scene = errorOf([] { testing::configFromText("scene:\n  id: cartpol\n"); });
+  EXPECT_EQ(
+      errorOf([] { testing::configFromText(testing::catalog(), "scene:\n  id: cartpole\ntrainer:\n  stepz: 5\n"); }),
+      "test.yaml:4:3: trainer.stepz: unknown parameter (did you mean 'steps'?)");
+  const std::string scene = errorOf([] { testing::configFromText(testing::catalog(), "scene:\n  id: cartpol\n"); });
   EXPECT_NE(scene.find("test.yaml:2:7: scene.id: unknown scene 'cartpol' (did you mean 'cartpole'?)"),
             std::string::npos)
       << scene;
-  const std::string algo = errorOf([] { testing::configFromText("scene: {id: cartpole}\nalgorithm:\n  id: ppx\n"); });
+  const std::string algo =
+      errorOf([] { testing::configFromText(testing::catalog(), "scene: {id: cartpole}\nalgorithm:\n  id: ppx\n"); });
   EXPECT_NE(algo.find("test.yaml:3:7: algorithm.id: unknown algorithm 'ppx' (did you mean 'ppo'?)"), std::string::npos)
       << algo;
-  const std::string bare =
-      errorOf([] { testing::configFromText("scene: {id: cartpole}\n", {parseOverride("lerning_rate=1")}); });
+  const std::string bare = errorOf([] {
+    testing::configFromText(testing::catalog(), "scene: {id: cartpole}\n", {parseOverride("lerning_rate=1")});
+  });
   EXPECT_NE(bare.find("--set lerning_rate: unknown parameter 'lerning_rate' (did you mean 'learning_rate'?)"),
             std::string::npos)
       << bare;
@@ -120,39 +124,44 @@ TEST(RunConfig, UnknownNamesGetDidYouMeanWithFileLineAndKey) {
 
 TEST(RunConfig, BadValuesAndBadYamlAreInputErrors) {
   EXPECT_NE(errorOf([] {
-              testing::configFromText("scene: {id: cartpole}\ntrainer:\n  steps: -1\n");
+              testing::configFromText(testing::catalog(), "scene: {id: cartpole}\ntrainer:\n  steps: -1\n");
             }).find("test.yaml:3:10: trainer.steps:"),
             std::string::npos);
-  EXPECT_NE(errorOf([] { testing::configFromText("scene: {id: cartpole\n"); }).find("test.yaml:"), std::string::npos);
-  EXPECT_NE(
-      errorOf([] { testing::configFromText("scene: {id: cartpole}\nalgorithm: {id: sac}\n"); }).find("cannot act"),
-      std::string::npos);
-  EXPECT_NE(errorOf([] { testing::configFromText("trainer: {steps: 5}\n"); }).find("no scene given"),
+  EXPECT_NE(errorOf([] { testing::configFromText(testing::catalog(), "scene: {id: cartpole\n"); }).find("test.yaml:"),
             std::string::npos);
+  EXPECT_NE(errorOf([] {
+              testing::configFromText(testing::catalog(), "scene: {id: cartpole}\nalgorithm: {id: sac}\n");
+            }).find("cannot act"),
+            std::string::npos);
+  EXPECT_NE(
+      errorOf([] { testing::configFromText(testing::catalog(), "trainer: {steps: 5}\n"); }).find("no scene given"),
+      std::string::npos);
   EXPECT_NE(errorOf([] { parseOverride("novalue"); }).find("--set novalue: expected key=value"), std::string::npos);
   RunConfigSources missing;
   missing.file = "/nonexistent/run.yaml";
-  EXPECT_EQ(errorOf([&] { resolveRunConfig(missing); }), "/nonexistent/run.yaml: no such file");
+  EXPECT_EQ(errorOf([&] { resolveRunConfig(testing::catalog(), missing); }), "/nonexistent/run.yaml: no such file");
 }
 
 TEST(RunConfig, ResolvedYamlListsEveryKeyAndRoundTrips) {
-  const RunConfig config = testing::configFromText(testing::smallRunYaml(), {parseOverride("alive=0.75")});
+  const RunConfig config =
+      testing::configFromText(testing::catalog(), testing::smallRunYaml(), {parseOverride("alive=0.75")});
   const std::string yaml = config.toYaml();
   for (const auto& key : config.algorithm.keys()) EXPECT_NE(yaml.find(key + ":"), std::string::npos) << key;
   for (const auto& key : config.trainer.keys()) EXPECT_NE(yaml.find(key + ":"), std::string::npos) << key;
-  const RunConfig again = testing::configFromText(yaml);
+  const RunConfig again = testing::configFromText(testing::catalog(), yaml);
   EXPECT_EQ(again.toYaml(), yaml);
   EXPECT_DOUBLE_EQ(again.reward.number("alive"), 0.75);
 }
 
 TEST(RunConfig, SceneConfigTakesOnlySceneAndRewardKeys) {
-  const RunConfig config =
-      resolveSceneConfig("cartpole", {}, {parseOverride("max_episode_steps=10"), parseOverride("alive=2")});
+  const RunConfig config = resolveSceneConfig(testing::catalog(), "cartpole", {},
+                                              {parseOverride("max_episode_steps=10"), parseOverride("alive=2")});
   EXPECT_EQ(std::get<long long>(config.scene.value("max_episode_steps")), 10);
   EXPECT_DOUBLE_EQ(config.reward.number("alive"), 2.0);
-  EXPECT_NE(
-      errorOf([] { resolveSceneConfig("cartpole", {}, {parseOverride("learning_rate=1")}); }).find("unknown parameter"),
-      std::string::npos);
+  EXPECT_NE(errorOf([] {
+              resolveSceneConfig(testing::catalog(), "cartpole", {}, {parseOverride("learning_rate=1")});
+            }).find("unknown parameter"),
+            std::string::npos);
 }
 
 }  // namespace

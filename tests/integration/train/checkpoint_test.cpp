@@ -6,7 +6,8 @@
 #include <fstream>
 
 #include "core/base/atomic_file.h"
-#include "train_test_support.h"
+#include "tests/core/train/train_test_support.h"
+#include "tests/support/test_catalog.h"
 
 namespace dojo::core {
 namespace {

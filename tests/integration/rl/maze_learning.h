@@ -113,23 +113,4 @@ inline void expectExactResume(const std::function<std::unique_ptr<Algorithm>()>&
   EXPECT_THROW(learnerC->load(shortIn), core::InputError);
 }
 
-// A behaviour with 2 inputs and 2 actions, one agent (for hand-computed update steps).
-inline BehaviourInfo tinyBehaviour() {
-  BehaviourInfo info;
-  info.observationSpace = core::Space::box(Eigen::VectorXf::Zero(2), Eigen::VectorXf::Ones(2));
-  info.actionSpace = core::Space::discrete(2);
-  return info;
-}
-
-// One agent's step outcome: reward, termination and the next observation.
-inline core::AgentBatch stepBatch(float reward, bool terminated, const Eigen::Vector2f& next) {
-  core::AgentBatch batch;
-  batch.observations = next;
-  batch.finalObservations = next;
-  batch.rewards = Eigen::VectorXf::Constant(1, reward);
-  batch.terminated = {static_cast<std::uint8_t>(terminated)};
-  batch.truncated = {0};
-  return batch;
-}
-
 }  // namespace dojo::rl::maze_testing

@@ -4,7 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "core/train/checkpoint.h"
-#include "train_test_support.h"
+#include "tests/core/train/train_test_support.h"
+#include "tests/support/test_catalog.h"
 
 namespace dojo::core {
 namespace {
@@ -15,7 +16,7 @@ using testing::withoutWallTime;
 
 // Runs a config to completion in `dir`.
 void runToEnd(const RunConfig& config, const std::filesystem::path& dir) {
-  Session session(config, dir);
+  Session session(testing::catalog(), config, dir);
   session.start();
   session.wait();
   ASSERT_EQ(session.state().status, RunStatus::Finished) << session.state().error;
@@ -34,7 +35,7 @@ void expectSameRows(const std::filesystem::path& a, const std::filesystem::path&
 
 TEST(Session, WritesTheRunFolder) {
   ScratchDir dir;
-  runToEnd(testing::configFromText(testing::smallRunYaml()), dir / "run");
+  runToEnd(testing::configFromText(testing::catalog(), testing::smallRunYaml()), dir / "run");
   const auto metrics = testing::readLines(dir / "run" / "metrics.csv");
   ASSERT_GT(metrics.size(), 2u);
   EXPECT_EQ(metrics.front(), "step,episode,behaviour,agent,return,length,wall_time,reward/alive");
@@ -47,14 +48,16 @@ TEST(Session, WritesTheRunFolder) {
   EXPECT_NE(summary.find("\"best_eval\":{"), std::string::npos) << summary;
   EXPECT_TRUE(std::filesystem::exists(dir / "run" / "checkpoints" / "step_1200.ckpt"));
   EXPECT_TRUE(std::filesystem::exists(dir / "run" / "checkpoints" / "best.ckpt"));
-  const RunConfig written = testing::configFromText(readWholeFile(dir / "run" / "config.yaml"));
+  const RunConfig written = testing::configFromText(testing::catalog(), readWholeFile(dir / "run" / "config.yaml"));
   EXPECT_EQ(written.trainerConfig().steps, 1200);
-  EXPECT_THROW(Session(testing::configFromText(testing::smallRunYaml()), dir / "run"), InputError);  // not empty
+  EXPECT_THROW(
+      Session(testing::catalog(), testing::configFromText(testing::catalog(), testing::smallRunYaml()), dir / "run"),
+      InputError);  // not empty
 }
 
 TEST(Session, SameSeedAndConfigGiveIdenticalFiles) {
   ScratchDir dir;
-  const RunConfig config = testing::configFromText(testing::smallRunYaml());
+  const RunConfig config = testing::configFromText(testing::catalog(), testing::smallRunYaml());
   runToEnd(config, dir / "a");
   runToEnd(config, dir / "b");
   expectSameRows(dir / "a", dir / "b");
@@ -66,8 +69,10 @@ TEST(Session, SameSeedAndConfigGiveIdenticalFiles) {
 
 TEST(Session, EvaluationNeverPerturbsTraining) {
   ScratchDir dir;
-  const RunConfig withEval = testing::configFromText(testing::smallRunYaml(1200, "  eval_every: 100\n"));
-  const RunConfig withoutEval = testing::configFromText(testing::smallRunYaml(1200, "  eval_every: 0\n"));
+  const RunConfig withEval =
+      testing::configFromText(testing::catalog(), testing::smallRunYaml(1200, "  eval_every: 100\n"));
+  const RunConfig withoutEval =
+      testing::configFromText(testing::catalog(), testing::smallRunYaml(1200, "  eval_every: 0\n"));
   runToEnd(withEval, dir / "a");
   runToEnd(withoutEval, dir / "b");
   EXPECT_EQ(withoutWallTime(dir / "a" / "metrics.csv"), withoutWallTime(dir / "b" / "metrics.csv"));
@@ -77,7 +82,8 @@ TEST(Session, EvaluationNeverPerturbsTraining) {
 
 TEST(Session, PauseStepResumeAndStopFromAnotherThread) {
   ScratchDir dir;
-  Session session(testing::configFromText(testing::smallRunYaml(100000000)), dir / "run");
+  Session session(testing::catalog(), testing::configFromText(testing::catalog(), testing::smallRunYaml(100000000)),
+                  dir / "run");
   session.start(/*paused=*/true);
   EXPECT_EQ(session.state().steps, 0);
 
@@ -120,7 +126,8 @@ TEST(Session, PauseStepResumeAndStopFromAnotherThread) {
 
 TEST(Session, LiveEditsApplyAtTheNextSafePointAndAreRecorded) {
   ScratchDir dir;
-  Session session(testing::configFromText(testing::smallRunYaml(100000)), dir / "run");
+  Session session(testing::catalog(), testing::configFromText(testing::catalog(), testing::smallRunYaml(100000)),
+                  dir / "run");
   session.start(true);
   session.step(2);
   ASSERT_TRUE(waitUntil([&] {
@@ -175,17 +182,18 @@ TEST(Session, LiveEditsApplyAtTheNextSafePointAndAreRecorded) {
   // The final checkpoint carries the edited config.
   const auto checkpoints = RunDirectory(dir / "run").stepCheckpoints();
   ASSERT_FALSE(checkpoints.empty());
-  const RunConfig stored = testing::configFromText(readCheckpoint(checkpoints.front().second).configYaml);
+  const RunConfig stored =
+      testing::configFromText(testing::catalog(), readCheckpoint(checkpoints.front().second).configYaml);
   EXPECT_DOUBLE_EQ(stored.algorithm.number("learning_rate"), 0.0005);
   EXPECT_DOUBLE_EQ(stored.reward.number("alive"), 2.0);
 }
 
 TEST(Session, ResumeAfterStopEqualsAnUninterruptedRun) {
   ScratchDir dir;
-  const RunConfig config = testing::configFromText(testing::smallRunYaml());
+  const RunConfig config = testing::configFromText(testing::catalog(), testing::smallRunYaml());
   runToEnd(config, dir / "full");
   {
-    Session session(config, dir / "cut");
+    Session session(testing::catalog(), config, dir / "cut");
     session.start(true);
     session.step(350);  // 700 steps: between two periodic checkpoints
     ASSERT_TRUE(waitUntil([&] {
@@ -195,7 +203,7 @@ TEST(Session, ResumeAfterStopEqualsAnUninterruptedRun) {
     session.stop();
     session.wait();
   }
-  auto resumed = Session::resumeRun(dir / "cut");
+  auto resumed = Session::resumeRun(testing::catalog(), dir / "cut");
   resumed->start();
   resumed->wait();
   EXPECT_EQ(resumed->state().status, RunStatus::Finished);
@@ -207,7 +215,7 @@ TEST(Session, ResumeAfterStopEqualsAnUninterruptedRun) {
 
 TEST(Session, ResumeAfterACrashDropsTornLinesAndSkipsACorruptCheckpoint) {
   ScratchDir dir;
-  const RunConfig config = testing::configFromText(testing::smallRunYaml());
+  const RunConfig config = testing::configFromText(testing::catalog(), testing::smallRunYaml());
   runToEnd(config, dir / "full");
   runToEnd(config, dir / "crash");
 
@@ -222,7 +230,7 @@ TEST(Session, ResumeAfterACrashDropsTornLinesAndSkipsACorruptCheckpoint) {
     std::fclose(f);
   }
 
-  auto resumed = Session::resumeRun(crash);
+  auto resumed = Session::resumeRun(testing::catalog(), crash);
   resumed->start();
   resumed->wait();
   EXPECT_EQ(resumed->state().status, RunStatus::Finished);
@@ -233,15 +241,15 @@ TEST(Session, ResumeAfterACrashDropsTornLinesAndSkipsACorruptCheckpoint) {
 
 TEST(Session, ResumeCanExtendTheRun) {
   ScratchDir dir;
-  runToEnd(testing::configFromText(testing::smallRunYaml(800)), dir / "a");
-  runToEnd(testing::configFromText(testing::smallRunYaml(1200)), dir / "b");
-  auto resumed = Session::resumeRun(dir / "a", {{"trainer.steps", "1200", "--steps"}});
+  runToEnd(testing::configFromText(testing::catalog(), testing::smallRunYaml(800)), dir / "a");
+  runToEnd(testing::configFromText(testing::catalog(), testing::smallRunYaml(1200)), dir / "b");
+  auto resumed = Session::resumeRun(testing::catalog(), dir / "a", {{"trainer.steps", "1200", "--steps"}});
   resumed->start();
   resumed->wait();
   EXPECT_EQ(resumed->state().steps, 1200);
   EXPECT_EQ(withoutWallTime(dir / "a" / "metrics.csv").size(), withoutWallTime(dir / "b" / "metrics.csv").size());
-  EXPECT_THROW(Session::resumeRun(dir / "a", {{"trainer.steps", "zero", "--steps"}}), InputError);
-  EXPECT_THROW(Session::resumeRun(dir / "missing"), InputError);
+  EXPECT_THROW(Session::resumeRun(testing::catalog(), dir / "a", {{"trainer.steps", "zero", "--steps"}}), InputError);
+  EXPECT_THROW(Session::resumeRun(testing::catalog(), dir / "missing"), InputError);
 }
 
 }  // namespace

@@ -13,7 +13,8 @@
 #include "core/train/episode_recorder.h"
 #include "core/train/replay_rescore.h"
 #include "core/train/session.h"
-#include "train_test_support.h"
+#include "tests/core/train/train_test_support.h"
+#include "tests/support/test_catalog.h"
 
 namespace dojo::core {
 namespace {
@@ -204,7 +205,7 @@ std::string recordingRun(const std::string& scene, int nEnvs, long long steps, c
 }
 
 void runToEnd(const std::string& yaml, const std::filesystem::path& dir) {
-  Session session(testing::configFromText(yaml), dir);
+  Session session(testing::catalog(), testing::configFromText(testing::catalog(), yaml), dir);
   session.start();
   session.wait();
   ASSERT_EQ(session.state().status, RunStatus::Finished) << session.state().error;
@@ -370,7 +371,8 @@ TEST(EpisodeRecorder, ResumedRunKeepsTheBestThreshold) {
   ScratchDir dir;
   const std::string rules = "  record_best: true\n  record_latest: false\n";
   {
-    Session session(testing::configFromText(recordingRun("cartpole", 1, 2000, rules)), dir / "run");
+    Session session(testing::catalog(),
+                    testing::configFromText(testing::catalog(), recordingRun("cartpole", 1, 2000, rules)), dir / "run");
     session.start();
     session.step(500);
     ASSERT_TRUE(testing::waitUntil([&] { return session.state().phase == SessionState::Phase::Paused; }));
@@ -381,7 +383,7 @@ TEST(EpisodeRecorder, ResumedRunKeepsTheBestThreshold) {
   ASSERT_FALSE(before.empty());
   double best = -1e300;
   for (const auto& [name, e] : before) best = std::max(best, e.header.recordedReturn);
-  auto resumed = Session::resumeRun(dir / "run");
+  auto resumed = Session::resumeRun(testing::catalog(), dir / "run");
   resumed->start();
   resumed->wait();
   // Files written after the resume beat the best from before it.
@@ -414,15 +416,18 @@ TEST(ReplayRescore, SessionReplaysReproduceTheirRewardsExactly) {
 }
 
 TEST(EpisodeRecorder, SceneTimeStepComesFromItsParameters) {
-  const RunConfig config = testing::configFromText(recordingRun("pendulum", 1, 100, ""));
+  const RunConfig config = testing::configFromText(testing::catalog(), recordingRun("pendulum", 1, 100, ""));
   EXPECT_EQ(sceneTimeStepSeconds(config.scene), 0.05);
 }
 
 TEST(EpisodeRecorder, LiveWeightEditIsFlaggedAndUsedByLaterEpisodes) {
   ScratchDir dir;
-  Session session(testing::configFromText(recordingRun(
-                      "cartpole", 1, 1000, "  record_best: false\n  record_latest: false\n  record_every_n: 1\n")),
-                  dir / "run");
+  Session session(
+      testing::catalog(),
+      testing::configFromText(
+          testing::catalog(),
+          recordingRun("cartpole", 1, 1000, "  record_best: false\n  record_latest: false\n  record_every_n: 1\n")),
+      dir / "run");
   session.start(true);
   session.step(301);
   ASSERT_TRUE(testing::waitUntil([&] { return session.state().steps == 301; }));

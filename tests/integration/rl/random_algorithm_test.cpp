@@ -3,7 +3,8 @@
 
 #include "core/base/input_error.h"
 #include "core/rl/random/random_algorithm.h"
-#include "tests/core/rl/maze_learning.h"
+#include "tests/integration/rl/maze_learning.h"
+#include "tests/support/test_catalog.h"
 
 namespace dojo::rl {
 namespace {
@@ -90,7 +91,7 @@ TEST(RandomControls, ResumeExactly) {
 
 TEST(RandomControls, Registered) {
   for (const char* id : {"random", "random_wall_aware"}) {
-    const auto& entry = algorithmRegistry().find(id, {}, "algorithm");
+    const auto& entry = core::testing::catalog().algorithms.find(id, {}, "algorithm");
     auto algo = entry.create(ParamSet(entry.paramSpecs()), lMazeBehaviour(1), 1);
     EXPECT_TRUE(algo != nullptr) << id;
   }

@@ -6,11 +6,12 @@
 #include "core/env/env_factory.h"
 #include "core/env/scene_registry.h"
 #include "core/env/vec_normalize.h"
+#include "tests/support/test_catalog.h"
 
 namespace dojo::core {
 namespace {
 
-const SceneEntry& scene(const std::string& id) { return sceneRegistry().find(id, {}, "scene"); }
+const SceneEntry& scene(const std::string& id) { return testing::catalog().scenes.find(id, {}, "scene"); }
 
 ParamSet paramsOf(const SceneEntry& entry) { return ParamSet(entry.paramSpecs()); }
 

@@ -15,6 +15,7 @@
 #include "core/env/scene_registry.h"
 #include "core/rl/ppo/ppo_algorithm.h"
 #include "tests/core/rl/test_envs.h"
+#include "tests/support/test_catalog.h"
 
 namespace dojo::rl {
 namespace {
@@ -31,10 +32,11 @@ struct Preset {
 Preset loadPreset(const std::string& file) {
   const YAML::Node root = YAML::LoadFile(file);
   Preset preset;
-  preset.scene = &core::sceneRegistry().find(root["scene"]["id"].as<std::string>(), {.file = file}, "scene");
+  preset.scene = &core::testing::catalog().scenes.find(root["scene"]["id"].as<std::string>(), {.file = file}, "scene");
   preset.sceneParams = ParamSet(preset.scene->paramSpecs());
   preset.sceneParams.setFromYaml(root["scene"]["params"], file, "scene.params.");
-  preset.algorithmParams = ParamSet(algorithmRegistry().find("ppo", {.file = file}, "algorithm").paramSpecs());
+  preset.algorithmParams =
+      ParamSet(core::testing::catalog().algorithms.find("ppo", {.file = file}, "algorithm").paramSpecs());
   preset.algorithmParams.setFromYaml(root["algorithm"]["params"], file, "algorithm.params.");
   preset.steps = root["trainer"]["steps"].as<long long>();
   preset.nEnvs = root["trainer"]["n_envs"].as<int>();

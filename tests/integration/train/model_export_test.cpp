@@ -9,7 +9,8 @@
 #include "core/env/vec_normalize.h"
 #include "core/train/model_export.h"
 #include "core/train/session.h"
-#include "train_test_support.h"
+#include "tests/core/train/train_test_support.h"
+#include "tests/support/test_catalog.h"
 
 namespace dojo::core {
 namespace {
@@ -70,11 +71,11 @@ std::vector<double> evaluateModel(const YAML::Node& behaviour, std::vector<doubl
 void checkExportMatchesPredict(const std::string& yaml, bool normalized = false) {
   ScratchDir dir;
   {
-    Session session(configFromText(yaml), dir / "run");
+    Session session(testing::catalog(), configFromText(testing::catalog(), yaml), dir / "run");
     session.start();
     session.wait();
   }
-  const RestoredRun run = restoreRun(dir / "run");
+  const RestoredRun run = restoreRun(testing::catalog(), dir / "run");
   const YAML::Node model = YAML::Load(exportModelJson(run));
   ASSERT_EQ(model["format"].as<std::string>(), "robodojo-model");
   const YAML::Node behaviour = model["behaviours"][0];

@@ -7,10 +7,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/env/env_factory.h"
-#include "core/env/scene_registry.h"
 #include "core/rl/dqn/dqn_algorithm.h"
 #include "core/rl/random/random_algorithm.h"
-#include "tests/core/rl/maze_learning.h"
+#include "tests/integration/rl/maze_learning.h"
+#include "tests/support/test_catalog.h"
 
 namespace dojo::rl {
 namespace {
@@ -90,8 +90,9 @@ TEST(MazePresets, LoadAndRun) {
                            "ase_original_code", "ase_ace_original_code", "random", "random_wall_aware"}) {
     const std::string file = (dir / (std::string(name) + ".yaml")).string();
     const YAML::Node root = YAML::LoadFile(file);
-    const auto& scene = core::sceneRegistry().find(root["scene"]["id"].as<std::string>(), {file}, "scene");
-    const auto& entry = algorithmRegistry().find(root["algorithm"]["id"].as<std::string>(), {file}, "algorithm");
+    const auto& scene = core::testing::catalog().scenes.find(root["scene"]["id"].as<std::string>(), {file}, "scene");
+    const auto& entry =
+        core::testing::catalog().algorithms.find(root["algorithm"]["id"].as<std::string>(), {file}, "algorithm");
     core::ParamSet sceneParams(scene.paramSpecs());
     sceneParams.setFromYaml(root["scene"]["params"], file, "scene.params.");
     // Maze paths are relative to the repository root.

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "tests/core/rl/offpolicy_test_envs.h"
+#include "tests/integration/rl/preset_run.h"
 
 namespace dojo::rl {
 namespace {

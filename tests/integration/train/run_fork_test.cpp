@@ -11,6 +11,7 @@
 #include "core/train/run_lock.h"
 #include "core/train/session.h"
 #include "tests/core/train/train_test_support.h"
+#include "tests/support/test_catalog.h"
 
 namespace dojo::core {
 namespace {
@@ -23,7 +24,7 @@ using testing::withoutWallTime;
 
 // Trains a fresh run of `config` in `dir` to the end.
 void train(const RunConfig& config, const std::filesystem::path& dir) {
-  Session session(config, dir);
+  Session session(testing::catalog(), config, dir);
   session.start();
   session.wait();
 }
@@ -41,9 +42,9 @@ std::string text(const std::filesystem::path& path) {
 
 TEST(RunFork, WithoutEditsReproducesTheParentsRows) {
   ScratchDir dir;
-  const RunConfig config = configFromText(smallRunYaml(1200));
+  const RunConfig config = configFromText(testing::catalog(), smallRunYaml(1200));
   train(config, dir / "parent");
-  finish(forkRun(dir / "parent", dir / "parent/checkpoints/step_400.ckpt", config, dir / "fork"));
+  finish(forkRun(testing::catalog(), dir / "parent", dir / "parent/checkpoints/step_400.ckpt", config, dir / "fork"));
   for (const char* log : {"metrics.csv", "train.csv", "eval.csv"})
     EXPECT_EQ(withoutWallTime(dir / "parent" / log), withoutWallTime(dir / "fork" / log)) << log;
   const std::string parent = text(dir / "fork/parent.json");
@@ -54,13 +55,13 @@ TEST(RunFork, WithoutEditsReproducesTheParentsRows) {
 
 TEST(RunFork, LogsItsEditsAsParamEventsAndAppliesThem) {
   ScratchDir dir;
-  const RunConfig config = configFromText(smallRunYaml(800));
+  const RunConfig config = configFromText(testing::catalog(), smallRunYaml(800));
   train(config, dir / "parent");
-  RunConfig edited = checkpointConfig(dir / "parent/checkpoints/step_800.ckpt");
+  RunConfig edited = checkpointConfig(testing::catalog(), dir / "parent/checkpoints/step_800.ckpt");
   edited.algorithm.set("learning_rate", ParamValue(2.5e-4));
   edited.trainer.set("steps", ParamValue(1600LL));
   ASSERT_EQ(configDifferences(config, edited).size(), 2u);
-  finish(forkRun(dir / "parent", dir / "parent/checkpoints/step_800.ckpt", edited, dir / "fork"));
+  finish(forkRun(testing::catalog(), dir / "parent", dir / "parent/checkpoints/step_800.ckpt", edited, dir / "fork"));
 
   // The fork event follows the parent's history; both edits are logged at the fork step.
   const auto events = readLines(dir / "fork/events.jsonl");
@@ -82,12 +83,12 @@ TEST(RunFork, LogsItsEditsAsParamEventsAndAppliesThem) {
 
 TEST(RunFork, RefusesRestartKeysAndLeavesNoFolder) {
   ScratchDir dir;
-  const RunConfig config = configFromText(smallRunYaml(400));
+  const RunConfig config = configFromText(testing::catalog(), smallRunYaml(400));
   train(config, dir / "parent");
   RunConfig edited = config;
   edited.trainer.set("n_envs", ParamValue(4LL));
   try {
-    forkRun(dir / "parent", dir / "parent/checkpoints/step_400.ckpt", edited, dir / "fork");
+    forkRun(testing::catalog(), dir / "parent", dir / "parent/checkpoints/step_400.ckpt", edited, dir / "fork");
     FAIL() << "a Restart key was accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("trainer.n_envs"), std::string::npos) << e.what();
@@ -96,7 +97,7 @@ TEST(RunFork, RefusesRestartKeysAndLeavesNoFolder) {
   // A corrupt checkpoint is named.
   { std::ofstream(dir / "bad.ckpt") << "DOJOCKPT garbage"; }
   try {
-    forkRun(dir / "parent", dir / "bad.ckpt", config, dir / "fork");
+    forkRun(testing::catalog(), dir / "parent", dir / "bad.ckpt", config, dir / "fork");
     FAIL() << "a corrupt checkpoint was accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("bad.ckpt"), std::string::npos) << e.what();
@@ -106,10 +107,10 @@ TEST(RunFork, RefusesRestartKeysAndLeavesNoFolder) {
 
 TEST(RunFork, ContinueFromAnOlderCheckpointReplaysTheSameRows) {
   ScratchDir dir;
-  const RunConfig config = configFromText(smallRunYaml(1200));
+  const RunConfig config = configFromText(testing::catalog(), smallRunYaml(1200));
   train(config, dir / "reference");
   train(config, dir / "run");
-  finish(continueRun(dir / "run", dir / "run/checkpoints/step_400.ckpt"));
+  finish(continueRun(testing::catalog(), dir / "run", dir / "run/checkpoints/step_400.ckpt"));
   for (const char* log : {"metrics.csv", "train.csv", "eval.csv"})
     EXPECT_EQ(withoutWallTime(dir / "reference" / log), withoutWallTime(dir / "run" / log)) << log;
   EXPECT_NE(

@@ -6,7 +6,8 @@
 #include "core/train/restored_run.h"
 #include "core/train/run_fork.h"
 #include "core/train/session.h"
-#include "train_test_support.h"
+#include "tests/core/train/train_test_support.h"
+#include "tests/support/test_catalog.h"
 
 namespace dojo::core {
 namespace {
@@ -14,7 +15,7 @@ namespace {
 using testing::ScratchDir;
 
 void runToEnd(const RunConfig& config, const std::filesystem::path& dir) {
-  Session session(config, dir);
+  Session session(testing::catalog(), config, dir);
   session.start();
   session.wait();
   ASSERT_EQ(session.state().status, RunStatus::Finished) << session.state().error;
@@ -28,10 +29,11 @@ TEST(SessionSceneFile, TheRunFolderHoldsACopyOfTheSceneFile) {
       readWholeFile(std::string(DOJO_SOURCE_DIR) + "/resources/scenes/bimanual_reach.yaml") + "# my copy\n";
   writeFileAtomically(sceneFile, text);
   const RunConfig config = testing::configFromText(
+      testing::catalog(),
       "scene:\n  id: bimanual_reach\n  params: {scene_file: '" + sceneFile.string() +
-      "', action_substeps: 4}\n"
-      "algorithm:\n  id: cacla\n"
-      "trainer:\n  seed: 3\n  steps: 300\n  n_envs: 1\n  eval_every: 0\n  checkpoint_every: 0\n  log_every: 0\n");
+          "', action_substeps: 4}\n"
+          "algorithm:\n  id: cacla\n"
+          "trainer:\n  seed: 3\n  steps: 300\n  n_envs: 1\n  eval_every: 0\n  checkpoint_every: 0\n  log_every: 0\n");
   runToEnd(config, dir / "run");
   EXPECT_EQ(readWholeFile(dir / "run" / "scene.yaml"), text);
   const std::string summary = readWholeFile(dir / "run" / "summary.json");
@@ -43,14 +45,16 @@ TEST(SessionSceneFile, AResumedRunBuildsFromItsCopyWhenTheOriginalIsGone) {
   const auto sceneFile = dir / "my_scene.yaml";
   writeFileAtomically(sceneFile, readWholeFile(std::string(DOJO_SOURCE_DIR) + "/resources/scenes/bimanual_reach.yaml"));
   const RunConfig config = testing::configFromText(
+      testing::catalog(),
       "scene:\n  id: bimanual_reach\n  params: {scene_file: '" + sceneFile.string() +
-      "', action_substeps: 4}\n"
-      "algorithm:\n  id: cacla\n"
-      "trainer:\n  seed: 3\n  steps: 300\n  n_envs: 1\n  eval_every: 0\n  checkpoint_every: 150\n  log_every: 0\n");
+          "', action_substeps: 4}\n"
+          "algorithm:\n  id: cacla\n"
+          "trainer:\n  seed: 3\n  steps: 300\n  n_envs: 1\n  eval_every: 0\n  checkpoint_every: 150\n  log_every: 0\n");
   runToEnd(config, dir / "run");
   // The original goes away; the run folder alone continues the run.
   std::filesystem::remove(sceneFile);
-  std::unique_ptr<Session> resumed = Session::resumeRun(dir / "run", {{"trainer.steps", "600", "--steps"}});
+  std::unique_ptr<Session> resumed =
+      Session::resumeRun(testing::catalog(), dir / "run", {{"trainer.steps", "600", "--steps"}});
   resumed->start();
   resumed->wait();
   EXPECT_EQ(resumed->state().status, RunStatus::Finished) << resumed->state().error;
@@ -63,19 +67,19 @@ TEST(SessionSceneFile, AResumedRunBuildsFromItsCopyWhenTheOriginalIsGone) {
   const auto checkpoint =
       RunDirectory(dir / "run").stepCheckpoints().back().second;  // the oldest: stored before the resume
   ASSERT_NE(readCheckpoint(checkpoint).configYaml.find(sceneFile.string()), std::string::npos);  // names the gone file
-  const RunConfig forkConfig = checkpointConfig(checkpoint);
+  const RunConfig forkConfig = checkpointConfig(testing::catalog(), checkpoint);
   EXPECT_EQ(std::get<std::string>(forkConfig.scene.value("scene_file")), copy);
-  std::unique_ptr<Session> fork = forkRun(dir / "run", checkpoint, forkConfig, dir / "fork");
+  std::unique_ptr<Session> fork = forkRun(testing::catalog(), dir / "run", checkpoint, forkConfig, dir / "fork");
   fork->start();
   fork->wait();
   EXPECT_EQ(fork->state().status, RunStatus::Finished) << fork->state().error;
   EXPECT_EQ(readWholeFile(dir / "fork" / "scene.yaml"), readWholeFile(dir / "run" / "scene.yaml"));
-  EXPECT_NO_THROW(restoreCheckpoint(checkpoint));
+  EXPECT_NO_THROW(restoreCheckpoint(testing::catalog(), checkpoint));
 }
 
 TEST(SessionSceneFile, RunsWithoutASceneFileWriteNoCopy) {
   ScratchDir dir;
-  runToEnd(testing::configFromText(testing::smallRunYaml(200)), dir / "run");
+  runToEnd(testing::configFromText(testing::catalog(), testing::smallRunYaml(200)), dir / "run");
   EXPECT_FALSE(std::filesystem::exists(dir / "run" / "scene.yaml"));
   EXPECT_EQ(readWholeFile(dir / "run" / "summary.json").find("scene_file"), std::string::npos);
 }

@@ -1,0 +1,63 @@
+#include "core/params/yaml_load.h"
+
+#include <map>
+#include <utility>
+
+#include "core/base/input_error.h"
+
+namespace dojo::core {
+namespace {
+
+// A node's 1-based line and column, or 0 when yaml-cpp has no mark for it.
+std::pair<int, int> positionOf(const YAML::Node& node) {
+  const YAML::Mark mark = node.Mark();
+  if (mark.line < 0) return {0, 0};
+  return {mark.line + 1, mark.column >= 0 ? mark.column + 1 : 0};
+}
+
+// `prefix` joined with one more path element.
+std::string joined(const std::string& prefix, const std::string& key) {
+  return prefix.empty() ? key : prefix + "." + key;
+}
+
+void walk(const YAML::Node& node, const std::string& file, const std::string& path) {
+  if (node.IsSequence()) {
+    // Sequence items are named by their index.
+    for (std::size_t i = 0; i < node.size(); ++i) walk(node[i], file, path + "[" + std::to_string(i) + "]");
+    return;
+  }
+  if (!node.IsMap()) return;
+
+  // Each scalar key once per mapping: the second occurrence is the error, the first is named in it.
+  std::map<std::string, std::pair<int, int>> seen;
+  for (const auto& item : node) {
+    if (!item.first.IsScalar()) {
+      walk(item.second, file, path);
+      continue;
+    }
+    const std::string& key = item.first.Scalar();
+    const std::pair<int, int> at = positionOf(item.first);
+    const auto [first, inserted] = seen.emplace(key, at);
+    if (!inserted) {
+      const auto [line, column] = first->second;
+      const std::string firstAt =
+          line > 0 ? " (first at line " + std::to_string(line) + ", column " + std::to_string(column) + ")" : "";
+      throw InputError({file, at.first, at.second, joined(path, key)}, "duplicate key '" + key + "'" + firstAt);
+    }
+    walk(item.second, file, joined(path, key));
+  }
+}
+
+}  // namespace
+
+void rejectDuplicateKeys(const YAML::Node& node, const std::string& file, const std::string& keyPrefix) {
+  walk(node, file, keyPrefix);
+}
+
+YAML::Node loadYamlText(const std::string& text, const std::string& file, const std::string& keyPrefix) {
+  YAML::Node root = YAML::Load(text);
+  rejectDuplicateKeys(root, file, keyPrefix);
+  return root;
+}
+
+}  // namespace dojo::core
