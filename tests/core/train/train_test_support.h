@@ -38,16 +38,23 @@ class ScratchDir {
   std::filesystem::path m_path;
 };
 
-/// A cartpole PPO run (real scene: for catalogs with scenes/) small enough to train in a fraction of a second; `extra`
-/// YAML lines are appended to the trainer section. No presets are involved, so the test does not depend on them.
+/// A cartpole PPO run (real scene: for catalogs with scenes/) small enough to train in a fraction
+/// of a second. `extraTrainer` holds "  key: value" lines for the trainer section; each replaces the
+/// default line of its key (a key given twice is an error). No presets are involved, so the test
+/// does not depend on them.
 inline std::string smallRunYaml(long long steps = 1200, const std::string& extraTrainer = "") {
+  const std::vector<std::string> defaults = {
+      "  seed: 7",          "  steps: " + std::to_string(steps), "  n_envs: 2",           "  eval_every: 400",
+      "  eval_episodes: 2", "  checkpoint_every: 400",           "  keep_checkpoints: 5", "  log_every: 0"};
+  std::string trainer;
+  for (const std::string& line : defaults) {
+    const std::string key = line.substr(0, line.find(':') + 1);
+    if (extraTrainer.rfind(key, 0) != 0 && extraTrainer.find("\n" + key) == std::string::npos) trainer += line + "\n";
+  }
   return "scene:\n  id: cartpole\n  params: {max_episode_steps: 60}\n"
          "algorithm:\n  id: ppo\n  params: {n_steps: 32, batch_size: 32, n_epochs: 2, learning_rate: 0.001}\n"
-         "trainer:\n  seed: 7\n  steps: " +
-         std::to_string(steps) +
-         "\n  n_envs: 2\n  eval_every: 400\n  eval_episodes: 2\n  checkpoint_every: 400\n  keep_checkpoints: 5\n"
-         "  log_every: 0\n" +
-         extraTrainer;
+         "trainer:\n" +
+         trainer + extraTrainer;
 }
 
 /// Resolves YAML text into a RunConfig with the scenes and algorithms of `catalog` (no preset folder).
