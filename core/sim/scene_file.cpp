@@ -370,7 +370,7 @@ int SceneDescription::findBody(const std::string& name) const {
 SceneDescription parseSceneText(const std::string& text, const std::string& source) {
   YAML::Node root;
   try {
-    root = loadYamlText(text, source);
+    root = core::loadYamlText(text, source);
   } catch (const YAML::Exception& e) {
     throw InputError({.file = source,
                       .line = e.mark.line >= 0 ? e.mark.line + 1 : 0,
