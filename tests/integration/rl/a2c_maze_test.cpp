@@ -1,6 +1,8 @@
 // A2C with an online critic on the L maze: learning better than random, exact resume, interval means.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/rl/a2c/a2c_algorithm.h"
 #include "tests/integration/rl/maze_learning.h"
 

@@ -1,6 +1,8 @@
 // ASE and ASE-ACE on the L maze: learning better than random, exact resume, interval means.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/rl/ase/ase_algorithm.h"
 #include "tests/integration/rl/maze_learning.h"
 

@@ -2,6 +2,7 @@
 // Preset runs of the off-policy learners on the real scenes: train a resources/configs preset with
 // the minimal loop of offpolicy_test_envs.h and evaluate it on the way.
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>

@@ -1,6 +1,8 @@
 // REINFORCE on the L maze: learning better than random, exact resume.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/rl/reinforce/reinforce_algorithm.h"
 #include "tests/integration/rl/maze_learning.h"
 
