@@ -144,7 +144,7 @@ class TrainCommand final : public Command {
     sources.presetDir = presetDir();
     core::RunConfig config = core::resolveRunConfig(appCatalog(), sources);
     const std::filesystem::path out = m_out.empty() ? defaultRunFolder(config) : std::filesystem::path(m_out);
-    return std::make_unique<core::Session>(std::move(config), out);
+    return std::make_unique<core::Session>(appCatalog(), std::move(config), out);
   }
 
   std::unique_ptr<core::Session> resumeRun() const {
