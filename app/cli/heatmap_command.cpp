@@ -1,6 +1,7 @@
 // robodojo heatmap RUN_DIR|CHECKPOINT [--visits N] [--seed N] --out FILE.csv
 #include <iostream>
 
+#include "app/app_catalog.h"
 #include "app/cli/cli_support.h"
 #include "app/cli/command.h"
 #include "core/base/atomic_file.h"
@@ -28,7 +29,7 @@ class HeatmapCommand final : public Command {
   int run() override {
     // The run, then its value map (shared with the studio's maze editor), then one atomic write.
     const std::filesystem::path target = folderArgument(m_target);
-    const core::RestoredRun run = core::restoreRun(target);
+    const core::RestoredRun run = core::restoreRun(appCatalog(), target);
     const scenes::MazeRunValueMap result =
         scenes::computeRunValueMap(run, target.string(), {.visits = m_visits, .seed = m_seed});
     try {

@@ -7,6 +7,7 @@
 #include <ctime>
 #include <iostream>
 
+#include "app/app_catalog.h"
 #include "app/cli/cli_support.h"
 #include "app/cli/command.h"
 #include "app/cli/progress_printer.h"
@@ -143,9 +144,9 @@ class TrainCommand final : public Command {
     sources.algorithmId = m_algorithm;
     sources.overrides = overrides(true);
     sources.presetDir = presetDir();
-    core::RunConfig config = core::resolveRunConfig(sources);
+    core::RunConfig config = core::resolveRunConfig(appCatalog(), sources);
     const std::filesystem::path out = m_out.empty() ? defaultRunFolder(config) : folderArgument(m_out);
-    return std::make_unique<core::Session>(std::move(config), out);
+    return std::make_unique<core::Session>(appCatalog(), std::move(config), out);
   }
 
   std::unique_ptr<core::Session> resumeRun() const {
@@ -161,7 +162,7 @@ class TrainCommand final : public Command {
       throw core::InputError({"", 0, 0, "--resume"},
                              std::string("continues a run with the config stored in its checkpoint; ") + conflicting +
                                  " cannot be combined with it (only --steps can)");
-    return core::Session::resumeRun(folderArgument(m_resume), overrides(false));
+    return core::Session::resumeRun(appCatalog(), folderArgument(m_resume), overrides(false));
   }
 
   std::string m_configFile, m_scene, m_algorithm, m_steps, m_seed, m_out, m_resume;

@@ -1,4 +1,5 @@
 #include "app/studio/export_controller.h"
+#include "app/app_catalog.h"
 
 #include <filesystem>
 
@@ -142,7 +143,7 @@ bool ExportController::exportReport(const QString& folder) {
 bool ExportController::exportModel(const QString& source, const QString& path) {
   const QString from = selectedCheckpointOr(source);
   try {
-    const core::RestoredRun run = core::restoreRun(from.toStdString());
+    const core::RestoredRun run = core::restoreRun(appCatalog(), from.toStdString());
     const std::string json = core::exportModelJson(run);
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly) || file.write(json.data(), static_cast<qint64>(json.size())) < 0 ||

@@ -1,4 +1,5 @@
 #include "app/studio/run_actions_controller.h"
+#include "app/app_catalog.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -115,7 +116,7 @@ bool RunActionsController::continueRun(const QString& runDir, const QString& che
   m_controller->stopAndWait();
   try {
     std::unique_ptr<core::Session> session =
-        core::continueRun(runDir.toStdString(), checkpoint.toStdString(), overrides);
+        core::continueRun(appCatalog(), runDir.toStdString(), checkpoint.toStdString(), overrides);
     if (!m_controller->adoptSession(std::move(session))) return false;
   } catch (const std::exception& e) {
     emit problem(cannot, QString("%1\n\n%2").arg(runDir, QString::fromUtf8(e.what())));
@@ -140,7 +141,7 @@ bool RunActionsController::forkRunInteractively(const QString& runDir, const QSt
   // The checkpoint's own config is the starting point of the edits.
   core::RunConfig base;
   try {
-    base = core::checkpointConfig(checkpoint.toStdString());
+    base = core::checkpointConfig(appCatalog(), checkpoint.toStdString());
   } catch (const std::exception& e) {
     emit problem(tr("Cannot fork the run"), QString("%1\n\n%2").arg(checkpoint, QString::fromUtf8(e.what())));
     return false;
@@ -167,7 +168,7 @@ bool RunActionsController::forkRun(const QString& runDir, const QString& checkpo
   try {
     QDir().mkpath(runsFolder());
     std::unique_ptr<core::Session> session =
-        core::forkRun(runDir.toStdString(), checkpoint.toStdString(), config, forkDir.toStdString());
+        core::forkRun(appCatalog(), runDir.toStdString(), checkpoint.toStdString(), config, forkDir.toStdString());
     if (!m_controller->adoptSession(std::move(session))) return false;
   } catch (const std::exception& e) {
     emit problem(tr("Cannot fork the run"), QString("%1\n\n%2").arg(checkpoint, QString::fromUtf8(e.what())));

@@ -13,6 +13,7 @@
 
 #include "core/base/atomic_file.h"
 #include "core/base/input_error.h"
+#include "core/params/yaml_load.h"
 #include "core/train/csv_text.h"
 #include "core/train/json_text.h"
 #include "core/train/run_log_reader.h"
@@ -43,7 +44,7 @@ std::optional<std::vector<double>> finiteColumn(const std::filesystem::path& run
 std::optional<double> summaryField(const std::filesystem::path& path, const std::string& key) {
   YAML::Node root;
   try {
-    root = YAML::Load(readWholeFile(path));
+    root = loadYamlText(readWholeFile(path), path.string());
   } catch (const std::exception&) {
     return std::nullopt;
   }
@@ -94,7 +95,7 @@ MetricStats meanAndSpread(const std::vector<double>& values, StudySpread spread)
 
 bool runFinished(const std::filesystem::path& runDir) {
   try {
-    const YAML::Node root = YAML::Load(readWholeFile(runDir / "summary.json"));
+    const YAML::Node root = loadYamlText(readWholeFile(runDir / "summary.json"), (runDir / "summary.json").string());
     return root.IsMap() && root["status"] && root["status"].IsScalar() && root["status"].Scalar() == "finished";
   } catch (const std::exception&) {
     return false;

@@ -8,6 +8,7 @@
 #include <QDir>
 #include <QTemporaryDir>
 
+#include "app/app_catalog.h"
 #include "app/studio/new_session_dialog.h"
 #include "app/studio/session_bridge.h"
 #include "app/studio/study_steps_to_goal.h"
@@ -77,7 +78,8 @@ class StudioRunLogsTest : public QObject {
         "trainer: {seed: 7, steps: 800, n_envs: 2, eval_every: 400, eval_episodes: 2, checkpoint_every: 400}\n";
     sources.textName = "test.yaml";
     {
-      core::Session session(core::resolveRunConfig(sources), dir.filePath("run").toStdString());
+      core::Session session(app::appCatalog(), core::resolveRunConfig(app::appCatalog(), sources),
+                            dir.filePath("run").toStdString());
       session.start();
       session.wait();
       QCOMPARE(session.state().status, core::RunStatus::Finished);
@@ -105,7 +107,7 @@ class StudioRunLogsTest : public QObject {
       core::applyOverride(config, {key, value});
     app::SessionBridge::Pending live;
     {
-      core::Session session(config, dir.filePath("run").toStdString());
+      core::Session session(app::appCatalog(), config, dir.filePath("run").toStdString());
       app::SessionBridge bridge(session.behaviours());
       session.addCallback(&bridge);
       session.start();

@@ -14,7 +14,8 @@
 #include "core/train/run_log_writer.h"
 #include "core/train/session.h"
 #include "core/train/study_aggregate.h"
-#include "train_test_support.h"
+#include "tests/core/train/train_test_support.h"
+#include "tests/support/test_catalog.h"
 
 namespace dojo::core {
 namespace {
@@ -235,7 +236,8 @@ TEST(RunLogReader, ReadsARealSessionsFolderForTheStudyAggregate) {
   ScratchDir dir;
   {
     // A trailing slash names the same folder.
-    Session session(testing::configFromText(testing::smallRunYaml(800)), (dir / "run").string() + "/");
+    Session session(testing::catalog(), testing::configFromText(testing::catalog(), testing::smallRunYaml(800)),
+                    (dir / "run").string() + "/");
     EXPECT_EQ(session.runDirectory().root().filename(), "run");
     session.start();
     session.wait();
