@@ -82,6 +82,15 @@ class BinaryReader {
     m_position += sizeof(T);
     return value;
   }
+  /// The next value without consuming it (to tell a layout by its first field).
+  template <class T>
+  T peek() const {
+    static_assert(std::is_trivially_copyable_v<T>);
+    need(sizeof(T));
+    T value;
+    std::memcpy(&value, m_payload.data() + m_position, sizeof(T));
+    return value;
+  }
   /// Reads a length-prefixed string.
   std::string readString();
   /// Reads a length-prefixed vector; at most `maxCount` elements are accepted.

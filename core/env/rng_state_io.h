@@ -1,5 +1,5 @@
 #pragma once
-// Writing and reading an Rng's full state inside env snapshots.
+// Writing and reading an Rng's full state inside env snapshots and learner states.
 
 #include "core/base/binary_io.h"
 #include "core/base/rng.h"

@@ -19,6 +19,45 @@
 #include "core/nn/linear_layer.h"
 
 namespace dojo::nn {
+
+const char* activationName(Activation activation) {
+  switch (activation) {
+    case Activation::Identity:
+      return "identity";
+    case Activation::Tanh:
+      return "tanh";
+    case Activation::Relu:
+      return "relu";
+    case Activation::Sigmoid:
+      return "sigmoid";
+  }
+  return "identity";
+}
+
+std::vector<std::pair<std::string, Activation>> activationChoices(std::initializer_list<Activation> offered) {
+  std::vector<std::pair<std::string, Activation>> choices;
+  for (Activation activation : offered) choices.emplace_back(activationName(activation), activation);
+  return choices;
+}
+
+const char* normalizationName(Normalization normalization) {
+  switch (normalization) {
+    case Normalization::None:
+      return "none";
+    case Normalization::LayerNorm:
+      return "layer_norm";
+    case Normalization::BatchNorm:
+      return "batch_norm";
+  }
+  return "none";
+}
+
+std::vector<std::pair<std::string, Normalization>> normalizationChoices(std::initializer_list<Normalization> offered) {
+  std::vector<std::pair<std::string, Normalization>> choices;
+  for (Normalization normalization : offered) choices.emplace_back(normalizationName(normalization), normalization);
+  return choices;
+}
+
 namespace {
 
 constexpr std::uint32_t kFormatVersion = 1;

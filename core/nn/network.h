@@ -2,8 +2,10 @@
 // A sequential network whose parameters live in one flat vector (so optimizers, Polyak averaging,
 // gradient clipping and serialization work on a single Eigen vector).
 
+#include <initializer_list>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/nn/layer.h"
@@ -14,6 +16,22 @@ namespace dojo::nn {
 enum class Activation { Identity, Tanh, Relu, Sigmoid };
 /// Optional normalization after each hidden Linear layer (before the activation).
 enum class Normalization { None, LayerNorm, BatchNorm };
+
+/// The parameter name of an activation: "identity", "tanh", "relu" or "sigmoid" (also its layer kind).
+const char* activationName(Activation activation);
+/// The (name, value) choices of an activation_fn parameter that offers `offered`, in that order (by
+/// default every hidden-layer activation).
+std::vector<std::pair<std::string, Activation>> activationChoices(std::initializer_list<Activation> offered = {
+                                                                      Activation::Relu, Activation::Tanh,
+                                                                      Activation::Sigmoid});
+/// The parameter name of a normalization: "none", "layer_norm" or "batch_norm".
+const char* normalizationName(Normalization normalization);
+/// The (name, value) choices of a normalization parameter that offers `offered`, in that order (by
+/// default all three).
+std::vector<std::pair<std::string, Normalization>> normalizationChoices(std::initializer_list<Normalization> offered = {
+                                                                            Normalization::None,
+                                                                            Normalization::LayerNorm,
+                                                                            Normalization::BatchNorm});
 
 /// Describes a multilayer perceptron: input → [Linear → norm → activation] × hidden → Linear → output activation.
 struct MlpSpec {

@@ -11,6 +11,7 @@
 //
 // The field's C++ type sets the spec's type and its initial value sets the default.
 
+#include <algorithm>
 #include <array>
 #include <string>
 #include <type_traits>
@@ -121,6 +122,61 @@ class ParamApplier {
   const ParamSet& m_set;
 };
 
+/// The fields an applyLiveEdits call changed, for learners that must react to a new value
+/// (restart a decay from it, hand it to an object that keeps its own copy).
+class LiveEdits {
+ public:
+  /// True when `field`, a member of the config given to applyLiveEdits, took a new value.
+  template <class T>
+  bool changed(const T& field) const {
+    return std::find(m_fields.begin(), m_fields.end(), static_cast<const void*>(&field)) != m_fields.end();
+  }
+  /// The keys of the changed fields, in declaration order.
+  const std::vector<std::string>& keys() const { return m_keys; }
+  /// Records that the field at `field` with this key changed (used by LiveEditApplier).
+  void add(const void* field, const std::string& key) {
+    m_fields.push_back(field);
+    m_keys.push_back(key);
+  }
+
+ private:
+  std::vector<const void*> m_fields;
+  std::vector<std::string> m_keys;
+};
+
+/// Writes the values of the Live specs from a ParamSet into a running config's fields; fields of
+/// NextEpisode and Restart specs keep the values the learner was built with.
+class LiveEditApplier {
+ public:
+  explicit LiveEditApplier(const ParamSet& set) : m_set(set) {}
+  template <class T>
+  void field(T& member, const ParamSpec& spec) {
+    if (spec.when != ApplyWhen::Live || !m_set.has(spec.key)) return;
+    T value = member;
+    detail::fromParamValue(m_set.value(spec.key), value);
+    assign(member, std::move(value), spec);
+  }
+  template <class E>
+  void enumField(E& member, const ParamSpec& spec, const std::vector<std::pair<std::string, E>>& names) {
+    if (spec.when != ApplyWhen::Live || !m_set.has(spec.key)) return;
+    const auto& key = std::get<std::string>(m_set.value(spec.key));
+    for (const auto& [name, value] : names)
+      if (name == key) assign(member, value, spec);
+  }
+  /// The fields that changed.
+  LiveEdits take() { return std::move(m_edits); }
+
+ private:
+  template <class T>
+  void assign(T& member, T value, const ParamSpec& spec) {
+    if (value == member) return;
+    member = std::move(value);
+    m_edits.add(&member, spec.key);
+  }
+  const ParamSet& m_set;
+  LiveEdits m_edits;
+};
+
 /// Reads a config struct's fields into a ParamSet of its specs.
 class ParamReader {
  public:
@@ -163,6 +219,17 @@ Config configFrom(const ParamSet& set) {
   ParamApplier applier(set);
   config.describe(applier);
   return config;
+}
+
+/// Applies an edited ParamSet to a running config: every field whose spec is ApplyWhen::Live takes
+/// the edited value, every other field keeps its current one. This is the whole of a learner's
+/// setParams for fields it reads from its config on use; the result names the fields that changed
+/// for the few that must also react (restart a decay, reset a learned coefficient).
+template <class Config>
+LiveEdits applyLiveEdits(Config& running, const ParamSet& edited) {
+  LiveEditApplier applier(edited);
+  running.describe(applier);
+  return applier.take();
 }
 
 }  // namespace dojo::core

@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/base/rng.h"
 #include "core/params/param_binding.h"
-#include "core/rl/common/algorithm.h"
+#include "core/rl/common/episode_buffer.h"
+#include "core/rl/common/online_algorithm.h"
 #include "core/rl/reinforce/softmax_policy.h"
 
 namespace dojo::rl {
@@ -47,71 +47,45 @@ struct A2cConfig {
 /// − V(s) and one critic step on its loss; at the end of an episode one actor step on
 /// L = −Σ_t δ_t log π(a_t|s_t) with the δ_t stored during the episode. Learning happens in
 /// observe(); update() reports the means of the last log_interval steps.
-class A2cAlgorithm final : public Algorithm {
+class A2cAlgorithm final : public OnlineAlgorithm {
  public:
   /// Builds actor and critic for a Discrete-action behaviour; `seed` drives initialization and sampling.
   A2cAlgorithm(const A2cConfig& config, const BehaviourInfo& behaviour, std::uint64_t seed);
 
   void act(const Eigen::MatrixXf& observations, Eigen::MatrixXf& actions) override;
   void predict(const Eigen::MatrixXf& observations, Eigen::MatrixXf& actions) override;
-  void observe(const AgentBatch& batch, const TrainingProgress& progress) override;
-  /// True once log_interval observe() calls have passed since the last report.
-  bool wantsUpdate() const override { return m_stepsSinceReport >= m_config.logInterval; }
-  /// The mean statistics of the steps since the last report; learns nothing itself.
-  UpdateStats update(const TrainingProgress& progress) override;
-  std::vector<std::string> updateStatKeys() const override;
   void setParams(const ParamSet& params) override;
   const ParamSet& params() const override { return m_params; }
   PolicyExport exportPolicy() const override { return {"argmax", &m_actor.network()}; }
   /// The critic's V(s) per column.
   bool estimateValues(const Eigen::MatrixXf& observations, Eigen::VectorXf& values) override;
-  void save(core::BinaryWriter& out) const override;
-  void load(core::BinaryReader& in) override;
 
   /// The actor and the critic (tests).
   SoftmaxPolicy& actor() { return m_actor; }
   nn::Network& critic() { return m_critic; }
 
- private:
-  struct Trajectory {
-    Eigen::MatrixXf observations;  // features × capacity
-    Eigen::VectorXi actions;
-    Eigen::VectorXf deltas;  // TD errors, the actor's advantages
-    int length = 0;
-    bool ready = false;
-  };
+ protected:
+  /// One critic step on the observed transition and the actor steps of ended episodes.
+  void learn(const Transition& step, const TrainingProgress& progress) override;
+  int logInterval() const override { return m_config.logInterval; }
+  void completeReport(StatReport& report) override;
+  void saveLearner(core::BinaryWriter& out) const override;
+  void loadLearner(core::BinaryReader& in) override;
 
+ private:
   A2cConfig m_config;
   ParamSet m_params;
-  BehaviourInfo m_behaviour;
-  core::Rng m_rng;
   SoftmaxPolicy m_actor;
   nn::Network m_critic;
   nn::Optimizer m_criticOptimizer;
-  std::vector<Trajectory> m_trajectories;
-
-  // The pending step: s, r, s′ and the end flags of every agent.
+  // Each agent's episode so far, with the TD error of every step (the actor's advantages).
+  EpisodeBuffer m_episodes;
+  // s of the pending step (features × agents).
   Eigen::MatrixXf m_observations;
-  Eigen::MatrixXf m_nextObservations;
-  Eigen::VectorXf m_rewards;
-  Eigen::VectorXf m_notTerminated;
-  std::vector<std::uint8_t> m_ended;
-
-  /// One critic step on the pending transition and the actor steps of ended episodes.
-  void learn();
-
-  long long m_criticUpdates = 0;
   long long m_actorUpdates = 0;
-  double m_lastPolicyLoss = 0.0;
-  double m_lastEntropy = 0.0;
-
-  // Sums since the last report (train.csv row).
-  long long m_stepsSinceReport = 0;
-  long long m_actorUpdatesSinceReport = 0;
-  double m_valueLossSum = 0.0;
-  double m_deltaSum = 0.0;
-  double m_policyLossSum = 0.0;
-  double m_entropySum = 0.0;
+  // Statistics: critic loss and δ per step, policy loss and entropy per actor step, counters.
+  int m_statValueLoss, m_statTdError, m_statPolicyLoss, m_statEntropy, m_statUpdates, m_statActorUpdates;
+  // Per-step scratch, sized once.
   Eigen::VectorXf m_nextValues;
   Eigen::MatrixXf m_valueGrad;
 };
@@ -154,10 +128,10 @@ void A2cConfig::describe(Binder& b) {
                .label = "Normalization",
                .help = "Normalization after each hidden linear layer.",
                .group = "Network"},
-              {{"none", nn::Normalization::None}, {"layer_norm", nn::Normalization::LayerNorm}});
+              nn::normalizationChoices({nn::Normalization::None, nn::Normalization::LayerNorm}));
   b.enumField(activationFn,
               {.key = "activation_fn", .label = "Activation", .help = "Hidden-layer activation.", .group = "Network"},
-              {{"relu", nn::Activation::Relu}, {"tanh", nn::Activation::Tanh}});
+              nn::activationChoices({nn::Activation::Relu, nn::Activation::Tanh}));
   b.enumField(valueLoss,
               {.key = "value_loss",
                .label = "Value loss",
@@ -165,15 +139,7 @@ void A2cConfig::describe(Binder& b) {
                .group = "Targets",
                .when = ApplyWhen::Live},
               {{"l1", ValueLoss::L1}, {"huber", ValueLoss::Huber}, {"mse", ValueLoss::Mse}});
-  b.field(logInterval, {.key = "log_interval",
-                        .label = "Log interval",
-                        .help = "Steps summarized in one train.csv row (means over the interval); learning itself "
-                                "happens every step.",
-                        .min = 1,
-                        .max = 1e7,
-                        .unit = "steps",
-                        .group = "Logging",
-                        .when = ApplyWhen::Live});
+  describeLogInterval(b, logInterval);
 }
 
 }  // namespace dojo::rl

@@ -19,41 +19,46 @@
 //  8. Options for the original code's variant (off by default): trace_rule = action (the trace
 //     gains x for the chosen neuron, no Oja term), random_action_prob (ε-random actions) and
 //     bipolar_inputs (x → 2x − 1).
-//  9. Learning happens in observe(); update() only reports the means over the last log_interval
+//  9. Learning happens in observe() (the online base); update() only reports the means over the last log_interval
 //     steps, so train.csv gets one row per interval.
 #include "core/rl/ase/ase_algorithm.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/env/rng_state_io.h"
 #include "core/rl/common/algorithm_entry_helpers.h"
 
 namespace dojo::rl {
+namespace {
+constexpr std::uint32_t kAseStateVersion = 3;  // 3: the online base's header, counters and StatReport
+}
 
 AseAlgorithm::AseAlgorithm(const AseConfig& config, const BehaviourInfo& behaviour, std::uint64_t seed)
-    : m_config(config),
+    : OnlineAlgorithm(behaviour, seed, "ase", kAseStateVersion),
+      m_config(config),
       m_params(core::paramSetOf(config)),
-      m_actionCount(behaviour.actionSpace.nvec.at(0)),
-      m_rng(seed) {
+      m_actionCount(behaviour.actionSpace.nvec.at(0)) {
   const int inputs = behaviour.observationSpace.flatSize();
   const int agents = behaviour.numAgents;
   // Random initial weights (ASE first, then ACE, from the learner's stream).
   m_weights.resize(m_actionCount, inputs);
   for (Eigen::Index k = 0; k < m_weights.size(); ++k)
-    m_weights.data()[k] = static_cast<float>(m_rng.normal(0.0, config.weightInitStd));
+    m_weights.data()[k] = static_cast<float>(rng().normal(0.0, config.weightInitStd));
   m_criticWeights.resize(inputs);
   for (Eigen::Index k = 0; k < inputs; ++k)
-    m_criticWeights[k] = static_cast<float>(m_rng.normal(0.0, config.weightInitStd));
+    m_criticWeights[k] = static_cast<float>(rng().normal(0.0, config.weightInitStd));
   m_eligibility.assign(static_cast<std::size_t>(agents), Eigen::MatrixXf::Zero(m_actionCount, inputs));
   m_inputTraces.assign(static_cast<std::size_t>(agents), Eigen::VectorXf::Zero(inputs));
   m_outputs.setZero(m_actionCount, agents);
   m_observations.setZero(inputs, agents);
-  m_nextObservations.setZero(inputs, agents);
+  m_nextInputs.setZero(inputs, agents);
   m_actions.setZero(agents);
   m_chosenOutputs.setZero(agents);
-  m_rewards.setZero(agents);
-  m_terminated.assign(static_cast<std::size_t>(agents), 0);
+  // Means over the interval's steps; the weight norm and step count as they are at the report.
+  m_statReinforcement = report().declare("train/reinforcement");
+  m_statValue = report().declare("train/value");
+  m_statWeightNorm = report().declare("train/weight_norm", StatReduction::Last);
+  m_statUpdates = report().declare("train/n_updates", StatReduction::Last);
 }
 
 void AseAlgorithm::encode(const Eigen::MatrixXf& observations, Eigen::MatrixXf& inputs) const {
@@ -69,11 +74,11 @@ void AseAlgorithm::act(const Eigen::MatrixXf& observations, Eigen::MatrixXf& act
   m_outputs.noalias() = m_weights * m_observations;
   actions.resize(1, observations.cols());
   for (Eigen::Index i = 0; i < observations.cols(); ++i) {
-    for (int k = 0; k < m_actionCount; ++k) m_outputs(k, i) += static_cast<float>(m_config.noiseStd * m_rng.normal());
+    for (int k = 0; k < m_actionCount; ++k) m_outputs(k, i) += static_cast<float>(m_config.noiseStd * rng().normal());
     Eigen::Index best = 0;
     m_outputs.col(i).maxCoeff(&best);
-    if (m_config.randomActionProb > 0.0 && m_rng.uniform() < m_config.randomActionProb)
-      best = static_cast<Eigen::Index>(m_rng.integer(static_cast<std::uint64_t>(m_actionCount)));
+    if (m_config.randomActionProb > 0.0 && rng().uniform() < m_config.randomActionProb)
+      best = static_cast<Eigen::Index>(rng().integer(static_cast<std::uint64_t>(m_actionCount)));
     actions(0, i) = static_cast<float>(best);
     m_actions[i] = static_cast<int>(best);
     m_chosenOutputs[i] = m_outputs(best, i);
@@ -100,21 +105,9 @@ bool AseAlgorithm::estimateValues(const Eigen::MatrixXf& observations, Eigen::Ve
   return true;
 }
 
-void AseAlgorithm::observe(const AgentBatch& batch, const TrainingProgress&) {
-  // R(t) and x(t+1) (the final observation where an episode ended).
-  for (std::size_t i = 0; i < m_terminated.size(); ++i) {
-    const auto col = static_cast<Eigen::Index>(i);
-    const bool ended = batch.terminated[i] || batch.truncated[i];
-    m_nextObservations.col(col) = ended ? batch.finalObservations.col(col) : batch.observations.col(col);
-    if (m_config.bipolarInputs)
-      m_nextObservations.col(col) = (2.0f * m_nextObservations.col(col).array() - 1.0f).matrix();
-    m_rewards[col] = batch.rewards[col];
-    m_terminated[i] = batch.terminated[i];
-  }
-  learn();
-}
-
-void AseAlgorithm::learn() {
+void AseAlgorithm::learn(const Transition& step, const TrainingProgress&) {
+  // x(t+1) as the elements see it.
+  encode(step.nextObservations, m_nextInputs);
   const auto alpha = static_cast<float>(m_config.learningRate);
   const auto delta = static_cast<float>(m_config.eligibilityDecay);
   const auto lambda = static_cast<float>(m_config.inputTraceDecay);
@@ -135,13 +128,13 @@ void AseAlgorithm::learn() {
       e.row(a).noalias() += (1.0f - delta) * x.transpose();
 
     // Reinforcement: the env's reward, or the critic's temporal difference.
-    float reinforcement = m_rewards[col];
+    float reinforcement = step.rewards[col];
     if (m_config.adaptiveCritic) {
       const float value = m_criticWeights.dot(x);
-      const float nextValue = m_terminated[i] ? 0.0f : m_criticWeights.dot(m_nextObservations.col(col));
+      const float nextValue = step.terminated[i] ? 0.0f : m_criticWeights.dot(m_nextInputs.col(col));
       Eigen::VectorXf& trace = m_inputTraces[i];
       trace = lambda * trace + (1.0f - lambda) * x;
-      reinforcement = m_rewards[col] + gamma * nextValue - value;
+      reinforcement = step.rewards[col] + gamma * nextValue - value;
       m_criticWeights += alpha * (reinforcement * trace.transpose() - (value * value) * m_criticWeights);
       valueSum += value;
     }
@@ -151,73 +144,40 @@ void AseAlgorithm::learn() {
     reinforcementSum += reinforcement;
 
     // A goal reach moves the robot: the traces start over.
-    if (m_terminated[i]) {
+    if (step.terminated[i]) {
       e.setZero();
       m_inputTraces[i].setZero();
     }
   }
-  // Add this step's means over agents to the interval's sums.
-  ++m_updates;
-  ++m_stepsSinceReport;
+  // This step's means over agents.
   const double agents = static_cast<double>(m_eligibility.size());
-  m_reinforcementSum += reinforcementSum / agents;
-  m_valueSum += valueSum / agents;
+  report().add(m_statReinforcement, reinforcementSum / agents);
+  report().add(m_statValue, valueSum / agents);
 }
 
-UpdateStats AseAlgorithm::update(const TrainingProgress&) {
-  // Means over the interval's steps; the weight norm as it is now.
-  const double steps = static_cast<double>(std::max<long long>(1, m_stepsSinceReport));
-  UpdateStats stats = {{"train/reinforcement", m_reinforcementSum / steps},
-                       {"train/value", m_valueSum / steps},
-                       {"train/weight_norm", static_cast<double>(m_weights.norm())},
-                       {"train/n_updates", static_cast<double>(m_updates)}};
-  // Start the next interval.
-  m_stepsSinceReport = 0;
-  m_reinforcementSum = m_valueSum = 0.0;
-  return stats;
-}
-
-std::vector<std::string> AseAlgorithm::updateStatKeys() const {
-  return {"train/reinforcement", "train/value", "train/weight_norm", "train/n_updates"};
+void AseAlgorithm::completeReport(StatReport& report) {
+  report.add(m_statWeightNorm, static_cast<double>(m_weights.norm()));
+  report.add(m_statUpdates, static_cast<double>(steps()));
 }
 
 void AseAlgorithm::setParams(const ParamSet& params) {
-  // Only Live keys change.
-  const AseConfig edited = core::configFrom<AseConfig>(params);
-  m_config.learningRate = edited.learningRate;
-  m_config.eligibilityDecay = edited.eligibilityDecay;
-  m_config.noiseStd = edited.noiseStd;
-  m_config.gamma = edited.gamma;
-  m_config.inputTraceDecay = edited.inputTraceDecay;
-  m_config.randomActionProb = edited.randomActionProb;
-  m_config.logInterval = edited.logInterval;
+  // The Live keys change; the rule reads them from m_config on every step.
+  core::applyLiveEdits(m_config, params);
   m_params = core::paramSetOf(m_config);
 }
 
-void AseAlgorithm::save(core::BinaryWriter& out) const {
-  out.writeString("ase/2");
-  core::writeRngState(out, m_rng);
+void AseAlgorithm::saveLearner(core::BinaryWriter& out) const {
   out.writeMatrix(m_weights);
   out.writeMatrix(m_criticWeights);
   for (const auto& e : m_eligibility) out.writeMatrix(e);
   for (const auto& trace : m_inputTraces) out.writeMatrix(trace);
   out.writeMatrix(m_outputs);
   out.writeMatrix(m_observations);
-  out.writeMatrix(m_nextObservations);
   out.writeMatrix(m_actions);
   out.writeMatrix(m_chosenOutputs);
-  out.writeMatrix(m_rewards);
-  out.writeVector(m_terminated);
-  out.write<std::int64_t>(m_updates);
-  out.write<std::int64_t>(m_stepsSinceReport);
-  out.write<double>(m_reinforcementSum);
-  out.write<double>(m_valueSum);
 }
 
-void AseAlgorithm::load(core::BinaryReader& in) {
-  if (in.readString() != "ase/2") in.corrupt("not an ASE learner state");
-  core::Rng rng;
-  core::readRngState(in, rng);
+void AseAlgorithm::loadLearner(core::BinaryReader& in) {
   const Eigen::Index inputs = m_weights.cols(), agents = m_observations.cols();
   Eigen::MatrixXf weights = in.readMatrix<Eigen::MatrixXf>(m_actionCount, inputs);
   Eigen::RowVectorXf criticWeights = in.readMatrix<Eigen::RowVectorXf>(1, inputs);
@@ -228,34 +188,18 @@ void AseAlgorithm::load(core::BinaryReader& in) {
   for (std::size_t i = 0; i < m_inputTraces.size(); ++i) traces.push_back(in.readMatrix<Eigen::VectorXf>(inputs, 1));
   Eigen::MatrixXf outputs = in.readMatrix<Eigen::MatrixXf>(m_actionCount, agents);
   Eigen::MatrixXf observations = in.readMatrix<Eigen::MatrixXf>(inputs, agents);
-  Eigen::MatrixXf nextObservations = in.readMatrix<Eigen::MatrixXf>(inputs, agents);
   Eigen::VectorXi actions = in.readMatrix<Eigen::VectorXi>(agents, 1);
   Eigen::VectorXf chosen = in.readMatrix<Eigen::VectorXf>(agents, 1);
-  Eigen::VectorXf rewards = in.readMatrix<Eigen::VectorXf>(agents, 1);
-  std::vector<std::uint8_t> terminated = in.readVector<std::uint8_t>(static_cast<std::uint64_t>(agents));
-  const auto updates = in.read<std::int64_t>();
-  const auto stepsSinceReport = in.read<std::int64_t>();
-  const double reinforcementSum = in.read<double>();
-  const double valueSum = in.read<double>();
-  if (terminated.size() != m_terminated.size() || updates < 0 || stepsSinceReport < 0) in.corrupt("ASE counters");
   if (agents > 0 && (actions.minCoeff() < 0 || actions.maxCoeff() >= m_actionCount)) in.corrupt("ASE actions");
   if (!weights.allFinite() || !criticWeights.allFinite()) in.corrupt("ASE weights");
-  m_rng = rng;
   m_weights = std::move(weights);
   m_criticWeights = std::move(criticWeights);
   m_eligibility = std::move(eligibility);
   m_inputTraces = std::move(traces);
   m_outputs = std::move(outputs);
   m_observations = std::move(observations);
-  m_nextObservations = std::move(nextObservations);
   m_actions = std::move(actions);
   m_chosenOutputs = std::move(chosen);
-  m_rewards = std::move(rewards);
-  m_terminated = std::move(terminated);
-  m_updates = updates;
-  m_stepsSinceReport = stepsSinceReport;
-  m_reinforcementSum = reinforcementSum;
-  m_valueSum = valueSum;
 }
 
 void registerAse(AlgorithmRegistry& registry) {

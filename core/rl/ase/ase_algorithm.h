@@ -5,9 +5,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/base/rng.h"
 #include "core/params/param_binding.h"
-#include "core/rl/common/algorithm.h"
+#include "core/rl/common/online_algorithm.h"
 
 namespace dojo::rl {
 
@@ -52,7 +51,7 @@ struct AseConfig {
 /// eligibility trace accumulates y·x − y²·W (Oja); W moves by α·R·e. With the adaptive critic,
 /// r = W_ACE·x estimates value, and R is replaced by r̂ = R + γ·r(t+1) − r(t). Learning happens in
 /// observe(); update() reports the means of the last log_interval steps.
-class AseAlgorithm final : public Algorithm {
+class AseAlgorithm final : public OnlineAlgorithm {
  public:
   /// Draws the initial weights for a Discrete-action behaviour; `seed` drives them and the noise.
   AseAlgorithm(const AseConfig& config, const BehaviourInfo& behaviour, std::uint64_t seed);
@@ -60,18 +59,10 @@ class AseAlgorithm final : public Algorithm {
   void act(const Eigen::MatrixXf& observations, Eigen::MatrixXf& actions) override;
   /// argmax W·x without noise.
   void predict(const Eigen::MatrixXf& observations, Eigen::MatrixXf& actions) override;
-  void observe(const AgentBatch& batch, const TrainingProgress& progress) override;
-  /// True once log_interval observe() calls have passed since the last report.
-  bool wantsUpdate() const override { return m_stepsSinceReport >= m_config.logInterval; }
-  /// The mean statistics of the steps since the last report; learns nothing itself.
-  UpdateStats update(const TrainingProgress& progress) override;
-  std::vector<std::string> updateStatKeys() const override;
   void setParams(const ParamSet& params) override;
   const ParamSet& params() const override { return m_params; }
   /// With the adaptive critic: the ACE's r = W_ACE·x per column; without it there is no estimate.
   bool estimateValues(const Eigen::MatrixXf& observations, Eigen::VectorXf& values) override;
-  void save(core::BinaryWriter& out) const override;
-  void load(core::BinaryReader& in) override;
 
   /// W_ASE (actions × inputs).
   const Eigen::MatrixXf& weights() const { return m_weights; }
@@ -84,35 +75,34 @@ class AseAlgorithm final : public Algorithm {
   /// Agent i's input trace x̄.
   const Eigen::VectorXf& inputTrace(int agent) const { return m_inputTraces[static_cast<std::size_t>(agent)]; }
 
+ protected:
+  /// The trace, critic and weight updates of the observed step.
+  void learn(const Transition& step, const TrainingProgress& progress) override;
+  int logInterval() const override { return m_config.logInterval; }
+  void completeReport(StatReport& report) override;
+  void saveLearner(core::BinaryWriter& out) const override;
+  void loadLearner(core::BinaryReader& in) override;
+
  private:
   /// The inputs the elements see: the observations, or 2x − 1 with bipolar_inputs.
   void encode(const Eigen::MatrixXf& observations, Eigen::MatrixXf& inputs) const;
-  /// The trace, critic and weight updates of the observed step.
-  void learn();
 
   AseConfig m_config;
   ParamSet m_params;
   int m_actionCount;
-  core::Rng m_rng;
   Eigen::MatrixXf m_weights;
   Eigen::RowVectorXf m_criticWeights;
   std::vector<Eigen::MatrixXf> m_eligibility;
   std::vector<Eigen::VectorXf> m_inputTraces;
 
-  // The pending step: x(t), the chosen neuron and its output, R(t), x(t+1), whether it ended.
+  // The pending step: x(t), the chosen neuron and its output; x(t+1) as the elements see it.
   Eigen::MatrixXf m_outputs;  // y (actions × agents)
   Eigen::MatrixXf m_observations;
-  Eigen::MatrixXf m_nextObservations;
+  Eigen::MatrixXf m_nextInputs;
   Eigen::VectorXi m_actions;
   Eigen::VectorXf m_chosenOutputs;
-  Eigen::VectorXf m_rewards;
-  std::vector<std::uint8_t> m_terminated;
-  long long m_updates = 0;
-
-  // Sums since the last report (train.csv row).
-  long long m_stepsSinceReport = 0;
-  double m_reinforcementSum = 0.0;
-  double m_valueSum = 0.0;
+  // Statistics: reinforcement and value per step (means over agents), weight norm, steps.
+  int m_statReinforcement, m_statValue, m_statWeightNorm, m_statUpdates;
 };
 
 /// Registers "ase" (env reward) and "ase_ace" (the same learner with adaptive_critic on).
@@ -185,15 +175,7 @@ void AseConfig::describe(Binder& b) {
                           .label = "Bipolar inputs",
                           .help = "Map each input x to 2x − 1 (0/1 readings become ±1) before both elements.",
                           .group = "Learning"});
-  b.field(logInterval, {.key = "log_interval",
-                        .label = "Log interval",
-                        .help = "Steps summarized in one train.csv row (means over the interval); learning itself "
-                                "happens every step.",
-                        .min = 1,
-                        .max = 1e7,
-                        .unit = "steps",
-                        .group = "Logging",
-                        .when = ApplyWhen::Live});
+  describeLogInterval(b, logInterval);
 }
 
 }  // namespace dojo::rl

@@ -24,7 +24,8 @@
 //  8. σ ← max(σ·sigma_decay, sigma_min) after every finished episode of any agent; episodes are counted
 //     over all agents and decide when the reward rule ends. The transition that ends an episode still
 //     belongs to it.
-//  9. Learning happens in observe(); update() only reports the mean statistics of the last log_interval
+//  9. Learning happens in observe() (the online base); update() only reports the mean statistics of the last
+//  log_interval
 //     steps (one train.csv row), so the online rule does not flood the log.
 #include "core/rl/cacla/cacla_algorithm.h"
 
@@ -32,13 +33,13 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "core/env/rng_state_io.h"
+#include "core/rl/common/algorithm_entry_helpers.h"
 
 namespace dojo::rl {
 
 namespace {
 
-constexpr std::uint32_t kCaclaStateVersion = 1;
+constexpr std::uint32_t kCaclaStateVersion = 2;  // 2: the online base's header, counters and StatReport
 
 nn::MlpSpec mlpOf(int inputs, int hidden, int outputs) {
   nn::MlpSpec spec;
@@ -61,17 +62,17 @@ const BehaviourInfo& requireBoxSpaces(const BehaviourInfo& behaviour) {
 }  // namespace
 
 CaclaAlgorithm::CaclaAlgorithm(const CaclaConfig& config, const BehaviourInfo& behaviour, std::uint64_t seed)
-    : m_config(config),
+    : OnlineAlgorithm(requireBoxSpaces(behaviour), seed, "cacla", kCaclaStateVersion),
+      m_config(config),
       m_params(core::paramSetOf(config)),
-      m_behaviour(requireBoxSpaces(behaviour)),
+      m_behaviour(behaviour),
       m_observationSize(behaviour.observationSpace.flatSize()),
       m_actionSize(behaviour.actionSpace.flatSize()),
       m_nAgents(behaviour.numAgents),
       m_actionLow(behaviour.actionSpace.low),
       m_actionHigh(behaviour.actionSpace.high),
-      m_rng(seed),
-      m_actor(mlpOf(m_observationSize, config.hiddenUnits, m_actionSize), m_rng),
-      m_critic(mlpOf(m_observationSize, config.hiddenUnits, 1), m_rng),
+      m_actor(mlpOf(m_observationSize, config.hiddenUnits, m_actionSize), rng()),
+      m_critic(mlpOf(m_observationSize, config.hiddenUnits, 1), rng()),
       m_sigma(config.sigma) {
   // Every per-step buffer is sized here, once.
   m_previousRewards.setZero(m_nAgents);
@@ -79,13 +80,24 @@ CaclaAlgorithm::CaclaAlgorithm(const CaclaConfig& config, const BehaviourInfo& b
   m_stepObservations.setZero(m_observationSize, m_nAgents);
   m_stepActions.setZero(m_actionSize, m_nAgents);
   m_rawActions.setZero(m_actionSize, m_nAgents);
-  m_nextObservations.setZero(m_observationSize, m_nAgents);
   m_nextValues.setZero(1, m_nAgents);
   m_values.setZero(1, m_nAgents);
   m_criticGradient.setZero(1, m_nAgents);
   m_actorGradient.setZero(m_actionSize, m_nAgents);
   m_tdErrors.setZero(m_nAgents);
   m_actorUpdates.assign(static_cast<std::size_t>(m_nAgents), 0);
+  // Means per transition (the actor loss per transition that moved it), the interval's actor
+  // updates, then the values as they are at the report.
+  m_statCriticLoss = report().declare("train/critic_loss");
+  m_statTdError = report().declare("train/td_error");
+  m_statTdVariance = report().declare("train/td_variance", StatReduction::Last);
+  m_statActorLoss = report().declare("train/actor_loss");
+  m_statActorFraction = report().declare("train/actor_update_fraction");
+  m_statActorUpdates = report().declare("train/actor_updates", StatReduction::Sum);
+  m_statSigma = report().declare("train/sigma", StatReduction::Last);
+  m_statRewardRule = report().declare("train/reward_rule", StatReduction::Last);
+  m_statEpisodes = report().declare("train/episodes", StatReduction::Last);
+  m_statUpdates = report().declare("train/n_updates", StatReduction::Last);
 }
 
 void CaclaAlgorithm::clipToBox(const Eigen::MatrixXf& raw, Eigen::MatrixXf& actions) const {
@@ -101,7 +113,7 @@ void CaclaAlgorithm::act(const Eigen::MatrixXf& observations, Eigen::MatrixXf& a
   // Actor output plus Gaussian noise of the current σ, element by element.
   m_rawActions = m_actor.forward(observations);
   for (Eigen::Index k = 0; k < m_rawActions.size(); ++k)
-    m_rawActions.data()[k] += static_cast<float>(m_sigma * m_rng.normal());
+    m_rawActions.data()[k] += static_cast<float>(m_sigma * rng().normal());
   // The env performs the clipped action; the actor will be moved towards the same action.
   clipToBox(m_rawActions, m_stepActions);
   m_stepObservations = observations;
@@ -128,28 +140,22 @@ int CaclaAlgorithm::actorUpdatesFor(int agent, float tdError, float reward) cons
   return std::max(1, static_cast<int>(count));
 }
 
-void CaclaAlgorithm::observe(const AgentBatch& batch, const TrainingProgress&) {
+void CaclaAlgorithm::learn(const Transition& step, const TrainingProgress&) {
   if (!m_pendingStep) throw std::logic_error("observe() without a preceding act()");
-  if (batch.rewards.size() != m_nAgents || static_cast<int>(batch.terminated.size()) != m_nAgents ||
-      static_cast<int>(batch.truncated.size()) != m_nAgents)
-    throw std::invalid_argument("observe(): batch does not have one entry per agent");
   m_pendingStep = false;
   const float gamma = static_cast<float>(m_config.gamma);
 
-  // V(s′): the final observation where an episode just ended, 0 where it terminated.
+  // V(s′) at the final observation where an episode just ended, 0 where it terminated.
+  m_nextValues = m_critic.forward(step.nextObservations);
   for (int i = 0; i < m_nAgents; ++i)
-    m_nextObservations.col(i) =
-        batch.terminated[i] || batch.truncated[i] ? batch.finalObservations.col(i) : batch.observations.col(i);
-  m_nextValues = m_critic.forward(m_nextObservations);
-  for (int i = 0; i < m_nAgents; ++i)
-    if (batch.terminated[i]) m_nextValues(0, i) = 0.0f;
+    if (step.terminated[static_cast<std::size_t>(i)]) m_nextValues(0, i) = 0.0f;
 
   // δ = r + γ·V(s′) − V(s) from the weights before this step.
   m_values = m_critic.forward(m_stepObservations);
   for (int i = 0; i < m_nAgents; ++i) {
-    m_tdErrors(i) = batch.rewards(i) + gamma * m_nextValues(0, i) - m_values(0, i);
-    m_tdSum += m_tdErrors(i);
-    m_criticLossSum += 0.5 * static_cast<double>(m_tdErrors(i)) * m_tdErrors(i);
+    m_tdErrors(i) = step.rewards(i) + gamma * m_nextValues(0, i) - m_values(0, i);
+    report().add(m_statTdError, m_tdErrors(i));
+    report().add(m_statCriticLoss, 0.5 * static_cast<double>(m_tdErrors(i)) * m_tdErrors(i));
   }
 
   // Critic: SGD on ½δ² with the target fixed; d/dV = V − target = −δ.
@@ -163,22 +169,21 @@ void CaclaAlgorithm::observe(const AgentBatch& batch, const TrainingProgress&) {
   for (int i = 0; i < m_nAgents; ++i) {
     const double delta = m_tdErrors(i);
     m_tdVariance = (1.0 - m_config.varBeta) * m_tdVariance + m_config.varBeta * delta * delta;
-    m_actorUpdates[static_cast<std::size_t>(i)] = actorUpdatesFor(i, m_tdErrors(i), batch.rewards(i));
-    mostUpdates = std::max(mostUpdates, m_actorUpdates[static_cast<std::size_t>(i)]);
+    const int updates = actorUpdatesFor(i, m_tdErrors(i), step.rewards(i));
+    m_actorUpdates[static_cast<std::size_t>(i)] = updates;
+    mostUpdates = std::max(mostUpdates, updates);
+    report().add(m_statActorFraction, updates > 0 ? 1.0 : 0.0);
+    report().add(m_statActorUpdates, updates);
   }
 
   // Actor: SGD steps on ½‖Ac(s) − a‖² for the transitions that still have steps to make.
-  for (int step = 0; step < mostUpdates; ++step) {
+  for (int pass = 0; pass < mostUpdates; ++pass) {
     const Eigen::MatrixXf& output = m_actor.forward(m_stepObservations);
     for (int i = 0; i < m_nAgents; ++i) {
       const int updates = m_actorUpdates[static_cast<std::size_t>(i)];
-      if (updates > step) {
+      if (updates > pass) {
         m_actorGradient.col(i) = output.col(i) - m_stepActions.col(i);
-        if (step == 0) {
-          m_actorLossSum += 0.5 * static_cast<double>(m_actorGradient.col(i).squaredNorm());
-          ++m_actorTransitionsSinceReport;
-        }
-        ++m_actorUpdatesSinceReport;
+        if (pass == 0) report().add(m_statActorLoss, 0.5 * static_cast<double>(m_actorGradient.col(i).squaredNorm()));
       } else {
         m_actorGradient.col(i).setZero();
       }
@@ -188,81 +193,45 @@ void CaclaAlgorithm::observe(const AgentBatch& batch, const TrainingProgress&) {
     m_actor.parameters().noalias() -= static_cast<float>(m_config.beta) * m_actor.gradients();
   }
 
-  // Per agent: remember the reward for the next step's reward rule; an ended episode forgets it,
-  // counts, and degrades σ.
+  // Per agent: remember the reward for the next step's reward rule; an ended episode forgets it
+  // and degrades σ (the base counts it after this step).
   for (int i = 0; i < m_nAgents; ++i) {
-    const bool ended = batch.terminated[i] || batch.truncated[i];
-    m_previousRewards(i) = batch.rewards(i);
+    const bool ended = step.ended[static_cast<std::size_t>(i)] != 0;
+    m_previousRewards(i) = step.rewards(i);
     m_hasPreviousReward[static_cast<std::size_t>(i)] = ended ? 0 : 1;
-    if (ended) {
-      ++m_episodes;
-      m_sigma = std::max(m_sigma * m_config.sigmaDecay, m_config.sigmaMin);
-    }
+    if (ended) m_sigma = std::max(m_sigma * m_config.sigmaDecay, m_config.sigmaMin);
   }
-  ++m_steps;
-  ++m_stepsSinceReport;
-  m_transitionsSinceReport += m_nAgents;
 }
 
-std::vector<std::string> CaclaAlgorithm::updateStatKeys() const {
-  return {
-      "train/critic_loss",   "train/td_error", "train/td_variance", "train/actor_loss", "train/actor_update_fraction",
-      "train/actor_updates", "train/sigma",    "train/reward_rule", "train/episodes",   "train/n_updates"};
-}
-
-UpdateStats CaclaAlgorithm::update(const TrainingProgress&) {
-  // Means over the transitions since the last report; the actor loss over those that moved it.
-  const double transitions = static_cast<double>(std::max<long long>(1, m_transitionsSinceReport));
-  const double moved = static_cast<double>(std::max<long long>(1, m_actorTransitionsSinceReport));
-  UpdateStats stats = {
-      {"train/critic_loss", m_criticLossSum / transitions},
-      {"train/td_error", m_tdSum / transitions},
-      {"train/td_variance", m_tdVariance},
-      {"train/actor_loss", m_actorLossSum / moved},
-      {"train/actor_update_fraction", static_cast<double>(m_actorTransitionsSinceReport) / transitions},
-      {"train/actor_updates", static_cast<double>(m_actorUpdatesSinceReport)},
-      {"train/sigma", m_sigma},
-      {"train/reward_rule", rewardRuleActive() ? 1.0 : 0.0},
-      {"train/episodes", static_cast<double>(m_episodes)},
-      {"train/n_updates", static_cast<double>(m_steps)}};
-  // Start the next interval.
-  m_stepsSinceReport = 0;
-  m_transitionsSinceReport = 0;
-  m_actorTransitionsSinceReport = 0;
-  m_actorUpdatesSinceReport = 0;
-  m_tdSum = m_criticLossSum = m_actorLossSum = 0.0;
-  return stats;
+void CaclaAlgorithm::completeReport(StatReport& report) {
+  report.add(m_statTdVariance, m_tdVariance);
+  report.add(m_statSigma, m_sigma);
+  report.add(m_statRewardRule, rewardRuleActive() ? 1.0 : 0.0);
+  report.add(m_statEpisodes, static_cast<double>(episodes()));
+  report.add(m_statUpdates, static_cast<double>(steps()));
 }
 
 void CaclaAlgorithm::setParams(const ParamSet& params) {
-  // Only Live keys change; hidden_units keeps its construction value.
-  ParamSet merged = core::paramSetOf(m_config);
-  for (const auto& spec : merged.specs())
-    if (spec.when == core::ApplyWhen::Live && params.has(spec.key)) merged.set(spec.key, params.value(spec.key));
-  const CaclaConfig edited = core::configFrom<CaclaConfig>(merged);
-  // A new σ replaces the decayed one; other edits leave the current σ alone.
-  if (edited.sigma != m_config.sigma) m_sigma = edited.sigma;
-  m_config = edited;
-  m_params = std::move(merged);
+  // The Live keys change (hidden_units keeps its construction value); a new σ replaces the
+  // decayed one, other edits leave the current σ alone.
+  const core::LiveEdits edits = core::applyLiveEdits(m_config, params);
+  if (edits.changed(m_config.sigma)) m_sigma = m_config.sigma;
+  m_params = core::paramSetOf(m_config);
 }
 
 UpdateStats CaclaAlgorithm::scheduleValues() const {
   return {{"train/sigma", m_sigma}, {"train/reward_rule", rewardRuleActive() ? 1.0 : 0.0}};
 }
 
-void CaclaAlgorithm::save(core::BinaryWriter& out) const {
+void CaclaAlgorithm::saveLearner(core::BinaryWriter& out) const {
   // Shape first so load() can refuse a checkpoint of another configuration.
-  out.write<std::uint32_t>(kCaclaStateVersion);
   out.write<std::int32_t>(m_observationSize);
   out.write<std::int32_t>(m_actionSize);
   out.write<std::int32_t>(m_nAgents);
-  core::writeRngState(out, m_rng);
   m_actor.save(out);
   m_critic.save(out);
-  // Exploration, counters and the rules' memory.
+  // Exploration and the rules' memory.
   out.write<double>(m_sigma);
-  out.write<std::int64_t>(m_episodes);
-  out.write<std::int64_t>(m_steps);
   out.write<double>(m_tdVariance);
   out.writeMatrix(m_previousRewards);
   out.writeVector(m_hasPreviousReward);
@@ -270,69 +239,37 @@ void CaclaAlgorithm::save(core::BinaryWriter& out) const {
   out.write<std::uint8_t>(m_pendingStep ? 1 : 0);
   out.writeMatrix(m_stepObservations);
   out.writeMatrix(m_stepActions);
-  // Statistics of the interval in progress.
-  out.write<std::int64_t>(m_stepsSinceReport);
-  out.write<std::int64_t>(m_transitionsSinceReport);
-  out.write<std::int64_t>(m_actorTransitionsSinceReport);
-  out.write<std::int64_t>(m_actorUpdatesSinceReport);
-  out.write<double>(m_tdSum);
-  out.write<double>(m_criticLossSum);
-  out.write<double>(m_actorLossSum);
 }
 
-void CaclaAlgorithm::load(core::BinaryReader& in) {
-  if (in.read<std::uint32_t>() != kCaclaStateVersion) in.corrupt("unsupported CACLA state version");
+void CaclaAlgorithm::loadLearner(core::BinaryReader& in) {
   const auto observationSize = in.read<std::int32_t>();
   const auto actionSize = in.read<std::int32_t>();
   const auto nAgents = in.read<std::int32_t>();
   if (observationSize != m_observationSize || actionSize != m_actionSize || nAgents != m_nAgents)
     in.corrupt("checkpoint was made for other observation/action sizes or agent count");
   // Read everything into temporaries so a corrupt checkpoint leaves this learner unchanged.
-  core::Rng rng;
-  core::readRngState(in, rng);
   nn::Network actor(m_actor), critic(m_critic);
   actor.load(in);
   critic.load(in);
   const double sigma = in.read<double>();
-  const auto episodes = in.read<std::int64_t>();
-  const auto steps = in.read<std::int64_t>();
   const double tdVariance = in.read<double>();
   Eigen::VectorXf previousRewards = in.readMatrix<Eigen::VectorXf>(m_nAgents, 1);
   std::vector<std::uint8_t> hasPreviousReward = in.readVector<std::uint8_t>(static_cast<std::uint64_t>(m_nAgents));
   const bool pendingStep = in.read<std::uint8_t>() != 0;
   Eigen::MatrixXf stepObservations = in.readMatrix<Eigen::MatrixXf>(m_observationSize, m_nAgents);
   Eigen::MatrixXf stepActions = in.readMatrix<Eigen::MatrixXf>(m_actionSize, m_nAgents);
-  const auto stepsSinceReport = in.read<std::int64_t>();
-  const auto transitionsSinceReport = in.read<std::int64_t>();
-  const auto actorTransitionsSinceReport = in.read<std::int64_t>();
-  const auto actorUpdatesSinceReport = in.read<std::int64_t>();
-  const double tdSum = in.read<double>();
-  const double criticLossSum = in.read<double>();
-  const double actorLossSum = in.read<double>();
-  if (!(sigma >= 0.0) || episodes < 0 || steps < 0 || !(tdVariance >= 0.0) || stepsSinceReport < 0 ||
-      transitionsSinceReport < 0 || actorTransitionsSinceReport < 0 || actorUpdatesSinceReport < 0)
-    in.corrupt("CACLA counters out of range");
+  if (!(sigma >= 0.0) || !(tdVariance >= 0.0)) in.corrupt("CACLA counters out of range");
   if (static_cast<int>(hasPreviousReward.size()) != m_nAgents) in.corrupt("CACLA previous-reward flags");
 
-  m_rng = rng;
   m_actor.copyFrom(actor);
   m_critic.copyFrom(critic);
   m_sigma = sigma;
-  m_episodes = episodes;
-  m_steps = steps;
   m_tdVariance = tdVariance;
   m_previousRewards = previousRewards;
   m_hasPreviousReward = hasPreviousReward;
   m_pendingStep = pendingStep;
   m_stepObservations = stepObservations;
   m_stepActions = stepActions;
-  m_stepsSinceReport = stepsSinceReport;
-  m_transitionsSinceReport = transitionsSinceReport;
-  m_actorTransitionsSinceReport = actorTransitionsSinceReport;
-  m_actorUpdatesSinceReport = actorUpdatesSinceReport;
-  m_tdSum = tdSum;
-  m_criticLossSum = criticLossSum;
-  m_actorLossSum = actorLossSum;
 }
 
 void registerCacla(AlgorithmRegistry& registry) {
@@ -347,10 +284,7 @@ void registerCacla(AlgorithmRegistry& registry) {
           [](const core::Space& observation, const core::Space& action) {
             return observation.kind == core::Space::Kind::Box && action.kind == core::Space::Kind::Box;
           },
-      .create = [](const ParamSet& params, const BehaviourInfo& behaviour,
-                   std::uint64_t seed) -> std::unique_ptr<Algorithm> {
-        return std::make_unique<CaclaAlgorithm>(core::configFrom<CaclaConfig>(params), behaviour, seed);
-      }});
+      .create = createFromConfig<CaclaAlgorithm, CaclaConfig>()});
 }
 
 }  // namespace dojo::rl

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/params/param_binding.h"
+#include "core/rl/common/online_algorithm.h"
 
 namespace dojo::rl {
 
@@ -145,15 +146,7 @@ struct CaclaConfig {
                           .max = 4096,
                           .unit = "units",
                           .group = "Network"});
-    b.field(logInterval, {.key = "log_interval",
-                          .label = "Log interval",
-                          .help = "Steps per agent summarized in one train.csv row (learning itself happens "
-                                  "every step).",
-                          .min = 1,
-                          .max = 1e7,
-                          .unit = "steps",
-                          .group = "Logging",
-                          .when = ApplyWhen::Live});
+    describeLogInterval(b, logInterval);
   }
 };
 

@@ -9,17 +9,18 @@
 #include "core/rl/common/off_policy_algorithm.h"
 
 #include <cmath>
+#include <string>
+#include <utility>
+
+#include "core/env/rng_state_io.h"
+#include "core/rl/common/learner_state.h"
 
 namespace dojo::rl {
 namespace {
-constexpr std::uint32_t kStateVersion = 2;  // 2 added the report being averaged
-}
-
-const std::vector<std::pair<std::string, nn::Activation>>& activationChoices() {
-  static const std::vector<std::pair<std::string, nn::Activation>> choices = {
-      {"relu", nn::Activation::Relu}, {"tanh", nn::Activation::Tanh}, {"sigmoid", nn::Activation::Sigmoid}};
-  return choices;
-}
+// 1: counters and buffer; 2 added the report being averaged; 3: the "off_policy/3" header and the
+// report as a StatReport.
+constexpr std::uint32_t kStateVersion = 3;
+}  // namespace
 
 OffPolicyAlgorithm::OffPolicyAlgorithm(const BehaviourInfo& behaviour, const OffPolicySettings& settings,
                                        std::uint64_t seed, std::unique_ptr<ReplayBuffer> buffer)
@@ -32,12 +33,6 @@ OffPolicyAlgorithm::OffPolicyAlgorithm(const BehaviourInfo& behaviour, const Off
   if (behaviour.actionSpace.kind != core::Space::Kind::Box) m_buffer->requireActionIndices(behaviour.actionSpace.nvec);
   m_lastObservations.setZero(m_observationSize, behaviour.numAgents);
   m_lastActions.setZero(m_actionSize, behaviour.numAgents);
-}
-
-void OffPolicyAlgorithm::setLoopSettings(const OffPolicySettings& settings) {
-  m_settings.batchSize = settings.batchSize;
-  m_settings.trainFreq = settings.trainFreq;
-  m_settings.gradientSteps = settings.gradientSteps;
 }
 
 void OffPolicyAlgorithm::act(const Eigen::MatrixXf& observations, Eigen::MatrixXf& actions) {
@@ -92,22 +87,15 @@ UpdateStats OffPolicyAlgorithm::update(const TrainingProgress& progress) {
   m_updateDue = false;
   m_dueGradientSteps = 0;
   if (m_buffer->size() == 0) steps = 0;
-  UpdateStats stats = train(steps, progress);
-  if (m_settings.logInterval <= 1 && m_phasesSinceReport == 0) return stats;
+  m_phase.assign(m_report.size(), 0.0);
+  train(steps, progress, m_phase);
+  if (m_settings.logInterval <= 1 && m_report.ticks() == 0) return m_report.label(m_phase);
 
-  // Sum the phase's statistics; every log_interval phases report their means (counters: the last
-  // value) and start over.
-  if (m_phasesSinceReport == 0 || m_reportSums.size() != stats.size()) {
-    m_reportSums.assign(stats.size(), 0.0);
-    m_phasesSinceReport = 0;
-  }
-  for (std::size_t k = 0; k < stats.size(); ++k) m_reportSums[k] += stats[k].second;
-  if (++m_phasesSinceReport < m_settings.logInterval) return {};
-  const double phases = static_cast<double>(m_phasesSinceReport);
-  for (std::size_t k = 0; k < stats.size(); ++k)
-    if (stats[k].first != "train/n_updates") stats[k].second = m_reportSums[k] / phases;
-  m_phasesSinceReport = 0;
-  return stats;
+  // Every log_interval phases report their means (counters: the last value) and start over.
+  m_report.addAll(m_phase);
+  m_report.tick();
+  if (m_report.ticks() < m_settings.logInterval) return {};
+  return m_report.take();
 }
 
 void OffPolicyAlgorithm::randomBufferActions(Eigen::MatrixXf& bufferActions) {
@@ -139,9 +127,9 @@ void OffPolicyAlgorithm::toEnvActions(const Eigen::MatrixXf& bufferActions, Eige
 }
 
 void OffPolicyAlgorithm::save(core::BinaryWriter& out) const {
-  // Tag and shapes, counters, random stream, pending step, replay contents, then the model.
-  out.writeString("off_policy");
-  out.write<std::uint32_t>(kStateVersion);
+  // Header and shapes, counters, the report in progress, random stream, pending step, replay
+  // contents, then the model.
+  writeStateHeader(out, "off_policy", kStateVersion);
   out.write<std::int64_t>(m_observationSize);
   out.write<std::int64_t>(m_actionSize);
   out.write<std::int64_t>(m_numTimesteps);
@@ -150,13 +138,8 @@ void OffPolicyAlgorithm::save(core::BinaryWriter& out) const {
   out.write<std::int64_t>(m_envStepsSinceTrain);
   out.write<std::int64_t>(m_dueGradientSteps);
   out.write<std::uint8_t>(m_updateDue ? 1 : 0);
-  out.write<std::int64_t>(m_phasesSinceReport);
-  out.write<std::int64_t>(static_cast<std::int64_t>(m_reportSums.size()));
-  for (double sum : m_reportSums) out.write<double>(sum);
-  const core::Rng::State state = m_rng.state();
-  for (std::uint64_t word : state.words) out.write<std::uint64_t>(word);
-  out.write<double>(state.spareNormal);
-  out.write<std::uint8_t>(state.hasSpareNormal ? 1 : 0);
+  m_report.save(out);
+  core::writeRngState(out, m_rng);
   out.write<std::uint8_t>(m_hasPendingStep ? 1 : 0);
   out.writeMatrix(m_lastObservations);
   out.writeMatrix(m_lastActions);
@@ -165,9 +148,14 @@ void OffPolicyAlgorithm::save(core::BinaryWriter& out) const {
 }
 
 void OffPolicyAlgorithm::load(core::BinaryReader& in) {
-  if (in.readString() != "off_policy") in.corrupt("not an off-policy learner state");
-  const auto version = in.read<std::uint32_t>();
-  if (version != 1 && version != kStateVersion) in.corrupt("off-policy state version");
+  // Versions 1 and 2 wrote the bare tag "off_policy" and then their version number.
+  std::uint32_t version = readStateHeader(in, "off_policy", {0, kStateVersion});
+  if (version == 0) {
+    version = in.read<std::uint32_t>();
+    if (version != 1 && version != 2)
+      in.corrupt("off_policy state version " + std::to_string(version) +
+                 " is not supported (this build reads 1, 2, 3)");
+  }
   if (in.read<std::int64_t>() != m_observationSize || in.read<std::int64_t>() != m_actionSize)
     in.corrupt("observation or action size differs from this learner");
   const auto numTimesteps = in.read<std::int64_t>();
@@ -176,23 +164,27 @@ void OffPolicyAlgorithm::load(core::BinaryReader& in) {
   const auto envStepsSinceTrain = in.read<std::int64_t>();
   const auto dueGradientSteps = in.read<std::int64_t>();
   const auto updateDue = in.read<std::uint8_t>();
-  // Version 1 states had no averaged report in progress.
-  long long phasesSinceReport = 0;
-  std::vector<double> reportSums;
-  if (version >= 2) {
-    phasesSinceReport = in.read<std::int64_t>();
+  StatReport report = m_report;
+  report.reset();
+  if (version == 2) {
+    // Version 2: the phases so far and one sum per statistic (each sum had one sample per phase).
+    const auto phases = in.read<std::int64_t>();
     const auto count = in.read<std::int64_t>();
-    if (phasesSinceReport < 0 || count < 0 || count > 1024) in.corrupt("off-policy report state");
-    reportSums.resize(static_cast<std::size_t>(count));
-    for (double& sum : reportSums) sum = in.read<double>();
+    if (phases < 0 || count < 0 || count > 1024) in.corrupt("off-policy report state");
+    std::vector<double> sums(static_cast<std::size_t>(count));
+    for (double& sum : sums) sum = in.read<double>();
+    if (phases > 0 && sums.size() != report.size()) in.corrupt("off-policy report state");
+    for (long long k = 0; k < phases; ++k) report.tick();
+    if (phases > 0) report.addSums(sums, phases);
+  } else if (version == 3) {
+    report.load(in);
   }
   if (numTimesteps < 0 || numUpdates < 0 || stepsSinceTrain < 0 || envStepsSinceTrain < 0 || dueGradientSteps < 0 ||
       dueGradientSteps > (1 << 30) || updateDue > 1)
     in.corrupt("off-policy counters");
-  core::Rng::State state;
-  for (auto& word : state.words) word = in.read<std::uint64_t>();
-  state.spareNormal = in.read<double>();
-  state.hasSpareNormal = in.read<std::uint8_t>() != 0;
+  // Every version wrote the random state in rng_state_io's layout.
+  core::Rng rng;
+  core::readRngState(in, rng);
   const bool hasPendingStep = in.read<std::uint8_t>() != 0;
   auto lastObservations = in.readMatrix<Eigen::MatrixXf>(m_observationSize);
   auto lastActions = in.readMatrix<Eigen::MatrixXf>(m_actionSize, lastObservations.cols());
@@ -205,9 +197,8 @@ void OffPolicyAlgorithm::load(core::BinaryReader& in) {
   m_envStepsSinceTrain = envStepsSinceTrain;
   m_dueGradientSteps = static_cast<int>(dueGradientSteps);
   m_updateDue = updateDue == 1;
-  m_phasesSinceReport = phasesSinceReport;
-  m_reportSums = std::move(reportSums);
-  m_rng.setState(state);
+  m_report = std::move(report);
+  m_rng = rng;
   m_hasPendingStep = hasPendingStep;
   m_lastObservations = std::move(lastObservations);
   m_lastActions = std::move(lastActions);

@@ -10,12 +10,16 @@
 
 #include "core/base/rng.h"
 #include "core/nn/network.h"
+#include "core/params/param_binding.h"
 #include "core/rl/common/algorithm.h"
 #include "core/rl/common/replay_buffer.h"
+#include "core/rl/common/stat_report.h"
 
 namespace dojo::rl {
 
-/// The replay-loop settings every off-policy config has (SB3 key names).
+/// The replay-loop settings every off-policy config has (SB3 key names), declared once. A learner's
+/// config derives from it and calls describeReplay() and describeSchedule() where the keys belong
+/// in its own list.
 struct OffPolicySettings {
   /// Replay capacity in transitions (buffer_size, ≥ 1).
   int bufferSize = 1000000;
@@ -29,10 +33,20 @@ struct OffPolicySettings {
   int gradientSteps = 1;
   /// Update phases averaged into one report (one train.csv row), log_interval ≥ 1; 1 reports every phase.
   int logInterval = 1;
-};
 
-/// The names of nn::Activation for the activation_fn parameter.
-const std::vector<std::pair<std::string, nn::Activation>>& activationChoices();
+  /// buffer_size, learning_starts and batch_size (group "Replay").
+  template <class Binder>
+  void describeReplay(Binder& b);
+  /// train_freq, gradient_steps and log_interval (group "Schedule").
+  template <class Binder>
+  void describeSchedule(Binder& b);
+  /// All six, as the loop applies its own live edits.
+  template <class Binder>
+  void describe(Binder& b) {
+    describeReplay(b);
+    describeSchedule(b);
+  }
+};
 
 /// Base of replay-based learners. It records (s, a, r, s′, terminated) for every agent on each
 /// observe(), where s′ is the final observation for agents whose episode just ended and a
@@ -50,6 +64,8 @@ class OffPolicyAlgorithm : public Algorithm {
   /// Runs train() for the due number of gradient steps. With log_interval N > 1 it returns the
   /// mean of the last N phases' statistics on every N-th phase and nothing in between.
   UpdateStats update(const TrainingProgress& progress) final;
+  /// The statistics the derived class declared, in order.
+  std::vector<std::string> updateStatKeys() const final { return m_report.keys(); }
 
   /// Writes the loop state (counters, random stream, replay buffer), then saveModel().
   void save(core::BinaryWriter& out) const final;
@@ -70,8 +86,14 @@ class OffPolicyAlgorithm : public Algorithm {
   virtual void explore(const Eigen::MatrixXf& observations, Eigen::MatrixXf& bufferActions) = 0;
   /// Called after each vector step is stored (schedules, target syncs counted in env steps).
   virtual void onStep(const TrainingProgress& progress) {}
-  /// Runs `gradientSteps` ≥ 1 gradient steps and returns the phase's statistics.
-  virtual UpdateStats train(int gradientSteps, const TrainingProgress& progress) = 0;
+  /// Runs `gradientSteps` ≥ 0 gradient steps and writes the phase's statistics into `phase`, one
+  /// value per declareStat() index (the vector arrives sized and zeroed).
+  virtual void train(int gradientSteps, const TrainingProgress& progress, std::vector<double>& phase) = 0;
+  /// Declares a statistic of the update phases and returns its index into train()'s `phase`;
+  /// over log_interval phases it is averaged (Mean) or the last phase's value is kept (Last).
+  int declareStat(std::string key, StatReduction reduction = StatReduction::Mean) {
+    return m_report.declare(std::move(key), reduction);
+  }
   /// Writes and reads the networks, optimizers and algorithm-specific state.
   virtual void saveModel(core::BinaryWriter& out) const = 0;
   virtual void loadModel(core::BinaryReader& in) = 0;
@@ -83,8 +105,8 @@ class OffPolicyAlgorithm : public Algorithm {
   /// Maps buffer-form actions to env actions: rescales Box actions from [−1, 1] to the bounds and
   /// copies discrete indices.
   virtual void toEnvActions(const Eigen::MatrixXf& bufferActions, Eigen::MatrixXf& envActions) const;
-  /// Applies Live edits of the loop settings (buffer_size and learning_starts stay as created).
-  void setLoopSettings(const OffPolicySettings& settings);
+  /// Applies the Live edits of the loop settings (buffer_size and learning_starts stay as created).
+  void applyLoopEdits(const ParamSet& params) { core::applyLiveEdits(m_settings, params); }
 
   const BehaviourInfo& behaviour() const { return m_behaviour; }
   const OffPolicySettings& loopSettings() const { return m_settings; }
@@ -114,9 +136,63 @@ class OffPolicyAlgorithm : public Algorithm {
   long long m_envStepsSinceTrain = 0;  // env steps since the last phase (for gradient_steps = −1)
   int m_dueGradientSteps = 0;
   bool m_updateDue = false;
-  // The report being averaged over log_interval phases: statistic sums and phases so far.
-  std::vector<double> m_reportSums;
-  long long m_phasesSinceReport = 0;
+  // The report being averaged over log_interval phases, and the phase being recorded.
+  StatReport m_report;
+  std::vector<double> m_phase;
 };
+
+template <class Binder>
+void OffPolicySettings::describeReplay(Binder& b) {
+  using core::ApplyWhen;
+  b.field(bufferSize, {.key = "buffer_size",
+                       .label = "Replay size",
+                       .help = "Replay buffer capacity in transitions.",
+                       .min = 1,
+                       .max = 1e8,
+                       .unit = "transitions",
+                       .group = "Replay"});
+  b.field(learningStarts, {.key = "learning_starts",
+                           .label = "Learning starts",
+                           .help = "Env steps of uniformly random actions before the first update.",
+                           .min = 0,
+                           .max = 1e9,
+                           .unit = "steps",
+                           .group = "Replay"});
+  b.field(batchSize, {.key = "batch_size",
+                      .label = "Batch size",
+                      .help = "Transitions per gradient step.",
+                      .min = 1,
+                      .max = 1e6,
+                      .group = "Replay",
+                      .when = ApplyWhen::Live});
+}
+
+template <class Binder>
+void OffPolicySettings::describeSchedule(Binder& b) {
+  using core::ApplyWhen;
+  b.field(trainFreq, {.key = "train_freq",
+                      .label = "Train frequency",
+                      .help = "Vector steps between update phases.",
+                      .min = 1,
+                      .max = 1e7,
+                      .unit = "steps",
+                      .group = "Schedule",
+                      .when = ApplyWhen::Live});
+  b.field(gradientSteps, {.key = "gradient_steps",
+                          .label = "Gradient steps",
+                          .help = "Gradient steps per update phase; -1 takes one per env step collected.",
+                          .min = -1,
+                          .max = 1e6,
+                          .group = "Schedule",
+                          .when = ApplyWhen::Live});
+  b.field(logInterval, {.key = "log_interval",
+                        .label = "Log interval",
+                        .help = "Update phases averaged into one train.csv row (1 writes every phase).",
+                        .min = 1,
+                        .max = 1e6,
+                        .unit = "updates",
+                        .group = "Schedule",
+                        .when = ApplyWhen::Live});
+}
 
 }  // namespace dojo::rl

@@ -12,10 +12,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/env/rng_state_io.h"
+#include "core/rl/common/learner_state.h"
+
 namespace dojo::rl {
 
 namespace {
-constexpr std::uint32_t kStateVersion = 1;
+// 1: a bare version number first; 2: the "on_policy/2" header and the checked random state.
+constexpr std::uint32_t kStateVersion = 2;
 }  // namespace
 
 OnPolicyAlgorithm::OnPolicyAlgorithm(const BehaviourInfo& behaviour, const RolloutSettings& settings,
@@ -116,22 +120,19 @@ void OnPolicyAlgorithm::observe(const AgentBatch& batch, const TrainingProgress&
 
 UpdateStats OnPolicyAlgorithm::update(const TrainingProgress& progress) {
   if (!m_buffer.full()) throw std::logic_error("update() before the rollout is complete");
-  UpdateStats stats = train(progress);
+  m_stats.assign(m_report.size(), 0.0);
+  train(progress, m_stats);
   m_buffer.reset();
-  return stats;
+  return m_report.label(m_stats);
 }
 
 void OnPolicyAlgorithm::save(core::BinaryWriter& out) const {
   // Shape first so load() can refuse a checkpoint of another configuration.
-  out.write<std::uint32_t>(kStateVersion);
+  writeStateHeader(out, "on_policy", kStateVersion);
   out.write<std::int32_t>(m_observationSize);
   out.write<std::int32_t>(m_actionSize);
   out.write<std::int32_t>(m_nAgents);
-  // Random stream, field by field (no struct padding in the file).
-  const core::Rng::State state = m_rng.state();
-  for (std::uint64_t word : state.words) out.write<std::uint64_t>(word);
-  out.write<double>(state.spareNormal);
-  out.write<std::uint8_t>(state.hasSpareNormal ? 1 : 0);
+  core::writeRngState(out, m_rng);
   // Rollout in progress.
   m_buffer.save(out);
   out.writeMatrix(m_lastEpisodeStarts);
@@ -141,23 +142,27 @@ void OnPolicyAlgorithm::save(core::BinaryWriter& out) const {
 }
 
 void OnPolicyAlgorithm::load(core::BinaryReader& in) {
-  if (in.read<std::uint32_t>() != kStateVersion) in.corrupt("unsupported on-policy state version");
+  // Version 1 opened with the number 1 (a header's first word is its tag length, never 1).
+  const bool legacy = in.peek<std::uint32_t>() == 1;
+  if (legacy)
+    in.read<std::uint32_t>();
+  else
+    readStateHeader(in, "on_policy", {kStateVersion});
   const auto observationSize = in.read<std::int32_t>();
   const auto actionSize = in.read<std::int32_t>();
   const auto nAgents = in.read<std::int32_t>();
   if (observationSize != m_observationSize || actionSize != m_actionSize || nAgents != m_nAgents)
     in.corrupt("checkpoint was made for other observation/action sizes or agent count");
-  core::Rng::State state;
-  for (auto& word : state.words) word = in.read<std::uint64_t>();
-  state.spareNormal = in.read<double>();
-  state.hasSpareNormal = in.read<std::uint8_t>() != 0;
+  // Every version wrote the random state in rng_state_io's layout.
+  core::Rng rng;
+  core::readRngState(in, rng);
   m_buffer.load(in);
   Eigen::VectorXf lastEpisodeStarts = in.readMatrix<Eigen::VectorXf>(m_nAgents, 1);
   const bool pendingStep = in.read<std::uint8_t>() != 0;
   const auto numTimesteps = in.read<std::int64_t>();
   if (numTimesteps < 0) in.corrupt("negative step count");
   loadLearner(in);
-  m_rng.setState(state);
+  m_rng = rng;
   m_lastEpisodeStarts = lastEpisodeStarts;
   m_pendingStep = pendingStep;
   m_numTimesteps = numTimesteps;

@@ -4,12 +4,16 @@
 // gradient phase to the derived algorithm.
 
 #include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <Eigen/Core>
 
 #include "core/base/rng.h"
 #include "core/rl/common/algorithm.h"
 #include "core/rl/common/rollout_buffer.h"
+#include "core/rl/common/stat_report.h"
 
 namespace dojo::rl {
 
@@ -42,8 +46,10 @@ class OnPolicyAlgorithm : public Algorithm {
   void observe(const AgentBatch& batch, const TrainingProgress& progress) final;
   /// True when the rollout buffer holds nSteps steps of every agent.
   bool wantsUpdate() const final { return m_buffer.full(); }
-  /// Runs train() on the full buffer, then empties it.
+  /// Runs train() on the full buffer, then empties it; returns the update's statistics.
   UpdateStats update(const TrainingProgress& progress) final;
+  /// The statistics the derived class declared, in order.
+  std::vector<std::string> updateStatKeys() const final { return m_report.keys(); }
 
   /// Writes the rollout state and then the derived class's state (saveLearner).
   void save(core::BinaryWriter& out) const final;
@@ -58,8 +64,11 @@ class OnPolicyAlgorithm : public Algorithm {
   virtual void policyMode(const Eigen::MatrixXf& observations, Eigen::MatrixXf& actions) = 0;
   /// V(s) per column.
   virtual void policyValues(const Eigen::MatrixXf& observations, Eigen::VectorXf& values) = 0;
-  /// The gradient phase on buffer() (advantages and returns are computed); returns its statistics.
-  virtual UpdateStats train(const TrainingProgress& progress) = 0;
+  /// The gradient phase on buffer() (advantages and returns are computed); writes its statistics
+  /// into `stats`, one value per declareStat() index (the vector arrives sized and zeroed).
+  virtual void train(const TrainingProgress& progress, std::vector<double>& stats) = 0;
+  /// Declares a statistic of an update (reported as train() sets it) and returns its index.
+  int declareStat(std::string key) { return m_report.declare(std::move(key), StatReduction::Last); }
   /// Writes the derived class's learning state (weights, optimizer moments, counters).
   virtual void saveLearner(core::BinaryWriter& out) const = 0;
   /// Reads saveLearner() output; throws InputError when it does not fit.
@@ -96,6 +105,9 @@ class OnPolicyAlgorithm : public Algorithm {
   // True between act() and the matching observe().
   bool m_pendingStep = false;
   long long m_numTimesteps = 0;
+  // The declared statistics and the values of the update being run.
+  StatReport m_report;
+  std::vector<double> m_stats;
   // Per-step scratch, sized once.
   Eigen::MatrixXf m_stepActions, m_modeActions, m_bootstrapObservations;
   Eigen::VectorXf m_stepValues, m_stepLogProbs, m_stepRewards, m_bootstrapValues, m_lastValues;

@@ -22,6 +22,7 @@
 
 #include "core/nn/loss.h"
 #include "core/rl/common/algorithm_entry_helpers.h"
+#include "core/rl/common/learner_state.h"
 #include "core/rl/common/schedules.h"
 #include "core/rl/dqn/dqn_targets.h"
 
@@ -70,6 +71,12 @@ DqnAlgorithm::DqnAlgorithm(const DqnConfig& config, const BehaviourInfo& behavio
   m_prioritized = dynamic_cast<PrioritizedReplayBuffer*>(&buffer());
   m_actingQ = m_q;
   m_qTarget = m_q;
+  // SB3's names; averaged over log_interval phases, the update count kept.
+  m_statLoss = declareStat("train/loss");
+  m_statQMean = declareStat("train/q_mean");
+  m_statExplorationRate = declareStat("train/exploration_rate");
+  m_statLearningRate = declareStat("train/learning_rate");
+  m_statUpdates = declareStat("train/n_updates", StatReduction::Last);
 }
 
 void DqnAlgorithm::explore(const Eigen::MatrixXf& observations, Eigen::MatrixXf& bufferActions) {
@@ -127,7 +134,7 @@ void DqnAlgorithm::syncTarget() {
     m_qTarget.polyakUpdate(m_q, static_cast<float>(m_config.tau));
 }
 
-UpdateStats DqnAlgorithm::train(int gradientSteps, const TrainingProgress& progress) {
+void DqnAlgorithm::train(int gradientSteps, const TrainingProgress& progress, std::vector<double>& phase) {
   const int batch = loopSettings().batchSize;
   m_optimizer.setLearningRate(m_config.learningRate);
   if (m_prioritized)
@@ -176,33 +183,17 @@ UpdateStats DqnAlgorithm::train(int gradientSteps, const TrainingProgress& progr
   if (gradientSteps > 0) m_actingQ.copyFrom(m_q);
 
   const double n = std::max(1, gradientSteps);
-  return {{"train/loss", lossSum / n},
-          {"train/q_mean", qSum / n},
-          {"train/exploration_rate", m_explorationRate},
-          {"train/learning_rate", m_config.learningRate},
-          {"train/n_updates", static_cast<double>(numUpdates())}};
-}
-
-std::vector<std::string> DqnAlgorithm::updateStatKeys() const {
-  return {"train/loss", "train/q_mean", "train/exploration_rate", "train/learning_rate", "train/n_updates"};
+  phase[m_statLoss] = lossSum / n;
+  phase[m_statQMean] = qSum / n;
+  phase[m_statExplorationRate] = m_explorationRate;
+  phase[m_statLearningRate] = m_config.learningRate;
+  phase[m_statUpdates] = static_cast<double>(numUpdates());
 }
 
 void DqnAlgorithm::setParams(const ParamSet& params) {
-  // Only Live keys change.
-  const DqnConfig edited = core::configFrom<DqnConfig>(params);
-  m_config.learningRate = edited.learningRate;
-  m_config.batchSize = edited.batchSize;
-  m_config.tau = edited.tau;
-  m_config.trainFreq = edited.trainFreq;
-  m_config.gradientSteps = edited.gradientSteps;
-  m_config.logInterval = edited.logInterval;
-  m_config.targetUpdateInterval = edited.targetUpdateInterval;
-  m_config.explorationFraction = edited.explorationFraction;
-  m_config.explorationSteps = edited.explorationSteps;
-  m_config.explorationInitialEps = edited.explorationInitialEps;
-  m_config.explorationFinalEps = edited.explorationFinalEps;
-  m_config.maxGradNorm = edited.maxGradNorm;
-  setLoopSettings(m_config.loopSettings());
+  // The Live keys change, the loop's among them; the rule reads them from m_config when used.
+  core::applyLiveEdits(m_config, params);
+  applyLoopEdits(params);
   m_params = core::paramSetOf(m_config);
 }
 
@@ -211,7 +202,7 @@ UpdateStats DqnAlgorithm::scheduleValues() const {
 }
 
 void DqnAlgorithm::saveModel(core::BinaryWriter& out) const {
-  out.writeString("dqn");
+  writeStateHeader(out, "dqn", 1);
   m_q.save(out);
   m_qTarget.save(out);
   m_optimizer.save(out);
@@ -220,7 +211,7 @@ void DqnAlgorithm::saveModel(core::BinaryWriter& out) const {
 }
 
 void DqnAlgorithm::loadModel(core::BinaryReader& in) {
-  if (in.readString() != "dqn") in.corrupt("not a DQN learner state");
+  readStateHeader(in, "dqn", {0, 1});  // 0: the bare tag of the same layout
   m_q.load(in);
   m_qTarget.load(in);
   m_optimizer.load(in);

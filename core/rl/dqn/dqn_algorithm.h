@@ -14,25 +14,16 @@ namespace dojo::rl {
 
 /// DQN hyperparameters, with Stable-Baselines3's key names and defaults (plus Double DQN,
 /// prioritized replay, the optimizer and hidden-layer normalization).
-struct DqnConfig {
+struct DqnConfig : OffPolicySettings {
+  /// SB3's DQN loop defaults: 32 transitions per gradient step, an update phase every 4 vector steps.
+  DqnConfig() : OffPolicySettings{.batchSize = 32, .trainFreq = 4} {}
+
   /// Optimizer step size (learning_rate, > 0).
   double learningRate = 1e-4;
-  /// Replay capacity in transitions (buffer_size).
-  int bufferSize = 1000000;
-  /// Env steps of uniformly random actions before learning (learning_starts).
-  int learningStarts = 100;
-  /// Transitions per gradient step (batch_size).
-  int batchSize = 32;
   /// Target update coefficient: 1 copies the network, < 1 is Polyak averaging (tau, in (0, 1]).
   double tau = 1.0;
   /// Discount factor (gamma, in [0, 1]).
   double gamma = 0.99;
-  /// Vector steps between update phases (train_freq).
-  int trainFreq = 4;
-  /// Gradient steps per phase; −1 means one per env step collected (gradient_steps).
-  int gradientSteps = 1;
-  /// Update phases averaged into one train.csv row (log_interval, ≥ 1; 1 = every phase).
-  int logInterval = 1;
   /// Env steps (summed over agents) between target-network updates (target_update_interval, ≥ 1).
   int targetUpdateInterval = 10000;
   /// Fraction of the run over which ε falls from its initial to its final value (exploration_fraction, in [0, 1]).
@@ -68,9 +59,7 @@ struct DqnConfig {
   double prioritizedReplayEps = 1e-6;
 
   /// The loop settings the base class uses.
-  OffPolicySettings loopSettings() const {
-    return {bufferSize, learningStarts, batchSize, trainFreq, gradientSteps, logInterval};
-  }
+  const OffPolicySettings& loopSettings() const { return *this; }
 
   template <class Binder>
   void describe(Binder& b) {
@@ -83,27 +72,7 @@ struct DqnConfig {
                            .logScale = true,
                            .group = "Optimizer",
                            .when = ApplyWhen::Live});
-    b.field(bufferSize, {.key = "buffer_size",
-                         .label = "Replay size",
-                         .help = "Replay buffer capacity in transitions.",
-                         .min = 1,
-                         .max = 1e8,
-                         .unit = "transitions",
-                         .group = "Replay"});
-    b.field(learningStarts, {.key = "learning_starts",
-                             .label = "Learning starts",
-                             .help = "Env steps of uniformly random actions before the first update.",
-                             .min = 0,
-                             .max = 1e9,
-                             .unit = "steps",
-                             .group = "Replay"});
-    b.field(batchSize, {.key = "batch_size",
-                        .label = "Batch size",
-                        .help = "Transitions per gradient step.",
-                        .min = 1,
-                        .max = 1e6,
-                        .group = "Replay",
-                        .when = ApplyWhen::Live});
+    describeReplay(b);
     b.field(tau, {.key = "tau",
                   .label = "Target τ",
                   .help = "Target update coefficient: 1 copies the network, less than 1 averages (Polyak).",
@@ -117,29 +86,7 @@ struct DqnConfig {
                     .min = 0.0,
                     .max = 1.0,
                     .group = "Targets"});
-    b.field(trainFreq, {.key = "train_freq",
-                        .label = "Train frequency",
-                        .help = "Vector steps between update phases.",
-                        .min = 1,
-                        .max = 1e7,
-                        .unit = "steps",
-                        .group = "Schedule",
-                        .when = ApplyWhen::Live});
-    b.field(gradientSteps, {.key = "gradient_steps",
-                            .label = "Gradient steps",
-                            .help = "Gradient steps per update phase; -1 takes one per env step collected.",
-                            .min = -1,
-                            .max = 1e6,
-                            .group = "Schedule",
-                            .when = ApplyWhen::Live});
-    b.field(logInterval, {.key = "log_interval",
-                          .label = "Log interval",
-                          .help = "Update phases averaged into one train.csv row (1 writes every phase).",
-                          .min = 1,
-                          .max = 1e6,
-                          .unit = "updates",
-                          .group = "Schedule",
-                          .when = ApplyWhen::Live});
+    describeSchedule(b);
     b.field(targetUpdateInterval, {.key = "target_update_interval",
                                    .label = "Target interval",
                                    .help = "Env steps between target-network updates.",
@@ -193,15 +140,13 @@ struct DqnConfig {
                       .group = "Network"});
     b.enumField(activationFn,
                 {.key = "activation_fn", .label = "Activation", .help = "Hidden-layer activation.", .group = "Network"},
-                activationChoices());
+                nn::activationChoices());
     b.enumField(normalization,
                 {.key = "normalization",
                  .label = "Normalization",
                  .help = "Normalization after each hidden linear layer.",
                  .group = "Network"},
-                {{"none", nn::Normalization::None},
-                 {"layer_norm", nn::Normalization::LayerNorm},
-                 {"batch_norm", nn::Normalization::BatchNorm}});
+                nn::normalizationChoices());
     b.field(doubleQ, {.key = "double_q",
                       .label = "Double DQN",
                       .help = "The online network picks the next action and the target network scores it.",
@@ -253,7 +198,6 @@ class DqnAlgorithm final : public OffPolicyAlgorithm {
 
   /// argmax_a Q(s, a); uses no randomness.
   void predict(const Eigen::MatrixXf& observations, Eigen::MatrixXf& actions) override;
-  std::vector<std::string> updateStatKeys() const override;
   void setParams(const ParamSet& params) override;
   const ParamSet& params() const override { return m_params; }
   PolicyExport exportPolicy() const override;
@@ -269,7 +213,7 @@ class DqnAlgorithm final : public OffPolicyAlgorithm {
  protected:
   void explore(const Eigen::MatrixXf& observations, Eigen::MatrixXf& bufferActions) override;
   void onStep(const TrainingProgress& progress) override;
-  UpdateStats train(int gradientSteps, const TrainingProgress& progress) override;
+  void train(int gradientSteps, const TrainingProgress& progress, std::vector<double>& phase) override;
   void saveModel(core::BinaryWriter& out) const override;
   void loadModel(core::BinaryReader& in) override;
 
@@ -287,6 +231,8 @@ class DqnAlgorithm final : public OffPolicyAlgorithm {
   nn::Optimizer m_optimizer;
   double m_explorationRate;
   long long m_stepsSinceTargetUpdate = 0;
+  // Statistics of a phase (means over its gradient steps).
+  int m_statLoss, m_statQMean, m_statExplorationRate, m_statLearningRate, m_statUpdates;
 
   // Per-update buffers, sized by batch size.
   ReplayBatch m_batch;

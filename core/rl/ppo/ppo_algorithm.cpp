@@ -36,13 +36,15 @@
 #include <limits>
 #include <numeric>
 
+#include "core/rl/common/learner_state.h"
 #include "core/rl/common/schedules.h"
 
 namespace dojo::rl {
 
 namespace {
 
-constexpr std::uint32_t kPpoStateVersion = 1;
+// 1: a bare version number first; 2: the "ppo/2" header.
+constexpr std::uint32_t kPpoStateVersion = 2;
 
 RolloutSettings rolloutSettingsOf(const PpoConfig& config) {
   return {config.nSteps, static_cast<float>(config.gamma), static_cast<float>(config.gaeLambda)};
@@ -107,30 +109,26 @@ PpoAlgorithm::PpoAlgorithm(const PpoConfig& config, const BehaviourInfo& behavio
   if (samples % batchSize != 0) m_remainderMinibatch.resize(observationSize(), actionSize(), samples % batchSize);
   m_indices.resize(samples);
 
-  m_statKeys = {"train/policy_gradient_loss",
-                "train/value_loss",
-                "train/entropy_loss",
-                "train/approx_kl",
-                "train/clip_fraction",
-                "train/loss",
-                "train/explained_variance",
-                "train/learning_rate",
-                "train/clip_range"};
-  if (config.clipRangeVf > 0.0) m_statKeys.push_back("train/clip_range_vf");
-  m_statKeys.push_back("train/n_updates");
-  if (m_policy.hasLogStd()) m_statKeys.push_back("train/std");
+  // SB3's statistics, in its order.
+  m_statPolicyLoss = declareStat("train/policy_gradient_loss");
+  m_statValueLoss = declareStat("train/value_loss");
+  m_statEntropyLoss = declareStat("train/entropy_loss");
+  m_statApproxKl = declareStat("train/approx_kl");
+  m_statClipFraction = declareStat("train/clip_fraction");
+  m_statLoss = declareStat("train/loss");
+  m_statExplainedVariance = declareStat("train/explained_variance");
+  m_statLearningRate = declareStat("train/learning_rate");
+  m_statClipRange = declareStat("train/clip_range");
+  if (config.clipRangeVf > 0.0) m_statClipRangeVf = declareStat("train/clip_range_vf");
+  m_statUpdates = declareStat("train/n_updates");
+  if (m_policy.hasLogStd()) m_statStd = declareStat("train/std");
 }
 
-std::vector<std::string> PpoAlgorithm::updateStatKeys() const { return m_statKeys; }
-
 void PpoAlgorithm::setParams(const ParamSet& params) {
-  // Only the keys PpoConfig marks Live change; everything else keeps its construction value.
-  ParamSet merged = core::paramSetOf(m_config);
-  for (const auto& spec : merged.specs())
-    if (spec.when == core::ApplyWhen::Live && params.has(spec.key)) merged.set(spec.key, params.value(spec.key));
-  m_config = core::configFrom<PpoConfig>(merged);
+  // Only the keys PpoConfig marks Live change; the rollout keeps its own copy of λ.
+  core::applyLiveEdits(m_config, params);
   rolloutSettings().gaeLambda = static_cast<float>(m_config.gaeLambda);
-  m_params = std::move(merged);
+  m_params = core::paramSetOf(m_config);
 }
 
 double PpoAlgorithm::learningRateAt(double remaining) const {
@@ -184,7 +182,7 @@ void PpoAlgorithm::gatherMinibatch(int start, PpoMinibatch& batch) const {
   }
 }
 
-UpdateStats PpoAlgorithm::train(const TrainingProgress& progress) {
+void PpoAlgorithm::train(const TrainingProgress& progress, std::vector<double>& stats) {
   // Schedules are evaluated once per update, at the current progress.
   const double remaining = progress.remaining();
   m_lastProgressRemaining = remaining;
@@ -246,23 +244,22 @@ UpdateStats PpoAlgorithm::train(const TrainingProgress& progress) {
 
   // Statistics with SB3's names: means over minibatches, the last total loss.
   const double count = std::max(1, minibatches);
-  UpdateStats stats = {{"train/policy_gradient_loss", policySum / count},
-                       {"train/value_loss", valueSum / count},
-                       {"train/entropy_loss", entropySum / count},
-                       {"train/approx_kl", klSum / count},
-                       {"train/clip_fraction", clipSum / count},
-                       {"train/loss", last.loss},
-                       {"train/explained_variance", explainedVariance(buffer().values(), buffer().returns())},
-                       {"train/learning_rate", learningRate},
-                       {"train/clip_range", settings.clipRange}};
-  if (m_config.clipRangeVf > 0.0) stats.emplace_back("train/clip_range_vf", m_config.clipRangeVf);
-  stats.emplace_back("train/n_updates", static_cast<double>(m_nUpdates));
-  if (m_policy.hasLogStd()) stats.emplace_back("train/std", meanStd(m_policy.logStd()));
-  return stats;
+  stats[m_statPolicyLoss] = policySum / count;
+  stats[m_statValueLoss] = valueSum / count;
+  stats[m_statEntropyLoss] = entropySum / count;
+  stats[m_statApproxKl] = klSum / count;
+  stats[m_statClipFraction] = clipSum / count;
+  stats[m_statLoss] = last.loss;
+  stats[m_statExplainedVariance] = explainedVariance(buffer().values(), buffer().returns());
+  stats[m_statLearningRate] = learningRate;
+  stats[m_statClipRange] = settings.clipRange;
+  if (m_statClipRangeVf >= 0) stats[m_statClipRangeVf] = m_config.clipRangeVf;
+  stats[m_statUpdates] = static_cast<double>(m_nUpdates);
+  if (m_statStd >= 0) stats[m_statStd] = meanStd(m_policy.logStd());
 }
 
 void PpoAlgorithm::saveLearner(core::BinaryWriter& out) const {
-  out.write<std::uint32_t>(kPpoStateVersion);
+  writeStateHeader(out, "ppo", kPpoStateVersion);
   m_policy.save(out);
   m_actorOptimizer.save(out);
   m_criticOptimizer.save(out);
@@ -272,7 +269,11 @@ void PpoAlgorithm::saveLearner(core::BinaryWriter& out) const {
 }
 
 void PpoAlgorithm::loadLearner(core::BinaryReader& in) {
-  if (in.read<std::uint32_t>() != kPpoStateVersion) in.corrupt("unsupported PPO state version");
+  // Version 1 (same layout) opened with the number 1 (a header's first word is its tag length).
+  if (in.peek<std::uint32_t>() == 1)
+    in.read<std::uint32_t>();
+  else
+    readStateHeader(in, "ppo", {kPpoStateVersion});
   m_policy.load(in);
   m_actorOptimizer.load(in);
   m_criticOptimizer.load(in);

@@ -20,9 +20,6 @@ class PpoAlgorithm : public OnPolicyAlgorithm {
   /// A learner for `behaviour` with the given hyperparameters, initialized from `seed`.
   PpoAlgorithm(const PpoConfig& config, const BehaviourInfo& behaviour, std::uint64_t seed);
 
-  /// SB3's keys: train/policy_gradient_loss, value_loss, entropy_loss, approx_kl, clip_fraction, loss,
-  /// explained_variance, learning_rate, clip_range, [clip_range_vf], n_updates, [std].
-  std::vector<std::string> updateStatKeys() const override;
   /// Applies the Live keys (learning rate, coefficients, clip range, epochs, …); others are ignored.
   void setParams(const ParamSet& params) override;
   /// The hyperparameters in effect, as a ParamSet of PpoConfig's specs.
@@ -44,7 +41,9 @@ class PpoAlgorithm : public OnPolicyAlgorithm {
                     Eigen::VectorXf& values, Eigen::VectorXf& logProbs) override;
   void policyMode(const Eigen::MatrixXf& observations, Eigen::MatrixXf& actions) override;
   void policyValues(const Eigen::MatrixXf& observations, Eigen::VectorXf& values) override;
-  UpdateStats train(const TrainingProgress& progress) override;
+  /// SB3's keys: train/policy_gradient_loss, value_loss, entropy_loss, approx_kl, clip_fraction, loss,
+  /// explained_variance, learning_rate, clip_range, [clip_range_vf], n_updates, [std].
+  void train(const TrainingProgress& progress, std::vector<double>& stats) override;
   void saveLearner(core::BinaryWriter& out) const override;
   void loadLearner(core::BinaryReader& in) override;
 
@@ -65,7 +64,10 @@ class PpoAlgorithm : public OnPolicyAlgorithm {
   std::vector<int> m_indices;
   long long m_nUpdates = 0;
   double m_lastProgressRemaining = 1.0;
-  std::vector<std::string> m_statKeys;
+  // Statistic indices; clip_range_vf and std are declared only when they apply (else −1).
+  int m_statPolicyLoss, m_statValueLoss, m_statEntropyLoss, m_statApproxKl, m_statClipFraction, m_statLoss,
+      m_statExplainedVariance, m_statLearningRate, m_statClipRange, m_statClipRangeVf = -1, m_statUpdates,
+                                                                    m_statStd = -1;
 };
 
 /// Adds the "ppo" entry to the algorithm registry.

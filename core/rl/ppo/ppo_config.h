@@ -182,7 +182,7 @@ struct PpoConfig {
                  .label = "Activation",
                  .help = "Hidden-layer activation of both networks: tanh or relu.",
                  .group = "Network"},
-                {{"tanh", nn::Activation::Tanh}, {"relu", nn::Activation::Relu}});
+                nn::activationChoices({nn::Activation::Tanh, nn::Activation::Relu}));
     b.field(orthoInit, {.key = "ortho_init",
                         .label = "Orthogonal init",
                         .help = "Orthogonal weights (gain sqrt 2 hidden, 0.01 policy head, 1 value head) instead of "

@@ -10,6 +10,7 @@
 #include "core/base/input_error.h"
 #include "core/env/rng_state_io.h"
 #include "core/rl/common/algorithm_entry_helpers.h"
+#include "core/rl/common/learner_state.h"
 
 namespace dojo::rl {
 
@@ -39,13 +40,13 @@ void RandomAlgorithm::predict(const Eigen::MatrixXf& observations, Eigen::Matrix
 }
 
 void RandomAlgorithm::save(core::BinaryWriter& out) const {
-  out.writeString("random");
+  writeStateHeader(out, "random", 1);
   core::writeRngState(out, m_rng);
   core::writeRngState(out, m_evalRng);
 }
 
 void RandomAlgorithm::load(core::BinaryReader& in) {
-  if (in.readString() != "random") in.corrupt("not a random-control state");
+  readStateHeader(in, "random", {0, 1});  // 0: the bare tag of the same layout
   core::Rng rng, evalRng;
   core::readRngState(in, rng);
   core::readRngState(in, evalRng);
@@ -94,18 +95,18 @@ void RandomWallAwareAlgorithm::predict(const Eigen::MatrixXf& observations, Eige
 }
 
 void RandomWallAwareAlgorithm::setParams(const ParamSet& params) {
-  m_config.blockedThreshold = core::configFrom<RandomWallAwareConfig>(params).blockedThreshold;
+  core::applyLiveEdits(m_config, params);
   m_params = core::paramSetOf(m_config);
 }
 
 void RandomWallAwareAlgorithm::save(core::BinaryWriter& out) const {
-  out.writeString("random_wall_aware");
+  writeStateHeader(out, "random_wall_aware", 1);
   core::writeRngState(out, m_rng);
   core::writeRngState(out, m_evalRng);
 }
 
 void RandomWallAwareAlgorithm::load(core::BinaryReader& in) {
-  if (in.readString() != "random_wall_aware") in.corrupt("not a wall-aware random-control state");
+  readStateHeader(in, "random_wall_aware", {0, 1});  // 0: the bare tag of the same layout
   core::Rng rng, evalRng;
   core::readRngState(in, rng);
   core::readRngState(in, evalRng);

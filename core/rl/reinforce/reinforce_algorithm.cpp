@@ -10,16 +10,17 @@
 //  3. The returns are standardized, (G − mean) / (std + ε), as in the original maze code (the
 //     paper's equation 34 leaves this out; normalize_returns: false gives the bare equation).
 //  4. One AdamW step on L = −Σ_t G_t log π(a_t|s_t), summed (not averaged) over the episode, with
-//     the whole episode as one batch.
+//     the whole episode as one batch, taken in observe() as the episode ends (the online base);
+//     update() reports the means over the episodes learned since the last report.
 #include "core/rl/reinforce/reinforce_algorithm.h"
 
 #include <cmath>
 
-#include "core/env/rng_state_io.h"
 #include "core/rl/common/algorithm_entry_helpers.h"
 
 namespace dojo::rl {
 namespace {
+constexpr std::uint32_t kReinforceStateVersion = 2;  // 2: the online base's header, counters and StatReport
 constexpr int kInitialCapacity = 2048;
 
 SoftmaxNetworkSpec policySpec(const ReinforceConfig& config, const BehaviourInfo& behaviour) {
@@ -35,161 +36,94 @@ SoftmaxNetworkSpec policySpec(const ReinforceConfig& config, const BehaviourInfo
 
 ReinforceAlgorithm::ReinforceAlgorithm(const ReinforceConfig& config, const BehaviourInfo& behaviour,
                                        std::uint64_t seed)
-    : m_config(config),
+    : OnlineAlgorithm(behaviour, seed, "reinforce", kReinforceStateVersion),
+      m_config(config),
       m_params(core::paramSetOf(config)),
-      m_behaviour(behaviour),
-      m_rng(seed),
-      m_policy(policySpec(config, behaviour), m_rng) {
-  const int features = behaviour.observationSpace.flatSize();
-  m_trajectories.resize(static_cast<std::size_t>(behaviour.numAgents));
-  for (Trajectory& t : m_trajectories) {
-    t.observations.resize(features, kInitialCapacity);
-    t.actions.resize(kInitialCapacity);
-    t.rewards.resize(kInitialCapacity);
-  }
+      m_policy(policySpec(config, behaviour), rng()),
+      m_episodes(behaviour.numAgents, behaviour.observationSpace.flatSize(), behaviour.actionSpace.nvec.at(0)) {
   m_returns.resize(kInitialCapacity);
-}
-
-void ReinforceAlgorithm::append(Trajectory& t, const Eigen::MatrixXf& observations, Eigen::Index agent, int action) {
-  // Double the capacity when full (rare: amortized over the episode).
-  if (t.length == t.observations.cols()) {
-    const Eigen::Index capacity = 2 * t.observations.cols();
-    t.observations.conservativeResize(Eigen::NoChange, capacity);
-    t.actions.conservativeResize(capacity);
-    t.rewards.conservativeResize(capacity);
-  }
-  t.observations.col(t.length) = observations.col(agent);
-  t.actions[t.length] = action;
-  t.rewards[t.length] = 0.0f;
-  ++t.length;
+  // Means over the episodes learned since the last report.
+  m_statPolicyLoss = report().declare("train/policy_loss");
+  m_statEntropy = report().declare("train/entropy");
+  m_statEpisodeReturn = report().declare("train/episode_return");
+  m_statLearningRate = report().declare("train/learning_rate", StatReduction::Last);
+  m_statUpdates = report().declare("train/n_updates", StatReduction::Last);
 }
 
 void ReinforceAlgorithm::act(const Eigen::MatrixXf& observations, Eigen::MatrixXf& actions) {
-  m_policy.sample(observations, m_rng, actions);
+  m_policy.sample(observations, rng(), actions);
   for (Eigen::Index i = 0; i < observations.cols(); ++i)
-    append(m_trajectories[static_cast<std::size_t>(i)], observations, i, static_cast<int>(actions(0, i)));
+    m_episodes.append(static_cast<int>(i), observations, static_cast<int>(actions(0, i)));
 }
 
 void ReinforceAlgorithm::predict(const Eigen::MatrixXf& observations, Eigen::MatrixXf& actions) {
   m_policy.greedy(observations, actions);
 }
 
-void ReinforceAlgorithm::observe(const AgentBatch& batch, const TrainingProgress&) {
-  // The reward belongs to the step just taken; an ended episode is ready for its update.
-  for (std::size_t i = 0; i < m_trajectories.size(); ++i) {
-    Trajectory& t = m_trajectories[i];
-    if (t.length == 0) continue;
-    t.rewards[t.length - 1] = batch.rewards[static_cast<Eigen::Index>(i)];
+void ReinforceAlgorithm::learn(const Transition& step, const TrainingProgress&) {
+  // The reward belongs to the step just taken; an ended episode (or a full window) is learned.
+  for (int i = 0; i < numAgents(); ++i) {
+    const int length = m_episodes.length(i);
+    if (length == 0) continue;
+    m_episodes.lastValue(i) = step.rewards[i];
     const bool ended =
-        m_config.episodeSteps > 0 ? t.length >= m_config.episodeSteps : (batch.terminated[i] || batch.truncated[i]);
-    if (ended && !t.ready) {
-      t.ready = true;
-      ++m_readyCount;
-    }
+        m_config.episodeSteps > 0 ? length >= m_config.episodeSteps : step.ended[static_cast<std::size_t>(i)] != 0;
+    if (ended) learnEpisode(i);
   }
 }
 
-UpdateStats ReinforceAlgorithm::update(const TrainingProgress&) {
-  double lossSum = 0.0, entropySum = 0.0, returnSum = 0.0;
-  int episodes = 0;
+void ReinforceAlgorithm::learnEpisode(int agent) {
+  // Discounted returns, backwards through the episode.
   m_policy.setLearningRate(m_config.learningRate);
-  for (Trajectory& t : m_trajectories) {
-    if (!t.ready) continue;
-    // Discounted returns, backwards through the episode.
-    const int n = t.length;
-    if (m_returns.size() < n) m_returns.resize(t.observations.cols());
-    float g = 0.0f;
-    for (int k = n - 1; k >= 0; --k) {
-      g = t.rewards[k] + static_cast<float>(m_config.gamma) * g;
-      m_returns[k] = g;
-    }
-    if (m_config.normalizeReturns && n > 1) {
-      const float mean = m_returns.head(n).mean();
-      const float variance = (m_returns.head(n).array() - mean).square().mean();
-      // Sample standard deviation (n − 1), as torch.std.
-      const float std = std::sqrt(variance * static_cast<float>(n) / static_cast<float>(n - 1));
-      m_returns.head(n) = (m_returns.head(n).array() - mean) / (std + 1e-8f);
-    }
-    // One step on −Σ G_t log π(a_t|s_t).
-    double entropy = 0.0;
-    lossSum += m_policy.step(t.observations.leftCols(n), t.actions.head(n), m_returns.head(n), entropy);
-    entropySum += entropy;
-    returnSum += t.rewards.head(n).sum();
-    ++episodes;
-    ++m_updates;
-    t.length = 0;
-    t.ready = false;
+  const int n = m_episodes.length(agent);
+  const auto rewards = m_episodes.values(agent);
+  if (m_returns.size() < n) m_returns.resize(m_episodes.capacity(agent));
+  float g = 0.0f;
+  for (int k = n - 1; k >= 0; --k) {
+    g = rewards[k] + static_cast<float>(m_config.gamma) * g;
+    m_returns[k] = g;
   }
-  m_readyCount = 0;
-  const double count = std::max(1, episodes);
-  return {{"train/policy_loss", lossSum / count},
-          {"train/entropy", entropySum / count},
-          {"train/episode_return", returnSum / count},
-          {"train/learning_rate", m_config.learningRate},
-          {"train/n_updates", static_cast<double>(m_updates)}};
+  if (m_config.normalizeReturns && n > 1) {
+    const float mean = m_returns.head(n).mean();
+    const float variance = (m_returns.head(n).array() - mean).square().mean();
+    // Sample standard deviation (n − 1), as torch.std.
+    const float std = std::sqrt(variance * static_cast<float>(n) / static_cast<float>(n - 1));
+    m_returns.head(n) = (m_returns.head(n).array() - mean) / (std + 1e-8f);
+  }
+  // One step on −Σ G_t log π(a_t|s_t).
+  double entropy = 0.0;
+  const double loss =
+      m_policy.step(m_episodes.observations(agent), m_episodes.actions(agent), m_returns.head(n), entropy);
+  report().add(m_statPolicyLoss, loss);
+  report().add(m_statEntropy, entropy);
+  report().add(m_statEpisodeReturn, rewards.sum());
+  ++m_updates;
+  m_episodes.clear(agent);
 }
 
-std::vector<std::string> ReinforceAlgorithm::updateStatKeys() const {
-  return {"train/policy_loss", "train/entropy", "train/episode_return", "train/learning_rate", "train/n_updates"};
+void ReinforceAlgorithm::completeReport(StatReport& report) {
+  report.add(m_statLearningRate, m_config.learningRate);
+  report.add(m_statUpdates, static_cast<double>(m_updates));
 }
 
 void ReinforceAlgorithm::setParams(const ParamSet& params) {
-  // Only Live keys change.
-  const ReinforceConfig edited = core::configFrom<ReinforceConfig>(params);
-  m_config.learningRate = edited.learningRate;
-  m_config.gamma = edited.gamma;
-  m_config.normalizeReturns = edited.normalizeReturns;
+  // The Live keys change; each policy step reads them from m_config.
+  core::applyLiveEdits(m_config, params);
   m_params = core::paramSetOf(m_config);
 }
 
-void ReinforceAlgorithm::save(core::BinaryWriter& out) const {
-  out.writeString("reinforce");
-  core::writeRngState(out, m_rng);
+void ReinforceAlgorithm::saveLearner(core::BinaryWriter& out) const {
   m_policy.save(out);
   out.write<std::int64_t>(m_updates);
-  out.write<std::uint64_t>(m_trajectories.size());
-  for (const Trajectory& t : m_trajectories) {
-    out.write<std::int32_t>(t.length);
-    out.write<std::uint8_t>(t.ready ? 1 : 0);
-    out.writeMatrix(Eigen::MatrixXf(t.observations.leftCols(t.length)));
-    out.writeMatrix(Eigen::VectorXi(t.actions.head(t.length)));
-    out.writeMatrix(Eigen::VectorXf(t.rewards.head(t.length)));
-  }
+  m_episodes.save(out);
 }
 
-void ReinforceAlgorithm::load(core::BinaryReader& in) {
-  if (in.readString() != "reinforce") in.corrupt("not a REINFORCE learner state");
-  core::Rng rng;
-  core::readRngState(in, rng);
+void ReinforceAlgorithm::loadLearner(core::BinaryReader& in) {
   m_policy.load(in);
   const auto updates = in.read<std::int64_t>();
-  if (in.read<std::uint64_t>() != m_trajectories.size()) in.corrupt("REINFORCE agent count");
-  const Eigen::Index features = m_behaviour.observationSpace.flatSize();
-  const int actionCount = m_behaviour.actionSpace.nvec.at(0);
-  int ready = 0;
-  for (Trajectory& t : m_trajectories) {
-    const auto length = in.read<std::int32_t>();
-    const auto isReady = in.read<std::uint8_t>();
-    if (length < 0 || isReady > 1) in.corrupt("REINFORCE trajectory");
-    const Eigen::MatrixXf observations = in.readMatrix<Eigen::MatrixXf>(features, length);
-    const Eigen::VectorXi actions = in.readMatrix<Eigen::VectorXi>(length, 1);
-    const Eigen::VectorXf rewards = in.readMatrix<Eigen::VectorXf>(length, 1);
-    if (length > 0 && (actions.minCoeff() < 0 || actions.maxCoeff() >= actionCount)) in.corrupt("REINFORCE actions");
-    const Eigen::Index capacity = std::max<Eigen::Index>(kInitialCapacity, length);
-    t.observations.resize(features, capacity);
-    t.actions.resize(capacity);
-    t.rewards.resize(capacity);
-    t.observations.leftCols(length) = observations;
-    t.actions.head(length) = actions;
-    t.rewards.head(length) = rewards;
-    t.length = length;
-    t.ready = isReady == 1;
-    ready += t.ready;
-  }
   if (updates < 0) in.corrupt("REINFORCE counters");
-  m_rng = rng;
+  m_episodes.load(in, "REINFORCE");
   m_updates = updates;
-  m_readyCount = ready;
 }
 
 void registerReinforce(AlgorithmRegistry& registry) {

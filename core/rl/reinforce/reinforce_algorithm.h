@@ -4,9 +4,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/base/rng.h"
 #include "core/params/param_binding.h"
-#include "core/rl/common/algorithm.h"
+#include "core/rl/common/episode_buffer.h"
+#include "core/rl/common/online_algorithm.h"
 #include "core/rl/reinforce/softmax_policy.h"
 
 namespace dojo::rl {
@@ -39,49 +39,44 @@ struct ReinforceConfig {
 
 /// Williams' REINFORCE: sample a ~ softmax(MLP(s)) through an episode, then take one AdamW step on
 /// L = −Σ_t G_t log π(a_t|s_t). An episode ends where the env terminates or truncates it, or
-/// after every episode_steps steps when that is set.
-class ReinforceAlgorithm final : public Algorithm {
+/// after every episode_steps steps when that is set. The step is taken in observe() as the
+/// episode ends; update() then reports it.
+class ReinforceAlgorithm final : public OnlineAlgorithm {
  public:
   /// Builds the policy for a Discrete-action behaviour; `seed` drives initialization and sampling.
   ReinforceAlgorithm(const ReinforceConfig& config, const BehaviourInfo& behaviour, std::uint64_t seed);
 
   void act(const Eigen::MatrixXf& observations, Eigen::MatrixXf& actions) override;
   void predict(const Eigen::MatrixXf& observations, Eigen::MatrixXf& actions) override;
-  void observe(const AgentBatch& batch, const TrainingProgress& progress) override;
-  /// True when some agent finished an episode.
-  bool wantsUpdate() const override { return m_readyCount > 0; }
-  /// One policy step per finished episode.
-  UpdateStats update(const TrainingProgress& progress) override;
-  std::vector<std::string> updateStatKeys() const override;
   void setParams(const ParamSet& params) override;
   const ParamSet& params() const override { return m_params; }
   PolicyExport exportPolicy() const override { return {"argmax", &m_policy.network()}; }
-  void save(core::BinaryWriter& out) const override;
-  void load(core::BinaryReader& in) override;
 
   /// The policy (tests).
   SoftmaxPolicy& policy() { return m_policy; }
 
+ protected:
+  /// Stores the step's rewards and takes one policy step per episode that ended.
+  void learn(const Transition& step, const TrainingProgress& progress) override;
+  /// True when some agent's episode was learned since the last report.
+  bool reportDue() const override { return report().samples(m_statPolicyLoss) > 0; }
+  void completeReport(StatReport& report) override;
+  void saveLearner(core::BinaryWriter& out) const override;
+  void loadLearner(core::BinaryReader& in) override;
+
  private:
-  /// One agent's episode so far.
-  struct Trajectory {
-    Eigen::MatrixXf observations;  // features × capacity
-    Eigen::VectorXi actions;
-    Eigen::VectorXf rewards;
-    int length = 0;
-    bool ready = false;
-  };
-  void append(Trajectory& trajectory, const Eigen::MatrixXf& observations, Eigen::Index agent, int action);
+  /// One policy step on agent i's finished episode, which is then emptied.
+  void learnEpisode(int agent);
 
   ReinforceConfig m_config;
   ParamSet m_params;
-  BehaviourInfo m_behaviour;
-  core::Rng m_rng;
   SoftmaxPolicy m_policy;
-  std::vector<Trajectory> m_trajectories;
-  int m_readyCount = 0;
+  // Each agent's episode so far, with the reward of every step.
+  EpisodeBuffer m_episodes;
   long long m_updates = 0;
   Eigen::VectorXf m_returns;
+  // Statistics: means over the episodes learned in the interval, then the current rate and count.
+  int m_statPolicyLoss, m_statEntropy, m_statEpisodeReturn, m_statLearningRate, m_statUpdates;
 };
 
 /// Registers "reinforce".
@@ -122,10 +117,10 @@ void ReinforceConfig::describe(Binder& b) {
                .label = "Normalization",
                .help = "Normalization after each hidden linear layer.",
                .group = "Network"},
-              {{"none", nn::Normalization::None}, {"layer_norm", nn::Normalization::LayerNorm}});
+              nn::normalizationChoices({nn::Normalization::None, nn::Normalization::LayerNorm}));
   b.enumField(activationFn,
               {.key = "activation_fn", .label = "Activation", .help = "Hidden-layer activation.", .group = "Network"},
-              {{"relu", nn::Activation::Relu}, {"tanh", nn::Activation::Tanh}});
+              nn::activationChoices({nn::Activation::Relu, nn::Activation::Tanh}));
   b.field(normalizeReturns, {.key = "normalize_returns",
                              .label = "Normalize returns",
                              .help = "Standardize each episode's returns (zero mean, unit variance) before the step.",

@@ -13,13 +13,16 @@
 //  5. With ent_coef_auto, log α follows the loss −log α·mean(log π(ã|s) + H̄), H̄ = −dim(A) by
 //     default; α = exp(log α) is read before its own step and used throughout the gradient step.
 //  6. Adam for every parameter group, all at learning_rate; no gradient clipping (as SB3).
-//  7. Acting uses a copy of the actor refreshed after each update phase, so acting and training
+//  7. A live ent_coef edit sets α itself (log α ← log ent_coef) when α is learned, as it does when
+//     α is fixed.
+//  8. Acting uses a copy of the actor refreshed after each update phase, so acting and training
 //     keep their own batch-sized buffers and nothing is reallocated per step.
 #include "core/rl/sac/sac_algorithm.h"
 
 #include <cmath>
 
 #include "core/nn/loss.h"
+#include "core/rl/common/learner_state.h"
 
 namespace dojo::rl {
 namespace {
@@ -64,6 +67,13 @@ SacAlgorithm::SacAlgorithm(const SacConfig& config, const BehaviourInfo& behavio
   m_q2Target = m_q2;
   m_logEntCoef.setConstant(1, static_cast<float>(std::log(config.entCoef)));
   m_logEntCoefGradient.setZero(1);
+  // SB3's names; averaged over log_interval phases, the update count kept.
+  m_statActorLoss = declareStat("train/actor_loss");
+  m_statCriticLoss = declareStat("train/critic_loss");
+  m_statEntCoef = declareStat("train/ent_coef");
+  m_statEntCoefLoss = declareStat("train/ent_coef_loss");
+  m_statLearningRate = declareStat("train/learning_rate");
+  m_statUpdates = declareStat("train/n_updates", StatReduction::Last);
 }
 
 float SacAlgorithm::entropyCoefficient() const {
@@ -95,7 +105,7 @@ void SacAlgorithm::predict(const Eigen::MatrixXf& observations, Eigen::MatrixXf&
   toEnvActions(m_predictActions, actions);
 }
 
-UpdateStats SacAlgorithm::train(int gradientSteps, const TrainingProgress& progress) {
+void SacAlgorithm::train(int gradientSteps, const TrainingProgress& progress, std::vector<double>& phase) {
   const int batch = loopSettings().batchSize;
   const auto gamma = static_cast<float>(m_config.gamma);
   for (nn::Optimizer* optimizer : {&m_actorOptimizer, &m_q1Optimizer, &m_q2Optimizer, &m_entCoefOptimizer})
@@ -168,31 +178,20 @@ UpdateStats SacAlgorithm::train(int gradientSteps, const TrainingProgress& progr
 
   // Phase means, as SB3 logs them.
   const double n = std::max(1, gradientSteps);
-  return {{"train/actor_loss", actorLossSum / n},
-          {"train/critic_loss", criticLossSum / n},
-          {"train/ent_coef", gradientSteps > 0 ? entCoefSum / n : entropyCoefficient()},
-          {"train/ent_coef_loss", entCoefLossSum / n},
-          {"train/learning_rate", m_config.learningRate},
-          {"train/n_updates", static_cast<double>(numUpdates())}};
-}
-
-std::vector<std::string> SacAlgorithm::updateStatKeys() const {
-  return {"train/actor_loss",    "train/critic_loss",   "train/ent_coef",
-          "train/ent_coef_loss", "train/learning_rate", "train/n_updates"};
+  phase[m_statActorLoss] = actorLossSum / n;
+  phase[m_statCriticLoss] = criticLossSum / n;
+  phase[m_statEntCoef] = gradientSteps > 0 ? entCoefSum / n : entropyCoefficient();
+  phase[m_statEntCoefLoss] = entCoefLossSum / n;
+  phase[m_statLearningRate] = m_config.learningRate;
+  phase[m_statUpdates] = static_cast<double>(numUpdates());
 }
 
 void SacAlgorithm::setParams(const ParamSet& params) {
-  // Only Live keys change; ent_coef is live only while α is fixed.
-  const SacConfig edited = core::configFrom<SacConfig>(params);
-  m_config.learningRate = edited.learningRate;
-  m_config.batchSize = edited.batchSize;
-  m_config.tau = edited.tau;
-  m_config.trainFreq = edited.trainFreq;
-  m_config.gradientSteps = edited.gradientSteps;
-  m_config.logInterval = edited.logInterval;
-  m_config.targetUpdateInterval = edited.targetUpdateInterval;
-  if (!m_config.entCoefAuto) m_config.entCoef = edited.entCoef;
-  setLoopSettings(m_config.loopSettings());
+  // The Live keys change, the loop's among them; a new ent_coef while α is learned restarts α there.
+  const core::LiveEdits edits = core::applyLiveEdits(m_config, params);
+  if (edits.changed(m_config.entCoef) && m_config.entCoefAuto)
+    m_logEntCoef.setConstant(1, static_cast<float>(std::log(m_config.entCoef)));
+  applyLoopEdits(params);
   m_params = core::paramSetOf(m_config);
 }
 
@@ -201,7 +200,7 @@ UpdateStats SacAlgorithm::scheduleValues() const {
 }
 
 void SacAlgorithm::saveModel(core::BinaryWriter& out) const {
-  out.writeString("sac");
+  writeStateHeader(out, "sac", 1);
   m_actor.save(out);
   m_q1.save(out);
   m_q2.save(out);
@@ -215,7 +214,7 @@ void SacAlgorithm::saveModel(core::BinaryWriter& out) const {
 }
 
 void SacAlgorithm::loadModel(core::BinaryReader& in) {
-  if (in.readString() != "sac") in.corrupt("not a SAC learner state");
+  readStateHeader(in, "sac", {0, 1});  // 0: the bare tag of the same layout
   m_actor.load(in);
   m_q1.load(in);
   m_q2.load(in);

@@ -14,25 +14,13 @@
 namespace dojo::rl {
 
 /// SAC hyperparameters, with Stable-Baselines3's key names and defaults.
-struct SacConfig {
+struct SacConfig : OffPolicySettings {
   /// Adam step size of actor, critics and entropy coefficient (learning_rate, > 0).
   double learningRate = 3e-4;
-  /// Replay capacity in transitions (buffer_size).
-  int bufferSize = 1000000;
-  /// Env steps of uniformly random actions before learning (learning_starts).
-  int learningStarts = 100;
-  /// Transitions per gradient step (batch_size).
-  int batchSize = 256;
   /// Polyak coefficient of the target critics, target ← (1 − τ)·target + τ·critic (tau, in (0, 1]).
   double tau = 0.005;
   /// Discount factor (gamma, in [0, 1]).
   double gamma = 0.99;
-  /// Vector steps between update phases (train_freq).
-  int trainFreq = 1;
-  /// Gradient steps per phase; −1 means one per env step collected (gradient_steps).
-  int gradientSteps = 1;
-  /// Update phases averaged into one train.csv row (log_interval, ≥ 1; 1 = every phase).
-  int logInterval = 1;
   /// Learn the entropy coefficient α by dual gradient descent toward the target entropy (ent_coef_auto).
   bool entCoefAuto = true;
   /// The fixed α, or α's initial value when it is learned (ent_coef, > 0).
@@ -47,9 +35,7 @@ struct SacConfig {
   nn::Activation activationFn = nn::Activation::Relu;
 
   /// The loop settings the base class uses.
-  OffPolicySettings loopSettings() const {
-    return {bufferSize, learningStarts, batchSize, trainFreq, gradientSteps, logInterval};
-  }
+  const OffPolicySettings& loopSettings() const { return *this; }
 
   template <class Binder>
   void describe(Binder& b) {
@@ -62,27 +48,7 @@ struct SacConfig {
                            .logScale = true,
                            .group = "Optimizer",
                            .when = ApplyWhen::Live});
-    b.field(bufferSize, {.key = "buffer_size",
-                         .label = "Replay size",
-                         .help = "Replay buffer capacity in transitions.",
-                         .min = 1,
-                         .max = 1e8,
-                         .unit = "transitions",
-                         .group = "Replay"});
-    b.field(learningStarts, {.key = "learning_starts",
-                             .label = "Learning starts",
-                             .help = "Env steps of uniformly random actions before the first update.",
-                             .min = 0,
-                             .max = 1e9,
-                             .unit = "steps",
-                             .group = "Replay"});
-    b.field(batchSize, {.key = "batch_size",
-                        .label = "Batch size",
-                        .help = "Transitions per gradient step.",
-                        .min = 1,
-                        .max = 1e6,
-                        .group = "Replay",
-                        .when = ApplyWhen::Live});
+    describeReplay(b);
     b.field(tau, {.key = "tau",
                   .label = "Target τ",
                   .help = "Polyak coefficient of the target critics (1 copies the critics).",
@@ -97,29 +63,7 @@ struct SacConfig {
                     .min = 0.0,
                     .max = 1.0,
                     .group = "Targets"});
-    b.field(trainFreq, {.key = "train_freq",
-                        .label = "Train frequency",
-                        .help = "Vector steps between update phases.",
-                        .min = 1,
-                        .max = 1e7,
-                        .unit = "steps",
-                        .group = "Schedule",
-                        .when = ApplyWhen::Live});
-    b.field(gradientSteps, {.key = "gradient_steps",
-                            .label = "Gradient steps",
-                            .help = "Gradient steps per update phase; -1 takes one per env step collected.",
-                            .min = -1,
-                            .max = 1e6,
-                            .group = "Schedule",
-                            .when = ApplyWhen::Live});
-    b.field(logInterval, {.key = "log_interval",
-                          .label = "Log interval",
-                          .help = "Update phases averaged into one train.csv row (1 writes every phase).",
-                          .min = 1,
-                          .max = 1e6,
-                          .unit = "updates",
-                          .group = "Schedule",
-                          .when = ApplyWhen::Live});
+    describeSchedule(b);
     b.field(entCoefAuto, {.key = "ent_coef_auto",
                           .label = "Learn α",
                           .help = "Learn the entropy coefficient toward the target entropy (SB3's ent_coef='auto').",
@@ -127,7 +71,7 @@ struct SacConfig {
     b.field(entCoef,
             {.key = "ent_coef",
              .label = "Entropy coefficient α",
-             .help = "The fixed entropy coefficient, or its initial value when it is learned (live only when fixed).",
+             .help = "The fixed entropy coefficient, or the learned one's initial value (an edit restarts it there).",
              .min = 1e-8,
              .max = 1e3,
              .logScale = true,
@@ -156,7 +100,7 @@ struct SacConfig {
                       .group = "Network"});
     b.enumField(activationFn,
                 {.key = "activation_fn", .label = "Activation", .help = "Hidden-layer activation.", .group = "Network"},
-                activationChoices());
+                nn::activationChoices());
   }
 };
 
@@ -169,7 +113,6 @@ class SacAlgorithm final : public OffPolicyAlgorithm {
 
   /// tanh(μ(s)) rescaled to the bounds; uses no randomness.
   void predict(const Eigen::MatrixXf& observations, Eigen::MatrixXf& actions) override;
-  std::vector<std::string> updateStatKeys() const override;
   void setParams(const ParamSet& params) override;
   const ParamSet& params() const override { return m_params; }
   PolicyExport exportPolicy() const override;
@@ -183,7 +126,7 @@ class SacAlgorithm final : public OffPolicyAlgorithm {
 
  protected:
   void explore(const Eigen::MatrixXf& observations, Eigen::MatrixXf& bufferActions) override;
-  UpdateStats train(int gradientSteps, const TrainingProgress& progress) override;
+  void train(int gradientSteps, const TrainingProgress& progress, std::vector<double>& phase) override;
   void saveModel(core::BinaryWriter& out) const override;
   void loadModel(core::BinaryReader& in) override;
 
@@ -194,6 +137,8 @@ class SacAlgorithm final : public OffPolicyAlgorithm {
   SacConfig m_config;
   ParamSet m_params;
   float m_targetEntropy;
+  // Statistics of a phase (means over its gradient steps).
+  int m_statActorLoss, m_statCriticLoss, m_statEntCoef, m_statEntCoefLoss, m_statLearningRate, m_statUpdates;
 
   nn::Network m_actor;        // s → [μ; raw log σ] (2A outputs)
   nn::Network m_actingActor;  // copy of m_actor used by act() and predict(), synced after each phase

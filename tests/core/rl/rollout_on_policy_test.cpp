@@ -12,9 +12,8 @@ namespace {
 class StubLearner final : public OnPolicyAlgorithm {
  public:
   StubLearner(const BehaviourInfo& behaviour, const RolloutSettings& settings)
-      : OnPolicyAlgorithm(behaviour, settings, 1) {}
+      : OnPolicyAlgorithm(behaviour, settings, 1), m_statUpdates(declareStat("train/updates")) {}
 
-  std::vector<std::string> updateStatKeys() const override { return {"train/updates"}; }
   void setParams(const ParamSet&) override {}
   const ParamSet& params() const override { return m_params; }
 
@@ -30,7 +29,7 @@ class StubLearner final : public OnPolicyAlgorithm {
   }
   void policyMode(const Eigen::MatrixXf& obs, Eigen::MatrixXf& a) override { a = 2.0f * obs; }
   void policyValues(const Eigen::MatrixXf& obs, Eigen::VectorXf& v) override { v = 10.0f * obs.row(0).transpose(); }
-  UpdateStats train(const TrainingProgress&) override {
+  void train(const TrainingProgress&, std::vector<double>& stats) override {
     rewards = buffer().rewards();
     starts = buffer().episodeStarts();
     values = buffer().values();
@@ -39,12 +38,13 @@ class StubLearner final : public OnPolicyAlgorithm {
     returns = buffer().returns();
     logProbs = buffer().logProbs();
     ++trained;
-    return {{"train/updates", static_cast<double>(trained)}};
+    stats[m_statUpdates] = static_cast<double>(trained);
   }
   void saveLearner(core::BinaryWriter& out) const override { out.write<int>(trained); }
   void loadLearner(core::BinaryReader& in) override { trained = in.read<int>(); }
 
  private:
+  int m_statUpdates;
   ParamSet m_params;
 };
 
