@@ -24,13 +24,7 @@ namespace {
 constexpr std::uint32_t kA2cStateVersion = 3;  // 3: the online base's header, counters and StatReport
 
 SoftmaxNetworkSpec networkSpec(const A2cConfig& config, const BehaviourInfo& behaviour, int outputs) {
-  return {.inputs = behaviour.observationSpace.flatSize(),
-          .outputs = outputs,
-          .hidden = config.netArch,
-          .normalization = config.normalization,
-          .activation = config.activationFn,
-          .learningRate = config.learningRate,
-          .weightDecay = config.weightDecay};
+  return config.networkSpec(behaviour.observationSpace.flatSize(), outputs);
 }
 }  // namespace
 

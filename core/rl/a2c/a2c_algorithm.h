@@ -20,19 +20,9 @@ enum class ValueLoss {
 };
 
 /// A2C hyperparameters; the defaults are the maze experiment's tuned 2-layer values.
-struct A2cConfig {
-  /// AdamW step size of actor and critic (learning_rate, > 0).
-  double learningRate = 1e-3;
-  /// AdamW decoupled weight decay (weight_decay, ≥ 0).
-  double weightDecay = 0.01;
+struct A2cConfig : SoftmaxLearnerSettings {
   /// Discount factor (gamma, in [0, 1]).
   double gamma = 0.99;
-  /// Hidden layer widths of actor and critic; empty for the 1-layer variant (net_arch).
-  std::vector<int> netArch = {100};
-  /// Normalization after each hidden Linear layer (normalization).
-  nn::Normalization normalization = nn::Normalization::LayerNorm;
-  /// Hidden activation (activation_fn).
-  nn::Activation activationFn = nn::Activation::Relu;
   /// The critic's loss (value_loss).
   ValueLoss valueLoss = ValueLoss::L1;
   /// Env steps (observe() calls) summarized in one train.csv row; learning still happens every step
@@ -96,20 +86,7 @@ void registerA2c(AlgorithmRegistry& registry);
 template <class Binder>
 void A2cConfig::describe(Binder& b) {
   using core::ApplyWhen;
-  b.field(learningRate, {.key = "learning_rate",
-                         .label = "Learning rate",
-                         .help = "AdamW step size of actor and critic.",
-                         .min = 1e-7,
-                         .max = 1.0,
-                         .logScale = true,
-                         .group = "Optimizer",
-                         .when = ApplyWhen::Live});
-  b.field(weightDecay, {.key = "weight_decay",
-                        .label = "Weight decay",
-                        .help = "AdamW decoupled weight decay per step.",
-                        .min = 0.0,
-                        .max = 1.0,
-                        .group = "Optimizer"});
+  describeOptimizer(b);
   b.field(gamma, {.key = "gamma",
                   .label = "Discount γ",
                   .help = "Discount factor of the TD error.",
@@ -117,21 +94,7 @@ void A2cConfig::describe(Binder& b) {
                   .max = 1.0,
                   .group = "Targets",
                   .when = ApplyWhen::Live});
-  b.field(netArch, {.key = "net_arch",
-                    .label = "Hidden layers",
-                    .help = "Hidden layer widths of actor and critic; empty for single linear layers.",
-                    .min = 1,
-                    .max = 4096,
-                    .group = "Network"});
-  b.enumField(normalization,
-              {.key = "normalization",
-               .label = "Normalization",
-               .help = "Normalization after each hidden linear layer.",
-               .group = "Network"},
-              nn::normalizationChoices({nn::Normalization::None, nn::Normalization::LayerNorm}));
-  b.enumField(activationFn,
-              {.key = "activation_fn", .label = "Activation", .help = "Hidden-layer activation.", .group = "Network"},
-              nn::activationChoices({nn::Activation::Relu, nn::Activation::Tanh}));
+  describeNetwork(b);
   b.enumField(valueLoss,
               {.key = "value_loss",
                .label = "Value loss",

@@ -24,13 +24,7 @@ constexpr std::uint32_t kReinforceStateVersion = 2;  // 2: the online base's hea
 constexpr int kInitialCapacity = 2048;
 
 SoftmaxNetworkSpec policySpec(const ReinforceConfig& config, const BehaviourInfo& behaviour) {
-  return {.inputs = behaviour.observationSpace.flatSize(),
-          .outputs = behaviour.actionSpace.nvec.at(0),
-          .hidden = config.netArch,
-          .normalization = config.normalization,
-          .activation = config.activationFn,
-          .learningRate = config.learningRate,
-          .weightDecay = config.weightDecay};
+  return config.networkSpec(behaviour.observationSpace.flatSize(), behaviour.actionSpace.nvec.at(0));
 }
 }  // namespace
 

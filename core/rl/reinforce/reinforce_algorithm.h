@@ -12,19 +12,9 @@
 namespace dojo::rl {
 
 /// REINFORCE hyperparameters; the defaults are the maze experiment's tuned 2-layer values.
-struct ReinforceConfig {
-  /// AdamW step size (learning_rate, > 0).
-  double learningRate = 1e-3;
-  /// AdamW decoupled weight decay (weight_decay, ≥ 0).
-  double weightDecay = 0.01;
+struct ReinforceConfig : SoftmaxLearnerSettings {
   /// Discount factor of the returns G_t (gamma, in [0, 1]).
   double gamma = 0.99;
-  /// Hidden layer widths; empty for the 1-layer (linear softmax) variant (net_arch).
-  std::vector<int> netArch = {100};
-  /// Normalization after each hidden Linear layer (normalization).
-  nn::Normalization normalization = nn::Normalization::LayerNorm;
-  /// Hidden activation (activation_fn).
-  nn::Activation activationFn = nn::Activation::Relu;
   /// Standardize each episode's returns to zero mean and unit variance before the step, as the
   /// original maze code does (normalize_returns).
   bool normalizeReturns = true;
@@ -85,20 +75,7 @@ void registerReinforce(AlgorithmRegistry& registry);
 template <class Binder>
 void ReinforceConfig::describe(Binder& b) {
   using core::ApplyWhen;
-  b.field(learningRate, {.key = "learning_rate",
-                         .label = "Learning rate",
-                         .help = "AdamW step size.",
-                         .min = 1e-7,
-                         .max = 1.0,
-                         .logScale = true,
-                         .group = "Optimizer",
-                         .when = ApplyWhen::Live});
-  b.field(weightDecay, {.key = "weight_decay",
-                        .label = "Weight decay",
-                        .help = "AdamW decoupled weight decay per step.",
-                        .min = 0.0,
-                        .max = 1.0,
-                        .group = "Optimizer"});
+  describeOptimizer(b);
   b.field(gamma, {.key = "gamma",
                   .label = "Discount γ",
                   .help = "Discount factor of the episode returns.",
@@ -106,21 +83,7 @@ void ReinforceConfig::describe(Binder& b) {
                   .max = 1.0,
                   .group = "Returns",
                   .when = ApplyWhen::Live});
-  b.field(netArch, {.key = "net_arch",
-                    .label = "Hidden layers",
-                    .help = "Hidden layer widths of the policy; empty for a single linear layer.",
-                    .min = 1,
-                    .max = 4096,
-                    .group = "Network"});
-  b.enumField(normalization,
-              {.key = "normalization",
-               .label = "Normalization",
-               .help = "Normalization after each hidden linear layer.",
-               .group = "Network"},
-              nn::normalizationChoices({nn::Normalization::None, nn::Normalization::LayerNorm}));
-  b.enumField(activationFn,
-              {.key = "activation_fn", .label = "Activation", .help = "Hidden-layer activation.", .group = "Network"},
-              nn::activationChoices({nn::Activation::Relu, nn::Activation::Tanh}));
+  describeNetwork(b);
   b.field(normalizeReturns, {.key = "normalize_returns",
                              .label = "Normalize returns",
                              .help = "Standardize each episode's returns (zero mean, unit variance) before the step.",

@@ -9,6 +9,7 @@
 #include "core/base/rng.h"
 #include "core/nn/network.h"
 #include "core/nn/optimizer.h"
+#include "core/params/param_binding.h"
 
 namespace dojo::rl {
 
@@ -28,6 +29,70 @@ struct SoftmaxNetworkSpec {
   double learningRate = 1e-3;
   /// AdamW decoupled weight decay (≥ 0).
   double weightDecay = 0.01;
+};
+
+/// The network and AdamW settings of the softmax learners (REINFORCE's policy, A2C's actor and
+/// critic), declared once; the defaults are the maze experiment's tuned 2-layer values. A config
+/// derives from it and calls describeOptimizer() and describeNetwork() where the keys belong.
+struct SoftmaxLearnerSettings {
+  /// AdamW step size (learning_rate, > 0).
+  double learningRate = 1e-3;
+  /// AdamW decoupled weight decay (weight_decay, ≥ 0).
+  double weightDecay = 0.01;
+  /// Hidden layer widths; empty for the 1-layer (linear) variant (net_arch).
+  std::vector<int> netArch = {100};
+  /// Normalization after each hidden Linear layer (normalization).
+  nn::Normalization normalization = nn::Normalization::LayerNorm;
+  /// Hidden activation (activation_fn).
+  nn::Activation activationFn = nn::Activation::Relu;
+
+  /// The spec of a network with these settings.
+  SoftmaxNetworkSpec networkSpec(int inputs, int outputs) const {
+    return {.inputs = inputs,
+            .outputs = outputs,
+            .hidden = netArch,
+            .normalization = normalization,
+            .activation = activationFn,
+            .learningRate = learningRate,
+            .weightDecay = weightDecay};
+  }
+  /// learning_rate (Live) and weight_decay (group "Optimizer").
+  template <class Binder>
+  void describeOptimizer(Binder& b) {
+    b.field(learningRate, {.key = "learning_rate",
+                           .label = "Learning rate",
+                           .help = "AdamW step size.",
+                           .min = 1e-7,
+                           .max = 1.0,
+                           .logScale = true,
+                           .group = "Optimizer",
+                           .when = core::ApplyWhen::Live});
+    b.field(weightDecay, {.key = "weight_decay",
+                          .label = "Weight decay",
+                          .help = "AdamW decoupled weight decay per step.",
+                          .min = 0.0,
+                          .max = 1.0,
+                          .group = "Optimizer"});
+  }
+  /// net_arch, normalization and activation_fn (group "Network").
+  template <class Binder>
+  void describeNetwork(Binder& b) {
+    b.field(netArch, {.key = "net_arch",
+                      .label = "Hidden layers",
+                      .help = "Hidden layer widths of the networks; empty for single linear layers.",
+                      .min = 1,
+                      .max = 4096,
+                      .group = "Network"});
+    b.enumField(normalization,
+                {.key = "normalization",
+                 .label = "Normalization",
+                 .help = "Normalization after each hidden linear layer.",
+                 .group = "Network"},
+                nn::normalizationChoices({nn::Normalization::None, nn::Normalization::LayerNorm}));
+    b.enumField(activationFn,
+                {.key = "activation_fn", .label = "Activation", .help = "Hidden-layer activation.", .group = "Network"},
+                nn::activationChoices({nn::Activation::Relu, nn::Activation::Tanh}));
+  }
 };
 
 /// The MLP of a spec, with PyTorch's default initialization.
