@@ -12,6 +12,10 @@ void writeStateHeader(core::BinaryWriter& out, std::string_view learner, std::ui
 
 std::uint32_t readStateHeader(core::BinaryReader& in, std::string_view learner,
                               std::initializer_list<std::uint32_t> supported) {
+  // A state without a header (a layout from before versioned tags) starts with a number, not a
+  // short tag length.
+  if (in.peek<std::uint64_t>() > 64)
+    in.corrupt("not a " + std::string(learner) + " learner state, or one from before versioned state headers");
   // Split "<learner>/<version>"; a bare learner name is the unversioned layout 0.
   const std::string tag = in.readString();
   const std::size_t slash = tag.rfind('/');
