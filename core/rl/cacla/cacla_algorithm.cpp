@@ -33,6 +33,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/env/rng_state_io.h"
 #include "core/rl/common/algorithm_entry_helpers.h"
 
 namespace dojo::rl {
@@ -270,6 +271,62 @@ void CaclaAlgorithm::loadLearner(core::BinaryReader& in) {
   m_pendingStep = pendingStep;
   m_stepObservations = stepObservations;
   m_stepActions = stepActions;
+}
+
+bool CaclaAlgorithm::loadUnversioned(core::BinaryReader& in) {
+  // Version 1: the sizes, the random stream and the networks, then σ and the counters, the rules'
+  // memory, the pending step, and the interval's counts and sums.
+  in.read<std::uint32_t>();
+  const auto observationSize = in.read<std::int32_t>();
+  const auto actionSize = in.read<std::int32_t>();
+  const auto nAgents = in.read<std::int32_t>();
+  if (observationSize != m_observationSize || actionSize != m_actionSize || nAgents != m_nAgents)
+    in.corrupt("checkpoint was made for other observation/action sizes or agent count");
+  core::Rng rng;
+  core::readRngState(in, rng);
+  nn::Network actor(m_actor), critic(m_critic);
+  actor.load(in);
+  critic.load(in);
+  const double sigma = in.read<double>();
+  const auto episodes = in.read<std::int64_t>();
+  const auto steps = in.read<std::int64_t>();
+  const double tdVariance = in.read<double>();
+  Eigen::VectorXf previousRewards = in.readMatrix<Eigen::VectorXf>(m_nAgents, 1);
+  std::vector<std::uint8_t> hasPreviousReward = in.readVector<std::uint8_t>(static_cast<std::uint64_t>(m_nAgents));
+  const bool pendingStep = in.read<std::uint8_t>() != 0;
+  Eigen::MatrixXf stepObservations = in.readMatrix<Eigen::MatrixXf>(m_observationSize, m_nAgents);
+  Eigen::MatrixXf stepActions = in.readMatrix<Eigen::MatrixXf>(m_actionSize, m_nAgents);
+  const auto stepsSinceReport = in.read<std::int64_t>();
+  const auto transitions = in.read<std::int64_t>();
+  const auto actorTransitions = in.read<std::int64_t>();
+  const auto actorUpdates = in.read<std::int64_t>();
+  const double tdSum = in.read<double>();
+  const double criticLossSum = in.read<double>();
+  const double actorLossSum = in.read<double>();
+  if (!(sigma >= 0.0) || episodes < 0 || steps < 0 || !(tdVariance >= 0.0) || stepsSinceReport < 0 || transitions < 0 ||
+      actorTransitions < 0 || actorUpdates < 0 || static_cast<int>(hasPreviousReward.size()) != m_nAgents)
+    in.corrupt("CACLA counters out of range");
+
+  // The interval's sums become the report's samples: per transition, per moving transition.
+  StatReport converted = report();
+  converted.reset();
+  for (long long k = 0; k < stepsSinceReport; ++k) converted.tick();
+  converted.restore(m_statCriticLoss, criticLossSum, transitions);
+  converted.restore(m_statTdError, tdSum, transitions);
+  converted.restore(m_statActorLoss, actorLossSum, actorTransitions);
+  converted.restore(m_statActorFraction, static_cast<double>(actorTransitions), transitions);
+  converted.restore(m_statActorUpdates, static_cast<double>(actorUpdates), transitions);
+  restoreShared(rng, steps, episodes, converted);
+  m_actor.copyFrom(actor);
+  m_critic.copyFrom(critic);
+  m_sigma = sigma;
+  m_tdVariance = tdVariance;
+  m_previousRewards = previousRewards;
+  m_hasPreviousReward = hasPreviousReward;
+  m_pendingStep = pendingStep;
+  m_stepObservations = stepObservations;
+  m_stepActions = stepActions;
+  return true;
 }
 
 void registerCacla(AlgorithmRegistry& registry) {

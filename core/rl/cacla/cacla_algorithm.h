@@ -65,6 +65,8 @@ class CaclaAlgorithm final : public OnlineAlgorithm {
   void saveLearner(core::BinaryWriter& out) const override;
   /// Reads saveLearner() of a learner with the same sizes and agent count; throws InputError otherwise.
   void loadLearner(core::BinaryReader& in) override;
+  /// Reads a version 1 state (before the online base), converting its interval sums.
+  bool loadUnversioned(core::BinaryReader& in) override;
 
  private:
   // Writes the Box-clipped copy of `raw` into `actions` (resized only on a shape change).

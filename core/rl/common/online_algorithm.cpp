@@ -57,6 +57,8 @@ void OnlineAlgorithm::save(core::BinaryWriter& out) const {
 }
 
 void OnlineAlgorithm::load(core::BinaryReader& in) {
+  // A header's first word is its tag length, never 1: an older layout the rule may convert.
+  if (in.peek<std::uint32_t>() == 1 && loadUnversioned(in)) return;
   readStateHeader(in, m_stateTag, {m_stateVersion});
   // The shared state is committed only after the rule's state parsed.
   core::Rng rng;

@@ -83,6 +83,16 @@ class OnlineAlgorithm : public Algorithm {
   virtual bool reportDue() const { return m_report.ticks() >= logInterval(); }
   /// Adds the values reported as they are at report time (counters, σ, weight norms).
   virtual void completeReport(StatReport& report) { static_cast<void>(report); }
+  /// Reads a state written before the online base (it opens with the number 1, not a header) into
+  /// this learner and returns true; the default returns false and load() refuses the state.
+  virtual bool loadUnversioned(core::BinaryReader& in) { return false; }
+  /// Sets the shared state converted from such an older layout.
+  void restoreShared(const core::Rng& rng, long long steps, long long episodes, const StatReport& report) {
+    m_rng = rng;
+    m_steps = steps;
+    m_episodes = episodes;
+    m_report = report;
+  }
   /// Writes and reads the rule's own state (weights, traces, pending step).
   virtual void saveLearner(core::BinaryWriter& out) const = 0;
   virtual void loadLearner(core::BinaryReader& in) = 0;

@@ -39,6 +39,11 @@ class StatReport {
   void addAll(const std::vector<double>& values);
   /// Adds interval sums saved by an older layout: statistic k gets sums[k] as `samples` samples.
   void addSums(const std::vector<double>& sums, long long samples);
+  /// Sets statistic `stat`'s interval to `samples` samples summing to `sum` (older layouts).
+  void restore(int stat, double sum, long long samples) {
+    m_entries[static_cast<std::size_t>(stat)].sum = sum;
+    m_entries[static_cast<std::size_t>(stat)].count = samples;
+  }
   /// Counts one step (online learners) or update phase (off-policy) of the interval.
   void tick() { ++m_ticks; }
   /// Steps or phases counted since the last take().
