@@ -32,6 +32,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "core/env/rng_state_io.h"
 #include "core/rl/common/algorithm_entry_helpers.h"
@@ -242,60 +243,64 @@ void CaclaAlgorithm::saveLearner(core::BinaryWriter& out) const {
   out.writeMatrix(m_stepActions);
 }
 
-void CaclaAlgorithm::loadLearner(core::BinaryReader& in) {
+void CaclaAlgorithm::readSizes(core::BinaryReader& in) const {
   const auto observationSize = in.read<std::int32_t>();
   const auto actionSize = in.read<std::int32_t>();
   const auto nAgents = in.read<std::int32_t>();
   if (observationSize != m_observationSize || actionSize != m_actionSize || nAgents != m_nAgents)
     in.corrupt("checkpoint was made for other observation/action sizes or agent count");
-  // Read everything into temporaries so a corrupt checkpoint leaves this learner unchanged.
-  nn::Network actor(m_actor), critic(m_critic);
-  actor.load(in);
-  critic.load(in);
-  const double sigma = in.read<double>();
-  const double tdVariance = in.read<double>();
-  Eigen::VectorXf previousRewards = in.readMatrix<Eigen::VectorXf>(m_nAgents, 1);
-  std::vector<std::uint8_t> hasPreviousReward = in.readVector<std::uint8_t>(static_cast<std::uint64_t>(m_nAgents));
-  const bool pendingStep = in.read<std::uint8_t>() != 0;
-  Eigen::MatrixXf stepObservations = in.readMatrix<Eigen::MatrixXf>(m_observationSize, m_nAgents);
-  Eigen::MatrixXf stepActions = in.readMatrix<Eigen::MatrixXf>(m_actionSize, m_nAgents);
-  if (!(sigma >= 0.0) || !(tdVariance >= 0.0)) in.corrupt("CACLA counters out of range");
-  if (static_cast<int>(hasPreviousReward.size()) != m_nAgents) in.corrupt("CACLA previous-reward flags");
+}
 
-  m_actor.copyFrom(actor);
-  m_critic.copyFrom(critic);
-  m_sigma = sigma;
-  m_tdVariance = tdVariance;
-  m_previousRewards = previousRewards;
-  m_hasPreviousReward = hasPreviousReward;
-  m_pendingStep = pendingStep;
-  m_stepObservations = stepObservations;
-  m_stepActions = stepActions;
+void CaclaAlgorithm::readMemory(core::BinaryReader& in, RuleState& state) const {
+  // The rules' memory and the pending step.
+  state.previousRewards = in.readMatrix<Eigen::VectorXf>(m_nAgents, 1);
+  state.hasPreviousReward = in.readVector<std::uint8_t>(static_cast<std::uint64_t>(m_nAgents));
+  state.pendingStep = in.read<std::uint8_t>() != 0;
+  state.stepObservations = in.readMatrix<Eigen::MatrixXf>(m_observationSize, m_nAgents);
+  state.stepActions = in.readMatrix<Eigen::MatrixXf>(m_actionSize, m_nAgents);
+  if (!(state.sigma >= 0.0) || !(state.tdVariance >= 0.0)) in.corrupt("CACLA counters out of range");
+  if (static_cast<int>(state.hasPreviousReward.size()) != m_nAgents) in.corrupt("CACLA previous-reward flags");
+}
+
+void CaclaAlgorithm::commit(RuleState& state) {
+  m_actor.copyFrom(state.actor);
+  m_critic.copyFrom(state.critic);
+  m_sigma = state.sigma;
+  m_tdVariance = state.tdVariance;
+  m_previousRewards = std::move(state.previousRewards);
+  m_hasPreviousReward = std::move(state.hasPreviousReward);
+  m_pendingStep = state.pendingStep;
+  m_stepObservations = std::move(state.stepObservations);
+  m_stepActions = std::move(state.stepActions);
+}
+
+void CaclaAlgorithm::loadLearner(core::BinaryReader& in) {
+  // Read everything into temporaries so a corrupt checkpoint leaves this learner unchanged.
+  readSizes(in);
+  RuleState state{.actor = m_actor, .critic = m_critic};
+  state.actor.load(in);
+  state.critic.load(in);
+  state.sigma = in.read<double>();
+  state.tdVariance = in.read<double>();
+  readMemory(in, state);
+  commit(state);
 }
 
 bool CaclaAlgorithm::loadUnversioned(core::BinaryReader& in) {
   // Version 1: the sizes, the random stream and the networks, then σ and the counters, the rules'
   // memory, the pending step, and the interval's counts and sums.
   in.read<std::uint32_t>();
-  const auto observationSize = in.read<std::int32_t>();
-  const auto actionSize = in.read<std::int32_t>();
-  const auto nAgents = in.read<std::int32_t>();
-  if (observationSize != m_observationSize || actionSize != m_actionSize || nAgents != m_nAgents)
-    in.corrupt("checkpoint was made for other observation/action sizes or agent count");
+  readSizes(in);
   core::Rng rng;
   core::readRngState(in, rng);
-  nn::Network actor(m_actor), critic(m_critic);
-  actor.load(in);
-  critic.load(in);
-  const double sigma = in.read<double>();
+  RuleState state{.actor = m_actor, .critic = m_critic};
+  state.actor.load(in);
+  state.critic.load(in);
+  state.sigma = in.read<double>();
   const auto episodes = in.read<std::int64_t>();
   const auto steps = in.read<std::int64_t>();
-  const double tdVariance = in.read<double>();
-  Eigen::VectorXf previousRewards = in.readMatrix<Eigen::VectorXf>(m_nAgents, 1);
-  std::vector<std::uint8_t> hasPreviousReward = in.readVector<std::uint8_t>(static_cast<std::uint64_t>(m_nAgents));
-  const bool pendingStep = in.read<std::uint8_t>() != 0;
-  Eigen::MatrixXf stepObservations = in.readMatrix<Eigen::MatrixXf>(m_observationSize, m_nAgents);
-  Eigen::MatrixXf stepActions = in.readMatrix<Eigen::MatrixXf>(m_actionSize, m_nAgents);
+  state.tdVariance = in.read<double>();
+  readMemory(in, state);
   const auto stepsSinceReport = in.read<std::int64_t>();
   const auto transitions = in.read<std::int64_t>();
   const auto actorTransitions = in.read<std::int64_t>();
@@ -303,8 +308,7 @@ bool CaclaAlgorithm::loadUnversioned(core::BinaryReader& in) {
   const double tdSum = in.read<double>();
   const double criticLossSum = in.read<double>();
   const double actorLossSum = in.read<double>();
-  if (!(sigma >= 0.0) || episodes < 0 || steps < 0 || !(tdVariance >= 0.0) || stepsSinceReport < 0 || transitions < 0 ||
-      actorTransitions < 0 || actorUpdates < 0 || static_cast<int>(hasPreviousReward.size()) != m_nAgents)
+  if (episodes < 0 || steps < 0 || stepsSinceReport < 0 || transitions < 0 || actorTransitions < 0 || actorUpdates < 0)
     in.corrupt("CACLA counters out of range");
 
   // The interval's sums become the report's samples: per transition, per moving transition.
@@ -317,15 +321,7 @@ bool CaclaAlgorithm::loadUnversioned(core::BinaryReader& in) {
   converted.restore(m_statActorFraction, static_cast<double>(actorTransitions), transitions);
   converted.restore(m_statActorUpdates, static_cast<double>(actorUpdates), transitions);
   restoreShared(rng, steps, episodes, converted);
-  m_actor.copyFrom(actor);
-  m_critic.copyFrom(critic);
-  m_sigma = sigma;
-  m_tdVariance = tdVariance;
-  m_previousRewards = previousRewards;
-  m_hasPreviousReward = hasPreviousReward;
-  m_pendingStep = pendingStep;
-  m_stepObservations = stepObservations;
-  m_stepActions = stepActions;
+  commit(state);
   return true;
 }
 

@@ -69,6 +69,20 @@ class CaclaAlgorithm final : public OnlineAlgorithm {
   bool loadUnversioned(core::BinaryReader& in) override;
 
  private:
+  // A saved rule state read into temporaries, committed only once all of it parsed.
+  struct RuleState {
+    nn::Network actor, critic;
+    double sigma = 0.0, tdVariance = 1.0;
+    Eigen::VectorXf previousRewards;
+    std::vector<std::uint8_t> hasPreviousReward;
+    bool pendingStep = false;
+    Eigen::MatrixXf stepObservations, stepActions;
+  };
+  // Refuses a state of other observation/action sizes or agent count.
+  void readSizes(core::BinaryReader& in) const;
+  // Reads the previous rewards and the pending step, and checks σ and the variance.
+  void readMemory(core::BinaryReader& in, RuleState& state) const;
+  void commit(RuleState& state);
   // Writes the Box-clipped copy of `raw` into `actions` (resized only on a shape change).
   void clipToBox(const Eigen::MatrixXf& raw, Eigen::MatrixXf& actions) const;
   // Number of actor updates for agent i's transition with TD error δ and reward r.
