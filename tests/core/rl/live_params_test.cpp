@@ -15,6 +15,7 @@
 #include "core/base/rng.h"
 #include "core/params/param_set.h"
 #include "core/rl/common/algorithm.h"
+#include "tests/core/rl/test_algorithms.h"
 
 namespace dojo::rl {
 namespace {
@@ -30,7 +31,7 @@ constexpr int kSteps = 400;
 constexpr int kEpisodeLength = 5;
 
 /// The registered algorithms; the one place that knows where they come from.
-const std::vector<AlgorithmEntry>& registeredAlgorithms() { return algorithmRegistry().entries(); }
+const std::vector<AlgorithmEntry>& registeredAlgorithms() { return testAlgorithms().entries(); }
 
 /// Tiny behaviours: 8 observation elements in [0, 1], two agents; four discrete actions or a 2-D Box.
 BehaviourInfo tinyBehaviour(bool boxActions) {
