@@ -29,14 +29,17 @@ endif()
 # Warnings for our own code.
 add_library(dojo_warnings INTERFACE)
 target_compile_options(dojo_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-unused-parameter -Wno-missing-field-initializers
-  # GCC 12 reports false -Wrestrict and -Wmaybe-uninitialized warnings inside libstdc++ and Eigen.
-  -Wno-restrict -Wno-maybe-uninitialized)
+  # GCC 12 reports false -Wrestrict and -Wmaybe-uninitialized warnings inside libstdc++ and Eigen
+  # (clang has neither warning and would warn about the unknown flags).
+  "$<$<CXX_COMPILER_ID:GNU>:-Wno-restrict;-Wno-maybe-uninitialized>")
 if(DOJO_WERROR)
   target_compile_options(dojo_warnings INTERFACE -Werror)
 endif()
+# `bash scripts/dojo sanitize` builds with this (clang, no GUI). Undefined behaviour is fatal like
+# an ASan finding, so a test cannot pass with a UBSan report in its log.
 if(DOJO_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

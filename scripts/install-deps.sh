@@ -10,10 +10,15 @@ packages=(
   libbullet-dev libeigen3-dev libyaml-cpp-dev libcli11-dev libzstd-dev
   googletest libgtest-dev libgmock-dev
   libgl-dev libgl1-mesa-dri libxkbcommon-dev fonts-dejavu-core xvfb xauth imagemagick
+  # Checks: `dojo lint` (clang-format 14), `dojo tidy` (clang-tidy, run-clang-tidy), `dojo sanitize`
+  # (clang with its ASan/UBSan runtime, which clang only recommends, so it is named here).
+  clang-format clang-tidy clang libclang-rt-14-dev
 )
 # Benchmarks compare against PyTorch on the CPU (Debian's build, run with /usr/bin/python3).
+# Debian's torch calls BLAS through libblas.so.3; OpenBLAS registers itself as that alternative with
+# a higher priority than the reference BLAS, so torch runs on OpenBLAS (pinned to one thread).
 if [ "${1:-}" = "--bench" ]; then
-  packages+=(python3 python3-torch python3-numpy)
+  packages+=(python3 python3-torch python3-numpy libopenblas0-pthread)
 fi
 
 # Only ask apt when something is missing, so a warm machine starts at once.
