@@ -3,11 +3,15 @@
 Same sizes as RoboDojo's SAC pendulum benchmark: observation 3, action 1, two hidden layers of
 256 ReLU units, batch 256, one thread. Prints one line: `torch_sac_updates_per_s <value>`.
 Run with Debian's interpreter: /usr/bin/python3 sac_update_torch.py [seconds]
+Debian's torch calls libblas.so.3, which is OpenBLAS when libopenblas0-pthread is installed
+(`scripts/install-deps.sh --bench` installs it); OpenBLAS is pinned to one thread too.
 """
+import os
 import sys
 import time
 
-import torch
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")  # before torch loads OpenBLAS
+import torch  # noqa: E402
 import torch.nn as nn
 
 torch.set_num_threads(1)
