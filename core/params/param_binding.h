@@ -46,9 +46,7 @@ constexpr ParamType paramTypeOf() {
 
 template <class T>
 ParamValue toParamValue(const T& field) {
-  if constexpr (std::is_same_v<T, bool>)
-    return field;
-  else if constexpr (std::is_integral_v<T>)
+  if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>)
     return static_cast<long long>(field);
   else if constexpr (std::is_floating_point_v<T>)
     return static_cast<double>(field);

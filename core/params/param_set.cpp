@@ -26,7 +26,7 @@ InputLocation locate(const YAML::Node& node, const std::string& file, const std:
 // Scalar conversions that refuse what does not fit, instead of yaml-cpp's silent or throwing ones.
 bool parseBool(const YAML::Node& node, bool& out) {
   if (!node.IsScalar()) return false;
-  const std::string s = node.Scalar();
+  const std::string& s = node.Scalar();
   if (s == "true" || s == "True" || s == "TRUE" || s == "yes" || s == "on") return out = true, true;
   if (s == "false" || s == "False" || s == "FALSE" || s == "no" || s == "off") return out = false, true;
   return false;
@@ -34,7 +34,7 @@ bool parseBool(const YAML::Node& node, bool& out) {
 
 bool parseInt(const YAML::Node& node, long long& out) {
   if (!node.IsScalar()) return false;
-  const std::string s = node.Scalar();
+  const std::string& s = node.Scalar();
   if (s.empty()) return false;
   std::size_t used = 0;
   try {
@@ -54,7 +54,7 @@ bool parseInt(const YAML::Node& node, long long& out) {
 
 bool parseFloat(const YAML::Node& node, double& out) {
   if (!node.IsScalar()) return false;
-  std::string s = node.Scalar();
+  const std::string& s = node.Scalar();
   if (s == ".inf" || s == "inf") return out = INFINITY, true;
   if (s == "-.inf" || s == "-inf") return out = -INFINITY, true;
   if (s.empty()) return false;
