@@ -51,7 +51,7 @@ void MultiCategoricalDistribution::setParameters(const Eigen::MatrixXf& networkO
 }
 
 int MultiCategoricalDistribution::actionIndex(const Eigen::MatrixXf& actions, int k, Eigen::Index j) const {
-  const int index = static_cast<int>(actions(k, j) + 0.5f);  // indices are stored exactly as floats
+  const int index = static_cast<int>(std::lround(actions(k, j)));  // indices are stored exactly as floats
   return std::clamp(index, 0, m_choices[k] - 1);
 }
 
