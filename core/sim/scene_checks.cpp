@@ -99,6 +99,7 @@ std::vector<SceneWarning> checkScene(const SceneDescription& scene, const SceneC
   }
 
   std::vector<SceneWarning> out;
+  out.reserve(overlaps.size() + scene.bodies.size() + scene.robots.size() + ratios.size());
   for (const auto& [key, worst] : overlaps)
     out.push_back({.kind = SceneWarning::Kind::Overlap,
                    .names = {worst.a.name, worst.b.name},

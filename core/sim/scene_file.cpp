@@ -125,7 +125,7 @@ class Parser {
   // A name that no other body, robot or marker uses.
   std::string uniqueName(const YAML::Node& entry, const std::string& prefix) {
     if (!entry["name"]) throw InputError(at(entry, prefix + "name"), "missing name");
-    const std::string name = text(entry["name"], prefix + "name");
+    std::string name = text(entry["name"], prefix + "name");
     if (name.empty()) throw InputError(at(entry["name"], prefix + "name"), "must not be empty");
     if (!m_names.insert(name).second)
       throw InputError(at(entry["name"], prefix + "name"), "duplicate name '" + name + "'");

@@ -59,8 +59,10 @@ struct SceneMarker {
   int line = 0;
 };
 
+// NOLINT below: the implicit move assignment copies `params` (YAML::Node has no move) and is
+// therefore noexcept(false), so a throw from yaml-cpp propagates like any other instead of terminating.
 /// A whole scene file, validated.
-struct SceneDescription {
+struct SceneDescription {  // NOLINT(bugprone-exception-escape)
   /// The file it came from (for error messages), or a label such as "<text>".
   std::string file;
   WorldSettings world;

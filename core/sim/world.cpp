@@ -229,6 +229,9 @@ struct DeepestPoint : btCollisionWorld::ContactResultCallback {
 std::vector<ContactPair> World::contactPairs(float margin) const {
   // Every collider in order: bodies, then each robot's base and links.
   std::vector<std::pair<ColliderRef, btCollisionObject*>> colliders;
+  std::size_t count = static_cast<std::size_t>(numBodies());
+  for (int r = 0; r < numRobots(); ++r) count += static_cast<std::size_t>(robot(r).numJoints() + 1);
+  colliders.reserve(count);
   for (int b = 0; b < numBodies(); ++b)
     colliders.push_back({{.body = b}, m_bodies[static_cast<std::size_t>(b)].body.get()});
   for (int r = 0; r < numRobots(); ++r)
