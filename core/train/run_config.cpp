@@ -27,7 +27,7 @@ std::string joined(const std::vector<std::string>& words, const std::string& sep
 }
 
 // One run YAML document split into its parts, with its structure (not yet its values) checked.
-struct RunDocument {
+struct RunDocument {  // NOLINT(bugprone-exception-escape): as SceneDescription (core/sim/scene_file.h)
   std::string file;
   YAML::Node sceneId, sceneParams, algorithmId, algorithmParams, rewardWeights, trainer;
 };

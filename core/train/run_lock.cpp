@@ -22,7 +22,7 @@ std::string hostName() {
 
 }  // namespace
 
-RunLock::RunLock(std::filesystem::path runDir) : m_path(std::move(runDir) / kRunLockFileName) {
+RunLock::RunLock(const std::filesystem::path& runDir) : m_path(runDir / kRunLockFileName) {
   writeFileAtomically(m_path, std::to_string(static_cast<long long>(getpid())) + "\n" + hostName() + "\n");
 }
 

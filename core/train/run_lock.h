@@ -14,7 +14,7 @@ inline constexpr const char* kRunLockFileName = "run.lock";
 class RunLock {
  public:
   /// Writes the lock file (atomically); throws std::runtime_error naming it when it cannot.
-  explicit RunLock(std::filesystem::path runDir);
+  explicit RunLock(const std::filesystem::path& runDir);
   /// Removes the lock file (errors are ignored).
   ~RunLock();
   RunLock(const RunLock&) = delete;

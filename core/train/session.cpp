@@ -100,7 +100,7 @@ const char* runStatusName(RunStatus status) {
   return "?";
 }
 
-Session::Session(RunConfig config, std::filesystem::path runDir)
+Session::Session(RunConfig config, const std::filesystem::path& runDir)
     : m_initialConfig(config), m_config(std::move(config)), m_run(runDir) {
   // Refuse a used folder before doing anything, then build (which validates) before creating files.
   RunDirectory::requireFreshFolder(runDir, "--out");

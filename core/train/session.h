@@ -37,7 +37,7 @@ class Session {
   /// Prepares a new run of `config` in `runDir`, which must be missing or empty: builds the env
   /// and learners (InputError when they refuse the config), then creates the folder with
   /// config.yaml, the log headers and summary.json. Training starts with start().
-  Session(RunConfig config, std::filesystem::path runDir);
+  Session(RunConfig config, const std::filesystem::path& runDir);
 
   /// Prepares to continue the run in `runDir` from its newest checkpoint that loads (older ones
   /// are tried when newer ones are corrupt): logs are rolled back to that checkpoint's line counts

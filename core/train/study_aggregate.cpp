@@ -379,7 +379,7 @@ std::vector<CurvePoint> readCurveCsv(const std::filesystem::path& path) {
 
 StudyAggregate writeStudyResults(const StudyPlan& plan, const std::filesystem::path& studyDir) {
   // The table, as CSV and as Markdown.
-  const StudyAggregate aggregate = aggregateStudy(plan, studyDir);
+  StudyAggregate aggregate = aggregateStudy(plan, studyDir);
   writeFileAtomically(studyDir / "aggregate.csv", aggregateCsv(aggregate));
   writeFileAtomically(studyDir / "aggregate.md",
                       aggregateMarkdown(aggregate, "Study " + plan.file.name, plan.file.description));

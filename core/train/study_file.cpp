@@ -84,7 +84,7 @@ struct Reader {
 
   // A name usable in folder names: letters, digits, '_', '-', '.' (and '/' when `slash`).
   std::string name(const YAML::Node& node, const std::string& key, bool slash = false) const {
-    const std::string text = node.IsScalar() ? node.Scalar() : std::string();
+    std::string text = node.IsScalar() ? node.Scalar() : std::string();
     const bool ok = !text.empty() && text != "." && text != ".." && std::all_of(text.begin(), text.end(), [&](char c) {
       return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' || (slash && c == '/');
     });
@@ -109,7 +109,7 @@ struct Reader {
 
   // A scalar as YAML text for the resolver; quoted scalars stay quoted, so "a #b" remains a string.
   std::string scalarText(const YAML::Node& node, const std::string& key) const {
-    const std::string text = expand(node.Scalar(), at(node, key));
+    std::string text = expand(node.Scalar(), at(node, key));
     if (node.Tag() != "!") return text;
     YAML::Emitter quoted;
     quoted << YAML::DoubleQuoted << text;
