@@ -5,12 +5,20 @@
 #include <atomic>
 #include <cstdlib>
 
+// Off under ASan, which owns malloc: GCC says so with __SANITIZE_ADDRESS__, clang with __has_feature.
 #if defined(__SANITIZE_ADDRESS__)
 #define DOJO_COUNT_ALLOCATIONS 0
-#elif defined(__GLIBC__)
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define DOJO_COUNT_ALLOCATIONS 0
+#endif
+#endif
+#ifndef DOJO_COUNT_ALLOCATIONS
+#if defined(__GLIBC__)
 #define DOJO_COUNT_ALLOCATIONS 1
 #else
 #define DOJO_COUNT_ALLOCATIONS 0
+#endif
 #endif
 
 namespace {
