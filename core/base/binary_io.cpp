@@ -66,10 +66,10 @@ BinaryReader BinaryReader::fromContainer(std::string bytes, std::string source, 
   if (size != bytes.size() - kHeaderSize)
     throw InputError({source}, "truncated file (header says " + std::to_string(size) + " payload bytes, found " +
                                    std::to_string(bytes.size() - kHeaderSize) + ")");
-  std::string payload = bytes.substr(kHeaderSize);
-  if (checksum64(payload) != sum) throw InputError({source}, "checksum mismatch: the file is corrupt");
+  bytes.erase(0, kHeaderSize);  // the payload, in place: no copy of a large checkpoint
+  if (checksum64(bytes) != sum) throw InputError({source}, "checksum mismatch: the file is corrupt");
   if (versionOut) *versionOut = version;
-  return BinaryReader(std::move(payload), std::move(source));
+  return BinaryReader(std::move(bytes), std::move(source));
 }
 
 std::string BinaryReader::readString() {
