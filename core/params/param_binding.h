@@ -44,9 +44,13 @@ constexpr ParamType paramTypeOf() {
     static_assert(sizeof(T) == 0, "unsupported parameter field type");
 }
 
+// NOLINTBEGIN(bugprone-branch-clone): the `if constexpr` branches that return `field` do so for
+// different T; clang-tidy 14 compares the branches of one instantiation as if they were clones.
 template <class T>
 ParamValue toParamValue(const T& field) {
-  if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>)
+  if constexpr (std::is_same_v<T, bool>)
+    return field;
+  else if constexpr (std::is_integral_v<T>)
     return static_cast<long long>(field);
   else if constexpr (std::is_floating_point_v<T>)
     return static_cast<double>(field);
@@ -55,6 +59,7 @@ ParamValue toParamValue(const T& field) {
   else
     return field;
 }
+// NOLINTEND(bugprone-branch-clone)
 
 template <class T>
 void fromParamValue(const ParamValue& value, T& field) {
