@@ -17,7 +17,7 @@ std::filesystem::path resolveDataPath(const std::filesystem::path& path) {
   // Then from the project root and from the resources folder.
   const std::filesystem::path resources = resourceDir();
   for (const auto& base : {resources.parent_path(), resources}) {
-    const std::filesystem::path candidate = base / path;
+    std::filesystem::path candidate = base / path;
     if (std::filesystem::exists(candidate, error)) return candidate;
   }
   return path;
