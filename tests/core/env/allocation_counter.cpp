@@ -24,7 +24,7 @@
 namespace {
 std::atomic<bool> g_counting{false};
 std::atomic<std::size_t> g_count{0};
-void noteAllocation() {
+[[maybe_unused]] void noteAllocation() {  // unused when counting is off
   if (g_counting.load(std::memory_order_relaxed)) g_count.fetch_add(1, std::memory_order_relaxed);
 }
 }  // namespace
