@@ -85,7 +85,7 @@ const char* runStatusName(RunStatus status) {
   return "?";
 }
 
-Session::Session(const Catalog& catalog, RunConfig config, std::filesystem::path runDir)
+Session::Session(const Catalog& catalog, RunConfig config, const std::filesystem::path& runDir)
     : m_catalog(catalog), m_initialConfig(config), m_config(std::move(config)), m_run(runDir) {
   // Refuse a used folder before doing anything, then build (which validates) before creating files.
   RunDirectory::requireFreshFolder(runDir, "--out");

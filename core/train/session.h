@@ -39,7 +39,7 @@ class Session {
   /// and learners (InputError when they refuse the config), then creates the folder with
   /// config.yaml, the log headers and summary.json. Training starts with start(). The scene and
   /// algorithm come from `catalog`, which the session keeps a reference to (it must outlive it).
-  Session(const Catalog& catalog, RunConfig config, std::filesystem::path runDir);
+  Session(const Catalog& catalog, RunConfig config, const std::filesystem::path& runDir);
 
   /// Prepares to continue the run in `runDir` from its newest checkpoint that loads (older ones
   /// are tried when newer ones are corrupt): logs are rolled back to that checkpoint's line counts

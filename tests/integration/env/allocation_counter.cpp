@@ -5,18 +5,26 @@
 #include <atomic>
 #include <cstdlib>
 
+// Off under ASan, which owns malloc: GCC says so with __SANITIZE_ADDRESS__, clang with __has_feature.
 #if defined(__SANITIZE_ADDRESS__)
 #define DOJO_COUNT_ALLOCATIONS 0
-#elif defined(__GLIBC__)
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define DOJO_COUNT_ALLOCATIONS 0
+#endif
+#endif
+#ifndef DOJO_COUNT_ALLOCATIONS
+#if defined(__GLIBC__)
 #define DOJO_COUNT_ALLOCATIONS 1
 #else
 #define DOJO_COUNT_ALLOCATIONS 0
+#endif
 #endif
 
 namespace {
 std::atomic<bool> g_counting{false};
 std::atomic<std::size_t> g_count{0};
-void noteAllocation() {
+[[maybe_unused]] void noteAllocation() {  // unused when counting is off
   if (g_counting.load(std::memory_order_relaxed)) g_count.fetch_add(1, std::memory_order_relaxed);
 }
 }  // namespace
