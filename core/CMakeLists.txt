@@ -14,7 +14,8 @@ target_link_libraries(dojo_base PUBLIC Eigen3::Eigen Threads::Threads)
 # 256-wide layers allocate nothing (glibc returning freed blocks to the OS slows them down).
 target_compile_definitions(dojo_base PUBLIC EIGEN_STACK_ALLOCATION_LIMIT=1048576)
 # Shipped data (presets, scene files, mazes); $ROBODOJO_RESOURCE_DIR overrides it at run time.
-target_compile_definitions(dojo_base PRIVATE DOJO_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")
+# Only resource_dir.cpp sees the absolute path, so the other objects are the same in any checkout.
+set_property(SOURCE base/resource_dir.cpp APPEND PROPERTY COMPILE_DEFINITIONS DOJO_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")
 
 dojo_core_library(dojo_params params)
 target_link_libraries(dojo_params PUBLIC dojo_base yaml-cpp)

@@ -2,6 +2,38 @@
 # gtest_discover_tests and labelled: unit by default, slow for tests named *Slow*, bench in bench/.
 include(GoogleTest)
 
+# Absolute source paths reach the tests as compile definitions. They are set only on the sources
+# that use them (directly or through a test header that does), so every other object file is the
+# same in any checkout and the compiler cache shares it between clones (CI builds a fresh clone).
+file(GLOB_RECURSE dojo_test_headers ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+function(dojo_path_definitions target)
+  get_target_property(sources ${target} SOURCES)
+  foreach(source ${sources})
+    file(READ ${source} text)
+    foreach(definition ${ARGN})
+      string(REGEX REPLACE "=.*" "" macro "${definition}")
+      set(needed OFF)
+      string(FIND "${text}" "${macro}" at)
+      if(at GREATER -1)
+        set(needed ON)
+      endif()
+      # A test header that uses the macro passes the need on to the sources including it.
+      foreach(header ${dojo_test_headers})
+        file(READ ${header} header_text)
+        string(FIND "${header_text}" "${macro}" in_header)
+        get_filename_component(header_name ${header} NAME)
+        string(FIND "${text}" "${header_name}\"" included)
+        if(in_header GREATER -1 AND included GREATER -1)
+          set(needed ON)
+        endif()
+      endforeach()
+      if(needed)
+        set_property(SOURCE ${source} TARGET_DIRECTORY ${target} APPEND PROPERTY COMPILE_DEFINITIONS "${definition}")
+      endif()
+    endforeach()
+  endforeach()
+endfunction()
+
 function(dojo_test_folder name folder labels)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
   if(NOT sources)
@@ -9,8 +41,8 @@ function(dojo_test_folder name folder labels)
   endif()
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main dojo_warnings)
-  target_compile_definitions(${name} PRIVATE DOJO_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/testdata"
-                                             DOJO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  dojo_path_definitions(${name} DOJO_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/testdata"
+                        DOJO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # Tests whose name contains "Slow" get the slow label, the rest the folder's labels; DISABLED_
   # tests (long checks run by hand) are left out.
   gtest_discover_tests(${name} TEST_FILTER "-*Slow*" PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
@@ -38,7 +70,7 @@ set_tests_properties(structure.core_includes PROPERTIES LABELS unit)
 # The CLI's end-to-end tests call the real binary.
 if(TARGET test_cli)
   add_dependencies(test_cli robodojo)
-  target_compile_definitions(test_cli PRIVATE DOJO_ROBODOJO_BIN="$<TARGET_FILE:robodojo>")
+  dojo_path_definitions(test_cli DOJO_ROBODOJO_BIN="$<TARGET_FILE:robodojo>")
 endif()
 
 # Benchmarks are plain programs printing tables; registered with the bench label only.
@@ -51,7 +83,7 @@ foreach(source ${bench_sources})
   endif()
   add_executable(${stem} ${source})
   target_link_libraries(${stem} PRIVATE dojo_cli dojo_warnings)
-  target_compile_definitions(${stem} PRIVATE DOJO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  dojo_path_definitions(${stem} DOJO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(stem STREQUAL "bench_studio")
     find_program(XVFB_RUN xvfb-run)
     target_link_libraries(${stem} PRIVATE dojo_studio)
@@ -81,8 +113,8 @@ if(TARGET dojo_widgets)
     if(stem MATCHES "^studio_" OR stem STREQUAL "run_browser_test")
       target_link_libraries(${stem} PRIVATE dojo_studio)
     endif()
-    target_compile_definitions(${stem} PRIVATE DOJO_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/testdata"
-                                               DOJO_ARTIFACT_DIR="${CMAKE_BINARY_DIR}/artifacts")
+    dojo_path_definitions(${stem} DOJO_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/testdata"
+                          DOJO_ARTIFACT_DIR="${CMAKE_BINARY_DIR}/artifacts")
     if(stem MATCHES "_gl_test$" AND XVFB_RUN)
       add_test(NAME widgets.${stem}
                COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:${stem}>)

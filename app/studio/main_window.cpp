@@ -1,3 +1,4 @@
+#include "core/base/resource_dir.h"
 #include "app/studio/main_window.h"
 
 #include <QAction>
@@ -264,7 +265,7 @@ bool MainWindow::openConfig(const QString& path) {
   // Resolve with the presets underneath; any problem is shown and the current session stays.
   core::RunConfigSources sources;
   sources.file = path.toStdString();
-  sources.presetDir = DOJO_RESOURCE_DIR "/configs";
+  sources.presetDir = (core::resourceDir() / "configs").string();
   try {
     core::RunConfig config = core::resolveRunConfig(appCatalog(), sources);
     setConfig(config);
@@ -277,7 +278,7 @@ bool MainWindow::openConfig(const QString& path) {
 }
 
 void MainWindow::openConfigInteractively() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open run config"), DOJO_RESOURCE_DIR "/configs",
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open run config"), QString::fromStdString((core::resourceDir() / "configs").string()),
                                                     tr("Run configs (*.yaml *.yml);;All files (*)"));
   if (!path.isEmpty()) openConfig(path);
 }

@@ -1,3 +1,4 @@
+#include "core/base/resource_dir.h"
 #include "app/studio/new_session_dialog.h"
 
 #include <QComboBox>
@@ -16,7 +17,7 @@ core::RunConfig presetConfig(const std::string& sceneId, const std::string& algo
   core::RunConfigSources sources;
   sources.sceneId = sceneId;
   sources.algorithmId = algorithmId;
-  sources.presetDir = DOJO_RESOURCE_DIR "/configs";
+  sources.presetDir = (core::resourceDir() / "configs").string();
   return core::resolveRunConfig(appCatalog(), sources);
 }
 

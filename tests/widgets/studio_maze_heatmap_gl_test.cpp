@@ -14,6 +14,7 @@
 
 #include <cmath>
 
+#include "core/base/resource_dir.h"
 #include "app/app_catalog.h"
 #include "app/studio/maze_editor_widget.h"
 #include "app/studio/new_session_dialog.h"
@@ -31,7 +32,7 @@ namespace {
 void trainTinyMazeRun(const QString& runDir) {
   dojo::core::RunConfig config = dojo::app::presetConfig("maze", "dqn");
   for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
-           {"scene.maze_file", std::string(DOJO_RESOURCE_DIR) + "/mazes/maze1.txt"},
+           {"scene.maze_file", (dojo::core::resourceDir() / "mazes/maze1.txt").string()},
            {"scene.steps_per_task", "1000"},
            {"trainer.steps", "2000"},
            {"trainer.checkpoint_every", "2000"},
