@@ -20,7 +20,7 @@ std::uint64_t countLines(const std::filesystem::path& path) {
 
 }  // namespace
 
-RunDirectory::RunDirectory(std::filesystem::path root) : m_root(folderPath(root)) {}
+RunDirectory::RunDirectory(const std::filesystem::path& root) : m_root(folderPath(root)) {}
 
 void RunDirectory::requireFreshFolder(const std::filesystem::path& root, const std::string& flag) {
   std::error_code error;

@@ -22,7 +22,7 @@ using LogLineCounts = std::array<std::uint64_t, kRunLogCount>;
 class RunDirectory {
  public:
   /// A run folder at `root`, trailing separators dropped (nothing is created or opened yet).
-  explicit RunDirectory(std::filesystem::path root);
+  explicit RunDirectory(const std::filesystem::path& root);
 
   /// Throws InputError naming `root` and `flag` unless the folder is missing or empty.
   static void requireFreshFolder(const std::filesystem::path& root, const std::string& flag);
