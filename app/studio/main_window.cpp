@@ -1,5 +1,5 @@
-#include "core/base/resource_dir.h"
 #include "app/studio/main_window.h"
+#include "core/base/resource_dir.h"
 
 #include <QAction>
 #include <QCloseEvent>
@@ -278,7 +278,8 @@ bool MainWindow::openConfig(const QString& path) {
 }
 
 void MainWindow::openConfigInteractively() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open run config"), QString::fromStdString((core::resourceDir() / "configs").string()),
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open run config"),
+                                                    QString::fromStdString((core::resourceDir() / "configs").string()),
                                                     tr("Run configs (*.yaml *.yml);;All files (*)"));
   if (!path.isEmpty()) openConfig(path);
 }

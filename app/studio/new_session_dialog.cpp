@@ -1,5 +1,5 @@
-#include "core/base/resource_dir.h"
 #include "app/studio/new_session_dialog.h"
+#include "core/base/resource_dir.h"
 
 #include <QComboBox>
 #include <QDialogButtonBox>

@@ -14,12 +14,12 @@
 
 #include <cmath>
 
-#include "core/base/resource_dir.h"
 #include "app/app_catalog.h"
 #include "app/studio/maze_editor_widget.h"
 #include "app/studio/new_session_dialog.h"
 #include "app/studio/study_steps_to_goal_panel.h"
 #include "app/studio/study_window.h"
+#include "core/base/resource_dir.h"
 #include "core/train/session.h"
 #include "screenshot_checks.h"
 #include "test_files.h"
