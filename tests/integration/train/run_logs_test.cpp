@@ -7,6 +7,9 @@
 #include <cmath>
 
 #include "core/base/input_error.h"
+#include "core/env/env_factory.h"
+#include "core/env/vec_env.h"
+#include "core/rl/register_algorithms.h"
 #include "core/train/csv_table.h"
 #include "core/train/csv_text.h"
 #include "core/train/run_directory.h"
@@ -14,6 +17,7 @@
 #include "core/train/run_log_writer.h"
 #include "core/train/session.h"
 #include "core/train/study_aggregate.h"
+#include "scenes/all_scenes.h"
 #include "tests/core/train/train_test_support.h"
 #include "tests/support/test_catalog.h"
 
@@ -264,6 +268,60 @@ TEST(RunLogReader, ReadsARealSessionsFolderForTheStudyAggregate) {
   EXPECT_EQ(curve.back().step, 800);
   EXPECT_EQ(curve.back().n, 1);
   EXPECT_TRUE(std::isfinite(curve.back().mean));
+}
+
+}  // namespace
+}  // namespace dojo::core
+
+namespace dojo::core {
+namespace {
+
+// Every scene and algorithm, plus "cartpole_comma": cartpole whose one behaviour is named
+// `left, "big" hand`, so a real Session writes a name that needs CSV quoting.
+const Catalog& commaNameCatalog() {
+  static const Catalog filled = [] {
+    Catalog c;
+    scenes::registerAll(c.scenes);
+    rl::registerAll(c.algorithms);
+    SceneEntry entry = c.scenes.find("cartpole", {}, "scene");
+    entry.id = "cartpole_comma";
+    entry.createBatch = [entry](const ParamSet& params, int copies) -> std::unique_ptr<AgentBatchEnv> {
+      std::vector<std::unique_ptr<Env>> envs;
+      for (int i = 0; i < copies; ++i) envs.push_back(makeEnv(entry, params));
+      return std::make_unique<VecEnv>(std::move(envs), "left, \"big\" hand");
+    };
+    c.scenes.add(entry);
+    return c;
+  }();
+  return filled;
+}
+
+TEST(RunLogReader, ReadsARealSessionsBehaviourNameWithACommaAndQuotes) {
+  ScratchDir dir;
+  std::string yaml = testing::smallRunYaml(800);
+  yaml.replace(yaml.find("id: cartpole"), 12, "id: cartpole_comma");
+  {
+    Session session(commaNameCatalog(), testing::configFromText(commaNameCatalog(), yaml), dir / "run");
+    session.start();
+    session.wait();
+    ASSERT_EQ(session.state().status, RunStatus::Finished) << session.state().error;
+  }
+
+  // The writer quoted the name; the reader gives it back whole, on every row.
+  const CsvTable metrics = CsvTable::read(dir / "run" / "metrics.csv");
+  const auto behaviour = metrics.requireColumn("behaviour");
+  ASSERT_GT(metrics.rowCount(), 0u);
+  for (std::size_t row = 0; row < metrics.rowCount(); ++row)
+    EXPECT_EQ(metrics.field(row, behaviour), "left, \"big\" hand");
+
+  // The plots' series and the study aggregate read the same rows as an ordinary run's.
+  const auto series = readRunMetricSeries(dir / "run");
+  const auto returns = seriesOf(series, "rollout/ep_return");
+  ASSERT_EQ(returns.size(), metrics.rowCount());
+  double sum = 0.0;
+  for (const auto& p : returns) sum += p.value;
+  EXPECT_DOUBLE_EQ(*readRunMetric(dir / "run", {"m", MetricSource::MetricsMean, "return"}), sum / returns.size());
+  EXPECT_EQ(seriesOf(series, "eval/mean_return").size(), 2u);
 }
 
 }  // namespace
