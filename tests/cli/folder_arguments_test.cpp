@@ -16,9 +16,6 @@ std::string tinyRun(long long steps) {
          std::to_string(steps) + "\n  n_envs: 2\n  eval_every: 200\n  eval_episodes: 2\n  checkpoint_every: 200\n";
 }
 
-// Whether this build has the studio (and with it the `plots` subcommand).
-bool hasPlotsCommand(const ScratchDir& dir) { return runRobodojo({"plots", "--help"}, dir.path()).exitCode == 0; }
-
 // The name of the first replay file in a folder ("" when there is none).
 std::string firstReplay(const std::filesystem::path& folder) {
   std::error_code error;
@@ -55,7 +52,7 @@ TEST(CliFolders, RunFoldersWithATrailingSlash) {
   ASSERT_EQ(rollout.exitCode, 0) << rollout.err;
 
   // plots run/: every plot, not just the data files.
-  if (!hasPlotsCommand(dir)) GTEST_SKIP() << "built without the studio";
+  if (!robodojoHasPlotsCommand()) GTEST_SKIP() << "built without the studio";
   const ProcessResult plots = runRobodojo({"plots", "run/", "--out", "figures/"}, dir.path());
   ASSERT_EQ(plots.exitCode, 0) << plots.err;
   EXPECT_TRUE(std::filesystem::exists(dir / "figures" / "rollout_ep_return.png"));
@@ -81,7 +78,7 @@ TEST(CliFolders, MazeRunFoldersWithATrailingSlash) {
   EXPECT_EQ(readLines(dir / "heat.csv").size(), 26u);
 
   // plots --steps-to-goal maze/: one curve named after the folder.
-  if (!hasPlotsCommand(dir)) GTEST_SKIP() << "built without the studio";
+  if (!robodojoHasPlotsCommand()) GTEST_SKIP() << "built without the studio";
   const ProcessResult figure =
       runRobodojo({"plots", "--steps-to-goal", "maze/", "--window", "2", "--out", "goal"}, dir.path());
   ASSERT_EQ(figure.exitCode, 0) << figure.err;

@@ -18,14 +18,8 @@ std::string head(const std::filesystem::path& path, std::size_t bytes) {
   return text;
 }
 
-// Whether this build has the studio (and with it the `plots` subcommand).
-bool hasPlotsCommand() {
-  ScratchDir dir;
-  return runRobodojo({"plots", "--help"}, dir.path()).exitCode == 0;
-}
-
 TEST(CliPlots, ExportsEveryPlotOfARunInEachFormat) {
-  if (!hasPlotsCommand()) GTEST_SKIP() << "built without the studio";
+  if (!robodojoHasPlotsCommand()) GTEST_SKIP() << "built without the studio";
   ScratchDir dir;
   const ProcessResult train =
       runRobodojo({"train", "--scene", "cartpole", "--algo", "ppo", "--steps", "2048", "--out", "run"}, dir.path());
@@ -40,7 +34,7 @@ TEST(CliPlots, ExportsEveryPlotOfARunInEachFormat) {
 }
 
 TEST(CliPlots, AMissingRunFolderIsBadInput) {
-  if (!hasPlotsCommand()) GTEST_SKIP() << "built without the studio";
+  if (!robodojoHasPlotsCommand()) GTEST_SKIP() << "built without the studio";
   ScratchDir dir;
   const ProcessResult plots = runRobodojo({"plots", "no_such_run", "--out", "figures"}, dir.path());
   EXPECT_EQ(plots.exitCode, 2) << plots.err;

@@ -113,4 +113,9 @@ std::vector<std::string> readLines(const std::filesystem::path& path) {
   return lines;
 }
 
+bool robodojoHasPlotsCommand() {
+  const ProcessResult help = runRobodojo({"plots", "--help"}, std::filesystem::temp_directory_path());
+  return help.exitCode == 0 && help.out.find("robodojo plots") != std::string::npos;
+}
+
 }  // namespace dojo::cli_test

@@ -61,5 +61,8 @@ std::string readText(const std::filesystem::path& path);
 void writeText(const std::filesystem::path& path, const std::string& text);
 /// The lines of a text file.
 std::vector<std::string> readLines(const std::filesystem::path& path);
+/// Whether this robodojo has the studio and with it the `plots` subcommand (a build without the
+/// GUI answers `plots --help` with its general help, which names no `robodojo plots` usage).
+bool robodojoHasPlotsCommand();
 
 }  // namespace dojo::cli_test
