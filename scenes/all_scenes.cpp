@@ -5,6 +5,7 @@
 #include "scenes/cartpole/cartpole_env.h"
 #include "scenes/maze/maze_env.h"
 #include "scenes/pendulum/pendulum_env.h"
+#include "scenes/pong/pong_env.h"
 
 namespace dojo::scenes {
 
@@ -13,6 +14,7 @@ void registerAll(core::SceneRegistry& registry) {
   registerBimanualReach(registry);
   registerMaze(registry);
   registerPendulum(registry);
+  registerPong(registry);
 }
 
 }  // namespace dojo::scenes

@@ -1,5 +1,6 @@
 #include "core/env/env_factory.h"
 
+#include "core/env/pixel_preprocessing.h"
 #include "core/env/time_limit_env.h"
 #include "core/env/vec_env.h"
 
@@ -8,6 +9,9 @@ namespace dojo::core {
 std::unique_ptr<Env> makeEnv(const SceneEntry& entry, const ParamSet& sceneParams) {
   if (!entry.create) throw InputError({.key = "scene.id"}, "scene '" + entry.id + "' only runs as a batch env");
   auto env = entry.create(sceneParams);
+  // A pixel scene's preprocessing wrappers (its PixelPreprocessing keys), inside the time limit.
+  if (const auto preprocessing = pixelPreprocessingOf(sceneParams))
+    env = applyPixelPreprocessing(std::move(env), *preprocessing);
   // The time limit lives in the pipeline, so scenes stay time-unaware.
   if (sceneParams.has("max_episode_steps")) {
     const auto limit = static_cast<long long>(sceneParams.number("max_episode_steps"));

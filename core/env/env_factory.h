@@ -1,5 +1,6 @@
 #pragma once
-// The env pipeline: scene copies → time limit → VecEnv → normalizer, as the trainer and evaluator use it.
+// The env pipeline: scene copies → pixel preprocessing → time limit → VecEnv → normalizer, as the trainer and
+// evaluator use it.
 
 #include <memory>
 
@@ -21,7 +22,8 @@ std::unique_ptr<AgentBatchEnv> makeAgentBatchEnv(const SceneEntry& entry, const 
                                                  const Eigen::VectorXd& rewardWeights, int numEnvs,
                                                  const NormalizeOptions& normalize = {});
 
-/// One single-agent env of a scene with its time limit applied (for tools that step one copy).
+/// One single-agent env of a scene with its pixel preprocessing (PixelPreprocessing keys among the
+/// scene's parameters) and its time limit applied (for tools that step one copy).
 std::unique_ptr<Env> makeEnv(const SceneEntry& entry, const ParamSet& sceneParams);
 
 }  // namespace dojo::core

@@ -6,6 +6,7 @@
 
 #include "core/base/atomic_file.h"
 #include "core/base/text_match.h"
+#include "core/env/env_factory.h"
 #include "core/params/yaml_load.h"
 #include "core/rl/common/algorithm.h"
 
@@ -119,7 +120,8 @@ struct SceneProbe {
 SceneProbe probeScene(const SceneEntry& scene, const ParamSet& params) {
   SceneProbe probe;
   if (scene.create) {
-    const auto env = scene.create(params);
+    // Through the pipeline's single-env path, so the spaces are the preprocessed ones.
+    const auto env = makeEnv(scene, params);
     probe.terms = env->rewardTerms();
     probe.spaces.emplace_back(env->observationSpace(), env->actionSpace());
     return probe;
