@@ -34,43 +34,63 @@ AreaResizer::AreaResizer(FrameShape from, int toHeight, int toWidth)
   if (from.height < 1 || from.width < 1 || from.channels < 1 || toHeight < 1 || toWidth < 1)
     throw std::invalid_argument("AreaResizer: empty size " + std::to_string(toHeight) + "x" + std::to_string(toWidth));
   m_rows = makeAxis(from.height, toHeight);
-  m_columns = makeAxis(from.width, toWidth);
+  const Axis columns = makeAxis(from.width, toWidth);
   m_total = static_cast<std::uint64_t>(from.height) * static_cast<std::uint64_t>(from.width);
-  // The largest weighted sum is 255 · total; it must fit the 64-bit accumulator (always) and the
-  // 32-bit row sums (255 · height).
-  if (255ull * static_cast<std::uint64_t>(from.height) > UINT32_MAX)
-    throw std::invalid_argument("AreaResizer: too tall");
+  // Row sums reach 255 · height and output sums 255 · total: both must fit 32 bits.
+  if (255ull * m_total > UINT32_MAX) throw std::invalid_argument("AreaResizer: frame too large");
   m_rowSum.resize(static_cast<std::size_t>(from.width) * static_cast<std::size_t>(from.channels));
+
+  // The column taps as fixed-size planes over the output row's elements (pixel × channel), padded with
+  // zero weights, so the horizontal pass is one branch-free loop per tap.
+  m_columnTaps = 0;
+  for (int x = 0; x < toWidth; ++x)
+    m_columnTaps = std::max(
+        m_columnTaps, columns.begin[static_cast<std::size_t>(x) + 1] - columns.begin[static_cast<std::size_t>(x)]);
+  const std::size_t elements = static_cast<std::size_t>(toWidth) * static_cast<std::size_t>(from.channels);
+  m_columnSource.assign(elements * static_cast<std::size_t>(m_columnTaps), 0);
+  m_columnWeight.assign(elements * static_cast<std::size_t>(m_columnTaps), 0u);
+  for (int x = 0; x < toWidth; ++x)
+    for (int c = 0; c < from.channels; ++c) {
+      const std::size_t e =
+          static_cast<std::size_t>(x) * static_cast<std::size_t>(from.channels) + static_cast<std::size_t>(c);
+      for (int t = columns.begin[static_cast<std::size_t>(x)], k = 0;
+           t < columns.begin[static_cast<std::size_t>(x) + 1]; ++t, ++k) {
+        const Tap tap = columns.taps[static_cast<std::size_t>(t)];
+        m_columnSource[static_cast<std::size_t>(k) * elements + e] = tap.index * from.channels + c;
+        m_columnWeight[static_cast<std::size_t>(k) * elements + e] = tap.weight;
+      }
+    }
+  m_columnSum.resize(elements);
 }
 
 void AreaResizer::resize(const std::uint8_t* in, std::uint8_t* out) {
   const std::size_t rowBytes = m_rowSum.size();
-  const int channels = m_from.channels;
-  const std::uint64_t half = m_total / 2;
+  const std::size_t elements = m_columnSum.size();
+  // The exact mean rounded half up is floor((sum + total/2) / total); adding 0.5 keeps the quotient at least
+  // 0.5/total away from an integer, so the double product floors to the exact result.
+  const double offset = static_cast<double>(m_total / 2) + 0.5;
+  const double inverse = 1.0 / static_cast<double>(m_total);
+  // The buffers never overlap; saying so lets the compiler vectorize the loops below.
+  std::uint32_t* __restrict rowSum = m_rowSum.data();
+  std::uint32_t* __restrict columnSum = m_columnSum.data();
   for (int y = 0; y < m_to.height; ++y) {
     // The output row's input rows, weighted by their vertical overlap.
     std::fill(m_rowSum.begin(), m_rowSum.end(), 0u);
     for (int t = m_rows.begin[static_cast<std::size_t>(y)]; t < m_rows.begin[static_cast<std::size_t>(y) + 1]; ++t) {
       const Tap tap = m_rows.taps[static_cast<std::size_t>(t)];
-      const std::uint8_t* row = in + static_cast<std::size_t>(tap.index) * rowBytes;
-      for (std::size_t k = 0; k < rowBytes; ++k) m_rowSum[k] += tap.weight * row[k];
+      const std::uint8_t* __restrict row = in + static_cast<std::size_t>(tap.index) * rowBytes;
+      for (std::size_t k = 0; k < rowBytes; ++k) rowSum[k] += tap.weight * row[k];
     }
-    // Then each output pixel's input columns, weighted by their horizontal overlap; exact mean, rounded half up.
-    std::uint8_t* outRow = out + static_cast<std::size_t>(y) * static_cast<std::size_t>(m_to.width * channels);
-    for (int x = 0; x < m_to.width; ++x) {
-      const int first = m_columns.begin[static_cast<std::size_t>(x)];
-      const int last = m_columns.begin[static_cast<std::size_t>(x) + 1];
-      for (int c = 0; c < channels; ++c) {
-        std::uint64_t sum = 0;
-        for (int t = first; t < last; ++t) {
-          const Tap tap = m_columns.taps[static_cast<std::size_t>(t)];
-          sum += static_cast<std::uint64_t>(tap.weight) *
-                 m_rowSum[static_cast<std::size_t>(tap.index) * static_cast<std::size_t>(channels) +
-                          static_cast<std::size_t>(c)];
-        }
-        outRow[x * channels + c] = static_cast<std::uint8_t>((sum + half) / m_total);
-      }
+    // Then each output element's input columns, weighted by their horizontal overlap.
+    std::fill(m_columnSum.begin(), m_columnSum.end(), 0u);
+    for (int k = 0; k < m_columnTaps; ++k) {
+      const int* __restrict source = m_columnSource.data() + static_cast<std::size_t>(k) * elements;
+      const std::uint32_t* __restrict weight = m_columnWeight.data() + static_cast<std::size_t>(k) * elements;
+      for (std::size_t e = 0; e < elements; ++e) columnSum[e] += weight[e] * rowSum[source[e]];
     }
+    std::uint8_t* __restrict outRow = out + static_cast<std::size_t>(y) * elements;
+    for (std::size_t e = 0; e < elements; ++e)
+      outRow[e] = static_cast<std::uint8_t>((static_cast<double>(columnSum[e]) + offset) * inverse);
   }
 }
 

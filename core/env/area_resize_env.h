@@ -38,9 +38,13 @@ class AreaResizer {
   static Axis makeAxis(int inputs, int outputs);
 
   FrameShape m_from, m_to;
-  Axis m_rows, m_columns;
-  std::uint64_t m_total;                // product of the two axes' overlap sums
-  std::vector<std::uint32_t> m_rowSum;  // one output row, summed over its input rows (width × channels)
+  Axis m_rows;
+  std::uint64_t m_total;                      // product of the two axes' overlap sums
+  std::vector<std::uint32_t> m_rowSum;        // one output row, summed over its input rows (width × channels)
+  int m_columnTaps = 0;                       // most input columns any output column meets
+  std::vector<int> m_columnSource;            // per tap, per output element: its input element in m_rowSum
+  std::vector<std::uint32_t> m_columnWeight;  // per tap, per output element: the overlap (0: padding)
+  std::vector<std::uint32_t> m_columnSum;     // one output row's weighted sums
 };
 
 /// Resizes the frames of a PixelEnv with an AreaResizer; everything else is the wrapped env's.
