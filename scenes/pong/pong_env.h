@@ -20,8 +20,18 @@ struct PongConfig {
   /// Agent steps after which the pipeline truncates an episode (0: no limit), in [0, 1e7]. 27,000 steps of
   /// 4 frames are ALE's 108,000-frame cap.
   int maxEpisodeSteps = 27000;
-  /// The wrappers the pipeline puts on the frames (the v4 protocol: no sticky actions).
-  core::PixelPreprocessing pixels = core::PixelPreprocessing::deepMind();
+  /// The wrappers the pipeline puts on the frames: DeepMind's (the v4 protocol: no sticky actions), except
+  /// that reward sign clipping is off. With the default weights every agent step's reward already is −1, 0
+  /// or +1 (two points never fall within one step: a serve waits 60 frames), so clipping would change
+  /// nothing, while off it keeps reward = Σ weight · term for re-weighted runs.
+  core::PixelPreprocessing pixels = defaultPreprocessing();
+
+  /// DeepMind's preprocessing without the sign clipping.
+  static core::PixelPreprocessing defaultPreprocessing() {
+    core::PixelPreprocessing p = core::PixelPreprocessing::deepMind();
+    p.clipRewardSign = false;
+    return p;
+  }
 
   /// Declares every field's ParamSpec once.
   template <class Binder>
@@ -128,9 +138,13 @@ class PongEnv final : public core::PixelEnv {
   core::RenderDescription renderDescription() const override;
   void poses(core::PoseSnapshot& out) const override;
 
-  /// The game (tests set states through it).
-  PongGame& game() { return m_game; }
+  /// The game.
   const PongGame& game() const { return m_game; }
+  /// Overwrites the game's state (tests, scripted positions); the next frame() shows it.
+  void setState(const PongState& state) {
+    m_game.setState(state);
+    m_frameStale = true;
+  }
 
  private:
   PongGame m_game;

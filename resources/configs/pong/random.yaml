@@ -12,7 +12,7 @@ scene:
     grayscale: true
     screen_size: 84
     frame_stack: 4
-    clip_reward_sign: true
+    clip_reward_sign: false   # the reward is already -1, 0 or +1 per step (see scenes/pong/README.md)
 algorithm:
   id: random
   params: {}
