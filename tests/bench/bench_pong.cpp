@@ -146,7 +146,10 @@ int main() {
          4);
   const auto& entry = dojo::app::appCatalog().scene("pong");
   auto full = dojo::core::makeEnv(entry, dojo::core::ParamSet(entry.paramSpecs()));
-  report("full DeepMind preprocessing (defaults: + no-op 30, stack 4, sign clip)", stepsPerSecond(*full, seconds), 4);
+  report("full DeepMind preprocessing (pong's defaults: + no-op 30, stack 4)", stepsPerSecond(*full, seconds), 4);
+  dojo::core::ParamSet clipped(entry.paramSpecs());
+  clipped.set("clip_reward_sign", true);
+  report("full + reward sign clipping", stepsPerSecond(*dojo::core::makeEnv(entry, clipped), seconds), 4);
   dojo::core::ParamSet sticky(entry.paramSpecs());
   sticky.set("repeat_action_probability", 0.25);
   report("full + sticky actions 0.25", stepsPerSecond(*dojo::core::makeEnv(entry, sticky), seconds), 4);
