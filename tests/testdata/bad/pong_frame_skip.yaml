@@ -1,0 +1,6 @@
+scene:
+  id: pong
+  params:
+    frame_skip: 0
+algorithm:
+  id: random

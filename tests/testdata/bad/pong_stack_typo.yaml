@@ -1,0 +1,6 @@
+scene:
+  id: pong
+  params:
+    frame_stak: 4
+algorithm:
+  id: random
