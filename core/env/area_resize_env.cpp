@@ -68,7 +68,8 @@ void AreaResizer::resize(const std::uint8_t* in, std::uint8_t* out) {
   const std::size_t elements = m_columnSum.size();
   // The exact mean rounded half up is floor((sum + total/2) / total); adding 0.5 keeps the quotient at least
   // 0.5/total away from an integer, so the double product floors to the exact result.
-  const double offset = static_cast<double>(m_total / 2) + 0.5;
+  const std::uint64_t half = m_total / 2;  // floor on purpose: the rounding offset of the integer mean
+  const double offset = static_cast<double>(half) + 0.5;
   const double inverse = 1.0 / static_cast<double>(m_total);
   // The buffers never overlap; saying so lets the compiler vectorize the loops below.
   std::uint32_t* __restrict rowSum = m_rowSum.data();
