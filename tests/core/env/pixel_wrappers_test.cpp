@@ -77,7 +77,7 @@ TEST(MaxAndSkipEnv, StopsAtTheEndOfAnEpisodeAndShowsThatFrame) {
   env.reset(1, obs);
   env.step(action(0), result);
   EXPECT_FALSE(result.terminated);
-  EXPECT_EQ(result.observation[0], 47.0f);  // max(48, 46)... frames 3 and 4 are 47 and 46
+  EXPECT_EQ(result.observation[0], 47.0f);  // frames 3 and 4 are 47 and 46
   env.step(action(0), result);
   EXPECT_TRUE(result.terminated);
   EXPECT_DOUBLE_EQ(result.reward, 2.0);  // frames 5 and 6 only
