@@ -3,6 +3,7 @@
 
 #include "scenes/bimanual_reach/bimanual_reach_env.h"
 #include "scenes/cartpole/cartpole_env.h"
+#include "scenes/lunar_lander/lunar_lander_env.h"
 #include "scenes/maze/maze_env.h"
 #include "scenes/pendulum/pendulum_env.h"
 
@@ -13,6 +14,7 @@ void registerAll(core::SceneRegistry& registry) {
   registerBimanualReach(registry);
   registerMaze(registry);
   registerPendulum(registry);
+  registerLunarLander(registry);
 }
 
 }  // namespace dojo::scenes

@@ -13,6 +13,8 @@ packages=(
   # Checks: `dojo lint` (clang-format 14), `dojo tidy` (clang-tidy, run-clang-tidy), `dojo sanitize`
   # (clang with its ASan/UBSan runtime, which clang only recommends, so it is named here).
   clang-format clang-tidy clang libclang-rt-14-dev
+  # 2D rigid bodies for the lunar_lander scene (Box2D 2.4.1).
+  libbox2d-dev
 )
 # Benchmarks compare against PyTorch on the CPU (Debian's build, run with /usr/bin/python3).
 # Debian's torch calls BLAS through libblas.so.3; OpenBLAS registers itself as that alternative with
