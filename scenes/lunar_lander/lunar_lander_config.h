@@ -22,7 +22,7 @@ inline constexpr double kLegAway = 20.0, kLegDown = 18.0;  // pixels
 inline constexpr double kLegW = 2.0, kLegH = 8.0;          // half-extents, pixels
 inline constexpr double kLegSpringTorque = 40.0;
 inline constexpr double kSideEngineHeight = 14.0, kSideEngineAway = 12.0;  // pixels
-inline constexpr double kMainEngineYLocation = 4.0;                      // pixels
+inline constexpr double kMainEngineYLocation = 4.0;                        // pixels
 inline constexpr double kViewportW = 600.0, kViewportH = 400.0;            // pixels
 inline constexpr double kW = kViewportW / kScale;                          // 20 m
 inline constexpr double kH = kViewportH / kScale;                          // 13.333 m

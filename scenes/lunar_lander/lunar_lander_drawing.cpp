@@ -81,20 +81,20 @@ core::RenderDescription LunarLanderEnv::renderDescription() const {
   d.bodies.reserve(kBodyCount);
   d.bodies.push_back(box("moon", {static_cast<float>(kW), kTerrainDepth, kBaseTop - kBaseBottom}, kMoonColor));
   for (int c = 0; c < kColumns; ++c)
-    d.bodies.push_back(box("terrain_column_" + std::to_string(c), {kColumnWidth, kTerrainDepth, kColumnHeight},
-                           kMoonColor));
+    d.bodies.push_back(
+        box("terrain_column_" + std::to_string(c), {kColumnWidth, kTerrainDepth, kColumnHeight}, kMoonColor));
   for (int c = 0; c < kColumns; ++c)
-    d.bodies.push_back(box("terrain_crust_" + std::to_string(c), {kCrustWidth, kTerrainDepth, kCrustThickness},
-                           kMoonColor));
+    d.bodies.push_back(
+        box("terrain_crust_" + std::to_string(c), {kCrustWidth, kTerrainDepth, kCrustThickness}, kMoonColor));
   const auto poleHeight = static_cast<float>(50 / kScale);
   for (const char* side : {"left", "right"}) {
     d.bodies.push_back(box(std::string("flag_pole_") + side, {0.04f, 0.04f, poleHeight}, {0.9f, 0.9f, 0.9f, 1.0f}));
-    d.bodies.push_back(box(std::string("flag_") + side, {static_cast<float>(25 / kScale), 0.02f,
-                                                         static_cast<float>(10 / kScale)},
-                           kFlagColor));
+    d.bodies.push_back(box(std::string("flag_") + side,
+                           {static_cast<float>(25 / kScale), 0.02f, static_cast<float>(10 / kScale)}, kFlagColor));
   }
   d.bodies.push_back(hullMesh());
-  const Eigen::Vector3f legSize(static_cast<float>(2 * kLegW / kScale), kLegDepth, static_cast<float>(2 * kLegH / kScale));
+  const Eigen::Vector3f legSize(static_cast<float>(2 * kLegW / kScale), kLegDepth,
+                                static_cast<float>(2 * kLegH / kScale));
   d.bodies.push_back(box("leg_right", legSize, kLegColor));  // legs[0], on the +x side
   d.bodies.push_back(box("leg_left", legSize, kLegColor));
   d.bodies.push_back({.name = "main_flame",
@@ -106,8 +106,9 @@ core::RenderDescription LunarLanderEnv::renderDescription() const {
                         .shape = core::BodyVisual::Shape::Capsule,
                         .size = {kSideFlameRadius, kSideFlameLength, 0.0f},
                         .color = kFlameColor});
-  d.cameraTarget = Eigen::Vector3f(0.0f, 0.0f, 5.0f);
-  d.cameraDistance = 24.0f;
+  // The whole 20 m × 13.3 m screen of Gymnasium's view.
+  d.cameraTarget = Eigen::Vector3f(0.0f, 0.0f, 6.0f);
+  d.cameraDistance = 27.0f;
   return d;
 }
 
@@ -158,14 +159,15 @@ void LunarLanderEnv::poses(core::PoseSnapshot& out) const {
   at(kMainFlame).orientation = landerTurn;
   const float halfWidth = static_cast<float>((17 - 3 * kSideFlameHeight * kScale / 17) / kScale);
   const float sideInside = halfWidth - 0.5f * kSideFlameLength - kSideFlameRadius - 0.02f;
-  const Eigen::Quaternionf sideways = landerTurn * Eigen::Quaternionf(Eigen::AngleAxisf(
-                                                       static_cast<float>(std::numbers::pi / 2), Eigen::Vector3f::UnitY()));
+  const Eigen::Quaternionf sideways =
+      landerTurn *
+      Eigen::Quaternionf(Eigen::AngleAxisf(static_cast<float>(std::numbers::pi / 2), Eigen::Vector3f::UnitY()));
   for (int f = 0; f < 2; ++f) {
     // Flame 0 is on the +x side: its exhaust leaves there for direction −1.
     const float sign = f == 0 ? 1.0f : -1.0f;
     const bool firing = m_lastThrottle.side > 0.0 && m_lastThrottle.sideDirection == -sign;
-    const float out_ = firing ? static_cast<float>(m_lastThrottle.side) * (kSideFlameLength + 2 * kSideFlameRadius + 0.02f)
-                              : 0.0f;
+    const float out_ =
+        firing ? static_cast<float>(m_lastThrottle.side) * (kSideFlameLength + 2 * kSideFlameRadius + 0.02f) : 0.0f;
     at(kSideFlames + f).position =
         centre + landerTurn * Eigen::Vector3f(sign * (sideInside + out_), 0.0f, kSideFlameHeight);
     at(kSideFlames + f).orientation = sideways;

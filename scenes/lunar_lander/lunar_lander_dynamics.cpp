@@ -21,6 +21,17 @@ StateVector stateVector(const LanderBodyState& l, bool leg0Contact, bool leg1Con
           leg1Contact ? 1.0 : 0.0};
 }
 
+std::array<double, kChunks> smoothTerrain(std::array<double, kChunks + 1> height) {
+  for (int i = kChunks / 2 - 2; i <= kChunks / 2 + 2; ++i) height[static_cast<std::size_t>(i)] = kH / 4;
+  std::array<double, kChunks> smooth{};
+  for (int i = 0; i < kChunks; ++i) {
+    const double before = height[static_cast<std::size_t>(i == 0 ? kChunks : i - 1)];
+    smooth[static_cast<std::size_t>(i)] =
+        kTerrainSmoothing * (before + height[static_cast<std::size_t>(i)] + height[static_cast<std::size_t>(i + 1)]);
+  }
+  return smooth;
+}
+
 double shaping(const StateVector& s) {
   return -100 * std::sqrt(s[0] * s[0] + s[1] * s[1]) - 100 * std::sqrt(s[2] * s[2] + s[3] * s[3]) -
          100 * std::abs(s[4]) + 10 * s[6] + 10 * s[7];

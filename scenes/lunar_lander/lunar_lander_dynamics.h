@@ -15,6 +15,10 @@ using StateVector = std::array<double, 8>;
 /// The state vector of a lander state and the two contact flags.
 StateVector stateVector(const LanderBodyState& lander, bool leg0Contact, bool leg1Contact);
 
+/// The terrain from its 12 drawn heights: heights 3…7 become the pad's H/4, then
+/// smooth_y[i] = 0.33·(h[i−1] + h[i] + h[i+1]) with h[−1] = h[11] (0.33, not 1/3, as Gymnasium).
+std::array<double, kChunks> smoothTerrain(std::array<double, kChunks + 1> heights);
+
 /// −100‖(s₀, s₁)‖ − 100‖(s₂, s₃)‖ − 100|s₄| + 10 s₆ + 10 s₇.
 double shaping(const StateVector& s);
 

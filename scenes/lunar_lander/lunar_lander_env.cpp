@@ -92,13 +92,7 @@ void LunarLanderEnv::startEpisode(core::StepResult& first) {
   // 1. Terrain: 12 heights, the pad flattened, smoothed by 0.33 (h[−1] is h[11]).
   std::array<double, kChunks + 1> height{};
   for (double& h : height) h = m_rng.uniform(0.0, kH / 2);
-  const double helipadY = kH / 4;
-  for (int i = kChunks / 2 - 2; i <= kChunks / 2 + 2; ++i) height[static_cast<std::size_t>(i)] = helipadY;
-  for (int i = 0; i < kChunks; ++i) {
-    const double before = height[static_cast<std::size_t>(i == 0 ? kChunks : i - 1)];
-    m_terrain[static_cast<std::size_t>(i)] =
-        kTerrainSmoothing * (before + height[static_cast<std::size_t>(i)] + height[static_cast<std::size_t>(i + 1)]);
-  }
+  m_terrain = smoothTerrain(height);
   // 2. The push, 3. the wind indices.
   LanderWorldSetup setup{.gravity = m_physics.gravity, .smoothY = m_terrain};
   setup.forceX = m_rng.uniform(-kInitialRandom, kInitialRandom);
@@ -131,8 +125,8 @@ void LunarLanderEnv::advance(float a0, float a1, core::StepResult& out) {
     m_torqueIndex += 1;
   }
   // 2. Throttles and the dispersion, drawn every step.
-  const Throttle throttle = m_config.continuous ? continuousThrottle(a0, a1)
-                                                : discreteThrottle(static_cast<int>(std::lround(a0)));
+  const Throttle throttle =
+      m_config.continuous ? continuousThrottle(a0, a1) : discreteThrottle(static_cast<int>(std::lround(a0)));
   const LanderBodyState before = m_world.lander();
   std::array<double, 2> dispersion{};
   for (double& d : dispersion) d = m_rng.uniform(-1.0, +1.0) / kScale;

@@ -61,12 +61,8 @@ b2Vec2 vec(double x, double y) { return {static_cast<float>(x), static_cast<floa
 LanderBodyState stateOf(const b2Body& body) {
   const b2Vec2& p = body.GetPosition();
   const b2Vec2& v = body.GetLinearVelocity();
-  return {.x = p.x,
-          .y = p.y,
-          .vx = v.x,
-          .vy = v.y,
-          .angle = body.GetAngle(),
-          .angularVelocity = body.GetAngularVelocity()};
+  return {
+      .x = p.x, .y = p.y, .vx = v.x, .vy = v.y, .angle = body.GetAngle(), .angularVelocity = body.GetAngularVelocity()};
 }
 
 void setStateOf(b2Body& body, const LanderBodyState& s) {
