@@ -107,8 +107,8 @@ core::RenderDescription LunarLanderEnv::renderDescription() const {
                         .size = {kSideFlameRadius, kSideFlameLength, 0.0f},
                         .color = kFlameColor});
   // The whole 20 m × 13.3 m screen of Gymnasium's view.
-  d.cameraTarget = Eigen::Vector3f(0.0f, 0.0f, 6.0f);
-  d.cameraDistance = 27.0f;
+  d.cameraTarget = Eigen::Vector3f(0.0f, 0.0f, 5.0f);
+  d.cameraDistance = 21.0f;
   return d;
 }
 
