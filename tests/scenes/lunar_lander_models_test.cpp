@@ -96,7 +96,8 @@ TEST_P(ShippedLunarLanderModel, SolvesTheTaskOver100Episodes) {
   EXPECT_GE(mean, 200.0) << GetParam();
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, ShippedLunarLanderModel, ::testing::Values("lunar_lander_ppo.json"),
+INSTANTIATE_TEST_SUITE_P(Models, ShippedLunarLanderModel,
+                         ::testing::Values("lunar_lander_ppo.json", "lunar_lander_dqn.json"),
                          [](const ::testing::TestParamInfo<std::string>& info) {
                            return info.param.substr(0, info.param.find('.'));
                          });
