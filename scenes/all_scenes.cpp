@@ -3,6 +3,7 @@
 
 #include "scenes/bimanual_reach/bimanual_reach_env.h"
 #include "scenes/cartpole/cartpole_env.h"
+#include "scenes/lunar_lander/lunar_lander_env.h"
 #include "scenes/maze/maze_env.h"
 #include "scenes/pendulum/pendulum_env.h"
 #include "scenes/pong/pong_env.h"
@@ -15,6 +16,7 @@ void registerAll(core::SceneRegistry& registry) {
   registerMaze(registry);
   registerPendulum(registry);
   registerPong(registry);
+  registerLunarLander(registry);
 }
 
 }  // namespace dojo::scenes
