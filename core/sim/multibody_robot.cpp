@@ -1,12 +1,15 @@
-// MultiBodyRobot: revolute trees as Featherstone multibodies.
+// MultiBodyRobot: revolute and prismatic trees as Featherstone multibodies.
 //
-// 1. Links are set up with setupRevolute, frames coinciding with the parent's at zero angle, so the
-//    axis given in the parent's frame is also the axis in the link's frame.
+// 1. Links are set up with setupRevolute or setupPrismatic, frames coinciding with the parent's at
+//    zero position, so the axis given in the parent's frame is also the axis in the link's frame.
+//    A prismatic link's centre sits at parentToJoint + jointToCenter + q·axis from its parent's.
 // 2. Inertia comes from the collision shape; every link gets a collider, whose filter decides
 //    whether it touches anything (reach training runs collision-free, grasping does not).
 // 3. Each joint has a btMultiBodyJointLimitConstraint and a btMultiBodyJointMotor in position mode:
 //    the motor asks for velocity gain·(target − angle)/dt clamped to ±maxSpeed, with an impulse of
 //    at most maxForce·dt per step, so force and speed are bounded and gravity cannot make it sag.
+//    Bullet's limit and motor constraints read the joint position of either joint type, so
+//    prismatic joints get the same pair with metres, newtons and m/s in place of rad, N·m, rad/s.
 // 4. The state is joint angles, velocities and motor targets; after restoring it the cached link
 //    transforms are recomputed, so the next step is identical to the original's.
 #include "core/sim/multibody_robot.h"
@@ -41,7 +44,12 @@ MultiBodyRobot::MultiBodyRobot(const RobotSpec& spec, btMultiBodyDynamicsWorld& 
     if (!(link.lower <= link.upper)) throw std::invalid_argument("link '" + link.name + "': lower limit above upper");
     if (!(link.mass > 0.0f) || !(link.maxForce > 0.0) || !(link.maxSpeed > 0.0))
       throw std::invalid_argument("link '" + link.name + "': mass, force and speed must be positive");
+    // A link's frame is its centre of mass, which a compound's body frame need not be.
+    if (link.shape.kind == ShapeKind::Compound)
+      throw std::invalid_argument("link '" + link.name + "': robot links cannot be compound shapes");
   }
+  if (m_spec.baseShape.kind == ShapeKind::Compound)
+    throw std::invalid_argument("robot '" + m_spec.name + "': the base cannot be a compound shape");
 
   // The base: fixed when massless, with inertia from its shape otherwise.
   auto baseShape = makeCollisionShape(m_spec.baseShape);
@@ -50,7 +58,7 @@ MultiBodyRobot::MultiBodyRobot(const RobotSpec& spec, btMultiBodyDynamicsWorld& 
   m_body = std::make_unique<btMultiBody>(n, m_spec.baseMass, baseInertia, m_spec.baseMass <= 0.0f, false);
   m_body->setBaseWorldTransform(toBt(m_spec.basePose));
 
-  // Every link: a revolute joint on its parent.
+  // Every link: a fixed, prismatic or revolute joint on its parent.
   std::vector<std::unique_ptr<btCollisionShape>> linkShapes;
   for (int i = 0; i < n; ++i) {
     const LinkSpec& link = m_spec.links[static_cast<std::size_t>(i)];
@@ -60,6 +68,9 @@ MultiBodyRobot::MultiBodyRobot(const RobotSpec& spec, btMultiBodyDynamicsWorld& 
     if (link.fixed)
       m_body->setupFixed(i, link.mass, inertia, link.parent, btQuaternion::getIdentity(), toBt(link.parentToJoint),
                          toBt(link.jointToCenter), true);
+    else if (link.prismatic)
+      m_body->setupPrismatic(i, link.mass, inertia, link.parent, btQuaternion::getIdentity(),
+                             toBt(link.axis.normalized()), toBt(link.parentToJoint), toBt(link.jointToCenter), true);
     else
       m_body->setupRevolute(i, link.mass, inertia, link.parent, btQuaternion::getIdentity(),
                             toBt(link.axis.normalized()), toBt(link.parentToJoint), toBt(link.jointToCenter), true);
@@ -144,6 +155,16 @@ double MultiBodyRobot::jointAngle(int joint) const {
 
 double MultiBodyRobot::jointVelocity(int joint) const {
   return m_spec.links[static_cast<std::size_t>(joint)].fixed ? 0.0 : m_body->getJointVel(joint);
+}
+
+bool MultiBodyRobot::isPrismatic(int joint) const {
+  const LinkSpec& link = m_spec.links[static_cast<std::size_t>(joint)];
+  return link.prismatic && !link.fixed;
+}
+
+void MultiBodyRobot::addJointForce(int joint, double force) {
+  if (m_spec.links[static_cast<std::size_t>(joint)].fixed) return;
+  m_body->addJointTorque(joint, static_cast<btScalar>(force));
 }
 
 void MultiBodyRobot::setMotorTarget(int joint, double angle) {

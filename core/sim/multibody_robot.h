@@ -1,6 +1,6 @@
 #pragma once
-// MultiBodyRobot: a Featherstone btMultiBody tree of revolute joints on a base, with joint
-// limits and position-controlled motors of bounded force and speed.
+// MultiBodyRobot: a Featherstone btMultiBody tree of revolute and prismatic joints on a base, with
+// joint limits and position-controlled motors of bounded force and speed.
 
 #include <memory>
 #include <string>
@@ -20,7 +20,9 @@ class btCollisionShape;
 
 namespace dojo::sim {
 
-/// One link: a rigid body hinged on its parent by a revolute joint.
+/// One link: a rigid body on its parent by a revolute joint (the default), a prismatic (sliding)
+/// joint or a fixed one. Units follow the joint: rad, N·m and rad/s for revolute joints, m, N and
+/// m/s for prismatic ones.
 struct LinkSpec {
   /// Unique name within the robot ("left_elbow").
   std::string name;
@@ -32,24 +34,27 @@ struct LinkSpec {
   float mass = 0.1f;
   /// RGBA drawing colour in [0, 1].
   Eigen::Vector4f color = Eigen::Vector4f(0.8f, 0.8f, 0.8f, 1.0f);
-  /// Unit joint axis, in the parent's frame (the frames coincide at zero angle).
+  /// Unit joint axis, in the parent's frame (the frames coincide at zero angle): the hinge axis, or
+  /// the direction a prismatic link slides in as its position grows.
   Eigen::Vector3f axis = Eigen::Vector3f::UnitY();
   /// From the parent's centre of mass to the joint, in the parent's frame, m.
   Eigen::Vector3f parentToJoint = Eigen::Vector3f::Zero();
   /// From the joint to this link's centre of mass (its shape's centre), in this link's frame, m.
   Eigen::Vector3f jointToCenter = Eigen::Vector3f::Zero();
-  /// Joint limits, rad, lower ≤ upper.
+  /// Joint limits, rad (prismatic: m), lower ≤ upper.
   double lower = -3.14159;
   double upper = 3.14159;
-  /// Largest motor torque, N·m, > 0.
+  /// Largest motor torque, N·m (prismatic: force, N), > 0.
   double maxForce = 10.0;
-  /// Largest joint speed the motor commands, rad/s, > 0.
+  /// Largest joint speed the motor commands, rad/s (prismatic: m/s), > 0.
   double maxSpeed = 3.0;
   /// Collision group and mask of the link's collider (see collision::k...).
   int collisionGroup = 1 << 2;
   int collisionMask = 0;
   /// A fixed joint instead of a revolute one (no motor, no limits; its angle reads 0).
   bool fixed = false;
+  /// A prismatic joint instead of a revolute one: the link slides along `axis` (ignored when fixed).
+  bool prismatic = false;
 };
 
 /// A whole robot: a base (fixed when its mass is 0) and its links.
@@ -72,7 +77,9 @@ struct RobotSpec {
 };
 
 /// A robot in a World; joints are numbered like RobotSpec::links (fixed links count as joints
-/// whose angle is always 0 and whose motor calls are ignored).
+/// whose angle is always 0 and whose motor calls are ignored). A joint's position q is an angle
+/// in rad for revolute joints and a displacement in m for prismatic ones; every call below takes
+/// and returns q in its joint's unit.
 class MultiBodyRobot {
  public:
   /// Builds the robot into `world`, whose fixed step is `timeStep` s (it converts motor torque to
@@ -89,17 +96,24 @@ class MultiBodyRobot {
   /// Index of the link with this name, or −1.
   int findLink(const std::string& name) const;
 
-  /// Current joint angle, rad.
+  /// Current joint position q: angle in rad, or displacement in m for a prismatic joint.
   double jointAngle(int joint) const;
-  /// Current joint speed, rad/s.
+  /// Current joint position q (the same as jointAngle; the name for prismatic joints), rad or m.
+  double jointPosition(int joint) const { return jointAngle(joint); }
+  /// Current joint speed, rad/s or m/s.
   double jointVelocity(int joint) const;
-  /// The motor's target angle, rad.
+  /// True for a prismatic joint.
+  bool isPrismatic(int joint) const;
+  /// The motor's target position, rad or m.
   double motorTarget(int joint) const { return m_targets[static_cast<std::size_t>(joint)]; }
-  /// Sets the motor's target angle, clamped to the joint limits; rad.
+  /// Sets the motor's target position, clamped to the joint limits; rad or m.
   void setMotorTarget(int joint, double angle);
-  /// Sets the largest motor torque, N·m (> 0).
+  /// Sets the largest motor torque or force, N·m or N (> 0).
   void setMaxForce(int joint, double force);
-  /// Teleports a joint to an angle (clamped to its limits) at rest, and makes it the motor target.
+  /// Adds a generalised force (N·m for revolute, N along the axis for prismatic joints) on the
+  /// joint for the next step only (Bullet clears applied forces after each step).
+  void addJointForce(int joint, double force);
+  /// Teleports a joint to a position (clamped to its limits) at rest, and makes it the motor target.
   void resetJoint(int joint, double angle);
 
   /// Changes the collision mask of a link's collider (−1: the base) while the robot is in the world.

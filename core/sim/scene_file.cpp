@@ -7,7 +7,9 @@
 //    either a positive mass or `static: true`; rotations are roll-pitch-yaw in degrees (applied
 //    about x, then y, then z) or a non-zero quaternion [w, x, y, z], normalised unless it is
 //    already unit to float rounding (then kept as written, so saved files read back exactly).
-//    A convex_mesh lists 4 to 1000 vertices that are not all coplanar instead of a size.
+//    A convex_mesh lists 4 to 1000 vertices that are not all coplanar instead of a size; a
+//    compound lists 1 to 256 pieces instead (each a shape with its size or vertices and a pose in
+//    the body frame), and every piece must have volume.
 // 4. Names are unique across bodies, robots and markers.
 // 5. Robots name a builder of the registry; their parameters are validated against its ParamSpecs
 //    and the robot is built once on the spot, so inconsistent values fail on load, not later.
@@ -21,6 +23,7 @@
 
 #include "core/base/text_match.h"
 #include "core/params/yaml_load.h"
+#include "core/sim/compound_shape.h"
 #include "core/sim/convex_hull.h"
 #include "core/sim/robot_builder.h"
 
@@ -142,11 +145,11 @@ class Parser {
 
 ShapeKind shapeFrom(const Parser& p, const YAML::Node& node, const std::string& key) {
   const std::string name = p.text(node, key);
-  const std::vector<std::string> names{"box", "sphere", "cylinder", "capsule", "plane", "convex_mesh"};
+  const std::vector<std::string> names{"box", "sphere", "cylinder", "capsule", "plane", "convex_mesh", "compound"};
   for (std::size_t i = 0; i < names.size(); ++i)
     if (names[i] == name) return static_cast<ShapeKind>(i);
   throw InputError(p.at(node, key), "unknown shape '" + name + "'" + core::didYouMean(name, names) +
-                                        "; known: box, sphere, cylinder, capsule, plane, convex_mesh");
+                                        "; known: box, sphere, cylinder, capsule, plane, convex_mesh, compound");
 }
 
 // The size list of a shape: box [x, y, z], sphere [r] or r, cylinder/capsule [r, length], plane [x, y].
@@ -180,17 +183,66 @@ Eigen::Matrix3Xf verticesFrom(const Parser& p, const YAML::Node& node, const std
   return vertices;
 }
 
+// One compound piece: {shape, size | vertices, position, rotation}, with volume.
+CompoundPiece pieceFrom(const Parser& p, const YAML::Node& entry, const std::string& prefix) {
+  if (!entry.IsMap()) throw InputError(p.at(entry, prefix), "expected a mapping {shape, size or vertices, position}");
+  p.checkKeys(entry, prefix, {"shape", "size", "vertices", "position", "rotation"});
+  CompoundPiece piece;
+  if (!entry["shape"]) throw InputError(p.at(entry, prefix + "shape"), "missing shape");
+  piece.shape.kind = shapeFrom(p, entry["shape"], prefix + "shape");
+  if (piece.shape.kind == ShapeKind::Plane || piece.shape.kind == ShapeKind::Compound)
+    throw InputError(p.at(entry["shape"], prefix + "shape"), compoundPieceProblem(piece.shape));
+  // The piece's geometry, as for a body of that shape, then its volume.
+  const std::string geometry = piece.shape.kind == ShapeKind::ConvexMesh ? "vertices" : "size";
+  const std::string other = piece.shape.kind == ShapeKind::ConvexMesh ? "size" : "vertices";
+  if (entry[other])
+    throw InputError(p.at(entry[other], prefix + other), "a " + std::string(shapeName(piece.shape.kind)) +
+                                                             " piece takes " + geometry + ", not " + other);
+  if (!entry[geometry]) throw InputError(p.at(entry, prefix + geometry), "missing " + geometry);
+  if (piece.shape.kind == ShapeKind::ConvexMesh) {
+    piece.shape.vertices = verticesFrom(p, entry["vertices"], prefix + "vertices");
+    piece.shape.size = piece.shape.vertices.rowwise().maxCoeff() - piece.shape.vertices.rowwise().minCoeff();
+  } else {
+    piece.shape.size = sizeFrom(p, entry["size"], prefix + "size", piece.shape.kind);
+  }
+  if (const std::string problem = compoundPieceProblem(piece.shape); !problem.empty())
+    throw InputError(p.at(entry[geometry], prefix + geometry), problem);
+  piece.pose = p.pose(entry, prefix);
+  return piece;
+}
+
+// The pieces of a compound body (1 to kMaxCompoundPieces) and their bounding box as its size.
+void compoundFrom(const Parser& p, const YAML::Node& entry, const std::string& prefix, ShapeSpec& shape) {
+  for (const char* key : {"size", "vertices"})
+    if (entry[key])
+      throw InputError(p.at(entry[key], prefix + key), std::string("a compound takes pieces, not ") + key);
+  if (!entry["pieces"]) throw InputError(p.at(entry, prefix + "pieces"), "missing pieces");
+  const YAML::Node pieces = entry["pieces"];
+  if (!pieces.IsSequence() || pieces.size() < 1 || pieces.size() > kMaxCompoundPieces)
+    throw InputError(p.at(pieces, prefix + "pieces"),
+                     "expected a list of 1 to " + std::to_string(kMaxCompoundPieces) + " pieces");
+  for (std::size_t i = 0; i < pieces.size(); ++i)
+    shape.pieces.push_back(pieceFrom(p, pieces[i], prefix + "pieces[" + std::to_string(i) + "]."));
+  const Eigen::Matrix3Xf points = compoundMesh(shape).vertices;
+  shape.size = points.rowwise().maxCoeff() - points.rowwise().minCoeff();
+}
+
 BodySpec bodyFrom(Parser& p, const YAML::Node& entry, const std::string& prefix) {
   if (!entry.IsMap()) throw InputError(p.at(entry, prefix), "expected a mapping");
   p.checkKeys(entry, prefix,
-              {"name", "shape", "size", "vertices", "mass", "static", "friction", "restitution", "color", "position",
-               "rotation"});
+              {"name", "shape", "size", "vertices", "pieces", "mass", "static", "friction", "restitution", "color",
+               "position", "rotation"});
   BodySpec body;
   body.name = p.uniqueName(entry, prefix);
   if (!entry["shape"]) throw InputError(p.at(entry, prefix + "shape"), "missing shape");
   body.shape.kind = shapeFrom(p, entry["shape"], prefix + "shape");
-  // A convex mesh gives its points (its size becomes their bounding box); every other shape a size.
-  if (body.shape.kind == ShapeKind::ConvexMesh) {
+  // A convex mesh gives its points (its size becomes their bounding box), a compound its pieces;
+  // every other shape a size.
+  if (entry["pieces"] && body.shape.kind != ShapeKind::Compound)
+    throw InputError(p.at(entry["pieces"], prefix + "pieces"), "only a compound has pieces");
+  if (body.shape.kind == ShapeKind::Compound) {
+    compoundFrom(p, entry, prefix, body.shape);
+  } else if (body.shape.kind == ShapeKind::ConvexMesh) {
     if (entry["size"])
       throw InputError(p.at(entry["size"], prefix + "size"), "a convex_mesh takes vertices, not a size");
     if (!entry["vertices"]) throw InputError(p.at(entry, prefix + "vertices"), "missing vertices");

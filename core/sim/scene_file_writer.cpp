@@ -62,7 +62,22 @@ void emitPose(YAML::Emitter& out, const Pose& pose) {
   }
 }
 
-// The size list in the form the parser expects for the shape, or the vertex list of a hull.
+void emitShape(YAML::Emitter& out, const ShapeSpec& shape);
+
+// A compound's pieces, each one flow mapping {shape, size | vertices, position, rotation}.
+void emitPieces(YAML::Emitter& out, const ShapeSpec& shape) {
+  out << YAML::Key << "pieces" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (const CompoundPiece& piece : shape.pieces) {
+    out << YAML::Flow << YAML::BeginMap;
+    emitShape(out, piece.shape);
+    emitPose(out, piece.pose);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+}
+
+// The size list in the form the parser expects for the shape, the vertex list of a hull or the
+// pieces of a compound.
 void emitShape(YAML::Emitter& out, const ShapeSpec& shape) {
   out << YAML::Key << "shape" << YAML::Value << shapeName(shape.kind);
   switch (shape.kind) {
@@ -83,6 +98,9 @@ void emitShape(YAML::Emitter& out, const ShapeSpec& shape) {
       out << YAML::Key << "vertices" << YAML::Value << YAML::Flow << YAML::BeginSeq;
       for (Eigen::Index i = 0; i < shape.vertices.cols(); ++i) emitFloats(out, shape.vertices.col(i), 3);
       out << YAML::EndSeq;
+      break;
+    case ShapeKind::Compound:
+      emitPieces(out, shape);
       break;
   }
 }

@@ -1,5 +1,6 @@
 #include "core/sim/shapes.h"
 
+#include "core/sim/compound_shape.h"
 #include "core/sim/convex_hull.h"
 
 namespace dojo::sim {
@@ -18,6 +19,7 @@ core::BodyVisual::Shape visualShape(ShapeKind kind) {
     case ShapeKind::Plane:
       return Shape::Plane;
     case ShapeKind::ConvexMesh:
+    case ShapeKind::Compound:
       return Shape::Mesh;
   }
   return Shape::Box;
@@ -37,15 +39,17 @@ const char* shapeName(ShapeKind kind) {
       return "plane";
     case ShapeKind::ConvexMesh:
       return "convex_mesh";
+    case ShapeKind::Compound:
+      return "compound";
   }
   return "box";
 }
 
 core::BodyVisual shapeVisual(const ShapeSpec& shape, const std::string& name, const Eigen::Vector4f& color) {
   core::BodyVisual visual{.name = name, .shape = visualShape(shape.kind), .size = shape.size, .color = color};
-  // A hull is drawn as its triangles; its size is the bounding box of its points.
-  if (shape.kind == ShapeKind::ConvexMesh) {
-    HullMesh mesh = convexHullMesh(shape.vertices);
+  // A hull (or a compound's pieces) is drawn as its triangles; its size is their bounding box.
+  if (shape.kind == ShapeKind::ConvexMesh || shape.kind == ShapeKind::Compound) {
+    HullMesh mesh = shape.kind == ShapeKind::Compound ? compoundMesh(shape) : convexHullMesh(shape.vertices);
     if (mesh.vertices.cols() > 0) visual.size = mesh.vertices.rowwise().maxCoeff() - mesh.vertices.rowwise().minCoeff();
     visual.meshVertices = std::move(mesh.vertices);
     visual.meshTriangles = std::move(mesh.triangles);

@@ -4,7 +4,10 @@
 // 2. step() advances exactly one fixed time step (stepSimulation with no substep accumulator), so
 //    a world's trajectory depends only on its state, never on wall-clock remainders.
 // 3. Dynamic bodies never sleep, so deactivation timers are not hidden state.
-// 4. saveState() stores transforms as their raw basis and origin, so a restore is bit-exact; it
+// 4. A compound body's rigid body moves in its principal frame (centroid, principal axes; mass
+//    split by volume, inertia exact from the pieces); the world converts to and from the body
+//    frame of the spec wherever a pose goes in or out. Other bodies' frames are their own.
+// 5. saveState() stores transforms as their raw basis and origin, so a restore is bit-exact; it
 //    also drops cached contacts, which a restore cannot reproduce (scenes that need exact
 //    restores keep contacts out of their snapshots' reach, see the scene READMEs).
 #include "core/sim/world.h"
@@ -21,7 +24,9 @@
 
 #include "core/base/input_error.h"
 #include "core/sim/bullet_convert.h"
+#include "core/sim/compound_shape.h"
 #include "core/sim/convex_hull.h"
+#include "core/sim/mass_properties.h"
 
 namespace dojo::sim {
 
@@ -62,6 +67,14 @@ btVector3 readVector(core::BinaryReader& in) {
 }
 }  // namespace
 
+// A body-frame world transform as its rigid body's (the principal frame for compounds), and back.
+btTransform World::toRigid(const Body& body, const btTransform& t) {
+  return body.hasFrameOffset ? t * toBt(body.rigidFrame) : t;
+}
+btTransform World::toBody(const Body& body, const btTransform& t) {
+  return body.hasFrameOffset ? t * toBt(body.rigidFrame).inverse() : t;
+}
+
 std::unique_ptr<btCollisionShape> makeCollisionShape(const ShapeSpec& shape) {
   const Eigen::Vector3f& s = shape.size;
   switch (shape.kind) {
@@ -79,6 +92,8 @@ std::unique_ptr<btCollisionShape> makeCollisionShape(const ShapeSpec& shape) {
       if (!pointsSpanVolume(shape.vertices))
         throw std::invalid_argument("a convex mesh needs at least 4 points that are not coplanar");
       return makeConvexHullShape(shape.vertices);
+    case ShapeKind::Compound:
+      return makeCompoundShape(shape);
   }
   throw std::invalid_argument("unknown shape");
 }
@@ -113,9 +128,19 @@ int World::addBody(const BodySpec& spec) {
   body.spec = spec;
   body.shape = makeCollisionShape(spec.shape);
   btVector3 inertia(0, 0, 0);
-  if (spec.mass > 0.0f) body.shape->calculateLocalInertia(spec.mass, inertia);
+  if (spec.shape.kind == ShapeKind::Compound) {
+    // The principal frame: mass split by volume, exact inertia from the pieces.
+    const PrincipalFrame frame = principalFrame(spec.shape);
+    body.rigidFrame = frame.pose;
+    body.hasFrameOffset = true;
+    if (spec.mass > 0.0f)
+      for (int k = 0; k < 3; ++k)
+        inertia[k] = static_cast<btScalar>(spec.mass / frame.volume * frame.moments[k]);
+  } else if (spec.mass > 0.0f) {
+    body.shape->calculateLocalInertia(spec.mass, inertia);
+  }
   btRigidBody::btRigidBodyConstructionInfo info(spec.mass, nullptr, body.shape.get(), inertia);
-  info.m_startWorldTransform = toBt(spec.pose);
+  info.m_startWorldTransform = toRigid(body, toBt(spec.pose));
   info.m_friction = spec.material.friction;
   info.m_restitution = spec.material.restitution;
   body.body = std::make_unique<btRigidBody>(info);
@@ -137,12 +162,14 @@ int World::findBody(const std::string& name) const {
 }
 
 Pose World::bodyPose(int body) const {
-  return fromBt(m_bodies[static_cast<std::size_t>(body)].body->getWorldTransform());
+  const Body& b = m_bodies[static_cast<std::size_t>(body)];
+  return fromBt(toBody(b, b.body->getWorldTransform()));
 }
 
 void World::setBodyPose(int body, const Pose& pose) {
-  btRigidBody& rigid = *m_bodies[static_cast<std::size_t>(body)].body;
-  rigid.setWorldTransform(toBt(pose));
+  const Body& b = m_bodies[static_cast<std::size_t>(body)];
+  btRigidBody& rigid = *b.body;
+  rigid.setWorldTransform(toRigid(b, toBt(pose)));
   rigid.setInterpolationWorldTransform(rigid.getWorldTransform());
   rigid.setLinearVelocity(btVector3(0, 0, 0));
   rigid.setAngularVelocity(btVector3(0, 0, 0));
@@ -171,7 +198,7 @@ std::vector<core::BodyVisual> World::visuals() const {
 
 void World::poses(std::vector<Pose>& out) const {
   out.clear();
-  for (const Body& body : m_bodies) out.push_back(fromBt(body.body->getWorldTransform()));
+  for (const Body& body : m_bodies) out.push_back(fromBt(toBody(body, body.body->getWorldTransform())));
   for (const auto& robot : m_robots) robot->appendPoses(out);
 }
 

@@ -14,6 +14,7 @@
 
 class btCollisionShape;
 class btRigidBody;
+class btTransform;
 class btDefaultCollisionConfiguration;
 class btCollisionDispatcher;
 class btBroadphaseInterface;
@@ -106,7 +107,7 @@ class World {
   Pose bodyPose(int body) const;
   /// Moves a body (static or dynamic) to a pose and, for dynamic bodies, zeroes its velocity.
   void setBodyPose(int body, const Pose& pose);
-  /// Linear velocity of a dynamic body, m/s (zero for static bodies).
+  /// Linear velocity of a dynamic body's centre of mass, m/s (zero for static bodies).
   Eigen::Vector3f bodyLinearVelocity(int body) const;
 
   /// Number of robots.
@@ -142,7 +143,12 @@ class World {
     BodySpec spec;
     std::unique_ptr<btCollisionShape> shape;
     std::unique_ptr<btRigidBody> body;
+    /// Compound bodies: the rigid body's (principal) frame in the body frame.
+    bool hasFrameOffset = false;
+    Pose rigidFrame;
   };
+  static btTransform toRigid(const Body& body, const btTransform& t);
+  static btTransform toBody(const Body& body, const btTransform& t);
 
   WorldSettings m_settings;
   std::unique_ptr<btDefaultCollisionConfiguration> m_collisionConfig;
