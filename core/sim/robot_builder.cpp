@@ -2,6 +2,7 @@
 #include "core/sim/robot_builder.h"
 
 #include "core/sim/humanoid_upper_body.h"
+#include "core/sim/wsg50_gripper.h"
 
 namespace dojo::sim {
 
@@ -9,6 +10,7 @@ const RobotBuilderRegistry& robotBuilderRegistry() {
   static const RobotBuilderRegistry registry = [] {
     RobotBuilderRegistry r;
     registerHumanoidUpperBody(r);
+    registerWsg50Gripper(r);
     return r;
   }();
   return registry;
