@@ -196,8 +196,8 @@ CompoundPiece pieceFrom(const Parser& p, const YAML::Node& entry, const std::str
   const std::string geometry = piece.shape.kind == ShapeKind::ConvexMesh ? "vertices" : "size";
   const std::string other = piece.shape.kind == ShapeKind::ConvexMesh ? "size" : "vertices";
   if (entry[other])
-    throw InputError(p.at(entry[other], prefix + other), "a " + std::string(shapeName(piece.shape.kind)) +
-                                                             " piece takes " + geometry + ", not " + other);
+    throw InputError(p.at(entry[other], prefix + other),
+                     "a " + std::string(shapeName(piece.shape.kind)) + " piece takes " + geometry + ", not " + other);
   if (!entry[geometry]) throw InputError(p.at(entry, prefix + geometry), "missing " + geometry);
   if (piece.shape.kind == ShapeKind::ConvexMesh) {
     piece.shape.vertices = verticesFrom(p, entry["vertices"], prefix + "vertices");

@@ -134,8 +134,7 @@ int World::addBody(const BodySpec& spec) {
     body.rigidFrame = frame.pose;
     body.hasFrameOffset = true;
     if (spec.mass > 0.0f)
-      for (int k = 0; k < 3; ++k)
-        inertia[k] = static_cast<btScalar>(spec.mass / frame.volume * frame.moments[k]);
+      for (int k = 0; k < 3; ++k) inertia[k] = static_cast<btScalar>(spec.mass / frame.volume * frame.moments[k]);
   } else if (spec.mass > 0.0f) {
     body.shape->calculateLocalInertia(spec.mass, inertia);
   }

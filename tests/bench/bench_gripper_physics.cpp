@@ -49,7 +49,8 @@ sim::ShapeSpec threeHullObject(std::mt19937& rng) {
       points.col(k) = semi.cwiseProduct(d.normalized());
     }
     sim::CompoundPiece piece{.shape = {sim::ShapeKind::ConvexMesh, Eigen::Vector3f::Zero(), points}};
-    piece.pose.position = Eigen::Vector3f(0.012f * static_cast<float>(part - 1), 0.006f * unit(rng), 0.004f * unit(rng));
+    piece.pose.position =
+        Eigen::Vector3f(0.012f * static_cast<float>(part - 1), 0.006f * unit(rng), 0.004f * unit(rng));
     shape.pieces.push_back(std::move(piece));
   }
   return shape;
@@ -71,7 +72,8 @@ struct GraspWorld {
                            .shape = threeHullObject(rng),
                            .material = {.friction = 1.0f},
                            .mass = 0.08f};
-      object.pose.position = Eigen::Vector3f(0.05f * static_cast<float>(i - 2), 0.02f * static_cast<float>(i % 2), 0.05f);
+      object.pose.position =
+          Eigen::Vector3f(0.05f * static_cast<float>(i - 2), 0.02f * static_cast<float>(i % 2), 0.05f);
       world.addBody(object);
     }
     for (int i = 0; i < 240; ++i) world.step();

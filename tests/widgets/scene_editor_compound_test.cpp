@@ -76,7 +76,8 @@ class SceneEditorCompoundTest : public QObject {
     QVERIFY(rotation);
     emit rotation->editor()->valueEntered(Vec3{0.0, 0.0, 90.0});
     QVERIFY(doc.scene().bodies[1].pose.position.isApprox(Eigen::Vector3f(0.3f, 0.2f, 0.05f)));
-    QVERIFY((doc.scene().bodies[1].pose.orientation * Eigen::Vector3f::UnitX()).isApprox(Eigen::Vector3f::UnitY(), 1e-5f));
+    QVERIFY(
+        (doc.scene().bodies[1].pose.orientation * Eigen::Vector3f::UnitX()).isApprox(Eigen::Vector3f::UnitY(), 1e-5f));
 
     // Duplicate it, delete the original, save and read the file back: the pieces are intact.
     editor.action("duplicate")->trigger();

@@ -59,8 +59,9 @@ std::vector<ParamSpec> bodySpecs(const sim::BodySpec& body) {
   std::vector<ParamSpec> specs;
   specs.push_back(spec("name", "Name", "Unique name of the body.", ParamType::String, body.name, "General"));
   // Convex meshes come from files and cannot be made here; the choice appears only for them.
-  ParamSpec shape = spec("shape", "Shape", "Collision and drawing shape (convex meshes and compounds are read-only here).",
-                         ParamType::Enum, std::string(sim::shapeName(body.shape.kind)), "General");
+  ParamSpec shape =
+      spec("shape", "Shape", "Collision and drawing shape (convex meshes and compounds are read-only here).",
+           ParamType::Enum, std::string(sim::shapeName(body.shape.kind)), "General");
   shape.choices = {"box", "sphere", "cylinder", "capsule", "plane"};
   if (body.shape.kind == sim::ShapeKind::ConvexMesh) shape.choices.push_back("convex_mesh");
   if (body.shape.kind == sim::ShapeKind::Compound) shape.choices.push_back("compound");
@@ -113,7 +114,8 @@ void setBodyProperty(sim::BodySpec& body, const std::string& key, const ParamVal
     bool found = false;
     for (auto k : kinds)
       if (name == sim::shapeName(k)) b.shape.kind = k, found = true;
-    if (!found) throw core::InputError(at, "convex meshes and compounds come from scene files and cannot be chosen here");
+    if (!found)
+      throw core::InputError(at, "convex meshes and compounds come from scene files and cannot be chosen here");
     b.shape.vertices.resize(3, 0);
     b.shape.pieces.clear();
     if (b.shape.size.x() <= 0.0f) b.shape.size.x() = 0.05f;

@@ -28,8 +28,6 @@ RobotSpec slider(const Eigen::Vector3f& axis, float mass, double maxForce, doubl
   return spec;
 }
 
-
-
 TEST(PrismaticJoint, TheLinkSlidesAlongItsAxisAndReportsMetres) {
   World world(WorldSettings{.gravity = Eigen::Vector3f::Zero()});
   MultiBodyRobot& robot = world.robot(world.addRobot(slider(Eigen::Vector3f::UnitX(), 1.0f, 50.0)));
@@ -106,7 +104,7 @@ TEST(PrismaticJoint, TheMotorNeverPushesHarderThanItsMaxForce) {
     MultiBodyRobot& robot = world.robot(world.addRobot(slider(Eigen::Vector3f::UnitX(), 1.0f, 2.0, 10.0)));
     robot.resetJoint(0, -0.05);
     robot.setMotorTarget(0, 0.10);
-    for (int i = 0; i < 48; ++i) world.step();  // 0.2 s
+    for (int i = 0; i < 48; ++i) world.step();      // 0.2 s
     const double expected = 0.5 * 2.0 * 0.2 * 0.2;  // 4 cm
     EXPECT_NEAR(robot.jointPosition(0) + 0.05, expected, 0.004);
     EXPECT_NEAR(robot.jointVelocity(0), 2.0 * 0.2, 0.02);
