@@ -25,6 +25,8 @@ namespace {
 
 constexpr int kSegments = 16;
 constexpr int kRings = 8;
+// A hemisphere has kCapRings − 1 rings between its equator and its pole.
+constexpr int kCapRings = kRings / 2;
 
 // A compound shape that owns its children.
 class OwningCompoundShape final : public btCompoundShape {
@@ -48,8 +50,8 @@ void addRing(std::vector<Eigen::Vector3f>& points, float r, float z) {
 
 // A hemisphere of radius r around (0, 0, zCentre), towards `side` (±1), without its equator.
 void addCap(std::vector<Eigen::Vector3f>& points, float r, float zCentre, float side) {
-  for (int ring = 1; ring < kRings / 2; ++ring) {
-    const double polar = std::numbers::pi / 2.0 * (1.0 - static_cast<double>(ring) / (kRings / 2));
+  for (int ring = 1; ring < kCapRings; ++ring) {
+    const double polar = std::numbers::pi / 2.0 * (1.0 - static_cast<double>(ring) / kCapRings);
     addRing(points, r * static_cast<float>(std::sin(polar)), zCentre + side * r * static_cast<float>(std::cos(polar)));
   }
   points.emplace_back(0.0f, 0.0f, zCentre + side * r);
