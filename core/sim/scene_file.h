@@ -12,6 +12,8 @@
 //        rotation: {quaternion: [1, 0, 0, 0]}}          # w, x, y, z
 //     - {name: wedge, shape: convex_mesh, mass: 0.1, position: [0.3, 0.2, 0.75],   # hull of 4..1000 points
 //        vertices: [[0, 0, 0], [0.1, 0, 0], [0, 0.1, 0], [0, 0, 0.05]]}
+//     - {name: rock, shape: compound, mass: 0.1, position: [0.2, 0, 0.75],         # 1..256 convex pieces
+//        pieces: [{shape: box, size: [0.04, 0.04, 0.02]}, {shape: sphere, size: 0.02, position: [0, 0, 0.02]}]}
 //   robots:
 //     - {name: icub, builder: humanoid_upper_body, params: {forearm_length: 0.14}, position: [0, 0, 0.8]}
 //   markers:
