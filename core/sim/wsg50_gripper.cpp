@@ -152,6 +152,13 @@ void Wsg50Gripper::setTarget(const Eigen::Vector3d& position, double yaw) {
   m_robot.setMotorTarget(kGripperYaw, yaw);
 }
 
+void Wsg50Gripper::moveInGripperFrame(const Eigen::Vector3d& delta, double deltaYaw) {
+  // Rx(π) flips y and z; Rz(yaw) turns the result into the robot frame.
+  const double current = yaw();
+  const Eigen::Vector3d flipped(delta.x(), -delta.y(), -delta.z());
+  setTarget(position() + Eigen::AngleAxisd(current, Eigen::Vector3d::UnitZ()) * flipped, current - deltaYaw);
+}
+
 void Wsg50Gripper::resetPose(const Eigen::Vector3d& position, double yaw, bool open) {
   for (int k = 0; k < 3; ++k) m_robot.resetJoint(k, position[k]);
   m_robot.resetJoint(kGripperYaw, yaw);

@@ -224,6 +224,10 @@ class Wsg50Gripper {
 
   /// Sets the servo targets of the base link's position (m, clamped to the travel) and yaw (rad).
   void setTarget(const Eigen::Vector3d& position, double yaw);
+  /// Sets the targets one move away from the current pose, given in the spec's gripper frame (z
+  /// down): `delta` in m turned by Rz(yaw)·Rx(π) into the robot frame, and `deltaYaw` in rad
+  /// about the gripper's z (so the yaw about +z changes by −deltaYaw). The scene clips the move.
+  void moveInGripperFrame(const Eigen::Vector3d& delta, double deltaYaw);
   /// Teleports the gripper to a pose at rest, fingers open or closed, and makes it the target.
   void resetPose(const Eigen::Vector3d& position, double yaw, bool open);
   /// Commands both fingers to the open target.

@@ -107,6 +107,17 @@ TEST(Wsg50Gripper, ItMovesInXYZAndYaw) {
   EXPECT_NEAR(std::atan2(-across.x(), across.y()), 0.6f, 5e-3f);
 }
 
+TEST(Wsg50Gripper, MovesInTheGripperFramePointDown) {
+  GripperWorld g;
+  Wsg50Gripper gripper(g.arm(), g.config);
+  gripper.resetPose({0, 0, 0}, std::numbers::pi / 2, true);
+  // Turned 90° about +z: the gripper's x is the robot's y, its y the robot's x, its z points down.
+  gripper.moveInGripperFrame({0.02, 0.01, 0.03}, 0.1);
+  g.run(48);
+  EXPECT_NEAR((gripper.position() - Eigen::Vector3d(0.01, 0.02, -0.03)).norm(), 0.0, 5e-4);
+  EXPECT_NEAR(gripper.yaw(), std::numbers::pi / 2 - 0.1, 5e-3);
+}
+
 TEST(Wsg50Gripper, ItSqueezesABoxAndLiftsIt) {
   GripperWorld g(Eigen::Vector3f(0, 0, 0.3f));
   g.world.addBody({.name = "floor",
