@@ -294,7 +294,8 @@ SceneDescription parseRoot(const YAML::Node& root, const std::string& source) {
   SceneDescription scene;
   scene.file = source;
   if (!root.IsMap()) throw InputError(p.at(root, ""), "a scene file is a mapping (gravity, time_step, bodies, ...)");
-  p.checkKeys(root, "", {"gravity", "time_step", "solver_iterations", "bodies", "robots", "markers", "params"});
+  p.checkKeys(root, "",
+              {"gravity", "time_step", "solver_iterations", "bodies", "robots", "markers", "params", "cameras"});
 
   // Physics settings.
   if (root["gravity"]) scene.world.gravity = p.vec3(root["gravity"], "gravity");
@@ -328,6 +329,7 @@ SceneDescription parseRoot(const YAML::Node& root, const std::string& source) {
   const YAML::Node markers = list("markers");
   for (std::size_t i = 0; markers && i < markers.size(); ++i)
     scene.markers.push_back(markerFrom(p, markers[i], "markers[" + std::to_string(i) + "]."));
+  scene.cameras = parseSceneCameras(root["cameras"], scene);
 
   if (root["params"] && !root["params"].IsNull() && !root["params"].IsMap())
     throw InputError(p.at(root["params"], "params"), "expected a mapping of key: value");

@@ -27,6 +27,7 @@
 
 #include "core/base/input_error.h"
 #include "core/params/param_set.h"
+#include "core/sim/camera_scene_file.h"
 #include "core/sim/world.h"
 
 namespace dojo::sim {
@@ -71,6 +72,8 @@ struct SceneDescription {  // NOLINT(bugprone-exception-escape)
   std::vector<int> bodyLines;
   std::vector<SceneRobot> robots;
   std::vector<SceneMarker> markers;
+  /// The `cameras:` list (camera_scene_file.h).
+  std::vector<SceneCamera> cameras;
   /// The `params:` mapping as written (applied with applySceneParams).
   YAML::Node params;
 

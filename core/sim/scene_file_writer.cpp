@@ -176,6 +176,7 @@ std::string sceneToYaml(const SceneDescription& scene) {
   list("bodies", scene.bodies, emitBody);
   list("robots", scene.robots, emitRobot);
   list("markers", scene.markers, emitMarker);
+  emitSceneCameras(out, scene.cameras);
   if (scene.params && !scene.params.IsNull()) out << YAML::Key << "params" << YAML::Value << scene.params;
   out << YAML::EndMap;
   if (!out.good()) throw std::runtime_error("scene '" + scene.file + "': cannot write YAML: " + out.GetLastError());
