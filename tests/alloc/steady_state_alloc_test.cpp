@@ -8,6 +8,8 @@
 
 #include "core/env/env_factory.h"
 #include "core/rl/common/algorithm.h"
+#include "core/sim/camera_sensor.h"
+#include "core/sim/world.h"
 #include "tests/support/test_catalog.h"
 
 // The replacements pair malloc with free on purpose; GCC cannot see that and warns.
@@ -119,6 +121,34 @@ TEST(SteadyStateAllocation, TrainingLoopAllocatesNothingAfterWarmUp) {
     const auto keys = static_cast<long long>(algo->updateStatKeys().size());
     EXPECT_LE(counts.inUpdates, counts.updates * (2 * keys + 2)) << c.algo << " on " << c.scene;
   }
+}
+
+// A camera sensor renders depth, RGB and mask of a moving world without allocating after its first image.
+TEST(SteadyStateAllocations, CameraRenderAllocatesNothing) {
+  sim::World world;
+  world.addBody({.name = "floor", .shape = {sim::ShapeKind::Plane, Eigen::Vector3f(2, 2, 0)}});
+  const int box = world.addBody({.name = "box",
+                                 .shape = {sim::ShapeKind::Box, Eigen::Vector3f(0.1f, 0.1f, 0.1f)},
+                                 .mass = 1.0f,
+                                 .pose = {.position = Eigen::Vector3f(0, 0, 0.3f)}});
+  world.addBody({.name = "can",
+                 .shape = {sim::ShapeKind::Cylinder, Eigen::Vector3f(0.03f, 0.1f, 0)},
+                 .pose = {.position = Eigen::Vector3f(0.1f, 0, 0.05f)}});
+  sim::CameraConfig config;
+  config.mount = "box";
+  config.rotation = {0.0, 1.0, 0.0, 0.0};
+  sim::CameraSensor camera(world, config);
+  core::Rng rng(1);
+  sim::CameraImage image;
+  camera.render(world, image);
+  const long long before = g_allocations.load();
+  for (int i = 0; i < 50; ++i) {
+    if (i % 10 == 0) camera.randomize(rng);
+    world.step();
+    camera.render(world, image, i % 2 == 0);
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_LT(world.bodyPose(box).position.z(), 0.3f);  // the camera rode a falling body
 }
 
 }  // namespace
