@@ -42,8 +42,8 @@ void buildGraspScene(sim::World& world) {
                  .pose = {.position = Eigen::Vector3f(0, 0, -0.196f)}});
   core::Rng rng(2024);
   for (int object = 0; object < 5; ++object) {
-    const Eigen::Vector3f centre(static_cast<float>(rng.uniform(-0.06, 0.06)), static_cast<float>(rng.uniform(-0.06, 0.06)),
-                                 -0.196f + 0.03f);
+    const Eigen::Vector3f centre(static_cast<float>(rng.uniform(-0.06, 0.06)),
+                                 static_cast<float>(rng.uniform(-0.06, 0.06)), -0.196f + 0.03f);
     for (int part = 0; part < 3; ++part) {
       sim::BodySpec body{.name = "object" + std::to_string(object) + "_" + std::to_string(part)};
       body.shape.kind = sim::ShapeKind::ConvexMesh;
@@ -104,9 +104,10 @@ struct RayWorld {
     const btVector3 from = sim::detail::toBt(camera.position);
     for (int r = 0; r < k.height; ++r)
       for (int c = 0; c < k.width; ++c) {
-        const Eigen::Vector3f ray(static_cast<float>((c + 0.5 - k.cx) / k.fx), static_cast<float>((r + 0.5 - k.cy) / k.fy),
-                                  1.0f);
-        const btVector3 to = sim::detail::toBt(camera.position + camera.orientation * (ray * static_cast<float>(k.far)));
+        const Eigen::Vector3f ray(static_cast<float>((c + 0.5 - k.cx) / k.fx),
+                                  static_cast<float>((r + 0.5 - k.cy) / k.fy), 1.0f);
+        const btVector3 to =
+            sim::detail::toBt(camera.position + camera.orientation * (ray * static_cast<float>(k.far)));
         btCollisionWorld::ClosestRayResultCallback hit(from, to);
         world.rayTest(from, to, hit);
         if (!hit.hasHit()) continue;
@@ -178,8 +179,9 @@ int main() {
   table.row({"btCollisionWorld::rayTest x 4096", format("%.3f", rayMs), format("%.0f", 1000.0 / rayMs), "1x"});
   std::printf("\nTarget (gripper-spec §7): depth render <= 0.2 ms per image: %s.\n",
               depthMs <= 0.2 ? "met" : "NOT met");
-  std::printf("Against the ray image: %d pixels where both see something, mean |depth difference| %.2f mm "
-              "(Bullet's 4 mm hull margin), same body at %.1f %% of them, %d pixels seen by only one.\n",
-              both, both ? 1000.0 * difference / both : 0.0, both ? 100.0 * sameBody / both : 0.0, hitsOnlyOne);
+  std::printf(
+      "Against the ray image: %d pixels where both see something, mean |depth difference| %.2f mm "
+      "(Bullet's 4 mm hull margin), same body at %.1f %% of them, %d pixels seen by only one.\n",
+      both, both ? 1000.0 * difference / both : 0.0, both ? 100.0 * sameBody / both : 0.0, hitsOnlyOne);
   return 0;
 }

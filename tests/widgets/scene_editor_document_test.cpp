@@ -14,6 +14,7 @@
 #include "widgets/editor/scene_document.h"
 #include "widgets/editor/scene_editor_widget.h"
 #include "widgets/editor/scene_inspector_widget.h"
+#include "widgets/editor/scene_render.h"
 #include "widgets/editor/scene_simulate_controller.h"
 #include "widgets/editor/scene_tree_widget.h"
 #include "widgets/params/param_editor.h"
@@ -319,6 +320,30 @@ class SceneEditorDocumentTest : public QObject {
     editor.setReadOnly(false);
     QVERIFY(editor.addItem(PaletteKind::Box));
     editor.document()->discardAutosave();
+  }
+
+  void camerasAreDrawnAsFrustaOnTheirMounts() {
+    // A camera on a body and one fixed in the world: each drawn as a translucent frustum at its pose,
+    // neither an edit target; a camera whose mount is gone is not drawn.
+    const dojo::sim::SceneDescription scene = dojo::sim::parseSceneText(R"(bodies:
+  - {name: gripper, shape: box, size: [0.05, 0.05, 0.05], mass: 1, position: [0.1, 0.2, 0.3]}
+cameras:
+  - {name: wrist, mount: gripper, position: [0, 0, -0.05], rotation: [0, 1, 0, 0]}
+  - {name: overview, position: [1, 0, 1]}
+)",
+                                                                        "cams.yaml");
+    const dojo::widgets::SceneRender render = dojo::widgets::renderScene(scene);
+    QCOMPARE(render.description.bodies.size(), std::size_t{3});
+    QCOMPARE(render.targets.size(), std::size_t{1});
+    const dojo::core::BodyVisual& wrist = render.description.bodies[1];
+    QCOMPARE(wrist.name, std::string("wrist"));
+    QVERIFY(wrist.shape == dojo::core::BodyVisual::Shape::Mesh);
+    QCOMPARE(wrist.meshTriangles.cols(), Eigen::Index{6});
+    QVERIFY((render.poses.poses[1].position - Eigen::Vector3f(0.1f, 0.2f, 0.25f)).norm() < 1e-6f);
+    QVERIFY((render.poses.poses[2].position - Eigen::Vector3f(1.0f, 0.0f, 1.0f)).norm() < 1e-6f);
+    dojo::sim::SceneDescription renamed = scene;
+    renamed.bodies[0].name = "hand";
+    QCOMPARE(dojo::widgets::renderScene(renamed).description.bodies.size(), std::size_t{2});
   }
 };
 

@@ -1,5 +1,7 @@
 #include "widgets/editor/scene_render.h"
 
+#include "core/sim/camera_frustum.h"
+#include "core/sim/camera_sensor.h"
 #include "core/sim/robot_builder.h"
 #include "core/sim/world.h"
 
@@ -67,6 +69,28 @@ int append(SceneRender& render, core::BodyVisual visual, const core::Pose& pose)
   return static_cast<int>(render.description.bodies.size()) - 1;
 }
 
+// The scene's camera sensors as translucent frusta (10 cm deep) at their start poses: on the body or
+// robot link drawn under the mount's name, or in the world. Drawn only; they are no edit target.
+void appendCameraFrustums(SceneRender& render, const sim::SceneDescription& scene) {
+  constexpr float kFrustumDepth = 0.1f;
+  const std::size_t drawn = render.description.bodies.size();
+  for (const sim::SceneCamera& camera : scene.cameras) {
+    core::Pose mount;
+    if (!camera.config.mount.empty()) {
+      bool found = false;
+      for (std::size_t i = 0; i < drawn && !found; ++i)
+        if (render.description.bodies[i].name == camera.config.mount) {
+          mount = render.poses.poses[i];
+          found = true;
+        }
+      if (!found) continue;
+    }
+    const sim::CameraSample nominal = sim::nominalCameraSample(camera.config);
+    append(render, sim::cameraFrustumVisual(camera.config, kFrustumDepth, camera.name),
+           sim::composePoses(mount, nominal.extrinsic));
+  }
+}
+
 }  // namespace
 
 SceneRender renderScene(const sim::SceneDescription& scene) {
@@ -106,6 +130,7 @@ SceneRender renderScene(const sim::SceneDescription& scene) {
     render.targets.push_back(target);
     render.items.push_back({SceneItem::Kind::Marker, m});
   }
+  appendCameraFrustums(render, scene);
   // Camera: looking at the middle of the bodies (where new items go), far enough to see everything.
   if (!render.poses.poses.empty()) {
     const auto bounds = [&](std::size_t count) {

@@ -12,8 +12,8 @@
 
 namespace dojo::widgets {
 
-/// A scene as drawn: visuals in the order bodies, robot links, markers; targets in the order
-/// bodies, robots, markers.
+/// A scene as drawn: visuals in the order bodies, robot links, markers, camera frusta (drawn only); targets in the
+/// order bodies, robots, markers.
 struct SceneRender {
   core::RenderDescription description;
   /// Start poses, parallel to description.bodies.

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/sim/camera_frustum.h"
 #include "core/sim/camera_randomization.h"
 #include "core/sim/camera_sensor.h"
 #include "core/sim/humanoid_upper_body.h"
@@ -177,6 +178,27 @@ TEST(CameraSensor, RandomizedRenderIsDeterministicPerSeed) {
   EXPECT_EQ(first.depth, second.depth);
   EXPECT_EQ(first.mask, second.mask);
   EXPECT_EQ(first.rgb, second.rgb);
+}
+
+TEST(CameraFrustum, IsAClosedPyramidThroughTheImageCorners) {
+  const CameraConfig config;
+  const core::BodyVisual frustum = cameraFrustumVisual(config, 0.1f, "eye");
+  ASSERT_EQ(frustum.meshVertices.cols(), 5);
+  ASSERT_EQ(frustum.meshTriangles.cols(), 6);
+  // Corner (0, 0) of the image at 0.1 m: ((0 − cx)/fx, (0 − cy)/fy, 1)·0.1.
+  EXPECT_NEAR(frustum.meshVertices(0, 1), -32.19 / 69.76 * 0.1, 1e-6);
+  EXPECT_NEAR(frustum.meshVertices(1, 1), -32.0 / 77.25 * 0.1, 1e-6);
+  EXPECT_NEAR(frustum.meshVertices(2, 1), 0.1, 1e-7);
+  // Outward faces enclose the pyramid's volume: base area × height / 3.
+  double volume = 0.0;
+  for (Eigen::Index t = 0; t < 6; ++t) {
+    const Eigen::Vector3d a = frustum.meshVertices.col(frustum.meshTriangles(0, t)).cast<double>();
+    const Eigen::Vector3d b = frustum.meshVertices.col(frustum.meshTriangles(1, t)).cast<double>();
+    const Eigen::Vector3d c = frustum.meshVertices.col(frustum.meshTriangles(2, t)).cast<double>();
+    volume += a.dot(b.cross(c)) / 6.0;
+  }
+  const double base = (64.0 / 69.76 * 0.1) * (64.0 / 77.25 * 0.1);
+  EXPECT_NEAR(volume, base * 0.1 / 3.0, 1e-7);
 }
 
 }  // namespace
