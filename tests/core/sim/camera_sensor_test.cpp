@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "core/sim/camera_frustum.h"
+#include "core/sim/camera_observation.h"
 #include "core/sim/camera_randomization.h"
 #include "core/sim/camera_sensor.h"
 #include "core/sim/humanoid_upper_body.h"
@@ -199,6 +200,19 @@ TEST(CameraFrustum, IsAClosedPyramidThroughTheImageCorners) {
   }
   const double base = (64.0 / 69.76 * 0.1) * (64.0 / 77.25 * 0.1);
   EXPECT_NEAR(volume, base * 0.1 / 3.0, 1e-7);
+}
+
+TEST(CameraObservation, WritesChannelMajorPlanesAndBlanksChosenDrawables) {
+  // A 2 × 1 image: pixel 0 shows drawable 1, pixel 1 drawable 0.
+  CameraImage image{.width = 2, .height = 1, .depth = {0.5f, 0.7f}, .rgb = {10, 20, 30, 40, 50, 60}, .mask = {1, 0}};
+  std::vector<float> depth(2), rgbd(8);
+  writeCameraObservation(image, CameraObservation::Depth, {}, depth.data());
+  EXPECT_EQ(depth, (std::vector<float>{0.5f, 0.7f}));
+  writeCameraObservation(image, CameraObservation::Rgbd, {0, 1}, rgbd.data());
+  EXPECT_EQ(rgbd, (std::vector<float>{10, 40, 20, 50, 30, 60, 0.0f, 0.7f}));
+  EXPECT_EQ(cameraObservationChannels(CameraObservation::Rgbd), 4);
+  image.rgb.clear();
+  EXPECT_THROW(writeCameraObservation(image, CameraObservation::Rgbd, {}, rgbd.data()), std::invalid_argument);
 }
 
 }  // namespace
