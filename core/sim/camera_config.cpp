@@ -26,7 +26,7 @@ void validateCameraConfig(const CameraConfig& c, const std::function<core::Input
 
   // The clip planes are ordered.
   if (!(c.near < c.far))
-    throw InputError(locate("far"), "must be greater than near (" + std::to_string(c.near) + " m)");
+    throw InputError(locate("far"), "must be greater than near (" + core::formatParamValue(c.near) + " m)");
 
   // The light comes from somewhere.
   const double light = std::hypot(c.lightDirection[0], c.lightDirection[1], c.lightDirection[2]);

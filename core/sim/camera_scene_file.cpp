@@ -9,6 +9,7 @@
 //    shortest exact text, so a written file reads back to the same configs bit for bit.
 #include "core/sim/camera_scene_file.h"
 
+#include <algorithm>
 #include <set>
 
 #include "core/base/text_match.h"
