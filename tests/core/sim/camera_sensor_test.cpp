@@ -9,6 +9,7 @@
 #include "core/sim/camera_frustum.h"
 #include "core/sim/camera_observation.h"
 #include "core/sim/camera_randomization.h"
+#include "core/sim/camera_sample_io.h"
 #include "core/sim/camera_sensor.h"
 #include "core/sim/humanoid_upper_body.h"
 #include "core/sim/world.h"
@@ -213,6 +214,27 @@ TEST(CameraObservation, WritesChannelMajorPlanesAndBlanksChosenDrawables) {
   EXPECT_EQ(cameraObservationChannels(CameraObservation::Rgbd), 4);
   image.rgb.clear();
   EXPECT_THROW(writeCameraObservation(image, CameraObservation::Rgbd, {}, rgbd.data()), std::invalid_argument);
+}
+
+TEST(CameraRandomization, SampleSurvivesASnapshotBitForBit) {
+  core::Rng rng(9);
+  const CameraSample sample = randomizeCamera(CameraConfig{}, rng);
+  core::BinaryWriter out;
+  writeCameraSample(out, sample);
+  core::BinaryReader in(out.bytes(), "camera");
+  const CameraSample back = readCameraSample(in);
+  EXPECT_EQ(back.intrinsics.fx, sample.intrinsics.fx);
+  EXPECT_EQ(back.intrinsics.cy, sample.intrinsics.cy);
+  EXPECT_EQ(back.intrinsics.far, sample.intrinsics.far);
+  EXPECT_EQ(back.extrinsic.position, sample.extrinsic.position);
+  EXPECT_EQ(back.extrinsic.orientation.coeffs(), sample.extrinsic.orientation.coeffs());
+  // A corrupt one is refused.
+  CameraSample bad = sample;
+  bad.intrinsics.far = bad.intrinsics.near / 2;
+  core::BinaryWriter badOut;
+  writeCameraSample(badOut, bad);
+  core::BinaryReader badIn(badOut.bytes(), "camera");
+  EXPECT_THROW(readCameraSample(badIn), core::InputError);
 }
 
 }  // namespace
