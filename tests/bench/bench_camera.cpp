@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <memory>
 #include <numbers>
 #include <vector>
@@ -117,18 +118,36 @@ struct RayWorld {
   }
 };
 
-// Mean time per call of `work`, ms, over at least `seconds` (and at least `minCalls` calls).
+// This thread's CPU time, s (what the work cost, whatever else the machine runs).
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// Wall-clock and CPU time per call of `work`, ms, over at least `seconds` of wall time and `minCalls` calls.
+struct CallTime {
+  double wallMs = 1e30;
+  double cpuMs = 1e30;
+};
 template <class Work>
-double millisecondsPerCall(Work work, double seconds, int minCalls) {
+CallTime timePerCall(Work work, double seconds, int minCalls) {
   long long calls = 0;
   const double start = nowSeconds();
+  const double cpuStart = threadCpuSeconds();
   double elapsed = 0.0;
   while (elapsed < seconds || calls < minCalls) {
     work();
     ++calls;
     elapsed = nowSeconds() - start;
   }
-  return 1000.0 * elapsed / static_cast<double>(calls);
+  const auto n = static_cast<double>(calls);
+  return {1000.0 * elapsed / n, 1000.0 * (threadCpuSeconds() - cpuStart) / n};
+}
+
+// The faster of two measurements, per column.
+CallTime best(const CallTime& a, const CallTime& b) {
+  return {std::min(a.wallMs, b.wallMs), std::min(a.cpuMs, b.cpuMs)};
 }
 
 }  // namespace
@@ -150,11 +169,11 @@ int main() {
 
   // Interleave the three measurements twice so that machine load hits them alike.
   sim::CameraImage depthImage, rgbdImage, rayImage;
-  double depthMs = 1e30, rgbdMs = 1e30, rayMs = 1e30;
+  CallTime depth, rgbd, ray;
   for (int round = 0; round < 2; ++round) {
-    depthMs = std::min(depthMs, millisecondsPerCall([&] { camera.render(world, depthImage, false); }, 1.0, 100));
-    rgbdMs = std::min(rgbdMs, millisecondsPerCall([&] { camera.render(world, rgbdImage, true); }, 1.0, 100));
-    rayMs = std::min(rayMs, millisecondsPerCall([&] { rays.render(cameraPose, k, rayImage); }, 1.0, 5));
+    depth = best(depth, timePerCall([&] { camera.render(world, depthImage, false); }, 1.0, 100));
+    rgbd = best(rgbd, timePerCall([&] { camera.render(world, rgbdImage, true); }, 1.0, 100));
+    ray = best(ray, timePerCall([&] { rays.render(cameraPose, k, rayImage); }, 1.0, 5));
   }
 
   // How the two images compare: depth where both hit, and whether they name the same body.
@@ -171,14 +190,15 @@ int main() {
 
   std::printf("## Camera: 64 x 64 depth of a floor and 5 objects of 3 hulls (%d triangles)\n\n",
               camera.geometry().numTriangles());
-  Table table({"method", "ms per image", "images/s", "vs ray casting"});
-  table.row({"rasterizer, depth + mask", format("%.4f", depthMs), format("%.0f", 1000.0 / depthMs),
-             format("%.1fx faster", rayMs / depthMs)});
-  table.row({"rasterizer, depth + mask + RGB", format("%.4f", rgbdMs), format("%.0f", 1000.0 / rgbdMs),
-             format("%.1fx faster", rayMs / rgbdMs)});
-  table.row({"btCollisionWorld::rayTest x 4096", format("%.3f", rayMs), format("%.0f", 1000.0 / rayMs), "1x"});
-  std::printf("\nTarget (gripper-spec §7): depth render <= 0.2 ms per image: %s.\n",
-              depthMs <= 0.2 ? "met" : "NOT met");
+  Table table({"method", "wall ms per image", "CPU ms per image", "images/s (CPU)", "vs ray casting (CPU)"});
+  table.row({"rasterizer, depth + mask", format("%.4f", depth.wallMs), format("%.4f", depth.cpuMs),
+             format("%.0f", 1000.0 / depth.cpuMs), format("%.1fx faster", ray.cpuMs / depth.cpuMs)});
+  table.row({"rasterizer, depth + mask + RGB", format("%.4f", rgbd.wallMs), format("%.4f", rgbd.cpuMs),
+             format("%.0f", 1000.0 / rgbd.cpuMs), format("%.1fx faster", ray.cpuMs / rgbd.cpuMs)});
+  table.row({"btCollisionWorld::rayTest x 4096", format("%.3f", ray.wallMs), format("%.3f", ray.cpuMs),
+             format("%.0f", 1000.0 / ray.cpuMs), "1x"});
+  std::printf("\nTarget (gripper-spec §7): depth render <= 0.2 ms per image: %s (CPU), %s (wall clock).\n",
+              depth.cpuMs <= 0.2 ? "met" : "NOT met", depth.wallMs <= 0.2 ? "met" : "NOT met");
   std::printf(
       "Against the ray image: %d pixels where both see something, mean |depth difference| %.2f mm "
       "(Bullet's 4 mm hull margin), same body at %.1f %% of them, %d pixels seen by only one.\n",

@@ -344,6 +344,11 @@ cameras:
     dojo::sim::SceneDescription renamed = scene;
     renamed.bodies[0].name = "hand";
     QCOMPARE(dojo::widgets::renderScene(renamed).description.bodies.size(), std::size_t{2});
+    // Renaming the mount in the editor carries the camera along.
+    dojo::sim::SceneDescription edited = scene;
+    dojo::widgets::renameSceneItem(edited, {SceneItem::Kind::Body, 0}, "hand");
+    QCOMPARE(edited.cameras[0].config.mount, std::string("hand"));
+    QCOMPARE(dojo::widgets::renderScene(edited).description.bodies.size(), std::size_t{3});
   }
 };
 

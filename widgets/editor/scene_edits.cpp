@@ -209,6 +209,16 @@ void renameSceneItem(SceneDescription& scene, const SceneItem& item, const std::
   if (other.valid() && !(other == item))
     throw core::InputError({.key = "name"}, "another item is named '" + name + "'");
   const auto i = static_cast<std::size_t>(item.index);
+  // Cameras riding on a renamed body (its name) or robot ("<robot>/<link>") follow it.
+  const std::string before = item.kind == SceneItem::Kind::Body    ? scene.bodies[i].name
+                             : item.kind == SceneItem::Kind::Robot ? scene.robots[i].name + "/"
+                                                                   : std::string();
+  for (sim::SceneCamera& camera : scene.cameras) {
+    std::string& mount = camera.config.mount;
+    if (item.kind == SceneItem::Kind::Body && mount == before) mount = name;
+    if (item.kind == SceneItem::Kind::Robot && mount.rfind(before, 0) == 0)
+      mount = name + "/" + mount.substr(before.size());
+  }
   if (item.kind == SceneItem::Kind::Body) scene.bodies[i].name = name;
   if (item.kind == SceneItem::Kind::Robot) scene.robots[i].name = name;
   if (item.kind == SceneItem::Kind::Marker) scene.markers[i].name = name;
