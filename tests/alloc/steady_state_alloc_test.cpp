@@ -124,7 +124,7 @@ TEST(SteadyStateAllocation, TrainingLoopAllocatesNothingAfterWarmUp) {
 }
 
 // A camera sensor renders depth, RGB and mask of a moving world without allocating after its first image.
-TEST(SteadyStateAllocations, CameraRenderAllocatesNothing) {
+TEST(SteadyStateAllocation, CameraRenderAllocatesNothing) {
   sim::World world;
   world.addBody({.name = "floor", .shape = {sim::ShapeKind::Plane, Eigen::Vector3f(2, 2, 0)}});
   const int box = world.addBody({.name = "box",
