@@ -32,7 +32,8 @@ struct Conv2dShape {
   int patchSize() const { return inChannels * kernel * kernel; }
 };
 
-/// Convolution (cross-correlation, as torch.nn.Conv2d) computed by im2col and one GEMM per sample. A sample
+/// Convolution (cross-correlation, as torch.nn.Conv2d) computed by im2col and one GEMM over the whole
+/// minibatch (one per thread share when a WorkerPool is set). A sample
 /// is a column holding channel c, row y, column x at c·H·W + y·W + x, for input and output alike. Parameters
 /// are the filter matrix W (outChannels × inChannels·kernel², column-major, patch index (c·k + ky)·k + kx)
 /// followed by one bias per output channel.
@@ -53,6 +54,10 @@ class Conv2dLayer final : public Layer {
   const Matrix& forward(const Matrix& input, bool training) override;
   /// Adds dW += Σ_samples dYᵀ·patches and db += Σ dY, and returns the input gradient (col2im of dY·W).
   const Matrix& backward(const Matrix& gradOutput) override;
+  /// Splits the minibatch into pool->size() contiguous shares (im2col, GEMMs and col2im per share; the
+  /// weight-gradient shares are summed in share order).
+  void setWorkers(WorkerPool* pool) override { m_workers = pool; }
+  void setInputGradientNeeded(bool needed) override { m_inputGradientNeeded = needed; }
 
   /// The geometry is the layer's state: a checkpoint with another geometry of equal sizes is rejected.
   void saveState(core::BinaryWriter& out) const override;
@@ -66,16 +71,25 @@ class Conv2dLayer final : public Layer {
   const Eigen::Map<Vector>& bias() const { return m_bias; }
 
  private:
-  void gatherPatches(const float* image, float* patches) const;
-  void scatterPatches(const float* patches, float* image) const;
+  // im2col / col2im of one sample whose patch matrix has its rows `stride` apart per column.
+  void gatherPatches(const float* image, float* patches, Eigen::Index stride) const;
+  void scatterPatches(const float* patches, Eigen::Index stride, float* image) const;
+  void forwardShare(const Matrix& input, Eigen::Index begin, Eigen::Index end);
+  void backwardShare(const Matrix& gradOutput, Eigen::Index begin, Eigen::Index end, int share);
 
   Conv2dShape m_shape;
   Eigen::Map<Matrix> m_weight{nullptr, 0, 0};
   Eigen::Map<Vector> m_bias{nullptr, 0};
   Eigen::Map<Matrix> m_weightGradient{nullptr, 0, 0};
   Eigen::Map<Vector> m_biasGradient{nullptr, 0};
-  Matrix m_patches;        // positions × (patchSize · batch): one im2col block per sample
-  Matrix m_patchGradient;  // positions × patchSize, reused per sample
+  WorkerPool* m_workers = nullptr;
+  bool m_inputGradientNeeded = true;
+  // Batched im2col: row b·positions + p of every (positions · batch) × … matrix is position p of sample b.
+  Matrix m_patches;         // (positions · batch) × patchSize
+  Matrix m_rowOutput;       // (positions · batch) × outChannels, the GEMM result before the NCHW reorder
+  Matrix m_rowGradient;     // the output gradient in the same row layout
+  Matrix m_patchGradient;   // (positions · batch) × patchSize
+  Matrix m_shareGradients;  // outChannels × (patchSize · shares): weight gradient of shares 1…
   Matrix m_output;
   Matrix m_gradInput;
 };

@@ -11,6 +11,8 @@
 
 namespace dojo::nn {
 
+class WorkerPool;
+
 /// Matrices hold one sample per column (features × batch), column-major, single precision.
 using Matrix = Eigen::MatrixXf;
 using Vector = Eigen::VectorXf;
@@ -60,6 +62,13 @@ class Layer {
   virtual void blendStateFrom(const Layer& source, float tau) {}
   /// Fresh copy with the same shape and state (parameters bound later by the owning network).
   virtual std::unique_ptr<Layer> cloneShape() const = 0;
+
+  /// Threads the layer may split its batch over (nullptr: the calling thread only). Layers that
+  /// ignore it run single-threaded; results are deterministic for a fixed pool size.
+  virtual void setWorkers(WorkerPool* pool) {}
+  /// When false, backward may skip the input gradient and return an empty (0 × batch) matrix; the
+  /// first layer of a network over observations never needs it.
+  virtual void setInputGradientNeeded(bool needed) {}
 };
 
 }  // namespace dojo::nn

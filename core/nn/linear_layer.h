@@ -24,6 +24,13 @@ class LinearLayer final : public Layer {
   /// Adds dW += g·xᵀ and db += Σ_columns g, and returns Wᵀ·g.
   const Matrix& backward(const Matrix& gradOutput) override;
   std::unique_ptr<Layer> cloneShape() const override;
+  /// Wide layers (≥ kParallelWeights weights) split the batch columns over the pool; dW shares are
+  /// summed in share order. Without a pool (or for narrow layers) the single-GEMM path runs unchanged.
+  void setWorkers(WorkerPool* pool) override { m_workers = pool; }
+  void setInputGradientNeeded(bool needed) override { m_inputGradientNeeded = needed; }
+
+  /// Weights from which a layer splits its batch over the worker pool.
+  static constexpr int kParallelWeights = 32768;
 
   /// The weight matrix (outputs × inputs) and bias, viewing the bound parameter vector.
   Eigen::Map<Matrix>& weight() { return m_weight; }
@@ -38,7 +45,12 @@ class LinearLayer final : public Layer {
   Eigen::Map<Vector> m_bias{nullptr, 0};
   Eigen::Map<Matrix> m_weightGradient{nullptr, 0, 0};
   Eigen::Map<Vector> m_biasGradient{nullptr, 0};
+  bool splits(Eigen::Index batch) const;
+
+  WorkerPool* m_workers = nullptr;
+  bool m_inputGradientNeeded = true;
   const Matrix* m_input = nullptr;
+  Matrix m_shareGradients;  // outputs × (inputs · (shares − 1)): weight gradients of shares 1…
   Matrix m_output;
   Matrix m_gradInput;
 };

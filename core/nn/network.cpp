@@ -119,9 +119,16 @@ Network::Network(const MlpSpec& spec, core::Rng& rng) : m_spec(spec) {
 }
 
 Network::Network(const Network& other)
-    : m_spec(other.m_spec), m_parameters(other.m_parameters), m_gradients(other.m_gradients) {
+    : m_spec(other.m_spec),
+      m_workers(other.m_workers),
+      m_inputGradientNeeded(other.m_inputGradientNeeded),
+      m_parameters(other.m_parameters),
+      m_gradients(other.m_gradients) {
   m_layers.reserve(other.m_layers.size());
-  for (const auto& layer : other.m_layers) m_layers.push_back(layer->cloneShape());
+  for (const auto& layer : other.m_layers) {
+    m_layers.push_back(layer->cloneShape());
+    m_layers.back()->setWorkers(m_workers.get());
+  }
   rebind();
 }
 
@@ -145,8 +152,30 @@ void Network::add(std::unique_ptr<Layer> layer) {
   m_gradients.conservativeResize(total);
   m_parameters.tail(total - previous).setZero();
   m_gradients.tail(total - previous).setZero();
+  layer->setWorkers(m_workers.get());
+  if (m_layers.empty()) layer->setInputGradientNeeded(m_inputGradientNeeded);
   m_layers.push_back(std::move(layer));
   rebind();
+}
+
+void Network::append(const Network& tail) {
+  if (tail.m_layers.empty()) return;
+  const Eigen::Index offset = m_parameters.size();
+  for (const auto& layer : tail.m_layers) {
+    add(layer->cloneShape());
+    m_layers.back()->copyStateFrom(*layer);
+  }
+  m_parameters.segment(offset, tail.m_parameters.size()) = tail.m_parameters;
+}
+
+void Network::setWorkers(SharedWorkerPool pool) {
+  m_workers = std::move(pool);
+  for (const auto& layer : m_layers) layer->setWorkers(m_workers.get());
+}
+
+void Network::setInputGradientNeeded(bool needed) {
+  m_inputGradientNeeded = needed;
+  if (!m_layers.empty()) m_layers.front()->setInputGradientNeeded(needed);
 }
 
 void Network::rebind() {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/nn/layer.h"
+#include "core/nn/worker_pool.h"
 
 namespace dojo::nn {
 
@@ -70,6 +71,16 @@ class Network {
   /// parameters keep their values; the new layer's start at zero until `layers().back()->initialize(...)`.
   void add(std::unique_ptr<Layer> layer);
 
+  /// Appends copies of `tail`'s layers with its parameter values and layer state (e.g. an MLP head on
+  /// top of an image trunk); the tail's input size must match this network's output size.
+  void append(const Network& tail);
+
+  /// Lets every layer split its batch over `pool` (nullptr: single-threaded). Copies share the pool.
+  void setWorkers(SharedWorkerPool pool);
+  /// Whether backward computes d loss / d input (on by default). Off, backward returns an empty
+  /// matrix and the first layer skips its input gradient (a trunk over observations never needs it).
+  void setInputGradientNeeded(bool needed);
+
   /// Features per input sample (0 without layers).
   int inputSize() const;
   /// Features per output sample (0 without layers).
@@ -110,6 +121,8 @@ class Network {
 
   MlpSpec m_spec;
   std::vector<std::unique_ptr<Layer>> m_layers;
+  SharedWorkerPool m_workers;
+  bool m_inputGradientNeeded = true;
   Vector m_parameters;
   Vector m_gradients;
   Matrix m_input;  // copy of the last forward input, so callers may pass temporaries

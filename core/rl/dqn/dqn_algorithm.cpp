@@ -15,6 +15,8 @@
 //     by copying when tau = 1 and by Polyak averaging otherwise, as SB3's _on_step does.
 //  6. Acting uses a copy of the Q-network refreshed after each update phase, so acting and
 //     training keep their own batch-sized buffers.
+//  7. A CNN extractor puts its trunk in front of the Q MLP in the same network, so clipping, the
+//     target copy and checkpoints cover both.
 #include "core/rl/dqn/dqn_algorithm.h"
 
 #include <algorithm>
@@ -38,6 +40,15 @@ nn::MlpSpec qNetworkSpec(const DqnConfig& config, int inputs, int actions) {
   spec.normalization = config.normalization;
   spec.init = nn::Init::TorchDefault;
   return spec;
+}
+
+// The Q-network: the CNN trunk (when the extractor has one), then the MLP to one value per action.
+nn::Network makeQNetwork(const DqnConfig& config, const core::Space& observation, int actions, core::Rng& rng) {
+  nn::Network trunk = makeTrunk(config.features, observation, rng);
+  nn::Network head(qNetworkSpec(config, featureSize(trunk, observation), actions), rng);
+  if (trunk.layers().empty()) return head;
+  trunk.append(head);
+  return trunk;
 }
 
 nn::OptimizerOptions optimizerOptions(const DqnConfig& config) {
@@ -65,10 +76,12 @@ DqnAlgorithm::DqnAlgorithm(const DqnConfig& config, const BehaviourInfo& behavio
       m_config(config),
       m_params(core::paramSetOf(config)),
       m_actionCount(behaviour.actionSpace.nvec.at(0)),
-      m_q(qNetworkSpec(config, observationSize(), m_actionCount), rng()),
+      m_workers(makeWorkers(config.features)),
+      m_q(makeQNetwork(config, behaviour.observationSpace, m_actionCount, rng())),
       m_optimizer(optimizerOptions(config), static_cast<int>(m_q.parameters().size())),
       m_explorationRate(config.explorationInitialEps) {
   m_prioritized = dynamic_cast<PrioritizedReplayBuffer*>(&buffer());
+  m_q.setWorkers(m_workers);
   m_actingQ = m_q;
   m_qTarget = m_q;
   // SB3's names; averaged over log_interval phases, the update count kept.

@@ -7,6 +7,7 @@
 #include "core/nn/network.h"
 #include "core/nn/optimizer.h"
 #include "core/params/param_binding.h"
+#include "core/rl/common/feature_extractor.h"
 #include "core/rl/common/off_policy_algorithm.h"
 #include "core/rl/common/prioritized_replay_buffer.h"
 
@@ -57,6 +58,8 @@ struct DqnConfig : OffPolicySettings {
   double prioritizedReplayBeta0 = 0.4;
   /// Added to |TD error| for the priority (prioritized_replay_eps, > 0).
   double prioritizedReplayEps = 1e-6;
+  /// The feature extractor under the Q head (extractor, conv, features_dim, extra_channels, learner_threads).
+  ExtractorSettings features;
 
   /// The loop settings the base class uses.
   const OffPolicySettings& loopSettings() const { return *this; }
@@ -185,6 +188,7 @@ struct DqnConfig : OffPolicySettings {
                                    .max = 1.0,
                                    .logScale = true,
                                    .group = "Replay"});
+    features.describeExtractor(b);
   }
 };
 
@@ -225,8 +229,9 @@ class DqnAlgorithm final : public OffPolicyAlgorithm {
   int m_actionCount;
   PrioritizedReplayBuffer* m_prioritized = nullptr;  // the buffer, when prioritized
 
-  nn::Network m_q;
-  nn::Network m_actingQ;  // copy of m_q for act() and predict(), synced after each phase
+  nn::SharedWorkerPool m_workers;  // learner_threads > 1: the pool the networks split their batch over
+  nn::Network m_q;                 // s → Q, its CNN trunk first when the extractor has one
+  nn::Network m_actingQ;           // copy of m_q for act() and predict(), synced after each phase
   nn::Network m_qTarget;
   nn::Optimizer m_optimizer;
   double m_explorationRate;

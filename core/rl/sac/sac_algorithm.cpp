@@ -17,10 +17,17 @@
 //     α is fixed.
 //  8. Acting uses a copy of the actor refreshed after each update phase, so acting and training
 //     keep their own batch-sized buffers and nothing is reallocated per step.
+//  9. With a CNN extractor (SB2's CNN policies, as the gripper seed used them) the actor is its own trunk
+//     followed by its MLP, and the critics Q₁, Q₂ are MLP heads on [trunk(s); a] over one shared trunk:
+//     the trunk's gradient is the sum of both critic losses' feature gradients and it has its own Adam.
+//     The target critics have their own copy of the trunk, Polyak-averaged with the heads. The actor
+//     loss reuses the trunk features of s from the critic pass of the same step (as SB2 evaluates every
+//     loss on one forward pass), so each step runs the CNN forward four times and backward twice.
 #include "core/rl/sac/sac_algorithm.h"
 
 #include <cmath>
 
+#include "core/base/input_error.h"
 #include "core/nn/loss.h"
 #include "core/rl/common/learner_state.h"
 
@@ -35,6 +42,15 @@ nn::MlpSpec mlpSpec(const SacConfig& config, int inputs, int outputs) {
   spec.activation = config.activationFn;
   spec.init = nn::Init::TorchDefault;
   return spec;
+}
+
+// The actor: its own CNN trunk (when the extractor has one), then the MLP to [μ; log σ].
+nn::Network makeActor(const SacConfig& config, const core::Space& observation, int actions, core::Rng& rng) {
+  nn::Network trunk = makeTrunk(config.features, observation, rng);
+  nn::Network head(mlpSpec(config, featureSize(trunk, observation), 2 * actions), rng);
+  if (trunk.layers().empty()) return head;
+  trunk.append(head);
+  return trunk;
 }
 
 nn::OptimizerOptions adam(double learningRate) {
@@ -54,15 +70,21 @@ SacAlgorithm::SacAlgorithm(const SacConfig& config, const BehaviourInfo& behavio
       m_params(core::paramSetOf(config)),
       m_targetEntropy(config.targetEntropy != 0.0 ? static_cast<float>(config.targetEntropy)
                                                   : -static_cast<float>(behaviour.actionSpace.flatSize())),
-      m_actor(mlpSpec(config, observationSize(), 2 * actionSize()), rng()),
-      m_q1(mlpSpec(config, observationSize() + actionSize(), 1), rng()),
-      m_q2(mlpSpec(config, observationSize() + actionSize(), 1), rng()),
+      m_workers(makeWorkers(config.features)),
+      m_actor(makeActor(config, behaviour.observationSpace, actionSize(), rng())),
+      m_criticTrunk(makeTrunk(config.features, behaviour.observationSpace, rng())),
+      m_q1(mlpSpec(config, featureSize(m_criticTrunk, behaviour.observationSpace) + actionSize(), 1), rng()),
+      m_q2(mlpSpec(config, featureSize(m_criticTrunk, behaviour.observationSpace) + actionSize(), 1), rng()),
       m_actorOptimizer(adam(config.learningRate), static_cast<int>(m_actor.parameters().size())),
       m_q1Optimizer(adam(config.learningRate), static_cast<int>(m_q1.parameters().size())),
       m_q2Optimizer(adam(config.learningRate), static_cast<int>(m_q2.parameters().size())),
+      m_criticTrunkOptimizer(adam(config.learningRate), static_cast<int>(m_criticTrunk.parameters().size())),
       m_entCoefOptimizer(adam(config.learningRate), 1) {
-  // Targets start as copies of the critics; α starts at ent_coef.
+  // Every network splits its batch over the learner's pool; targets start as copies of the critics;
+  // α starts at ent_coef.
+  for (nn::Network* network : {&m_actor, &m_criticTrunk, &m_q1, &m_q2}) network->setWorkers(m_workers);
   m_actingActor = m_actor;
+  m_criticTrunkTarget = m_criticTrunk;
   m_q1Target = m_q1;
   m_q2Target = m_q2;
   m_logEntCoef.setConstant(1, static_cast<float>(std::log(config.entCoef)));
@@ -108,7 +130,8 @@ void SacAlgorithm::predict(const Eigen::MatrixXf& observations, Eigen::MatrixXf&
 void SacAlgorithm::train(int gradientSteps, const TrainingProgress& progress, std::vector<double>& phase) {
   const int batch = loopSettings().batchSize;
   const auto gamma = static_cast<float>(m_config.gamma);
-  for (nn::Optimizer* optimizer : {&m_actorOptimizer, &m_q1Optimizer, &m_q2Optimizer, &m_entCoefOptimizer})
+  for (nn::Optimizer* optimizer :
+       {&m_actorOptimizer, &m_q1Optimizer, &m_q2Optimizer, &m_criticTrunkOptimizer, &m_entCoefOptimizer})
     optimizer->setLearningRate(m_config.learningRate);
   m_noise.resize(actionSize(), batch);
   m_nextNoise.resize(actionSize(), batch);
@@ -122,7 +145,9 @@ void SacAlgorithm::train(int gradientSteps, const TrainingProgress& progress, st
     const float alpha = entropyCoefficient();
     fillNoise(m_nextNoise);
     m_nextPolicy.sample(m_actor.forward(m_batch.nextObservations), m_nextNoise);
-    assembleCriticInput(m_batch.nextObservations, m_nextPolicy.actions(), m_nextCriticInput);
+    const Eigen::MatrixXf& nextFeatures =
+        hasTrunk() ? m_criticTrunkTarget.forward(m_batch.nextObservations) : m_batch.nextObservations;
+    assembleCriticInput(nextFeatures, m_nextPolicy.actions(), m_nextCriticInput);
     const Eigen::MatrixXf& nextQ1 = m_q1Target.forward(m_nextCriticInput);
     const Eigen::MatrixXf& nextQ2 = m_q2Target.forward(m_nextCriticInput);
     for (int i = 0; i < batch; ++i) {
@@ -143,21 +168,29 @@ void SacAlgorithm::train(int gradientSteps, const TrainingProgress& progress, st
       m_entCoefOptimizer.step(m_logEntCoef, m_logEntCoefGradient);
     }
 
-    // Critics: ½·MSE each toward y on the replayed (s, a).
-    assembleCriticInput(m_batch.observations, m_batch.actions, m_criticInput);
+    // Critics: ½·MSE each toward y on the replayed (s, a); the shared trunk collects both feature gradients.
+    const Eigen::MatrixXf& features =
+        hasTrunk() ? m_criticTrunk.forward(m_batch.observations, true) : m_batch.observations;
+    assembleCriticInput(features, m_batch.actions, m_criticInput);
+    if (hasTrunk()) m_gradFeatures.setZero(features.rows(), batch);
     double criticLoss = 0.0;
     for (auto [critic, optimizer] : {std::pair{&m_q1, &m_q1Optimizer}, std::pair{&m_q2, &m_q2Optimizer}}) {
       const Eigen::MatrixXf& q = critic->forward(m_criticInput, true);
       criticLoss += 0.5 * nn::mseLoss(q, m_targets, m_gradQ);
       m_gradQ *= 0.5f;
       critic->zeroGradients();
-      critic->backward(m_gradQ);
+      const Eigen::MatrixXf& gradInput = critic->backward(m_gradQ);
+      if (hasTrunk()) m_gradFeatures += gradInput.topRows(features.rows());
       optimizer->step(critic->parameters(), critic->gradients());
     }
+    if (hasTrunk()) {
+      m_criticTrunk.zeroGradients();
+      m_criticTrunk.backward(m_gradFeatures);
+      m_criticTrunkOptimizer.step(m_criticTrunk.parameters(), m_criticTrunk.gradients());
+    }
 
-    // Actor: gradient of mean(α·log π − min Q) through the updated critics.
-    const float actorLoss =
-        m_actorObjective.evaluate(m_batch.observations, m_policy, alpha, m_q1, m_q2, m_gradActorOutput);
+    // Actor: gradient of mean(α·log π − min Q) through the updated critic heads (on this step's features).
+    const float actorLoss = m_actorObjective.evaluate(features, m_policy, alpha, m_q1, m_q2, m_gradActorOutput);
     m_actor.zeroGradients();
     m_actor.backward(m_gradActorOutput);
     m_actorOptimizer.step(m_actor.parameters(), m_actor.gradients());
@@ -165,6 +198,7 @@ void SacAlgorithm::train(int gradientSteps, const TrainingProgress& progress, st
     // Target critics trail the critics.
     addUpdates(1);
     if (numUpdates() % m_config.targetUpdateInterval == 0) {
+      if (hasTrunk()) m_criticTrunkTarget.polyakUpdate(m_criticTrunk, static_cast<float>(m_config.tau));
       m_q1Target.polyakUpdate(m_q1, static_cast<float>(m_config.tau));
       m_q2Target.polyakUpdate(m_q2, static_cast<float>(m_config.tau));
     }
@@ -200,7 +234,8 @@ UpdateStats SacAlgorithm::scheduleValues() const {
 }
 
 void SacAlgorithm::saveModel(core::BinaryWriter& out) const {
-  writeStateHeader(out, "sac", 1);
+  // Version 2 appends the critic trunk, its target and its optimizer; MLP learners keep version 1.
+  writeStateHeader(out, "sac", hasTrunk() ? 2 : 1);
   m_actor.save(out);
   m_q1.save(out);
   m_q2.save(out);
@@ -211,10 +246,19 @@ void SacAlgorithm::saveModel(core::BinaryWriter& out) const {
   m_q2Optimizer.save(out);
   m_entCoefOptimizer.save(out);
   out.writeMatrix(m_logEntCoef);
+  if (hasTrunk()) {
+    m_criticTrunk.save(out);
+    m_criticTrunkTarget.save(out);
+    m_criticTrunkOptimizer.save(out);
+  }
 }
 
 void SacAlgorithm::loadModel(core::BinaryReader& in) {
-  readStateHeader(in, "sac", {0, 1});  // 0: the bare tag of the same layout
+  const std::uint32_t version = readStateHeader(in, "sac", {0, 1, 2});  // 0: the bare tag of version 1's layout
+  if ((version == 2) != hasTrunk())
+    throw core::InputError({in.source()}, std::string("the SAC state was saved ") +
+                                              (version == 2 ? "with" : "without") +
+                                              " a CNN critic trunk, this learner has the other extractor");
   m_actor.load(in);
   m_q1.load(in);
   m_q2.load(in);
@@ -226,6 +270,11 @@ void SacAlgorithm::loadModel(core::BinaryReader& in) {
   m_entCoefOptimizer.load(in);
   const auto logEntCoef = in.readMatrix<nn::Vector>(1, 1);
   if (!std::isfinite(logEntCoef[0])) in.corrupt("SAC log entropy coefficient");
+  if (hasTrunk()) {
+    m_criticTrunk.load(in);
+    m_criticTrunkTarget.load(in);
+    m_criticTrunkOptimizer.load(in);
+  }
   m_logEntCoef = logEntCoef;
   m_actingActor.copyFrom(m_actor);
 }

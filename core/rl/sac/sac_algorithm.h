@@ -7,6 +7,7 @@
 #include "core/nn/network.h"
 #include "core/nn/optimizer.h"
 #include "core/params/param_binding.h"
+#include "core/rl/common/feature_extractor.h"
 #include "core/rl/common/off_policy_algorithm.h"
 #include "core/rl/common/squashed_gaussian.h"
 #include "core/rl/sac/sac_actor_objective.h"
@@ -33,6 +34,9 @@ struct SacConfig : OffPolicySettings {
   std::vector<int> netArch = {256, 256};
   /// Hidden activation (activation_fn).
   nn::Activation activationFn = nn::Activation::Relu;
+  /// The feature extractor (extractor, conv, features_dim, extra_channels, learner_threads): with a CNN
+  /// the critics share one trunk and the actor has its own.
+  ExtractorSettings features;
 
   /// The loop settings the base class uses.
   const OffPolicySettings& loopSettings() const { return *this; }
@@ -101,6 +105,7 @@ struct SacConfig : OffPolicySettings {
     b.enumField(activationFn,
                 {.key = "activation_fn", .label = "Activation", .help = "Hidden-layer activation.", .group = "Network"},
                 nn::activationChoices());
+    features.describeExtractor(b);
   }
 };
 
@@ -123,6 +128,8 @@ class SacAlgorithm final : public OffPolicyAlgorithm {
   /// The networks, for tests and export.
   const nn::Network& actor() const { return m_actor; }
   const nn::Network& critic(int k) const { return k == 0 ? m_q1 : m_q2; }
+  /// The critics' shared CNN trunk (no layers for the MLP extractor).
+  const nn::Network& criticTrunk() const { return m_criticTrunk; }
 
  protected:
   void explore(const Eigen::MatrixXf& observations, Eigen::MatrixXf& bufferActions) override;
@@ -133,6 +140,7 @@ class SacAlgorithm final : public OffPolicyAlgorithm {
  private:
   void fillNoise(Eigen::MatrixXf& noise);
   void assembleCriticInput(const Eigen::MatrixXf& observations, const Eigen::MatrixXf& actions, Eigen::MatrixXf& input);
+  bool hasTrunk() const { return !m_criticTrunk.layers().empty(); }
 
   SacConfig m_config;
   ParamSet m_params;
@@ -140,12 +148,15 @@ class SacAlgorithm final : public OffPolicyAlgorithm {
   // Statistics of a phase (means over its gradient steps).
   int m_statActorLoss, m_statCriticLoss, m_statEntCoef, m_statEntCoefLoss, m_statLearningRate, m_statUpdates;
 
-  nn::Network m_actor;        // s → [μ; raw log σ] (2A outputs)
-  nn::Network m_actingActor;  // copy of m_actor used by act() and predict(), synced after each phase
-  nn::Network m_q1, m_q2;     // [s; a] → Q
-  nn::Network m_q1Target, m_q2Target;
+  nn::SharedWorkerPool m_workers;  // learner_threads > 1: the pool every network splits its batch over
+  nn::Network m_actor;             // s → [μ; raw log σ] (2A outputs), its own CNN trunk first when there is one
+  nn::Network m_actingActor;       // copy of m_actor used by act() and predict(), synced after each phase
+  nn::Network m_criticTrunk;       // s → features, shared by both critics (empty for the MLP extractor)
+  nn::Network m_q1, m_q2;          // [features (or s); a] → Q
+  nn::Network m_criticTrunkTarget, m_q1Target, m_q2Target;
   nn::Optimizer m_actorOptimizer;
   nn::Optimizer m_q1Optimizer, m_q2Optimizer;
+  nn::Optimizer m_criticTrunkOptimizer;
   nn::Optimizer m_entCoefOptimizer;
   nn::Vector m_logEntCoef;  // log α (1 element)
   nn::Vector m_logEntCoefGradient;
@@ -155,8 +166,9 @@ class SacAlgorithm final : public OffPolicyAlgorithm {
   Eigen::MatrixXf m_noise, m_nextNoise;
   SquashedGaussian m_policy, m_nextPolicy;
   Eigen::MatrixXf m_criticInput, m_nextCriticInput;
-  Eigen::MatrixXf m_targets;  // y (1 × batch)
-  Eigen::MatrixXf m_gradQ;    // ∂L/∂Q (1 × batch)
+  Eigen::MatrixXf m_targets;       // y (1 × batch)
+  Eigen::MatrixXf m_gradQ;         // ∂L/∂Q (1 × batch)
+  Eigen::MatrixXf m_gradFeatures;  // ∂L/∂features of the critic trunk, summed over both critics
   Eigen::MatrixXf m_gradActorOutput;
   SacActorObjective m_actorObjective;
   // Acting buffers, sized by agent count.

@@ -6,6 +6,8 @@
 #include <atomic>
 #include <cstddef>
 
+#include "core/nn/image_features_layer.h"
+#include "core/nn/linear_layer.h"
 #include "core/nn/loss.h"
 #include "core/nn/network.h"
 #include "core/nn/optimizer.h"
@@ -88,6 +90,48 @@ TEST(SteadyStateAllocation, LayerNormMlpWithAdamW) {
 TEST(SteadyStateAllocation, BatchNormMlpWithSgd) {
   expectNoAllocation(Normalization::BatchNorm, Activation::Sigmoid, OptimizerOptions::Kind::Sgd);
 }
+
+// The Nature CNN trunk on 64×64 depth plus width, under a linear head, at batch 64 with `threads` threads.
+void expectNoCnnAllocation(int threads) {
+#if DOJO_COUNT_MALLOC
+  core::Rng rng(3);
+  ImageFeaturesSpec spec;
+  spec.channels = 2;
+  spec.height = spec.width = 64;
+  spec.imageChannels = 1;
+  spec.extraIndices = {64 * 64};
+  spec.conv = convPreset("nature_cnn");
+  Network network;
+  network.setInputGradientNeeded(false);
+  network.add(std::make_unique<ImageFeaturesLayer>(spec));
+  network.add(std::make_unique<LinearLayer>(513, 2));
+  for (const auto& layer : network.layers()) layer->initialize(rng, Init::TorchDefault, 1.0f);
+  network.setWorkers(threads > 1 ? std::make_shared<WorkerPool>(threads) : nullptr);
+  Network target(network);
+  Optimizer optimizer(OptimizerOptions{}, static_cast<int>(network.parameters().size()));
+  const Matrix input = randomMatrix(network.inputSize(), 64, rng);
+  const Matrix labels = randomMatrix(2, 64, rng);
+  Matrix gradient;
+  auto trainStep = [&] {
+    network.zeroGradients();
+    mseLoss(network.forward(input, true), labels, gradient);
+    network.backward(gradient);
+    optimizer.step(network.parameters(), network.gradients());
+    target.polyakUpdate(network, 0.005f);
+    target.forward(input, false);
+  };
+  trainStep();
+  const long before = g_mallocCalls.load();
+  for (int i = 0; i < 2; ++i) trainStep();
+  EXPECT_EQ(g_mallocCalls.load() - before, 0);
+#else
+  GTEST_SKIP() << "malloc is owned by the sanitizer";
+#endif
+}
+
+TEST(SteadyStateAllocation, NatureCnnOneThread) { expectNoCnnAllocation(1); }
+
+TEST(SteadyStateAllocation, NatureCnnTwoThreads) { expectNoCnnAllocation(2); }
 
 TEST(SteadyStateAllocation, BuffersKeepTheirAddressesWhileTheBatchSizeStays) {
   core::Rng rng(2);
