@@ -52,6 +52,15 @@ void Conv2dLayer::gatherPatches(const float* image, float* patches, Eigen::Index
       for (int kx = 0; kx < s.kernel; ++kx) {
         float* column = patches + static_cast<std::ptrdiff_t>((c * s.kernel + ky) * s.kernel + kx) * stride;
         const float* plane = image + static_cast<std::ptrdiff_t>(c) * s.inHeight * s.inWidth;
+        if (s.padding == 0) {
+          // Valid convolution: every window lies inside, so rows are plain strided copies.
+          for (int oy = 0; oy < outH; ++oy) {
+            const float* source = plane + (oy * s.stride + ky) * s.inWidth + kx;
+            float* target = column + oy * outW;
+            for (int ox = 0; ox < outW; ++ox) target[ox] = source[ox * s.stride];
+          }
+          continue;
+        }
         for (int oy = 0; oy < outH; ++oy) {
           const int y = oy * s.stride - s.padding + ky;
           for (int ox = 0; ox < outW; ++ox) {
@@ -72,6 +81,14 @@ void Conv2dLayer::scatterPatches(const float* patches, Eigen::Index stride, floa
       for (int kx = 0; kx < s.kernel; ++kx) {
         const float* column = patches + static_cast<std::ptrdiff_t>((c * s.kernel + ky) * s.kernel + kx) * stride;
         float* plane = image + static_cast<std::ptrdiff_t>(c) * s.inHeight * s.inWidth;
+        if (s.padding == 0) {
+          for (int oy = 0; oy < outH; ++oy) {
+            float* target = plane + (oy * s.stride + ky) * s.inWidth + kx;
+            const float* source = column + oy * outW;
+            for (int ox = 0; ox < outW; ++ox) target[ox * s.stride] += source[ox];
+          }
+          continue;
+        }
         for (int oy = 0; oy < outH; ++oy) {
           const int y = oy * s.stride - s.padding + ky;
           if (y < 0 || y >= s.inHeight) continue;

@@ -3,6 +3,7 @@
 // threads, against the single-threaded Eigen GEMM time of the CNN products one SAC update runs. Prints
 // Markdown tables; the targets are ≥ 40 SAC updates/s, ≤ 2× the GEMM time and ≥ 1.7× on 2 threads.
 #include <cstdio>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -27,8 +28,16 @@ rl::BehaviourInfo imageBehaviour(int channels, int side, const core::Space& acti
   return info;
 }
 
-// Feeds random transitions and times `updates` gradient steps after a warm-up; returns ms per update.
-double timeUpdates(rl::Algorithm& algo, const rl::BehaviourInfo& info, int warmup, int updates) {
+// Process CPU seconds (all threads): on a machine shared with other work, wall time mostly measures the
+// other work, so both are printed.
+double cpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+struct Timing {
+  double wallMs = 0.0, cpuMs = 0.0;
+};
+
+// Feeds random transitions and times `updates` gradient steps after a warm-up; per update.
+Timing timeUpdates(rl::Algorithm& algo, const rl::BehaviourInfo& info, int warmup, int updates) {
   core::Rng rng(3);
   rl::AgentBatch batch;
   const int obs = info.observationSpace.flatSize();
@@ -41,7 +50,7 @@ double timeUpdates(rl::Algorithm& algo, const rl::BehaviourInfo& info, int warmu
   batch.truncated.assign(1, 0);
   rl::TrainingProgress progress;
   progress.totalSteps = 1000000;
-  double start = 0.0;
+  double start = 0.0, cpuStart = 0.0;
   int done = 0;
   while (done < warmup + updates) {
     for (Eigen::Index i = 0; i < obs; ++i) batch.observations(i, 0) = static_cast<float>(rng.uniform());
@@ -50,17 +59,20 @@ double timeUpdates(rl::Algorithm& algo, const rl::BehaviourInfo& info, int warmu
     progress.steps += 1;
     algo.observe(batch, progress);
     if (!algo.wantsUpdate()) continue;
-    if (done == warmup) start = nowSeconds();
+    if (done == warmup) {
+      start = nowSeconds();
+      cpuStart = cpuSeconds();
+    }
     algo.update(progress);
     ++done;
   }
-  return (nowSeconds() - start) * 1e3 / updates;
+  return {(nowSeconds() - start) * 1e3 / updates, (cpuSeconds() - cpuStart) * 1e3 / updates};
 }
 
 // Single-threaded time of the trunk GEMMs of one SAC update: 4 forward passes (actor at s′ and s,
 // target critic trunk at s′, critic trunk at s) and 2 backward passes (actor, critic trunk; the first
 // convolution's input gradient skipped), each product on preallocated matrices.
-double gemmMilliseconds(const nn::ImageFeaturesSpec& spec, int batch, int repeats, double& gflop) {
+Timing gemmMilliseconds(const nn::ImageFeaturesSpec& spec, int batch, int repeats, double& gflop) {
   struct Product {
     Eigen::MatrixXf a, b, c;
   };
@@ -96,9 +108,9 @@ double gemmMilliseconds(const nn::ImageFeaturesSpec& spec, int batch, int repeat
       for (auto& p : backward) p.c.noalias() = p.a * p.b;
   };
   once();
-  const double start = nowSeconds();
+  const double start = nowSeconds(), cpuStart = cpuSeconds();
   for (int r = 0; r < repeats; ++r) once();
-  return (nowSeconds() - start) * 1e3 / repeats;
+  return {(nowSeconds() - start) * 1e3 / repeats, (cpuSeconds() - cpuStart) * 1e3 / repeats};
 }
 
 rl::SacConfig sacConfig(int threads) {
@@ -136,36 +148,43 @@ int main(int argc, char** argv) {
   const int updates = argc > 1 ? std::atoi(argv[1]) : 40;
   const core::Space box4 = core::Space::box(Eigen::VectorXf::Constant(4, -1.0f), Eigen::VectorXf::Ones(4));
 
-  // SAC, Nature CNN on 64×64 depth + width channel, batch 64.
+  // SAC, Nature CNN on 64×64 depth + width channel, batch 64; then the same products as bare GEMMs.
   const rl::BehaviourInfo depth = imageBehaviour(2, 64, box4);
-  std::vector<double> sacMs;
+  std::vector<Timing> sacTimes;
   for (int threads : {1, 2}) {
     rl::SacAlgorithm sac(sacConfig(threads), depth, 1);
-    sacMs.push_back(timeUpdates(sac, depth, 5, updates));
+    sacTimes.push_back(timeUpdates(sac, depth, 5, updates));
   }
   double gflop = 0.0;
   const nn::ImageFeaturesSpec spec = rl::imageFeaturesSpec(sacConfig(1).features, depth.observationSpace);
-  const double gemmMs = gemmMilliseconds(spec, 64, std::max(5, updates / 2), gflop);
+  const Timing gemm = gemmMilliseconds(spec, 64, std::max(5, updates / 2), gflop);
 
   std::printf("## CNN-SAC update, Nature CNN on 64×64 depth + width, batch 64, A = 4\n\n");
-  Table sac({"learner threads", "ms/update", "updates/s", "× GEMM time", "speed-up vs 1 thread", "250k updates (h)"});
-  for (int i = 0; i < 2; ++i)
-    sac.row({std::to_string(i + 1), format("%.1f", sacMs[i]), format("%.1f", 1e3 / sacMs[i]),
-             format("%.2f", sacMs[i] / gemmMs), format("%.2f", sacMs[0] / sacMs[i]),
-             format("%.2f", 250000.0 * sacMs[i] / 3.6e6)});
-  std::printf("\nEigen GEMM time of the same trunk products (1 thread): %.1f ms for %.2f GFLOP (%.1f GFLOP/s)\n\n",
-              gemmMs, gflop, gflop / gemmMs * 1e3);
+  Table sac({"learner threads", "wall ms/update", "updates/s (wall)", "CPU ms/update (all threads)", "wall × GEMM wall",
+             "CPU × GEMM CPU", "wall speed-up vs 1 thread", "250k updates (h, wall)"});
+  for (std::size_t i = 0; i < sacTimes.size(); ++i) {
+    const Timing& t = sacTimes[i];
+    sac.row({std::to_string(i + 1), format("%.1f", t.wallMs), format("%.1f", 1e3 / t.wallMs), format("%.1f", t.cpuMs),
+             format("%.2f", t.wallMs / gemm.wallMs), format("%.2f", t.cpuMs / gemm.cpuMs),
+             format("%.2f", sacTimes[0].wallMs / t.wallMs), format("%.2f", 250000.0 * t.wallMs / 3.6e6)});
+  }
+  std::printf(
+      "\nEigen GEMM time of the same trunk products (1 thread): %.1f ms wall, %.1f ms CPU for %.2f GFLOP "
+      "(%.1f GFLOP/s of CPU time)\n\n",
+      gemm.wallMs, gemm.cpuMs, gflop, gflop / gemm.cpuMs * 1e3);
 
   // DQN, Nature CNN on 4×84×84 stacked frames, batch 32.
   const rl::BehaviourInfo frames = imageBehaviour(4, 84, core::Space::discrete(6));
   std::printf("## DQN update, Nature CNN on 4×84×84, batch 32, 6 actions\n\n");
-  Table dqn({"learner threads", "ms/update", "updates/s", "speed-up vs 1 thread"});
+  Table dqn({"learner threads", "wall ms/update", "updates/s (wall)", "CPU ms/update (all threads)",
+             "wall speed-up vs 1 thread"});
   double dqnOne = 0.0;
   for (int threads : {1, 2}) {
     rl::DqnAlgorithm algo(dqnConfig(threads), frames, 1);
-    const double ms = timeUpdates(algo, frames, 5, updates);
-    if (threads == 1) dqnOne = ms;
-    dqn.row({std::to_string(threads), format("%.1f", ms), format("%.1f", 1e3 / ms), format("%.2f", dqnOne / ms)});
+    const Timing t = timeUpdates(algo, frames, 5, updates);
+    if (threads == 1) dqnOne = t.wallMs;
+    dqn.row({std::to_string(threads), format("%.1f", t.wallMs), format("%.1f", 1e3 / t.wallMs), format("%.1f", t.cpuMs),
+             format("%.2f", dqnOne / t.wallMs)});
   }
   return 0;
 }
