@@ -1,8 +1,10 @@
 // robodojo train [CONFIG.yaml] [--scene S] [--algo A] [--set key=value]... [--steps N] [--seed N]
 //                [--out DIR] [--resume DIR]
+//                [--mlagents-config F [--behavior NAME] [--mlagents-ignore-unsupported] [--mlagents-num-layers R]]
 #include <pthread.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <atomic>
 #include <ctime>
 #include <iostream>
@@ -11,6 +13,7 @@
 #include "app/cli/cli_support.h"
 #include "app/cli/command.h"
 #include "app/cli/progress_printer.h"
+#include "core/train/mlagents_config.h"
 #include "core/train/session.h"
 
 namespace dojo::app {
@@ -73,6 +76,15 @@ class TrainCommand final : public Command {
     sub->add_option("--out", m_out,
                     "Run folder to create (default runs/<scene>_<algo>_<date-time>); must be new or empty.");
     sub->add_option("--resume", m_resume, "Continue the run in this folder from its newest valid checkpoint.");
+    sub->add_option("--mlagents-config", m_mlagentsConfig,
+                    "ML-Agents trainer config (behaviors: ...) mapped onto ppo; prints the mapping. --set applies "
+                    "after it.");
+    sub->add_option("--behavior", m_behaviour,
+                    "The behaviour of the ML-Agents config to import (when it has several).");
+    sub->add_flag("--mlagents-ignore-unsupported", m_ignoreUnsupported,
+                  "List ML-Agents keys that are not reproduced as ignored instead of refusing them.");
+    sub->add_option("--mlagents-num-layers", m_numLayersRule,
+                    "num_layers semantics: at_least_two (newer LinearEncoder, 1 -> 2 layers; default) or exact.");
     return sub;
   }
 
@@ -137,6 +149,30 @@ class TrainCommand final : public Command {
     return out;
   }
 
+  // The ML-Agents import's options from the flags.
+  core::MlAgentsImportOptions mlagentsOptions() const {
+    if (m_mlagentsConfig.empty()) {
+      const char* orphan = !m_behaviour.empty()       ? "--behavior"
+                           : m_ignoreUnsupported      ? "--mlagents-ignore-unsupported"
+                           : !m_numLayersRule.empty() ? "--mlagents-num-layers"
+                                                      : nullptr;
+      if (orphan) throw core::InputError({"", 0, 0, orphan}, "needs --mlagents-config FILE");
+    }
+    core::MlAgentsImportOptions options;
+    options.behaviour = m_behaviour;
+    options.ignoreUnsupported = m_ignoreUnsupported;
+    if (!m_numLayersRule.empty()) {
+      const auto& names = core::mlAgentsLayerRuleNames();
+      const auto found =
+          std::find_if(names.begin(), names.end(), [&](const auto& n) { return n.first == m_numLayersRule; });
+      if (found == names.end())
+        throw core::InputError({"", 0, 0, "--mlagents-num-layers"},
+                               "unknown rule '" + m_numLayersRule + "'; expected at_least_two or exact");
+      options.layerRule = found->second;
+    }
+    return options;
+  }
+
   std::unique_ptr<core::Session> startNewRun() const {
     core::RunConfigSources sources;
     sources.file = m_configFile;
@@ -144,20 +180,30 @@ class TrainCommand final : public Command {
     sources.algorithmId = m_algorithm;
     sources.overrides = overrides(true);
     sources.presetDir = presetDir();
-    core::RunConfig config = core::resolveRunConfig(appCatalog(), sources);
+    const core::MlAgentsImportOptions options = mlagentsOptions();
+    core::RunConfig config;
+    if (m_mlagentsConfig.empty()) {
+      config = core::resolveRunConfig(appCatalog(), sources);
+    } else {
+      // The mapping is printed before the run folder exists, so a refused key writes nothing.
+      core::MlAgentsImport import;
+      config = core::resolveMlAgentsRunConfig(appCatalog(), sources, m_mlagentsConfig, options, import);
+      std::cout << core::formatMlAgentsMapping(import) << std::flush;
+    }
     const std::filesystem::path out = m_out.empty() ? defaultRunFolder(config) : folderArgument(m_out);
     return std::make_unique<core::Session>(appCatalog(), std::move(config), out);
   }
 
   std::unique_ptr<core::Session> resumeRun() const {
     // A resumed run keeps its stored config; only the length of the run may change.
-    const char* conflicting = !m_configFile.empty()  ? "CONFIG"
-                              : !m_scene.empty()     ? "--scene"
-                              : !m_algorithm.empty() ? "--algo"
-                              : !m_sets.empty()      ? "--set"
-                              : !m_seed.empty()      ? "--seed"
-                              : !m_out.empty()       ? "--out"
-                                                     : nullptr;
+    const char* conflicting = !m_configFile.empty()       ? "CONFIG"
+                              : !m_scene.empty()          ? "--scene"
+                              : !m_algorithm.empty()      ? "--algo"
+                              : !m_sets.empty()           ? "--set"
+                              : !m_seed.empty()           ? "--seed"
+                              : !m_out.empty()            ? "--out"
+                              : !m_mlagentsConfig.empty() ? "--mlagents-config"
+                                                          : nullptr;
     if (conflicting)
       throw core::InputError({"", 0, 0, "--resume"},
                              std::string("continues a run with the config stored in its checkpoint; ") + conflicting +
@@ -168,6 +214,8 @@ class TrainCommand final : public Command {
   std::string m_configFile, m_scene, m_algorithm, m_steps, m_seed, m_out, m_resume;
   std::vector<std::string> m_sets;
   std::string m_sceneFile;
+  std::string m_mlagentsConfig, m_behaviour, m_numLayersRule;
+  bool m_ignoreUnsupported = false;
 };
 
 }  // namespace

@@ -18,18 +18,22 @@ std::unique_ptr<Env> makeEnv(const SceneEntry& entry, const ParamSet& sceneParam
 
 std::unique_ptr<AgentBatchEnv> makeAgentBatchEnv(const SceneEntry& entry, const ParamSet& sceneParams,
                                                  const Eigen::VectorXd& rewardWeights, int numEnvs,
-                                                 const NormalizeOptions& normalize) {
+                                                 const NormalizeOptions& normalize, const std::string& behaviourName) {
   if (numEnvs < 1) throw InputError({.key = "trainer.n_envs"}, "must be at least 1, got " + std::to_string(numEnvs));
 
   // Copies of a single-agent scene, or the scene's own batch env.
   std::unique_ptr<AgentBatchEnv> env;
   if (entry.createBatch) {
+    if (!behaviourName.empty())
+      throw InputError({.key = "trainer.behaviour_name"},
+                       "scene '" + entry.id + "' names its own behaviours; leave behaviour_name empty");
     env = entry.createBatch(sceneParams, numEnvs);
   } else {
     std::vector<std::unique_ptr<Env>> copies;
     copies.reserve(static_cast<std::size_t>(numEnvs));
     for (int i = 0; i < numEnvs; ++i) copies.push_back(makeEnv(entry, sceneParams));
-    env = std::make_unique<VecEnv>(std::move(copies));
+    env = behaviourName.empty() ? std::make_unique<VecEnv>(std::move(copies))
+                                : std::make_unique<VecEnv>(std::move(copies), behaviourName);
   }
 
   // The run's reward weights, on every behaviour.

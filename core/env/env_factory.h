@@ -2,6 +2,7 @@
 // The env pipeline: scene copies → time limit → VecEnv → normalizer, as the trainer and evaluator use it.
 
 #include <memory>
+#include <string>
 
 #include <Eigen/Core>
 
@@ -16,10 +17,13 @@ namespace dojo::core {
 /// when `sceneParams` has `max_episode_steps` > 0) joined in a VecEnv, or entry.createBatch when
 /// the scene provides it; then sets `rewardWeights` on every behaviour (empty: the scene's
 /// defaults) and adds a VecNormalize outermost when `normalize` asks for observation or reward
-/// normalization. Throws InputError for a bad count or weights.
+/// normalization. A non-empty `behaviourName` names the VecEnv's behaviour (a scene with its own
+/// batch env names its behaviours itself, and then refuses one). Throws InputError for a bad count,
+/// weights or name.
 std::unique_ptr<AgentBatchEnv> makeAgentBatchEnv(const SceneEntry& entry, const ParamSet& sceneParams,
                                                  const Eigen::VectorXd& rewardWeights, int numEnvs,
-                                                 const NormalizeOptions& normalize = {});
+                                                 const NormalizeOptions& normalize = {},
+                                                 const std::string& behaviourName = "");
 
 /// One single-agent env of a scene with its time limit applied (for tools that step one copy).
 std::unique_ptr<Env> makeEnv(const SceneEntry& entry, const ParamSet& sceneParams);

@@ -1,4 +1,5 @@
-// Element-wise activations. Each keeps its output (tanh, sigmoid, ReLU need only y for the derivative)
+// Element-wise activations. Each keeps its output (tanh, sigmoid, ReLU need only y for the derivative;
+// Swish keeps x and σ(x) as well)
 // and writes the input gradient into a member buffer that is resized only when the batch size changes.
 #include "core/nn/activation_layers.h"
 
@@ -54,6 +55,26 @@ const Matrix& SigmoidLayer::backward(const Matrix& gradOutput) {
 }
 
 std::unique_ptr<Layer> SigmoidLayer::cloneShape() const { return std::make_unique<SigmoidLayer>(m_features); }
+
+const Matrix& SwishLayer::forward(const Matrix& input, bool) {
+  // Keep x and σ(x): the derivative needs both.
+  m_input.resize(input.rows(), input.cols());
+  m_sigmoid.resize(input.rows(), input.cols());
+  m_output.resize(input.rows(), input.cols());
+  m_input = input;
+  m_sigmoid.array() = input.array().logistic();
+  m_output.array() = m_input.array() * m_sigmoid.array();
+  return m_output;
+}
+
+const Matrix& SwishLayer::backward(const Matrix& gradOutput) {
+  // d (x·σ(x)) / dx = σ(x) + x·σ(x)·(1 − σ(x)).
+  m_gradInput.resize(gradOutput.rows(), gradOutput.cols());
+  m_gradInput.array() = gradOutput.array() * m_sigmoid.array() * (1.0f + m_input.array() * (1.0f - m_sigmoid.array()));
+  return m_gradInput;
+}
+
+std::unique_ptr<Layer> SwishLayer::cloneShape() const { return std::make_unique<SwishLayer>(m_features); }
 
 const Matrix& IdentityLayer::forward(const Matrix& input, bool) {
   m_output.resize(input.rows(), input.cols());

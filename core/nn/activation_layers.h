@@ -1,5 +1,5 @@
 #pragma once
-// Element-wise activation layers: tanh, ReLU, logistic sigmoid and identity.
+// Element-wise activation layers: tanh, ReLU, logistic sigmoid, Swish and identity.
 
 #include "core/nn/layer.h"
 
@@ -47,6 +47,21 @@ class SigmoidLayer final : public ActivationLayer {
   const Matrix& forward(const Matrix& input, bool training) override;
   const Matrix& backward(const Matrix& gradOutput) override;
   std::unique_ptr<Layer> cloneShape() const override;
+};
+
+/// Swish (SiLU), y = x·σ(x) (Ramachandran et al. 2017; ML-Agents' hidden activation); backward uses the
+/// stored σ(x): dx = g·(σ + x·σ·(1 − σ)).
+class SwishLayer final : public ActivationLayer {
+ public:
+  using ActivationLayer::ActivationLayer;
+  std::string kind() const override { return "swish"; }
+  const Matrix& forward(const Matrix& input, bool training) override;
+  const Matrix& backward(const Matrix& gradOutput) override;
+  std::unique_ptr<Layer> cloneShape() const override;
+
+ private:
+  Matrix m_input;
+  Matrix m_sigmoid;
 };
 
 /// y = x (copied, so the output does not depend on the caller keeping its input alive).

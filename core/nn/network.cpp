@@ -30,6 +30,8 @@ const char* activationName(Activation activation) {
       return "relu";
     case Activation::Sigmoid:
       return "sigmoid";
+    case Activation::Swish:
+      return "swish";
   }
   return "identity";
 }
@@ -73,6 +75,8 @@ std::unique_ptr<Layer> makeActivation(Activation activation, int features) {
       return std::make_unique<ReluLayer>(features);
     case Activation::Sigmoid:
       return std::make_unique<SigmoidLayer>(features);
+    case Activation::Swish:
+      return std::make_unique<SwishLayer>(features);
   }
   return nullptr;
 }

@@ -13,17 +13,17 @@
 namespace dojo::nn {
 
 /// Hidden-layer activations.
-enum class Activation { Identity, Tanh, Relu, Sigmoid };
+enum class Activation { Identity, Tanh, Relu, Sigmoid, Swish };
 /// Optional normalization after each hidden Linear layer (before the activation).
 enum class Normalization { None, LayerNorm, BatchNorm };
 
-/// The parameter name of an activation: "identity", "tanh", "relu" or "sigmoid" (also its layer kind).
+/// The parameter name of an activation: "identity", "tanh", "relu", "sigmoid" or "swish" (also its layer kind).
 const char* activationName(Activation activation);
 /// The (name, value) choices of an activation_fn parameter that offers `offered`, in that order (by
 /// default every hidden-layer activation).
 std::vector<std::pair<std::string, Activation>> activationChoices(std::initializer_list<Activation> offered = {
                                                                       Activation::Relu, Activation::Tanh,
-                                                                      Activation::Sigmoid});
+                                                                      Activation::Sigmoid, Activation::Swish});
 /// The parameter name of a normalization: "none", "layer_norm" or "batch_norm".
 const char* normalizationName(Normalization normalization);
 /// The (name, value) choices of a normalization parameter that offers `offered`, in that order (by

@@ -72,8 +72,9 @@ std::string layerJson(const nn::Layer& layer, const float* parameters, const std
         beta(parameters + layer.outputSize(), layer.outputSize());
     o.raw("gamma", jsonArray(gamma)).raw("beta", jsonArray(beta)).raw("running_mean", jsonArray(norm->runningMean()));
     o.raw("running_var", jsonArray(norm->runningVariance())).number("epsilon", nn::BatchNormLayer::kEpsilon);
-  } else if (layer.parameterCount() > 0 || (layer.kind() != "tanh" && layer.kind() != "relu" &&
-                                            layer.kind() != "sigmoid" && layer.kind() != "identity")) {
+  } else if (layer.parameterCount() > 0 ||
+             (layer.kind() != "tanh" && layer.kind() != "relu" && layer.kind() != "sigmoid" &&
+              layer.kind() != "swish" && layer.kind() != "identity")) {
     throw InputError({where}, "layer kind '" + layer.kind() + "' cannot be exported to JSON yet");
   }
   return o.str();

@@ -1,6 +1,8 @@
 #pragma once
 // The `trainer:` section of a run: how long to train, how many env copies, evaluation and checkpoints.
 
+#include <string>
+
 #include "core/params/param_binding.h"
 
 namespace dojo::core {
@@ -45,6 +47,8 @@ struct TrainerConfig {
   bool recordEval = false;
   /// Disk budget of the run's replays folder in MiB. Range [0.01, 10^6].
   double replayBudgetMb = 100.0;
+  /// Name of the behaviour of a scene run as copies (logs, plots, exports); empty: the default "agent".
+  std::string behaviourName;
 
   template <class Binder>
   void describe(Binder& b) {
@@ -179,6 +183,12 @@ struct TrainerConfig {
              .unit = "MiB",
              .group = "Recording",
              .when = ApplyWhen::Live});
+    b.field(behaviourName, {.key = "behaviour_name",
+                            .label = "Behaviour name",
+                            .help = "Name of the behaviour in logs, plots and exports for a scene run as copies "
+                                    "(empty: agent); an ML-Agents config's behaviour name lands here.",
+                            .group = "Run",
+                            .when = ApplyWhen::Restart});
   }
 };
 

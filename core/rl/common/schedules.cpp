@@ -10,9 +10,10 @@ const std::vector<std::pair<std::string, ScheduleKind>>& scheduleKindNames() {
   return names;
 }
 
-double scheduleValue(ScheduleKind kind, double initial, double progressRemaining) {
+double scheduleValue(ScheduleKind kind, double initial, double progressRemaining, double floor) {
+  // Linear: from initial at the start to floor at the end (ML-Agents' polynomial_decay with power 1).
   const double remaining = std::clamp(progressRemaining, 0.0, 1.0);
-  return kind == ScheduleKind::Linear ? initial * remaining : initial;
+  return kind == ScheduleKind::Linear ? floor + (initial - floor) * remaining : initial;
 }
 
 double linearInterpolation(double start, double end, double endFraction, double progressRemaining) {

@@ -10,14 +10,17 @@ namespace dojo::rl {
 /// How a scheduled hyperparameter moves from its initial value during training.
 enum class ScheduleKind {
   Constant,  ///< stays at the initial value
-  Linear     ///< initial · progress_remaining, reaching 0 at the end (RL Zoo's "lin_<x>")
+  Linear     ///< floor + (initial − floor) · progress_remaining, reaching the floor (default 0) at the end
+             ///< (RL Zoo's "lin_<x>" with floor 0; ML-Agents' linear DecayedValue with its min_value)
 };
 
 /// The YAML names of ScheduleKind ("constant", "linear") for config binding.
 const std::vector<std::pair<std::string, ScheduleKind>>& scheduleKindNames();
 
-/// The scheduled value for `initial` at `progressRemaining` ∈ [0, 1] (values outside are clamped).
-double scheduleValue(ScheduleKind kind, double initial, double progressRemaining);
+/// The scheduled value for `initial` at `progressRemaining` ∈ [0, 1] (values outside are clamped);
+/// a linear schedule ends at `floor` (0: SB3's linear decay; ML-Agents decays the learning rate to
+/// 1e-10, ε to 0.1 and β to 1e-5). A constant schedule ignores the floor.
+double scheduleValue(ScheduleKind kind, double initial, double progressRemaining, double floor = 0.0);
 
 /// SB3's get_linear_fn: `start` at progress 0, moving linearly to `end` when a fraction
 /// `endFraction` ∈ (0, 1] of training has passed, then staying at `end`.

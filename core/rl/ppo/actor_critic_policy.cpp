@@ -2,9 +2,36 @@
 
 #include <cmath>
 
+#include "core/nn/linear_layer.h"
+
 namespace dojo::rl {
 
 namespace {
+
+// ML-Agents' linear_layer with KaimingHeNormal (nonlinearity "linear", mode fan_in): weights
+// N(0, 1/fan_in) times `gain`, zero bias; drawn column by column from `rng`.
+void kaimingNormal(nn::LinearLayer& layer, float gain, core::Rng& rng) {
+  auto& weight = layer.weight();
+  const double std = gain / std::sqrt(static_cast<double>(weight.cols()));
+  for (Eigen::Index c = 0; c < weight.cols(); ++c)
+    for (Eigen::Index r = 0; r < weight.rows(); ++r) weight(r, c) = static_cast<float>(rng.normal(0.0, std));
+  layer.bias().setZero();
+}
+
+// ML-Agents' scheme over an MLP built with Xavier-uniform weights: every Linear but the last is
+// re-drawn Kaiming-normal with gain 1, the last with `headGain` (0 keeps the Xavier-uniform head).
+void applyMlAgentsInit(nn::Network& network, float headGain, core::Rng& rng) {
+  std::vector<nn::LinearLayer*> linears;
+  for (const auto& layer : network.layers())
+    if (auto* linear = dynamic_cast<nn::LinearLayer*>(layer.get())) linears.push_back(linear);
+  for (std::size_t k = 0; k < linears.size(); ++k) {
+    const bool head = k + 1 == linears.size();
+    if (!head)
+      kaimingNormal(*linears[k], 1.0f, rng);
+    else if (headGain > 0.0f)
+      kaimingNormal(*linears[k], headGain, rng);
+  }
+}
 
 // One MLP of the policy: hidden layers, then a linear head with its own orthogonal gain.
 nn::MlpSpec mlpSpec(const ActorCriticSpec& spec, const std::vector<int>& hidden, int inputSize, int outputSize,
@@ -14,7 +41,9 @@ nn::MlpSpec mlpSpec(const ActorCriticSpec& spec, const std::vector<int>& hidden,
   mlp.hidden = hidden;
   mlp.outputSize = outputSize;
   mlp.activation = spec.activation;
-  mlp.init = spec.orthoInit ? nn::Init::Orthogonal : nn::Init::TorchDefault;
+  mlp.init = spec.mlagentsInit ? nn::Init::XavierUniform
+             : spec.orthoInit  ? nn::Init::Orthogonal
+                               : nn::Init::TorchDefault;
   mlp.hiddenGain = std::sqrt(2.0f);
   mlp.outputGain = outputGain;
   return mlp;
@@ -29,6 +58,13 @@ ActorCriticPolicy::ActorCriticPolicy(const ActorCriticSpec& spec, const core::Sp
   const int inputSize = observationSpace.flatSize();
   m_actor = nn::Network(mlpSpec(spec, spec.piLayers, inputSize, m_distribution->networkOutputSize(), 0.01f), rng);
   m_critic = nn::Network(mlpSpec(spec, spec.vfLayers, inputSize, 1, 1.0f), rng);
+  // ML-Agents' initialization re-draws the Kaiming-normal layers (actor, then critic); its value
+  // head keeps the Xavier-uniform draw, its policy head gets gain 0.2 (Gaussian) or 0.1 (logits).
+  if (spec.mlagentsInit) {
+    const bool gaussian = m_distribution->freeParameterCount() > 0;
+    applyMlAgentsInit(m_actor, gaussian ? 0.2f : 0.1f, rng);
+    applyMlAgentsInit(m_critic, 0.0f, rng);
+  }
   m_logStd.setConstant(m_distribution->freeParameterCount(), spec.logStdInit);
   m_logStdGradient.setZero(m_logStd.size());
 }

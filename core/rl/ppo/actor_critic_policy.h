@@ -27,6 +27,9 @@ struct ActorCriticSpec {
   bool orthoInit = true;
   /// Initial log σ of a Gaussian policy.
   float logStdInit = 0.0f;
+  /// ML-Agents' initialization instead of orthoInit: Kaiming-normal N(0, 1/fan_in) hidden weights, the
+  /// policy head × 0.2 (Gaussian) or × 0.1 (logits), a Xavier-uniform value head, zero biases.
+  bool mlagentsInit = false;
 };
 
 /// A stochastic policy π(a|s) and a value function V(s) over a batch of observations

@@ -2,16 +2,18 @@
 // Schulman, Wolski, Dhariwal, Radford, Klimov (2017), "Proximal Policy Optimization Algorithms",
 // arXiv:1707.06347; implementation details as in Stable-Baselines3's PPO and Huang et al. (2022),
 // "The 37 Implementation Details of Proximal Policy Optimization" (ICLR blog track):
-//  1. Separate actor and critic MLPs (net_arch pi / vf), tanh by default; orthogonal weights with
-//     gain √2 in hidden layers, 0.01 on the policy head and 1 on the value head; zero biases.
+//  1. Separate actor and critic MLPs (net_arch pi / vf), tanh by default (relu, or ML-Agents' swish);
+//     orthogonal weights with gain √2 in hidden layers, 0.01 on the policy head and 1 on the value
+//     head; zero biases (mlagents_init: ML-Agents' Kaiming-normal scheme, see actor_critic_policy.cpp).
 //  2. Discrete actions: a categorical over logits. Box actions: a diagonal Gaussian whose log σ is
 //     a free parameter (not a network output) starting at log_std_init; the env receives the
 //     sample clipped to the Box bounds while the buffer keeps the unclipped sample.
 //  3. Rollouts of n_steps per agent from every agent in lockstep, one batched forward per step.
 //  4. Time-limit truncation bootstraps: r ← r + γ·V(s_final) (the on-policy base).
 //  5. GAE(λ) advantages; the value targets are the λ-returns A + V.
-//  6. Learning rate and clip range follow their schedules (constant or linear in
-//     progress_remaining), evaluated once at the start of each update.
+//  6. Learning rate, clip range and entropy coefficient follow their schedules (constant, or linear
+//     in progress_remaining down to a floor: 0 as SB3, or ML-Agents' 1e-10, 0.1 and 1e-5), evaluated
+//     once at the start of each update.
 //  7. n_epochs passes over the rollout, each in a fresh random order from the learner's Rng,
 //     cut into minibatches of batch_size.
 //  8. Advantages are normalized per minibatch (mean 0, unbiased std 1, + 1e-8).
@@ -51,8 +53,12 @@ RolloutSettings rolloutSettingsOf(const PpoConfig& config) {
 }
 
 ActorCriticSpec policySpecOf(const PpoConfig& config) {
-  return {config.netArchPi, config.netArchVf, config.activationFn, config.orthoInit,
-          static_cast<float>(config.logStdInit)};
+  return {config.netArchPi,
+          config.netArchVf,
+          config.activationFn,
+          config.orthoInit,
+          static_cast<float>(config.logStdInit),
+          config.mlagentsInit};
 }
 
 nn::OptimizerOptions adamOf(const PpoConfig& config) {
@@ -120,6 +126,8 @@ PpoAlgorithm::PpoAlgorithm(const PpoConfig& config, const BehaviourInfo& behavio
   m_statLearningRate = declareStat("train/learning_rate");
   m_statClipRange = declareStat("train/clip_range");
   if (config.clipRangeVf > 0.0) m_statClipRangeVf = declareStat("train/clip_range_vf");
+  // Only a scheduled entropy coefficient gets a column, so existing runs keep their train.csv header.
+  if (config.entCoefSchedule != ScheduleKind::Constant) m_statEntCoef = declareStat("train/ent_coef");
   m_statUpdates = declareStat("train/n_updates");
   if (m_policy.hasLogStd()) m_statStd = declareStat("train/std");
 }
@@ -132,17 +140,21 @@ void PpoAlgorithm::setParams(const ParamSet& params) {
 }
 
 double PpoAlgorithm::learningRateAt(double remaining) const {
-  return scheduleValue(m_config.lrSchedule, m_config.learningRate, remaining);
+  return scheduleValue(m_config.lrSchedule, m_config.learningRate, remaining, m_config.lrFloor);
 }
 
 double PpoAlgorithm::clipRangeAt(double remaining) const {
-  return scheduleValue(m_config.clipRangeSchedule, m_config.clipRange, remaining);
+  return scheduleValue(m_config.clipRangeSchedule, m_config.clipRange, remaining, m_config.clipRangeFloor);
+}
+
+double PpoAlgorithm::entCoefAt(double remaining) const {
+  return scheduleValue(m_config.entCoefSchedule, m_config.entCoef, remaining, m_config.entCoefFloor);
 }
 
 UpdateStats PpoAlgorithm::scheduleValues() const {
   UpdateStats values = {{"train/learning_rate", learningRateAt(m_lastProgressRemaining)},
                         {"train/clip_range", clipRangeAt(m_lastProgressRemaining)},
-                        {"train/ent_coef", m_config.entCoef}};
+                        {"train/ent_coef", entCoefAt(m_lastProgressRemaining)}};
   if (m_policy.hasLogStd()) values.emplace_back("train/std", meanStd(m_policy.logStd()));
   return values;
 }
@@ -193,7 +205,7 @@ void PpoAlgorithm::train(const TrainingProgress& progress, std::vector<double>& 
   PpoLossSettings settings;
   settings.clipRange = static_cast<float>(clipRangeAt(remaining));
   settings.clipRangeVf = static_cast<float>(m_config.clipRangeVf);
-  settings.entCoef = static_cast<float>(m_config.entCoef);
+  settings.entCoef = static_cast<float>(entCoefAt(remaining));
   settings.vfCoef = static_cast<float>(m_config.vfCoef);
   settings.normalizeAdvantage = m_config.normalizeAdvantage;
 
@@ -254,6 +266,7 @@ void PpoAlgorithm::train(const TrainingProgress& progress, std::vector<double>& 
   stats[m_statLearningRate] = learningRate;
   stats[m_statClipRange] = settings.clipRange;
   if (m_statClipRangeVf >= 0) stats[m_statClipRangeVf] = m_config.clipRangeVf;
+  if (m_statEntCoef >= 0) stats[m_statEntCoef] = settings.entCoef;
   stats[m_statUpdates] = static_cast<double>(m_nUpdates);
   if (m_statStd >= 0) stats[m_statStd] = meanStd(m_policy.logStd());
 }

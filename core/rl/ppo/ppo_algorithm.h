@@ -42,7 +42,7 @@ class PpoAlgorithm : public OnPolicyAlgorithm {
   void policyMode(const Eigen::MatrixXf& observations, Eigen::MatrixXf& actions) override;
   void policyValues(const Eigen::MatrixXf& observations, Eigen::VectorXf& values) override;
   /// SB3's keys: train/policy_gradient_loss, value_loss, entropy_loss, approx_kl, clip_fraction, loss,
-  /// explained_variance, learning_rate, clip_range, [clip_range_vf], n_updates, [std].
+  /// explained_variance, learning_rate, clip_range, [clip_range_vf], [ent_coef], n_updates, [std].
   void train(const TrainingProgress& progress, std::vector<double>& stats) override;
   void saveLearner(core::BinaryWriter& out) const override;
   void loadLearner(core::BinaryReader& in) override;
@@ -53,6 +53,7 @@ class PpoAlgorithm : public OnPolicyAlgorithm {
   // Scheduled values at a progress_remaining.
   double learningRateAt(double remaining) const;
   double clipRangeAt(double remaining) const;
+  double entCoefAt(double remaining) const;
 
   PpoConfig m_config;
   ParamSet m_params;
@@ -64,10 +65,10 @@ class PpoAlgorithm : public OnPolicyAlgorithm {
   std::vector<int> m_indices;
   long long m_nUpdates = 0;
   double m_lastProgressRemaining = 1.0;
-  // Statistic indices; clip_range_vf and std are declared only when they apply (else −1).
+  // Statistic indices; clip_range_vf, ent_coef and std are declared only when they apply (else −1).
   int m_statPolicyLoss, m_statValueLoss, m_statEntropyLoss, m_statApproxKl, m_statClipFraction, m_statLoss,
       m_statExplainedVariance, m_statLearningRate, m_statClipRange, m_statClipRangeVf = -1, m_statUpdates,
-                                                                    m_statStd = -1;
+                                                                    m_statStd = -1, m_statEntCoef = -1;
 };
 
 /// Adds the "ppo" entry to the algorithm registry.

@@ -13,8 +13,10 @@ namespace dojo::rl {
 struct PpoConfig {
   /// Adam step size at the start of training (the schedule scales it), in (0, 1].
   double learningRate = 3e-4;
-  /// Learning-rate schedule: constant, or linear decay to 0 over the run.
+  /// Learning-rate schedule: constant, or linear decay to lr_floor over the run.
   ScheduleKind lrSchedule = ScheduleKind::Constant;
+  /// Value a linear learning-rate schedule ends at, in [0, 1] (SB3: 0; ML-Agents: 1e-10).
+  double lrFloor = 0.0;
   /// Steps per agent per rollout; a rollout holds n_steps · n_envs samples.
   int nSteps = 2048;
   /// Samples per minibatch, ≥ 1 (the last minibatch is smaller if it does not divide the rollout).
@@ -27,14 +29,20 @@ struct PpoConfig {
   double gaeLambda = 0.95;
   /// Clipping ε of the probability ratio, > 0 (the schedule scales it).
   double clipRange = 0.2;
-  /// Clip-range schedule: constant, or linear decay to 0 over the run.
+  /// Clip-range schedule: constant, or linear decay to clip_range_floor over the run.
   ScheduleKind clipRangeSchedule = ScheduleKind::Constant;
+  /// Value a linear clip-range schedule ends at, in [0, 10] (SB3: 0; ML-Agents: 0.1).
+  double clipRangeFloor = 0.0;
   /// Clipping of the value change around the rollout's values, in return units; 0 disables it.
   double clipRangeVf = 0.0;
   /// Normalize advantages per minibatch to zero mean, unit standard deviation.
   bool normalizeAdvantage = true;
-  /// Weight of the entropy bonus, ≥ 0.
+  /// Weight of the entropy bonus, ≥ 0 (the schedule scales it).
   double entCoef = 0.0;
+  /// Entropy-coefficient schedule: constant, or linear decay to ent_coef_floor over the run (ML-Agents' beta_schedule).
+  ScheduleKind entCoefSchedule = ScheduleKind::Constant;
+  /// Value a linear entropy-coefficient schedule ends at, in [0, 1] (ML-Agents: 1e-5).
+  double entCoefFloor = 0.0;
   /// Weight of the value loss, ≥ 0.
   double vfCoef = 0.5;
   /// Maximum global L2 norm of the gradient; 0 disables clipping.
@@ -45,10 +53,13 @@ struct PpoConfig {
   std::vector<int> netArchPi = {64, 64};
   /// Hidden layer widths of the value network.
   std::vector<int> netArchVf = {64, 64};
-  /// Hidden activation of both networks.
+  /// Hidden activation of both networks: tanh, relu or swish (x·σ(x), ML-Agents').
   nn::Activation activationFn = nn::Activation::Tanh;
   /// Orthogonal initialization (gains √2 hidden, 0.01 policy output, 1 value output) instead of PyTorch's default.
   bool orthoInit = true;
+  /// ML-Agents' initialization instead (overrides ortho_init): Kaiming-normal weights N(0, 1/fan_in) in hidden
+  /// layers, × 0.2 on a Gaussian policy head (× 0.1 on logits), Xavier-uniform value head, zero biases.
+  bool mlagentsInit = false;
   /// Initial log σ of the Gaussian policy (Box actions).
   double logStdInit = 0.0;
 
@@ -66,10 +77,17 @@ struct PpoConfig {
     b.enumField(lrSchedule,
                 {.key = "lr_schedule",
                  .label = "Learning-rate schedule",
-                 .help = "constant, or linear decay from learning_rate to 0 over the run.",
+                 .help = "constant, or linear decay from learning_rate to lr_floor over the run.",
                  .group = "Optimizer",
                  .when = ApplyWhen::Live},
                 scheduleKindNames());
+    b.field(lrFloor, {.key = "lr_floor",
+                      .label = "Learning-rate floor",
+                      .help = "Learning rate a linear schedule reaches at the end of the run (ML-Agents: 1e-10).",
+                      .min = 0.0,
+                      .max = 1.0,
+                      .group = "Optimizer",
+                      .when = ApplyWhen::Live});
     b.field(nSteps, {.key = "n_steps",
                      .label = "Rollout steps",
                      .help = "Steps per agent collected before each update; a rollout holds n_steps x n_envs samples.",
@@ -117,10 +135,18 @@ struct PpoConfig {
     b.enumField(clipRangeSchedule,
                 {.key = "clip_range_schedule",
                  .label = "Clip-range schedule",
-                 .help = "constant, or linear decay from clip_range to 0 over the run.",
+                 .help = "constant, or linear decay from clip_range to clip_range_floor over the run.",
                  .group = "Loss",
                  .when = ApplyWhen::Live},
                 scheduleKindNames());
+    b.field(clipRangeFloor, {.key = "clip_range_floor",
+                             .label = "Clip-range floor",
+                             .help = "Clip range a linear schedule reaches at the end of the run (ML-Agents: 0.1).",
+                             .min = 0.0,
+                             .max = 10.0,
+                             .step = 0.01,
+                             .group = "Loss",
+                             .when = ApplyWhen::Live});
     b.field(clipRangeVf, {.key = "clip_range_vf",
                           .label = "Value clip range",
                           .help = "Maximum change of the value prediction per update, in return units; 0 disables it.",
@@ -134,12 +160,30 @@ struct PpoConfig {
                                  .when = ApplyWhen::Live});
     b.field(entCoef, {.key = "ent_coef",
                       .label = "Entropy coefficient",
-                      .help = "Weight of the entropy bonus in the loss (0 to 1, typically 0-0.01).",
+                      .help = "Weight of the entropy bonus in the loss (0 to 1, typically 0-0.01); the schedule "
+                              "scales it.",
                       .min = 0.0,
                       .max = 1.0,
                       .step = 0.001,
                       .group = "Loss",
                       .when = ApplyWhen::Live});
+    b.enumField(entCoefSchedule,
+                {.key = "ent_coef_schedule",
+                 .label = "Entropy schedule",
+                 .help = "constant, or linear decay from ent_coef to ent_coef_floor over the run (ML-Agents' "
+                         "beta_schedule).",
+                 .group = "Loss",
+                 .when = ApplyWhen::Live},
+                scheduleKindNames());
+    b.field(entCoefFloor, {.key = "ent_coef_floor",
+                           .label = "Entropy floor",
+                           .help = "Entropy coefficient a linear schedule reaches at the end of the run (ML-Agents: "
+                                   "1e-5).",
+                           .min = 0.0,
+                           .max = 1.0,
+                           .step = 1e-5,
+                           .group = "Loss",
+                           .when = ApplyWhen::Live});
     b.field(vfCoef, {.key = "vf_coef",
                      .label = "Value coefficient",
                      .help = "Weight of the value loss in the total loss.",
@@ -180,14 +224,21 @@ struct PpoConfig {
     b.enumField(activationFn,
                 {.key = "activation_fn",
                  .label = "Activation",
-                 .help = "Hidden-layer activation of both networks: tanh or relu.",
+                 .help = "Hidden-layer activation of both networks: tanh, relu or swish (x times sigmoid(x), "
+                         "ML-Agents').",
                  .group = "Network"},
-                nn::activationChoices({nn::Activation::Tanh, nn::Activation::Relu}));
+                nn::activationChoices({nn::Activation::Tanh, nn::Activation::Relu, nn::Activation::Swish}));
     b.field(orthoInit, {.key = "ortho_init",
                         .label = "Orthogonal init",
                         .help = "Orthogonal weights (gain sqrt 2 hidden, 0.01 policy head, 1 value head) instead of "
                                 "PyTorch's default uniform init.",
                         .group = "Network"});
+    b.field(mlagentsInit, {.key = "mlagents_init",
+                           .label = "ML-Agents init",
+                           .help = "ML-Agents' initialization, overriding ortho_init: Kaiming-normal hidden weights "
+                                   "(std 1/sqrt(fan_in)), policy head x 0.2 (logits x 0.1), Xavier-uniform value head, "
+                                   "zero biases.",
+                           .group = "Network"});
     b.field(logStdInit, {.key = "log_std_init",
                          .label = "Initial log std",
                          .help = "Initial log standard deviation of the Gaussian policy for Box actions, in log "
