@@ -33,10 +33,33 @@ TEST(ActivationLayers, GradientsMatchFiniteDifferences) {
   ReluLayer relu(4);
   SigmoidLayer sigmoid(4);
   IdentityLayer identity(4);
+  SwishLayer swish(4);
   expectGradients(tanh, 1);
   expectGradients(relu, 2);
   expectGradients(sigmoid, 3);
   expectGradients(identity, 4);
+  expectGradients(swish, 5);
+}
+
+// Swish's derivative crosses zero near x = −1.28 and is 0.5 at x = 0: the check covers both regions.
+TEST(ActivationLayers, SwishValuesAndDerivative) {
+  Matrix x(5, 1);
+  x << -4.0f, -1.278f, 0.0f, 0.5f, 3.0f;
+  SwishLayer swish(5);
+  const Matrix y = swish.forward(x, false);
+  for (int i = 0; i < 5; ++i) EXPECT_NEAR(y(i), x(i) / (1.0f + std::exp(-x(i))), 1e-6f);
+  EXPECT_EQ(y(2), 0.0f);
+  const Matrix g = swish.backward(Matrix::Ones(5, 1));
+  EXPECT_NEAR(g(2), 0.5f, 1e-7f);
+  EXPECT_NEAR(g(1), 0.0f, 1e-3f);
+  EXPECT_LT(g(0), 0.0f);
+  EXPECT_GT(g(4), 1.0f);  // above 1 for large x, unlike tanh and sigmoid
+  // Finite differences on a wide range, kink-free so no input needs moving.
+  core::Rng rng(7);
+  Vector none, noneGrad;
+  SwishLayer wide(6);
+  const auto errors = checkGradients(wide, none, noneGrad, randomMatrix(6, 8, rng, 4.0), true, 1e-2f, rng);
+  EXPECT_LT(errors.input, kGradientTolerance);
 }
 
 TEST(ActivationLayers, KnownValues) {
@@ -66,7 +89,8 @@ TEST(ActivationLayers, KindsAndClones) {
   ReluLayer relu(2);
   SigmoidLayer sigmoid(2);
   IdentityLayer identity(2);
-  for (Layer* layer : std::initializer_list<Layer*>{&tanh, &relu, &sigmoid, &identity}) {
+  SwishLayer swish(2);
+  for (Layer* layer : std::initializer_list<Layer*>{&tanh, &relu, &sigmoid, &identity, &swish}) {
     const auto clone = layer->cloneShape();
     EXPECT_EQ(clone->kind(), layer->kind());
     EXPECT_EQ(clone->inputSize(), 2);
@@ -77,6 +101,7 @@ TEST(ActivationLayers, KindsAndClones) {
   EXPECT_EQ(relu.kind(), "relu");
   EXPECT_EQ(sigmoid.kind(), "sigmoid");
   EXPECT_EQ(identity.kind(), "identity");
+  EXPECT_EQ(swish.kind(), "swish");
 }
 
 }  // namespace

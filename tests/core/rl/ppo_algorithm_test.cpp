@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/rl/ppo/ppo_algorithm.h"
 #include "tests/core/rl/test_algorithms.h"
@@ -122,6 +123,98 @@ TEST(PpoAlgorithm, SchedulesFollowProgress) {
   };
   EXPECT_NEAR(value("train/learning_rate"), 3e-3 * 0.75, 1e-12);
   EXPECT_NEAR(value("train/clip_range"), 0.2 * 0.75, 1e-7);
+}
+
+// ML-Agents' schedules: linear decay to the floors 1e-10, 0.1 and 1e-5, β included.
+TEST(PpoAlgorithm, SchedulesDecayToTheirFloors) {
+  PpoConfig config = smallConfig();
+  config.nSteps = 4;
+  config.lrSchedule = ScheduleKind::Linear;
+  config.lrFloor = 1e-10;
+  config.clipRangeSchedule = ScheduleKind::Linear;
+  config.clipRangeFloor = 0.1;
+  config.entCoef = 0.005;
+  config.entCoefSchedule = ScheduleKind::Linear;
+  config.entCoefFloor = 1e-5;
+  auto env = testing::makeVecEnv<IdentityEnv>(2, 5);
+  PpoAlgorithm ppo(config, env->behaviour(0), 5);
+  const auto keys = ppo.updateStatKeys();
+  EXPECT_NE(std::find(keys.begin(), keys.end(), "train/ent_coef"), keys.end());
+  long long done = 0;
+  const auto result = testing::runTraining(*env, ppo, 4, 32, done);  // 8 of 32 steps done: 0.75 remaining
+  const auto value = [&](const std::string& key) {
+    for (const auto& [k, v] : result.lastUpdate)
+      if (k == key) return v;
+    return -1.0;
+  };
+  EXPECT_NEAR(value("train/learning_rate"), 1e-10 + (3e-3 - 1e-10) * 0.75, 1e-12);
+  EXPECT_NEAR(value("train/clip_range"), 0.1 + 0.1 * 0.75, 1e-7);
+  EXPECT_NEAR(value("train/ent_coef"), 1e-5 + (0.005 - 1e-5) * 0.75, 1e-9);
+  // scheduleValues() reports the same entropy coefficient.
+  for (const auto& [key, v] : ppo.scheduleValues())
+    if (key == "train/ent_coef") EXPECT_NEAR(v, 1e-5 + (0.005 - 1e-5) * 0.75, 1e-9);
+  // A constant entropy coefficient keeps train.csv's header as before.
+  PpoAlgorithm constant(smallConfig(), env->behaviour(0), 5);
+  const auto constantKeys = constant.updateStatKeys();
+  EXPECT_EQ(std::find(constantKeys.begin(), constantKeys.end(), "train/ent_coef"), constantKeys.end());
+}
+
+// mlagents_init: Kaiming-normal N(0, 1/fan_in) hidden weights, 0.2 × that on the Gaussian head,
+// a Xavier-uniform value head and zero biases; swish layers between.
+TEST(PpoAlgorithm, MlAgentsInitDrawsKaimingNormalWeights) {
+  PpoConfig config;
+  config.netArchPi = {256, 256};
+  config.netArchVf = {256, 256};
+  config.activationFn = nn::Activation::Swish;
+  config.mlagentsInit = true;
+  const auto observations = core::Space::box(Eigen::VectorXf::Constant(64, -1.0f), Eigen::VectorXf::Ones(64));
+  const auto actions = core::Space::box(Eigen::VectorXf::Constant(20, -1.0f), Eigen::VectorXf::Ones(20));
+  BehaviourInfo behaviour;
+  behaviour.observationSpace = observations;
+  behaviour.actionSpace = actions;
+  behaviour.numAgents = 1;
+  PpoAlgorithm ppo(config, behaviour, 3);
+
+  // Mean and standard deviation of each Linear layer's weights, in order.
+  const auto stats = [](const nn::Network& network) {
+    std::vector<std::pair<double, double>> out;
+    std::vector<int> fanIns;
+    const float* p = network.parameters().data();
+    for (const auto& layer : network.layers()) {
+      if (layer->kind() == "linear") {
+        const int n = layer->inputSize() * layer->outputSize();
+        double sum = 0.0, squares = 0.0;
+        for (int i = 0; i < n; ++i) sum += p[i];
+        const double mean = sum / n;
+        for (int i = 0; i < n; ++i) squares += (p[i] - mean) * (p[i] - mean);
+        out.emplace_back(mean, std::sqrt(squares / (n - 1)));
+        for (int i = n; i < layer->parameterCount(); ++i) EXPECT_EQ(p[i], 0.0f) << "bias";
+      } else {
+        EXPECT_EQ(layer->kind(), "swish");
+      }
+      p += layer->parameterCount();
+    }
+    return out;
+  };
+  const auto actor = stats(ppo.policy().actor());
+  ASSERT_EQ(actor.size(), 3u);
+  EXPECT_NEAR(actor[0].second, 1.0 / std::sqrt(64.0), 0.02 / std::sqrt(64.0) * 5);
+  EXPECT_NEAR(actor[1].second, 1.0 / std::sqrt(256.0), 0.05 / std::sqrt(256.0));
+  EXPECT_NEAR(actor[2].second, 0.2 / std::sqrt(256.0), 0.2 * 0.1 / std::sqrt(256.0));
+  for (const auto& [mean, std] : actor) EXPECT_LT(std::abs(mean), std * 0.1);
+  const auto critic = stats(ppo.policy().critic());
+  ASSERT_EQ(critic.size(), 3u);
+  EXPECT_NEAR(critic[1].second, 1.0 / std::sqrt(256.0), 0.05 / std::sqrt(256.0));
+  // Xavier-uniform head: U(±√(6 / 257)), standard deviation bound / √3.
+  EXPECT_NEAR(critic[2].second, std::sqrt(6.0 / 257.0) / std::sqrt(3.0), 0.25 * std::sqrt(6.0 / 257.0));
+  EXPECT_DOUBLE_EQ(ppo.policy().logStd()(0), 0.0);
+}
+
+TEST(PpoAlgorithm, LearnsDiscreteIdentityWithMlAgentsNetworks) {
+  PpoConfig config = smallConfig();
+  config.activationFn = nn::Activation::Swish;
+  config.mlagentsInit = true;
+  EXPECT_GE(trainAndEvaluate<IdentityEnv>(config, 4, 6000, 1), 19.5);
 }
 
 TEST(PpoAlgorithm, SameSeedGivesIdenticalRuns) {

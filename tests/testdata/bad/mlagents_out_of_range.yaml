@@ -1,0 +1,5 @@
+behaviors:
+  Crawler:
+    reward_signals:
+      extrinsic:
+        gamma: 1.5
