@@ -135,6 +135,11 @@ ParamSet probeParams(const AlgorithmEntry& entry, const std::string& key) {
       // Var-CACLA differs from CACLA once the TD variance is small enough for several updates.
       {"cacla", "variant", {{"var_beta", 0.5}}},
       {"cacla", "max_actor_updates", {{"variant", std::string("var_cacla")}, {"var_beta", 0.5}}},
+      // PPO's schedule floors act on linear schedules; the entropy schedule on a nonzero coefficient.
+      {"ppo", "lr_floor", {{"lr_schedule", std::string("linear")}}},
+      {"ppo", "clip_range_floor", {{"clip_range_schedule", std::string("linear")}}},
+      {"ppo", "ent_coef_floor", {{"ent_coef_schedule", std::string("linear")}}},
+      {"ppo", "ent_coef_schedule", {{"ent_coef", 0.01}}},
   };
   for (const Context& c : contexts)
     if (c.algo == entry.id && c.key == key)
