@@ -255,7 +255,7 @@ Field Importer::field(const YAML::Node& parent, const std::string& path, const s
                       const char* key) const {
   Field f;
   f.relative = relative.empty() ? key : relative + "." + key;
-  const std::string full = path + "." + key;
+  const std::string full = path.empty() ? std::string(key) : path + "." + key;
   f.where = {m_file, 0, 0, full};
   if (!present(parent)) return f;
   // Locate the key itself (not its value) so the message points at the line that names it.

@@ -12,9 +12,9 @@ namespace {
 // N(0, 1/fan_in) times `gain`, zero bias; drawn column by column from `rng`.
 void kaimingNormal(nn::LinearLayer& layer, float gain, core::Rng& rng) {
   auto& weight = layer.weight();
-  const double std = gain / std::sqrt(static_cast<double>(weight.cols()));
+  const double stddev = gain / std::sqrt(static_cast<double>(weight.cols()));
   for (Eigen::Index c = 0; c < weight.cols(); ++c)
-    for (Eigen::Index r = 0; r < weight.rows(); ++r) weight(r, c) = static_cast<float>(rng.normal(0.0, std));
+    for (Eigen::Index r = 0; r < weight.rows(); ++r) weight(r, c) = static_cast<float>(rng.normal(0.0, stddev));
   layer.bias().setZero();
 }
 

@@ -201,7 +201,7 @@ TEST(PpoAlgorithm, MlAgentsInitDrawsKaimingNormalWeights) {
   EXPECT_NEAR(actor[0].second, 1.0 / std::sqrt(64.0), 0.02 / std::sqrt(64.0) * 5);
   EXPECT_NEAR(actor[1].second, 1.0 / std::sqrt(256.0), 0.05 / std::sqrt(256.0));
   EXPECT_NEAR(actor[2].second, 0.2 / std::sqrt(256.0), 0.2 * 0.1 / std::sqrt(256.0));
-  for (const auto& [mean, std] : actor) EXPECT_LT(std::abs(mean), std * 0.1);
+  for (const auto& [mean, sigma] : actor) EXPECT_LT(std::abs(mean), sigma * 0.1);
   const auto critic = stats(ppo.policy().critic());
   ASSERT_EQ(critic.size(), 3u);
   EXPECT_NEAR(critic[1].second, 1.0 / std::sqrt(256.0), 0.05 / std::sqrt(256.0));

@@ -256,7 +256,10 @@ TEST(MlAgentsConfig, UnsupportedKeysAreRefusedOrListedAsIgnored) {
   const std::string yaml =
       "behaviors:\n  C:\n    network_settings:\n      memory: {memory_size: 128}\n      hidden_units: 64\n"
       "    self_play: {window: 10}\nenv_settings:\n  seed: 7\n  num_envs: 4\n";
-  expectRefused(yaml, 4, "behaviors.C.network_settings.memory", "--mlagents-ignore-unsupported");
+  // The behaviour's own keys are checked before its groups: self_play is the first refused.
+  expectRefused(yaml, 6, "behaviors.C.self_play", "--mlagents-ignore-unsupported");
+  expectRefused("behaviors:\n  C:\n    network_settings:\n      memory: {memory_size: 128}\n", 4,
+                "behaviors.C.network_settings.memory", "not supported: recurrent");
   RunConfig config = baseConfig(2);
   MlAgentsImportOptions options;
   options.ignoreUnsupported = true;
