@@ -25,15 +25,18 @@ TEST(CliMlAgents, TrainsTheCrawlerConfigOnCartpole) {
   ASSERT_EQ(result.exitCode, 0) << result.err << result.out;
   EXPECT_TRUE(result.err.empty()) << result.err;
 
-  // The mapping table comes first, one line per key.
+  // The mapping table comes first, one line per key (compared with its column padding squeezed).
   EXPECT_EQ(result.out.rfind("ML-Agents config " + kCrawler + ", behaviour Crawler:", 0), 0u) << result.out;
+  std::string squeezed;
+  for (char c : result.out)
+    if (c != ' ' || squeezed.empty() || squeezed.back() != ' ') squeezed += c;
   for (const char* part :
        {"hyperparameters.buffer_size", "-> algorithm.n_steps", "hyperparameters.batch_size", "-> algorithm.batch_size",
         "hyperparameters.beta", "-> algorithm.ent_coef_schedule", "network_settings.num_layers",
         "-> algorithm.net_arch_vf = [512, 512, 512]", "reward_signals.extrinsic.strength", "-> reward.alive",
         "time_horizon", "summary_freq", "-> trainer.log_every = 30000", "max_steps", "-> trainer.steps = 10000000",
         "(ML-Agents PPO)", "-> algorithm.activation_fn = swish"})
-    EXPECT_NE(result.out.find(part), std::string::npos) << part << "\n" << result.out;
+    EXPECT_NE(squeezed.find(part), std::string::npos) << part << "\n" << result.out;
 
   // The run: ML-Agents' values, then --set and --steps on top.
   const std::string config = readText(dir / "run" / "config.yaml");

@@ -152,7 +152,9 @@ TEST(PpoAlgorithm, SchedulesDecayToTheirFloors) {
   EXPECT_NEAR(value("train/ent_coef"), 1e-5 + (0.005 - 1e-5) * 0.75, 1e-9);
   // scheduleValues() reports the same entropy coefficient.
   for (const auto& [key, v] : ppo.scheduleValues())
-    if (key == "train/ent_coef") EXPECT_NEAR(v, 1e-5 + (0.005 - 1e-5) * 0.75, 1e-9);
+    if (key == "train/ent_coef") {
+      EXPECT_NEAR(v, 1e-5 + (0.005 - 1e-5) * 0.75, 1e-9);
+    }
   // A constant entropy coefficient keeps train.csv's header as before.
   PpoAlgorithm constant(smallConfig(), env->behaviour(0), 5);
   const auto constantKeys = constant.updateStatKeys();
