@@ -8,6 +8,9 @@
 // 3. Reward 1 on entering the goal cell; the step is terminal and the next reset() puts the robot
 //    back at a start, so one lifetime is a continuing task whose episodes are the segments between
 //    reaches. A truncation by the pipeline's time limit leaves the robot in place.
+//    With goal_terminal false the reach step is instead reported as truncated, the robot is put
+//    back at a start within the step and the step's observation is the start's reading, so a
+//    learner bootstraps from the start state (the original code's unbroken stream).
 // 4. The env counts its steps. Battery: task 1 (start S → goal G), task 2 (start S → a goal drawn
 //    uniformly among all goals after every reach), task 3 (a start drawn uniformly among all starts
 //    after every reach → goal G), steps_per_task steps each; task 3 continues after that. When the
@@ -168,9 +171,15 @@ void MazeEnv::step(const Eigen::VectorXf& action, core::StepResult& out) {
     out.rewardTerms[3] = static_cast<double>(m_stepsSinceReach);
     ++m_reaches[static_cast<std::size_t>(m_task - 1)];
     m_stepsSinceReach = 0;
-    m_placementDue = true;
-    out.terminated = true;
     out.success = true;
+    if (m_config.goalTerminal) {
+      m_placementDue = true;
+      out.terminated = true;
+    } else {
+      // Continuing stream: back to a start now, so the reading below is the start's.
+      placeAtStart();
+      out.truncated = true;
+    }
   }
   out.reward = weightedReward(out.rewardTerms);
 

@@ -35,6 +35,10 @@ struct MazeConfig {
   /// Steps after which the env pipeline truncates an episode (episodic learners), in [0, 1e9]; a
   /// truncation leaves the robot where it is.
   int maxEpisodeSteps = 100000;
+  /// Whether a goal reach is a terminal state (true) or, as in the original code, one step of a
+  /// continuing stream: the step is then reported as truncated, the robot is back at a start at
+  /// once and the step's observation is the start's, so learners bootstrap through the teleport.
+  bool goalTerminal = true;
 
   template <class Binder>
   void describe(Binder& b) {
@@ -79,6 +83,13 @@ struct MazeConfig {
                               .unit = "steps",
                               .group = "Task",
                               .when = ApplyWhen::NextEpisode});
+    b.field(goalTerminal, {.key = "goal_terminal",
+                           .label = "Goal is terminal",
+                           .help = "true: a goal reach ends the episode in a terminal state; false: it is "
+                                   "reported as a truncation whose observation is the start's (the original "
+                                   "code's continuing stream, learners bootstrap through the teleport).",
+                           .group = "Task",
+                           .when = ApplyWhen::Restart});
   }
 };
 

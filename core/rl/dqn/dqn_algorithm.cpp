@@ -7,9 +7,10 @@
 //     agent flips its own coin (SB3 flips one coin for the whole vector env).
 //  2. Target y = r + γ(1 − terminated)·Q̄(s′, a*), a* from the target network (DQN) or the online
 //     network (Double DQN); both next-state passes run in inference mode (BatchNorm running stats).
-//  3. Huber (smooth-L1, δ = 1) loss on Q(s, a) − y, mean over the batch; with prioritized replay
-//     each sample's loss is scaled by its importance weight and |y − Q(s, a)| becomes its priority,
-//     and β is annealed linearly from prioritized_replay_beta0 to 1 over the run.
+//  3. Huber (smooth-L1, δ = 1) loss on Q(s, a) − y, mean over the batch (`loss: l1` takes |Q − y|,
+//     whose minimizer is the median of the targets rather than their mean; `loss: mse` (Q − y)²); with prioritized
+//     replay each sample's loss is scaled by its importance weight and |y − Q(s, a)| becomes its priority, and β is
+//     annealed linearly from prioritized_replay_beta0 to 1 over the run.
 //  4. The gradient is clipped to max_grad_norm (global L2 norm) before the optimizer step.
 //  5. The target network is updated every target_update_interval env steps (summed over agents),
 //     by copying when tau = 1 and by Polyak averaging otherwise, as SB3's _on_step does.
@@ -159,9 +160,8 @@ void DqnAlgorithm::train(int gradientSteps, const TrainingProgress& progress, st
     const Eigen::MatrixXf& q = m_q.forward(m_batch.observations, true);
     for (int i = 0; i < batch; ++i) m_chosenQ(0, i) = q(static_cast<Eigen::Index>(m_batch.actions(0, i)), i);
 
-    // Huber loss (importance-weighted under prioritized replay), scattered back to the taken actions.
-    const float loss = m_prioritized ? nn::weightedHuberLoss(m_chosenQ, m_targets, m_batch.weights, m_gradChosen)
-                                     : nn::huberLoss(m_chosenQ, m_targets, m_gradChosen);
+    // The loss (importance-weighted under prioritized replay), scattered back to the taken actions.
+    const float loss = tdLoss();
     m_gradQ.setZero(m_actionCount, batch);
     for (int i = 0; i < batch; ++i) m_gradQ(static_cast<Eigen::Index>(m_batch.actions(0, i)), i) = m_gradChosen(0, i);
 
@@ -188,6 +188,17 @@ void DqnAlgorithm::train(int gradientSteps, const TrainingProgress& progress, st
   phase[m_statExplorationRate] = m_explorationRate;
   phase[m_statLearningRate] = m_config.learningRate;
   phase[m_statUpdates] = static_cast<double>(numUpdates());
+}
+
+float DqnAlgorithm::tdLoss() {
+  // L1 is the smooth L1 with threshold 0 (PyTorch's convention, as nn::huberLoss implements it).
+  const Eigen::VectorXf* weights = m_prioritized ? &m_batch.weights : nullptr;
+  if (m_config.loss == DqnLoss::Mse)
+    return weights ? nn::weightedMseLoss(m_chosenQ, m_targets, *weights, m_gradChosen)
+                   : nn::mseLoss(m_chosenQ, m_targets, m_gradChosen);
+  const float threshold = m_config.loss == DqnLoss::L1 ? 0.0f : 1.0f;
+  return weights ? nn::weightedHuberLoss(m_chosenQ, m_targets, *weights, m_gradChosen, threshold)
+                 : nn::huberLoss(m_chosenQ, m_targets, m_gradChosen, threshold);
 }
 
 void DqnAlgorithm::setParams(const ParamSet& params) {
@@ -233,8 +244,9 @@ void registerDqn(AlgorithmRegistry& registry) {
   registry.add({
       .id = "dqn",
       .displayName = "DQN",
-      .description = "Deep Q-Network with ε-greedy exploration, a target network, Huber loss and optional Double-DQN "
-                     "targets and prioritized replay, for discrete actions (Mnih et al. 2015).",
+      .description =
+          "Deep Q-Network with ε-greedy exploration, a target network, a Huber, L1 or MSE loss and optional Double-DQN "
+          "targets and prioritized replay, for discrete actions (Mnih et al. 2015).",
       .paramSpecs = [] { return core::paramSpecsOf<DqnConfig>(); },
       .supports = boxObservationDiscreteAction,
       .create = createFromConfig<DqnAlgorithm, DqnConfig>(),

@@ -12,6 +12,13 @@
 
 namespace dojo::rl {
 
+/// The regression loss of DQN on Q(s, a) − y.
+enum class DqnLoss {
+  Huber,  ///< smooth L1 with threshold 1 (SB3's and Mnih et al.'s error clipping)
+  L1,     ///< |Q − y| (the gym study's DQN in Belton's seed, Appendix B)
+  Mse     ///< (Q − y)²
+};
+
 /// DQN hyperparameters, with Stable-Baselines3's key names and defaults (plus Double DQN,
 /// prioritized replay, the optimizer and hidden-layer normalization).
 struct DqnConfig : OffPolicySettings {
@@ -35,6 +42,8 @@ struct DqnConfig : OffPolicySettings {
   double explorationInitialEps = 1.0;
   /// ε after the decay (exploration_final_eps, in [0, 1]).
   double explorationFinalEps = 0.05;
+  /// Loss on the TD error, mean over the batch (loss).
+  DqnLoss loss = DqnLoss::Huber;
   /// Global gradient-norm limit; 0 disables clipping (max_grad_norm, ≥ 0).
   double maxGradNorm = 10.0;
   /// Hidden layer widths of the Q-network (net_arch).
@@ -132,6 +141,14 @@ struct DqnConfig : OffPolicySettings {
                           .max = 1e6,
                           .group = "Optimizer",
                           .when = ApplyWhen::Live});
+    b.enumField(loss,
+                {.key = "loss",
+                 .label = "Loss",
+                 .help = "Loss on Q(s, a) − y, mean over the batch: huber (smooth L1, threshold 1), l1 |Q − y| or "
+                         "mse (Q − y)².",
+                 .group = "Optimizer",
+                 .when = ApplyWhen::Live},
+                {{"huber", DqnLoss::Huber}, {"l1", DqnLoss::L1}, {"mse", DqnLoss::Mse}});
     b.field(netArch, {.key = "net_arch",
                       .label = "Hidden layers",
                       .help = "Hidden layer widths of the Q-network.",
@@ -188,7 +205,7 @@ struct DqnConfig : OffPolicySettings {
   }
 };
 
-/// DQN (Mnih et al. 2015) with ε-greedy exploration on a linear schedule, Huber loss, gradient
+/// DQN (Mnih et al. 2015) with ε-greedy exploration on a linear schedule, a Huber (or L1, MSE) loss, gradient
 /// clipping and a target network synced every target_update_interval env steps. Needs a
 /// Discrete action space.
 class DqnAlgorithm final : public OffPolicyAlgorithm {
@@ -219,6 +236,8 @@ class DqnAlgorithm final : public OffPolicyAlgorithm {
 
  private:
   void syncTarget();
+  /// The configured loss of m_chosenQ against m_targets; writes its gradient into m_gradChosen.
+  float tdLoss();
 
   DqnConfig m_config;
   ParamSet m_params;

@@ -9,9 +9,10 @@
 //     reaches may occur (the original maze code's episode_length).
 //  3. The returns are standardized, (G − mean) / (std + ε), as in the original maze code (the
 //     paper's equation 34 leaves this out; normalize_returns: false gives the bare equation).
-//  4. One AdamW step on L = −Σ_t G_t log π(a_t|s_t), summed (not averaged) over the episode, with
-//     the whole episode as one batch, taken in observe() as the episode ends (the online base);
-//     update() reports the means over the episodes learned since the last report.
+//  4. One AdamW step on L = −Σ_t G_t log π(a_t|s_t), summed over the episode (loss_reduction: mean
+//     divides by its length, as the seed's gym-study code does), with the whole episode as one batch, taken in
+//     observe() as the episode ends (the online base); update() reports the means over the episodes learned since the
+//     last report.
 #include "core/rl/reinforce/reinforce_algorithm.h"
 
 #include <cmath>
@@ -84,6 +85,8 @@ void ReinforceAlgorithm::learnEpisode(int agent) {
     const float std = std::sqrt(variance * static_cast<float>(n) / static_cast<float>(n - 1));
     m_returns.head(n) = (m_returns.head(n).array() - mean) / (std + 1e-8f);
   }
+  // The mean reduction is the sum with every weight divided by the episode's length.
+  if (m_config.lossReduction == EpisodeLossReduction::Mean) m_returns.head(n) /= static_cast<float>(n);
   // One step on −Σ G_t log π(a_t|s_t).
   double entropy = 0.0;
   const double loss =

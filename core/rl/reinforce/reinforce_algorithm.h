@@ -11,6 +11,12 @@
 
 namespace dojo::rl {
 
+/// How the episode's per-step terms −G_t log π(a_t|s_t) are combined into the loss.
+enum class EpisodeLossReduction {
+  Sum,  ///< Σ_t (Williams; the maze experiment)
+  Mean  ///< the mean over the episode's steps (the gym study's code in Belton's seed)
+};
+
 /// REINFORCE hyperparameters; the defaults are the maze experiment's tuned 2-layer values.
 struct ReinforceConfig : SoftmaxLearnerSettings {
   /// Discount factor of the returns G_t (gamma, in [0, 1]).
@@ -22,6 +28,8 @@ struct ReinforceConfig : SoftmaxLearnerSettings {
   /// ends (goal reaches, time limits) are ignored, as in the original maze code; 0 follows the
   /// env's episodes (episode_steps, ≥ 0).
   int episodeSteps = 0;
+  /// Sum or mean of the per-step terms over the episode (loss_reduction).
+  EpisodeLossReduction lossReduction = EpisodeLossReduction::Sum;
 
   template <class Binder>
   void describe(Binder& b);
@@ -97,6 +105,14 @@ void ReinforceConfig::describe(Binder& b) {
                          .max = 1e8,
                          .unit = "steps",
                          .group = "Returns"});
+  b.enumField(lossReduction,
+              {.key = "loss_reduction",
+               .label = "Loss reduction",
+               .help = "sum: L = −Σ_t G_t log π(a_t|s_t) over the episode; mean: that sum divided by the episode's "
+                       "length.",
+               .group = "Returns",
+               .when = ApplyWhen::Live},
+              {{"sum", EpisodeLossReduction::Sum}, {"mean", EpisodeLossReduction::Mean}});
 }
 
 }  // namespace dojo::rl

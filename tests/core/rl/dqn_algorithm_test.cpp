@@ -1,5 +1,6 @@
 // DqnAlgorithm: targets against hand values, ε schedule, learning a chain with a known optimal
-// policy (plain, Double DQN with prioritized replay, AdamW + BatchNorm), determinism and save/load.
+// policy (plain, Double DQN with prioritized replay, AdamW + BatchNorm), the L1 / MSE losses on a
+// skewed bandit (median against mean), determinism and save/load.
 #include <gtest/gtest.h>
 
 #include "core/rl/dqn/dqn_algorithm.h"
@@ -132,6 +133,53 @@ TEST(DqnAlgorithm, AdamWWithBatchNormLearnsTheChain) {
   DqnAlgorithm algo(config, loop.behaviour(), 7);
   loop.train(algo, 3000, 3000);
   expectAlwaysRight(algo, 5);
+}
+
+// Q(s, a) of the bandit's one observation after training on uniformly random actions.
+Eigen::Vector2f trainedBanditValues(DqnLoss loss) {
+  DqnConfig config;
+  config.loss = loss;
+  config.learningRate = 3e-3;
+  config.bufferSize = 4000;
+  config.learningStarts = 100;
+  config.batchSize = 64;
+  config.trainFreq = 1;
+  config.targetUpdateInterval = 1;
+  config.explorationInitialEps = 1.0;
+  config.explorationFinalEps = 1.0;
+  config.netArch = {8};
+  TinyLoop<offpolicy_testing::SkewedBanditEnv> loop(offpolicy_testing::SkewedBanditEnv{}, 1, 11);
+  DqnAlgorithm algo(config, loop.behaviour(), 12);
+  loop.train(algo, 4000, 4000);
+  nn::Network q = algo.qNetwork();
+  const Eigen::MatrixXf obs = Eigen::MatrixXf::Ones(1, 1);
+  return q.forward(obs).col(0);
+}
+
+TEST(DqnAlgorithm, L1LossLearnsTheMedianAndMseTheMean) {
+  // Terminal one-step payouts: y = r. L1's Q(0) → median 0, MSE's and Huber's → mean 1/3; Q(1) → 0.25.
+  const Eigen::Vector2f l1 = trainedBanditValues(DqnLoss::L1);
+  const Eigen::Vector2f mse = trainedBanditValues(DqnLoss::Mse);
+  const Eigen::Vector2f huber = trainedBanditValues(DqnLoss::Huber);
+  EXPECT_NEAR(l1[0], 0.0f, 0.05f);
+  EXPECT_NEAR(l1[1], 0.25f, 0.05f);
+  EXPECT_NEAR(mse[0], 1.0f / 3.0f, 0.07f);
+  EXPECT_NEAR(mse[1], 0.25f, 0.05f);
+  EXPECT_NEAR(huber[0], 1.0f / 3.0f, 0.07f);
+  // So the greedy choices differ: L1 takes the sure 0.25, the mean regressions the gamble.
+  EXPECT_GT(l1[1], l1[0]);
+  EXPECT_GT(mse[0], mse[1]);
+}
+
+TEST(DqnAlgorithm, L1LossLearnsTheChain) {
+  // The seed's gym-study DQN: L1 loss, max over the target network, a target copy period.
+  DqnConfig config = chainConfig();
+  config.loss = DqnLoss::L1;
+  TinyLoop<ChainEnv> loop(ChainEnv{}, 1, 2);
+  DqnAlgorithm algo(config, loop.behaviour(), 5);
+  loop.train(algo, 3000, 3000);
+  expectAlwaysRight(algo, 5);
+  EXPECT_DOUBLE_EQ(loop.evaluate(algo, 3, 1), 1.0);
 }
 
 TEST(DqnAlgorithm, SameSeedGivesIdenticalRuns) {

@@ -84,6 +84,22 @@ struct TargetEnv {
   }
 };
 
+/// One-step task with a skewed payout: action 0 pays 1 with probability 1/3 and 0 otherwise (mean
+/// 1/3, median 0), action 1 always pays 0.25. A regression to the mean (MSE, Huber) prefers
+/// action 0; an L1 regression, whose minimizer is the median, prefers action 1.
+struct SkewedBanditEnv {
+  core::Space observationSpace() const { return core::Space::box(Eigen::VectorXf::Zero(1), Eigen::VectorXf::Ones(1)); }
+  core::Space actionSpace() const { return core::Space::discrete(2); }
+  void reset(core::Rng&, Eigen::Ref<Eigen::VectorXf> obs) { obs[0] = 1.0f; }
+  TinyStep step(const Eigen::Ref<const Eigen::VectorXf>& action, core::Rng& rng, Eigen::Ref<Eigen::VectorXf> obs) {
+    TinyStep out;
+    out.reward = action[0] > 0.5f ? 0.25f : (rng.uniform() < 1.0 / 3.0 ? 1.0f : 0.0f);
+    out.terminated = true;
+    obs[0] = 1.0f;
+    return out;
+  }
+};
+
 /// `agents` copies of a tiny env stepped together with auto-reset, filling an AgentBatch as a VecEnv does.
 template <class Env>
 class TinyLoop {

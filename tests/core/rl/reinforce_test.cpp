@@ -74,6 +74,26 @@ TEST(Reinforce, OneEpisodeStepMatchesHandComputedGradient) {
   EXPECT_FALSE(algo.wantsUpdate());
 }
 
+TEST(Reinforce, MeanReductionDividesTheEpisodeLossByItsLength) {
+  // The gym study's DPG: bare returns (no baseline), loss averaged over the episode.
+  ReinforceConfig config;
+  config.netArch = {};
+  config.normalization = nn::Normalization::None;
+  config.gamma = 0.5;
+  config.normalizeReturns = false;
+  config.lossReduction = EpisodeLossReduction::Mean;
+  ReinforceAlgorithm algo(config, tinyBehaviour(), 3);
+  algo.policy().network().parameters().setZero();
+  Eigen::MatrixXf x(2, 1), a;
+  x << 1.0f, 0.0f;
+  algo.act(x, a);
+  algo.observe(stepBatch(0.0f, false), {1, 10});
+  algo.act(x, a);
+  algo.observe(stepBatch(1.0f, true), {2, 10});
+  // G = (0.5, 1); L = −(1/2) Σ G_t log ½ = 0.75 log 2.
+  EXPECT_NEAR(algo.update({2, 10})[0].second, 0.75 * std::log(2.0), 1e-5);
+}
+
 TEST(Reinforce, StandardizedReturnsCenterTheEpisode) {
   ReinforceConfig config;
   config.netArch = {};
