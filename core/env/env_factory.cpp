@@ -1,5 +1,6 @@
 #include "core/env/env_factory.h"
 
+#include "core/env/reward_edit_env.h"
 #include "core/env/time_limit_env.h"
 #include "core/env/vec_env.h"
 
@@ -18,7 +19,7 @@ std::unique_ptr<Env> makeEnv(const SceneEntry& entry, const ParamSet& sceneParam
 
 std::unique_ptr<AgentBatchEnv> makeAgentBatchEnv(const SceneEntry& entry, const ParamSet& sceneParams,
                                                  const Eigen::VectorXd& rewardWeights, int numEnvs,
-                                                 const NormalizeOptions& normalize) {
+                                                 const NormalizeOptions& normalize, const RewardEdits& edits) {
   if (numEnvs < 1) throw InputError({.key = "trainer.n_envs"}, "must be at least 1, got " + std::to_string(numEnvs));
 
   // Copies of a single-agent scene, or the scene's own batch env.
@@ -36,6 +37,8 @@ std::unique_ptr<AgentBatchEnv> makeAgentBatchEnv(const SceneEntry& entry, const 
   if (rewardWeights.size() > 0)
     for (int b = 0; b < env->numBehaviours(); ++b) env->setRewardWeights(b, rewardWeights);
 
+  // Reward edits see the scene's weighted reward; the normalizer sees the edited one.
+  if (edits.active()) env = std::make_unique<RewardEditEnv>(std::move(env), edits);
   if (normalize.observation || normalize.reward) env = std::make_unique<VecNormalize>(std::move(env), normalize);
   return env;
 }

@@ -1,11 +1,13 @@
 #pragma once
-// The env pipeline: scene copies → time limit → VecEnv → normalizer, as the trainer and evaluator use it.
+// The env pipeline: scene copies → time limit → VecEnv → reward edits → normalizer, as the trainer and evaluator use
+// it.
 
 #include <memory>
 
 #include <Eigen/Core>
 
 #include "core/env/agent_batch_env.h"
+#include "core/env/reward_edits.h"
 #include "core/env/scene_registry.h"
 #include "core/env/vec_normalize.h"
 #include "core/params/param_set.h"
@@ -15,11 +17,12 @@ namespace dojo::core {
 /// Builds what a run steps: `numEnvs` ≥ 1 copies from entry.create (each wrapped in a TimeLimitEnv
 /// when `sceneParams` has `max_episode_steps` > 0) joined in a VecEnv, or entry.createBatch when
 /// the scene provides it; then sets `rewardWeights` on every behaviour (empty: the scene's
-/// defaults) and adds a VecNormalize outermost when `normalize` asks for observation or reward
-/// normalization. Throws InputError for a bad count or weights.
+/// defaults), adds a RewardEditEnv when `edits` change anything and a VecNormalize outermost when
+/// `normalize` asks for observation or reward normalization. Throws InputError for a bad count,
+/// weights or edits.
 std::unique_ptr<AgentBatchEnv> makeAgentBatchEnv(const SceneEntry& entry, const ParamSet& sceneParams,
                                                  const Eigen::VectorXd& rewardWeights, int numEnvs,
-                                                 const NormalizeOptions& normalize = {});
+                                                 const NormalizeOptions& normalize = {}, const RewardEdits& edits = {});
 
 /// One single-agent env of a scene with its time limit applied (for tools that step one copy).
 std::unique_ptr<Env> makeEnv(const SceneEntry& entry, const ParamSet& sceneParams);

@@ -17,7 +17,8 @@ NormalizeOptions normalizeOptionsOf(const RunConfig& config) {
 
 std::unique_ptr<AgentBatchEnv> makeRunEnv(const Catalog& catalog, const RunConfig& config) {
   const SceneEntry& scene = catalog.scene(config.sceneId, {"", 0, 0, "scene.id"});
-  auto env = makeAgentBatchEnv(scene, config.scene, {}, config.trainerConfig().nEnvs, normalizeOptionsOf(config));
+  const TrainerConfig trainer = config.trainerConfig();
+  auto env = makeAgentBatchEnv(scene, config.scene, {}, trainer.nEnvs, normalizeOptionsOf(config), trainer.rewardEdits);
   applyRewardWeights(*env, config.reward);
   return env;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // The `trainer:` section of a run: how long to train, how many env copies, evaluation and checkpoints.
 
+#include "core/env/reward_edits.h"
 #include "core/params/param_binding.h"
 
 namespace dojo::core {
@@ -21,6 +22,8 @@ struct TrainerConfig {
   double clipObs = 10.0;
   /// Normalized rewards are clipped to ±clip_reward. Range (0, 10^6].
   double clipReward = 10.0;
+  /// Generic reward edits: terminal_reward, reward_scale, reward_bound (core/env/reward_edits.h).
+  RewardEdits rewardEdits;
   /// Evaluate every this many steps (0: never). Range 0..10^12.
   long long evalEvery = 10000;
   /// Episodes per evaluation. Range 1..10^6.
@@ -95,6 +98,7 @@ struct TrainerConfig {
                          .max = 1e6,
                          .group = "Normalization",
                          .when = ApplyWhen::Restart});
+    rewardEdits.describe(b);
     b.field(evalEvery, {.key = "eval_every",
                         .label = "Evaluate every",
                         .help = "Steps between evaluations (0 disables evaluation).",
