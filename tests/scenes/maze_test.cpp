@@ -235,6 +235,33 @@ TEST(MazeEnv, GoalEndsTheEpisodeAndResetReturnsToTheStart) {
   EXPECT_EQ(r.rewardTerms[3], 3.0);
 }
 
+TEST(MazeEnv, ContinuingGoalIsATruncationWhoseObservationIsTheStarts) {
+  // goal_terminal false, the original code's stream: the reach step is not terminal, the robot is
+  // back at the start within the step and the observation is the start's reading (newest first).
+  MazeEnv env = smallEnv({.frameStack = 2, .goalTerminal = false});
+  Eigen::VectorXf obs, startReading;
+  env.reset(3, obs);
+  startReading = obs.head(MazeEnv::kFrameSize);
+  core::StepResult r;
+  for (int i = 0; i < 2; ++i) env.step(act(Right), r);
+  const Eigen::VectorXf besideGoal = r.observation.head(MazeEnv::kFrameSize);
+  env.step(act(Right), r);
+  EXPECT_FALSE(r.terminated);
+  EXPECT_TRUE(r.truncated);
+  EXPECT_TRUE(r.success);
+  EXPECT_EQ(r.reward, 1.0);
+  EXPECT_EQ(env.robot(), (MazeCell{1, 1}));
+  EXPECT_EQ(r.observation.head(MazeEnv::kFrameSize), startReading);
+  EXPECT_EQ(r.observation.tail(MazeEnv::kFrameSize), besideGoal);  // the older frame is the one before the reach
+  // The pipeline's reset after the truncation changes nothing.
+  env.reset(std::nullopt, obs);
+  EXPECT_EQ(obs, r.observation);
+  EXPECT_EQ(env.robot(), (MazeCell{1, 1}));
+  for (int i = 0; i < 3; ++i) env.step(act(Right), r);
+  EXPECT_TRUE(r.truncated);
+  EXPECT_EQ(env.goalReaches(1), 2);
+}
+
 TEST(MazeEnv, BatterySwitchesTasksByStepCount) {
   MazeEnv env = smallEnv({.frameStack = 1, .stepsPerTask = 1000});
   Eigen::VectorXf obs;
