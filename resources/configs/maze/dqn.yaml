@@ -2,10 +2,12 @@
 # Conditioning", Appendix D (hidden 100 with BatchNorm, AdamW lr 1e-4, weight decay 0.01, memory
 # 10,000, batch 64, ε 1 → 0.05 over 100,000 steps, target update every step, k = 8).
 # Original (Table 5, 5 mazes × 10 seeds): task 1 3072 ± 386, task 2 230 ± 208, task 3 5021 ± 2647 goals.
+# goal_terminal: false is the original code's unbroken stream (a reach bootstraps from the start);
+# scenes/maze/README.md, "The DQN gap to the original", measures it.
 # Paths are relative to the repository root: run robodojo from there (or edit maze_file).
 scene:
   id: maze
-  params: {maze_file: resources/mazes/maze1.txt, frame_stack: 8, steps_per_task: 100000, task: battery, max_episode_steps: 100000}
+  params: {maze_file: resources/mazes/maze1.txt, frame_stack: 8, steps_per_task: 100000, task: battery, max_episode_steps: 100000, goal_terminal: false}
 algorithm:
   id: dqn
   params:
