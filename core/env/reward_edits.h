@@ -12,7 +12,7 @@ struct RewardEdits {
   /// Added to the reward of a step that ends its episode in a terminal state (not of a time-limit
   /// truncation); it becomes the reward term `terminal` with this weight (terminal_reward, any sign).
   double terminalReward = 0.0;
-  /// Factor on the learner's reward, e.g. 0.01 maps LunarLander's ±100 into [−1, 1] (reward_scale, > 0).
+  /// Factor on the learner's reward, e.g. 1/140 maps LunarLander's ±100 into [−1, 1] (reward_scale, > 0).
   double rewardScale = 1.0;
   /// After scaling, the learner's reward is clipped to ±reward_bound; 0 leaves it unbounded (reward_bound, ≥ 0).
   double rewardBound = 0.0;
