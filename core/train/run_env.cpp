@@ -18,8 +18,8 @@ NormalizeOptions normalizeOptionsOf(const RunConfig& config) {
 std::unique_ptr<AgentBatchEnv> makeRunEnv(const Catalog& catalog, const RunConfig& config) {
   const SceneEntry& scene = catalog.scene(config.sceneId, {"", 0, 0, "scene.id"});
   const TrainerConfig trainer = config.trainerConfig();
-  auto env =
-      makeAgentBatchEnv(scene, config.scene, {}, trainer.nEnvs, normalizeOptionsOf(config), trainer.behaviourName);
+  auto env = makeAgentBatchEnv(scene, config.scene, {}, trainer.nEnvs, normalizeOptionsOf(config), trainer.rewardEdits,
+                               trainer.behaviourName);
   applyRewardWeights(*env, config.reward);
   return env;
 }
