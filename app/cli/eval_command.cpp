@@ -36,7 +36,7 @@ class EvalCommand final : public Command {
     const long long seed = m_seed.empty() ? -1 : parseIntegerFlag(m_seed, "--seed", 0, 4611686018427387904LL);
     core::RestoredRun run = core::restoreRun(appCatalog(), folderArgument(m_target));
     const core::TrainerConfig trainer = run.config.trainerConfig();
-    core::Evaluator evaluator([&] { return core::makeRunEnv(appCatalog(), run.config); });
+    core::Evaluator evaluator([&] { return core::makeEvaluationEnv(appCatalog(), run.config); });
     const core::EvalResult result =
         evaluator.evaluate(run.learnerPointers(), static_cast<int>(episodes > 0 ? episodes : trainer.evalEpisodes),
                            static_cast<std::uint64_t>(seed >= 0 ? seed : trainer.evalSeed), run.env.get());

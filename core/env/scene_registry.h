@@ -8,6 +8,7 @@
 
 #include "core/base/registry.h"
 #include "core/env/agent_batch_env.h"
+#include "core/env/curriculum_param.h"
 #include "core/env/env.h"
 
 namespace dojo::core {
@@ -31,6 +32,9 @@ struct SceneEntry {
   /// False when every seed gives the same first observation by design (the maze's fixed start);
   /// the contract test then skips its "different seeds differ" checks.
   bool resetDependsOnSeed = true;
+  /// Optional: the scene parameters a curriculum moves from λ = 0 to λ = 1 (core/env/curriculum_param.h);
+  /// with `trainer.curriculum.enabled` the trainer raises λ as the agents succeed.
+  std::vector<CurriculumParam> curriculum;
 };
 
 /// The scenes a program offers; app/ and the tests fill one with scenes::registerAll

@@ -55,6 +55,7 @@ std::string encodeCheckpoint(const CheckpointData& data) {
   out.write<std::uint64_t>(data.algorithmStates.size());
   for (const auto& state : data.algorithmStates) out.writeBlob(state);
   out.writeBlob(data.envState);
+  out.writeBlob(data.curriculumState);
   return out.container(kCheckpointMagic, kCheckpointVersion);
 }
 
@@ -64,7 +65,8 @@ void writeCheckpoint(const std::filesystem::path& path, const CheckpointData& da
 
 CheckpointData readCheckpoint(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) throw InputError({path.string()}, "no such checkpoint file");
-  BinaryReader in = BinaryReader::openContainer(path, kCheckpointMagic, kCheckpointVersion, kCheckpointVersion);
+  std::uint32_t version = 0;
+  BinaryReader in = BinaryReader::openContainer(path, kCheckpointMagic, 1, kCheckpointVersion, &version);
   // Read back in the order written, checking counts and flags for plausibility.
   CheckpointData data;
   data.configYaml = in.readString();
@@ -84,6 +86,8 @@ CheckpointData readCheckpoint(const std::filesystem::path& path) {
   if (behaviours == 0 || behaviours > 1024) in.corrupt("behaviour count");
   for (std::uint64_t b = 0; b < behaviours; ++b) data.algorithmStates.push_back(in.readString());
   data.envState = in.readString();
+  // Version 2 on: the curriculum state.
+  if (version >= 2) data.curriculumState = in.readString();
   if (!in.atEnd()) in.corrupt("unexpected bytes after the end");
   if (data.steps < 0 || data.envSteps < 0 || data.episodes < 0 || data.updates < 0) in.corrupt("negative counter");
   return data;

@@ -14,8 +14,9 @@ namespace dojo::core {
 
 /// The container magic of checkpoint files.
 inline constexpr const char* kCheckpointMagic = "DOJOCKPT";
-/// The checkpoint format version this build writes (and the only one it reads).
-inline constexpr std::uint32_t kCheckpointVersion = 1;
+/// The checkpoint format version this build writes. Version 2 added the curriculum state; version 1
+/// files (without it) are still read.
+inline constexpr std::uint32_t kCheckpointVersion = 2;
 
 /// The contents of one checkpoint.
 struct CheckpointData {
@@ -45,6 +46,8 @@ struct CheckpointData {
   std::vector<std::string> algorithmStates;
   /// The AgentBatchEnv::save() payload (scene states, episode accumulators, normalizer statistics).
   std::string envState;
+  /// The CurriculumSchedule::save() payload (λ and the success window); empty without a curriculum.
+  std::string curriculumState;
 };
 
 /// Serializes a checkpoint as a DOJOCKPT container.

@@ -1,5 +1,7 @@
 #include "core/train/run_env.h"
 
+#include "core/base/input_error.h"
+#include "core/env/curriculum_param.h"
 #include "core/env/env_factory.h"
 
 namespace dojo::core {
@@ -20,6 +22,23 @@ std::unique_ptr<AgentBatchEnv> makeRunEnv(const Catalog& catalog, const RunConfi
   auto env = makeAgentBatchEnv(scene, config.scene, {}, config.trainerConfig().nEnvs, normalizeOptionsOf(config));
   applyRewardWeights(*env, config.reward);
   return env;
+}
+
+RunConfig configAtCurriculumLevel(const Catalog& catalog, const RunConfig& config, double level) {
+  // Without a curriculum the scene keeps its configured parameters.
+  if (!config.trainerConfig().curriculum.enabled) return config;
+  const SceneEntry& scene = catalog.scene(config.sceneId, {"", 0, 0, "scene.id"});
+  if (scene.curriculum.empty())
+    throw InputError({"", 0, 0, "trainer.curriculum.enabled"},
+                     "scene '" + scene.id + "' declares no curriculum parameters; set it to false");
+  checkCurriculumDeclaration(scene.id, scene.curriculum, config.scene);
+  RunConfig out = config;
+  out.scene = sceneParamsAtLevel(config.scene, scene.curriculum, level);
+  return out;
+}
+
+std::unique_ptr<AgentBatchEnv> makeEvaluationEnv(const Catalog& catalog, const RunConfig& config) {
+  return makeRunEnv(catalog, configAtCurriculumLevel(catalog, config, 1.0));
 }
 
 void applyRewardWeights(AgentBatchEnv& env, const ParamSet& reward) {

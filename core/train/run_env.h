@@ -18,6 +18,14 @@ NormalizeOptions normalizeOptionsOf(const RunConfig& config);
 /// InputError when the scene is unknown or refuses.
 std::unique_ptr<AgentBatchEnv> makeRunEnv(const Catalog& catalog, const RunConfig& config);
 
+/// `config` with the scene's curriculum parameters at level `level` when trainer.curriculum.enabled
+/// (unchanged otherwise). Throws InputError naming trainer.curriculum.enabled when the scene declares
+/// no curriculum.
+RunConfig configAtCurriculumLevel(const Catalog& catalog, const RunConfig& config, double level);
+
+/// The env evaluations use: as makeRunEnv, with the curriculum (when enabled) at λ = 1, the full task.
+std::unique_ptr<AgentBatchEnv> makeEvaluationEnv(const Catalog& catalog, const RunConfig& config);
+
 /// Sets each behaviour's weights from a `reward` section (terms it lacks keep their default weight).
 void applyRewardWeights(AgentBatchEnv& env, const ParamSet& reward);
 

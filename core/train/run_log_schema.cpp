@@ -38,8 +38,9 @@ std::string behaviourMetricKey(std::string_view key, std::string_view behaviour,
   return severalBehaviours ? std::string(key) + "/" + std::string(behaviour) : std::string(key);
 }
 
-RunLogSchema::RunLogSchema(const std::vector<BehaviourInfo>& behaviours, std::vector<std::string> statKeys)
-    : m_statKeys(std::move(statKeys)) {
+RunLogSchema::RunLogSchema(const std::vector<BehaviourInfo>& behaviours, std::vector<std::string> statKeys,
+                           bool curriculum)
+    : m_curriculum(curriculum), m_statKeys(std::move(statKeys)) {
   // The union of every behaviour's reward terms, in first-seen order, and where each behaviour's land.
   for (const BehaviourInfo& info : behaviours) {
     m_definesSuccess = m_definesSuccess || info.definesSuccess;
@@ -56,10 +57,11 @@ std::vector<std::string> RunLogSchema::columns(RunLog log) const {
   std::vector<std::string> out;
   switch (log) {
     case RunLog::Metrics:
-      // step, episode, behaviour, agent, return, length, [success], wall_time, reward/<term>...
+      // step, episode, behaviour, agent, return, length, [success], [curriculum_level], wall_time, reward/<term>...
       out = {std::string(kColumnStep),  std::string(kColumnEpisode), std::string(kColumnBehaviour),
              std::string(kColumnAgent), std::string(kColumnReturn),  std::string(kColumnLength)};
       if (m_definesSuccess) out.emplace_back(kColumnSuccess);
+      if (m_curriculum) out.emplace_back(kColumnCurriculumLevel);
       out.emplace_back(kColumnWallTime);
       for (const auto& term : m_rewardTerms) out.push_back(std::string(kRewardColumnPrefix) + term);
       break;

@@ -29,6 +29,7 @@ inline constexpr std::string_view kColumnAgent = "agent";
 inline constexpr std::string_view kColumnReturn = "return";
 inline constexpr std::string_view kColumnLength = "length";
 inline constexpr std::string_view kColumnSuccess = "success";
+inline constexpr std::string_view kColumnCurriculumLevel = "curriculum_level";
 inline constexpr std::string_view kColumnWallTime = "wall_time";
 inline constexpr std::string_view kColumnUpdate = "update";
 inline constexpr std::string_view kColumnMeanReturn = "mean_return";
@@ -50,9 +51,10 @@ struct MetricColumn {
 
 /// The fixed columns that are metrics. Reward-term and statistic columns follow the rules of
 /// metricKeyOf(); every other fixed column (step, episode, agent, wall_time, ...) is an axis or a label.
-inline constexpr std::array<MetricColumn, 4> kMetricColumns = {{
+inline constexpr std::array<MetricColumn, 5> kMetricColumns = {{
     {RunLog::Metrics, kColumnReturn, "rollout/ep_return"},
     {RunLog::Metrics, kColumnLength, "rollout/ep_length"},
+    {RunLog::Metrics, kColumnCurriculumLevel, "curriculum/level"},
     {RunLog::Eval, kColumnMeanReturn, "eval/mean_return"},
     {RunLog::Eval, kColumnSuccessRate, "eval/success_rate"},
 }};
@@ -67,16 +69,21 @@ std::string metricKeyOf(RunLog log, std::string_view column);
 std::string behaviourMetricKey(std::string_view key, std::string_view behaviour, bool severalBehaviours);
 
 /// The columns of one run's CSV logs, fixed when the run starts: metrics.csv gets a success column
-/// when any behaviour defines success and one reward/<term> column per term of the union of the
-/// behaviours' terms (first-seen order); train.csv one column per statistic the learners declare.
+/// when any behaviour defines success, a curriculum_level column when the run has a curriculum, and
+/// one reward/<term> column per term of the union of the behaviours' terms (first-seen order);
+/// train.csv one column per statistic the learners declare.
 class RunLogSchema {
  public:
   /// The schema of a run whose env has `behaviours` and whose learners declare `statKeys`
-  /// (their updateStatKeys(), the same for every behaviour of a run).
-  RunLogSchema(const std::vector<BehaviourInfo>& behaviours, std::vector<std::string> statKeys);
+  /// (their updateStatKeys(), the same for every behaviour of a run); `curriculum` when the run
+  /// trains on a curriculum (trainer.curriculum.enabled).
+  RunLogSchema(const std::vector<BehaviourInfo>& behaviours, std::vector<std::string> statKeys,
+               bool curriculum = false);
 
   /// Whether metrics.csv has `success` and eval.csv `success_rate`.
   bool definesSuccess() const { return m_definesSuccess; }
+  /// Whether metrics.csv has `curriculum_level`.
+  bool hasCurriculum() const { return m_curriculum; }
   /// The reward terms with a metrics.csv column, in column order.
   const std::vector<std::string>& rewardTerms() const { return m_rewardTerms; }
   /// For behaviour `b`: the index in rewardTerms() of each of its terms, in its own term order.
@@ -88,6 +95,7 @@ class RunLogSchema {
 
  private:
   bool m_definesSuccess = false;
+  bool m_curriculum = false;
   std::vector<std::string> m_rewardTerms;
   std::vector<std::vector<int>> m_termColumns;
   std::vector<std::string> m_statKeys;

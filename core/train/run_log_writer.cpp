@@ -41,6 +41,7 @@ std::string RunLogWriter::episodeRow(const EpisodeRecord& record) const {
                     csvField(record.behaviourName) + "," + std::to_string(summary.agent) + "," +
                     formatNumber(summary.episodeReturn) + "," + std::to_string(summary.length);
   if (m_schema.definesSuccess()) row += summary.success ? ",1" : ",0";
+  if (m_schema.hasCurriculum()) row += "," + formatNumber(record.curriculumLevel.value_or(0.0));
   row += "," + seconds3(record.wallTime);
 
   // The behaviour's term sums in their columns; the other terms' columns stay empty.

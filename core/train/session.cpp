@@ -16,15 +16,23 @@
 //    identical fresh env and kept.
 // 7. A resumed run rebuilds the env and learners from the checkpoint's config and loads their
 //    states, so the rows it appends equal those of an uninterrupted run.
+// 8. Curriculum (trainer.curriculum.enabled): every finished training episode of a behaviour that
+//    defines success feeds its flag to the CurriculumSchedule, in behaviour then end order; a change
+//    of λ (an advance or a live edit of curriculum.level) sets the scene parameters at the new λ,
+//    which each agent takes at its next episode, and is a "curriculum" event. Evaluations build
+//    their env at λ = 1 and feed nothing. λ and the window are saved in checkpoints.
 #include "core/train/session.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
 #include "core/base/atomic_file.h"
+#include "core/base/binary_io.h"
 #include "core/base/resource_dir.h"
+#include "core/env/curriculum_param.h"
 #include "core/env/vec_normalize.h"
 #include "core/train/json_text.h"
 #include "core/train/run_env.h"
@@ -111,8 +119,8 @@ Session::Session(ResumeTag, const Catalog& catalog, const CheckpointData& checkp
                  const std::filesystem::path& checkpointPath, const std::filesystem::path& runDir,
                  const RunConfig& config)
     : m_catalog(catalog), m_initialConfig(config), m_config(config), m_run(runDir) {
-  // Rebuild from the checkpoint's config, then overwrite every state with the stored one.
-  buildRun();
+  // Rebuild from the checkpoint's config (the scene at the stored λ), then overwrite every state.
+  buildRun(checkpoint.curriculumState, checkpointPath.string());
   BinaryReader envState(checkpoint.envState, checkpointPath.string());
   m_env->load(envState);
   if (checkpoint.algorithmStates.size() != m_learners.size())
@@ -195,14 +203,26 @@ Session::~Session() {
   if (m_worker.joinable()) m_worker.join();
 }
 
-void Session::buildRun() {
+void Session::buildRun(const std::string& curriculumState, const std::string& stateSource) {
   // Registry entries of the scene and the algorithm.
   m_trainer = m_config.trainerConfig();
   m_algorithmEntry = &m_catalog.algorithm(m_config.algorithmId, {"", 0, 0, "algorithm.id"});
 
-  // The training env and its evaluation twin, with the run's reward weights.
-  m_env = makeRunEnv(m_catalog, m_config);
-  m_evaluator = std::make_unique<Evaluator>([this] { return makeRunEnv(m_catalog, m_config); });
+  // The curriculum at its start level, or at the level a checkpoint stored.
+  m_curriculum.reset();
+  m_curriculumParams.clear();
+  if (m_trainer.curriculum.enabled) {
+    m_curriculum = std::make_unique<CurriculumSchedule>(m_trainer.curriculum);
+    m_curriculumParams = m_catalog.scene(m_config.sceneId, {"", 0, 0, "scene.id"}).curriculum;
+    if (!curriculumState.empty()) {
+      BinaryReader in(curriculumState, stateSource);
+      m_curriculum->load(in);
+    }
+  }
+
+  // The training env (the scene at the curriculum's λ) and its evaluation twin (at λ = 1).
+  m_env = makeRunEnv(m_catalog, configAtCurriculumLevel(m_catalog, m_config, m_curriculum ? m_curriculum->level() : 0));
+  m_evaluator = std::make_unique<Evaluator>([this] { return makeEvaluationEnv(m_catalog, m_config); });
 
   // One learner per behaviour, seeded from a stream split off the session's (whose next value seeds the env).
   Rng seeds = m_rng.split();
@@ -216,6 +236,10 @@ void Session::buildRun() {
     m_learnerPointers.push_back(m_learners.back().get());
     m_totalAgents += m_env->behaviour(b).numAgents;
   }
+  if (m_curriculum && std::none_of(m_behaviours.begin(), m_behaviours.end(),
+                                   [](const BehaviourInfo& info) { return info.definesSuccess; }))
+    throw InputError({"", 0, 0, "trainer.curriculum.enabled"},
+                     "scene '" + m_config.sceneId + "' reports no success, which the curriculum advances on");
 
   // The recorder, with the run's rules and reward weights (it reads back files a resumed run kept).
   EpisodeRecorder::RunInfo info;
@@ -230,8 +254,8 @@ void Session::buildRun() {
   m_recorder->setWeights(recordedWeights());
 
   // The CSV logs' columns: the behaviours' reward terms and the learners' declared statistics.
-  m_logWriter = std::make_unique<RunLogWriter>(RunLogSchema(m_behaviours, m_learners.front()->updateStatKeys()),
-                                               m_config.algorithmId);
+  m_logWriter = std::make_unique<RunLogWriter>(
+      RunLogSchema(m_behaviours, m_learners.front()->updateStatKeys(), m_curriculum != nullptr), m_config.algorithmId);
 }
 
 void Session::addCallback(SessionCallback* callback) {
@@ -417,15 +441,19 @@ void Session::applyEdits(const std::vector<Edit>& edits) {
       applyRewardWeights(*m_env, m_config.reward);
       m_recorder->setWeights(recordedWeights());
     } else if (edit.section == "scene") {
-      m_env->setSceneParams(m_config.scene);
+      m_env->setSceneParams(sceneParamsInForce());
     } else if (edit.section == "trainer") {
       m_trainer = m_config.trainerConfig();
       m_recorder->setRules(recordingRules());
+      if (m_curriculum) m_curriculum->setRule(m_trainer.curriculum);
     }
     emitEvent("param", [&](JsonObject& o) {
       o.string("section", edit.section).string("key", edit.key);
       o.raw("old", jsonParamValue(old)).raw("new", jsonParamValue(edit.value));
     });
+    // A live edit of curriculum.level sets λ itself.
+    if (m_curriculum && edit.section == "trainer" && edit.key == "curriculum.level")
+      applyCurriculumChange(m_curriculum->setLevel(m_trainer.curriculum.level), "edit");
   }
 }
 
@@ -515,6 +543,12 @@ void Session::logEpisode(int behaviour, const EpisodeSummary& summary) {
   record.behaviourName = m_env->behaviour(behaviour).name;
   record.summary = summary;
   record.wallTime = wallTime();
+  // The curriculum counts the episode's success (behaviours that define success only).
+  if (m_curriculum) {
+    if (m_env->behaviour(behaviour).definesSuccess)
+      if (const auto change = m_curriculum->addEpisode(summary.success)) applyCurriculumChange(*change, "advance");
+    record.curriculumLevel = m_curriculum->level();
+  }
   m_recentReturns.push_back(summary.episodeReturn);
   m_recentReturnSum += summary.episodeReturn;
   if (m_recentReturns.size() > 100) {
@@ -526,6 +560,20 @@ void Session::logEpisode(int behaviour, const EpisodeSummary& summary) {
   m_run.append(RunLog::Metrics, m_logWriter->episodeRow(record));
   m_recorder->episodeFinished(record);
   for (auto* callback : m_callbacks) callback->onEpisode(record);
+}
+
+ParamSet Session::sceneParamsInForce() const {
+  return m_curriculum ? sceneParamsAtLevel(m_config.scene, m_curriculumParams, m_curriculum->level()) : m_config.scene;
+}
+
+void Session::applyCurriculumChange(const CurriculumChange& change, const char* reason) {
+  // The agents take the new level's parameters at their next episode; the change is an event.
+  m_env->setSceneParams(sceneParamsInForce());
+  emitEvent("curriculum", [&](JsonObject& o) {
+    o.string("reason", reason).integer("episode", m_episodes);
+    o.number("old", change.oldLevel).number("new", change.newLevel);
+    o.number("success_rate", change.successRate).integer("window_episodes", change.windowEpisodes);
+  });
 }
 
 void Session::runEvaluation() {
@@ -552,7 +600,7 @@ void Session::runEvaluation() {
 void Session::recordEvaluationEpisode() {
   // The evaluation's first episode of agent 0, played again on an identical fresh env: same
   // config, same frozen normalizer statistics, same seed, the same deterministic policy.
-  const std::unique_ptr<AgentBatchEnv> env = makeRunEnv(m_catalog, m_config);
+  const std::unique_ptr<AgentBatchEnv> env = makeEvaluationEnv(m_catalog, m_config);
   if (VecNormalize* normalizer = findNormalizer(*env)) {
     normalizer->setTraining(false);
     if (VecNormalize* source = findNormalizer(*m_env))
@@ -600,6 +648,11 @@ CheckpointData Session::checkpointData() const {
   BinaryWriter envOut;
   m_env->save(envOut);
   data.envState = envOut.bytes();
+  if (m_curriculum) {
+    BinaryWriter curriculumOut;
+    m_curriculum->save(curriculumOut);
+    data.curriculumState = curriculumOut.bytes();
+  }
   return data;
 }
 
@@ -666,6 +719,8 @@ void Session::publishState() {
                            : -1.0;
   m_state.recentEpisodes = static_cast<int>(m_recentReturns.size());
   m_state.meanReturn = m_recentReturns.empty() ? 0.0 : m_recentReturnSum / static_cast<double>(m_recentReturns.size());
+  m_state.curriculumEnabled = m_curriculum != nullptr;
+  m_state.curriculumLevel = m_curriculum ? m_curriculum->level() : 0.0;
 }
 
 void Session::writeSummary(RunStatus status, const std::string& error) {
@@ -681,6 +736,7 @@ void Session::writeSummary(RunStatus status, const std::string& error) {
         m_recentReturns.empty() ? "null" : jsonNumber(sum / static_cast<double>(m_recentReturns.size())));
   o.integer("final_mean_return_episodes", static_cast<long long>(m_recentReturns.size()));
   o.raw("last_eval", evalJson(m_lastEval)).raw("best_eval", evalJson(m_bestEval));
+  if (m_curriculum) o.number("curriculum_level", m_curriculum->level());
   const auto checkpoints = m_run.stepCheckpoints();
   o.raw("latest_checkpoint",
         checkpoints.empty() ? "null" : jsonString("checkpoints/" + checkpoints.front().second.filename().string()));

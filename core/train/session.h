@@ -18,6 +18,7 @@
 #include "core/env/agent_batch_env.h"
 #include "core/rl/common/algorithm.h"
 #include "core/train/checkpoint.h"
+#include "core/train/curriculum_schedule.h"
 #include "core/train/episode_recorder.h"
 #include "core/train/evaluator.h"
 #include "core/train/run_config.h"
@@ -112,8 +113,8 @@ class Session {
     ParamValue value;
   };
 
-  // Construction shared by new and resumed runs.
-  void buildRun();
+  // Construction shared by new and resumed runs (a resumed one passes its stored curriculum state).
+  void buildRun(const std::string& curriculumState = {}, const std::string& stateSource = {});
   void validateEdit(const std::string& section, const std::string& key, const std::function<void(ParamSet&)>& set);
 
   // The worker.
@@ -121,6 +122,9 @@ class Session {
   void applyEdits(const std::vector<Edit>& edits);
   bool stepOnce();
   void logEpisode(int behaviour, const EpisodeSummary& summary);
+  // The curriculum: the scene parameters at the current λ, and a change of λ taken into the env and the log.
+  ParamSet sceneParamsInForce() const;
+  void applyCurriculumChange(const CurriculumChange& change, const char* reason);
   void runEvaluation();
   void recordEvaluationEpisode();
   RecordingRules recordingRules() const;
@@ -156,6 +160,9 @@ class Session {
   int m_totalAgents = 0;
   // The lines of metrics.csv, train.csv and eval.csv (the schema fixed by the env and learners).
   std::unique_ptr<RunLogWriter> m_logWriter;
+  // λ and its success window when trainer.curriculum.enabled (else null), and the scene's declaration.
+  std::unique_ptr<CurriculumSchedule> m_curriculum;
+  std::vector<CurriculumParam> m_curriculumParams;
 
   // Counters and results, owned by the worker.
   long long m_envSteps = 0;

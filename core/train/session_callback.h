@@ -2,6 +2,7 @@
 // What a training session reports while it runs, and the callback interface that receives it.
 // Callbacks run on the session's worker thread: the GUI copies what it needs and returns quickly.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,9 @@ struct EpisodeRecord {
   EpisodeSummary summary;
   /// Seconds of training wall time since the run began.
   double wallTime = 0.0;
+  /// The curriculum level λ after this episode's success flag was counted (the metrics.csv
+  /// `curriculum_level` column); empty when the run has no curriculum.
+  std::optional<double> curriculumLevel;
 };
 
 /// One update of one behaviour's learner as logged to train.csv.
@@ -102,6 +106,10 @@ struct SessionState {
   double wallTime = 0.0;
   /// The error that ended the run when status is Failed.
   std::string error;
+  /// Whether the run trains on a curriculum (trainer.curriculum.enabled).
+  bool curriculumEnabled = false;
+  /// The curriculum level λ in [0, 1] now (0 without a curriculum).
+  double curriculumLevel = 0.0;
 };
 
 /// Receives a session's reports. Every method has an empty default; all run on the worker thread.

@@ -2,6 +2,7 @@
 // The `trainer:` section of a run: how long to train, how many env copies, evaluation and checkpoints.
 
 #include "core/params/param_binding.h"
+#include "core/train/curriculum_settings.h"
 
 namespace dojo::core {
 
@@ -45,6 +46,8 @@ struct TrainerConfig {
   bool recordEval = false;
   /// Disk budget of the run's replays folder in MiB. Range [0.01, 10^6].
   double replayBudgetMb = 100.0;
+  /// The curriculum keys (`curriculum.enabled`, `curriculum.window`, ...; core/train/curriculum_settings.h).
+  CurriculumSettings curriculum;
 
   template <class Binder>
   void describe(Binder& b) {
@@ -179,6 +182,7 @@ struct TrainerConfig {
              .unit = "MiB",
              .group = "Recording",
              .when = ApplyWhen::Live});
+    curriculum.describe(b);
   }
 };
 
