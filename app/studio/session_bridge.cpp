@@ -68,6 +68,11 @@ void SessionBridge::onEpisode(const core::EpisodeRecord& record) {
       add(keyFor(terms[i], record.behaviour), point);
     }
   }
+  // The curriculum level is the run's, not a behaviour's: no suffix.
+  if (record.curriculumLevel) {
+    point.value = *record.curriculumLevel;
+    add(keyOf(core::RunLog::Metrics, core::kColumnCurriculumLevel), point);
+  }
 }
 
 void SessionBridge::onUpdate(const core::UpdateRecord& record) {
@@ -104,8 +109,10 @@ void SessionBridge::onEvaluation(const core::EvalResult& result, bool best) {
 }
 
 void SessionBridge::onEvent(const core::SessionEvent& event) {
-  // Every event goes to the log; applied parameter edits also become plot markers.
-  if (auto marker = paramEventMarker(event.json)) {
+  // Every event goes to the log; applied parameter edits and curriculum advances also become plot markers.
+  auto marker = paramEventMarker(event.json);
+  if (!marker) marker = curriculumEventMarker(event.json);
+  if (marker) {
     std::lock_guard lock(m_mutex);
     m_pending.markers.push_back(*marker);
     m_pending.log.emplace_back(tr("Step %1: %2").arg(event.step).arg(marker->tooltip), false);

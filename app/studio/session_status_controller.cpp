@@ -26,13 +26,15 @@ SessionStatusController::SessionStatusController(TrainingController* controller,
   m_return = new QLabel(bar);
   m_speed = new QLabel(bar);
   m_eta = new QLabel(bar);
+  m_curriculum = new QLabel(bar);
   // Each label is as wide as its longest usual text, so the bar does not jump or clip.
   const std::pair<QLabel*, QString> labels[] = {{m_phase, tr("Stopping…")},
                                                 {m_step, tr("Step %L1 / %L2").arg(10000000).arg(10000000)},
                                                 {m_episode, tr("Episode %L1").arg(100000)},
                                                 {m_return, tr("Return %1").arg(-10000.0, 0, 'f', 1)},
                                                 {m_speed, tr("%L1 steps/s").arg(100000)},
-                                                {m_eta, tr("ETA %1").arg(formatDuration(36000.0))}};
+                                                {m_eta, tr("ETA %1").arg(formatDuration(36000.0))},
+                                                {m_curriculum, tr("Level λ %1").arg(0.875, 0, 'f', 3)}};
   const QFontMetrics metrics(bar->font());
   for (const auto& [label, sample] : labels) {
     label->setContentsMargins(6, 0, 6, 0);
@@ -66,6 +68,8 @@ QString SessionStatusController::phaseText() const {
 
 QString SessionStatusController::stepText() const { return m_step->text(); }
 
+QString SessionStatusController::curriculumText() const { return m_curriculum->text(); }
+
 void SessionStatusController::showPhase() { m_phase->setText(QString("<b>%1</b>").arg(phaseText().toHtmlEscaped())); }
 
 void SessionStatusController::showState(const core::SessionState& state) {
@@ -79,6 +83,9 @@ void SessionStatusController::showState(const core::SessionState& state) {
   m_speed->setText(tr("%L1 steps/s").arg(state.stepsPerSecond, 0, 'f', 0));
   const bool running = m_controller->phase() == TrainingController::Phase::Running;
   m_eta->setText(tr("ETA %1").arg(formatDuration(running ? state.etaSeconds : -1.0)));
+  // The curriculum level, only for runs that have one.
+  m_curriculum->setText(state.curriculumEnabled ? tr("Level λ %1").arg(state.curriculumLevel, 0, 'f', 3) : QString());
+  m_curriculum->setVisible(state.curriculumEnabled);
 }
 
 }  // namespace dojo::app

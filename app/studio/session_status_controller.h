@@ -1,6 +1,6 @@
 #pragma once
 // SessionStatusController: the status bar's session read-out — phase, step, episode, return,
-// steps/s and ETA — kept up to date from the TrainingController.
+// steps/s, ETA and, for runs with a curriculum, its level — kept up to date from the TrainingController.
 
 #include <QObject>
 
@@ -13,8 +13,9 @@ namespace dojo::app {
 
 class TrainingController;
 
-/// Adds six permanent labels to a status bar and refreshes them on every state report, phase
-/// change and new config (which shows its own step total until its run reports).
+/// Adds seven permanent labels to a status bar and refreshes them on every state report, phase
+/// change and new config (which shows its own step total until its run reports). The curriculum
+/// label is shown only while the reported run has a curriculum.
 class SessionStatusController : public QObject {
   Q_OBJECT
 
@@ -26,6 +27,8 @@ class SessionStatusController : public QObject {
   QString phaseText() const;
   /// The step label's text, e.g. "Step 2,048 / 100,000".
   QString stepText() const;
+  /// The curriculum label's text, e.g. "Level λ 0.375" (empty while the run has no curriculum).
+  QString curriculumText() const;
 
  private:
   void showPhase();
@@ -38,6 +41,7 @@ class SessionStatusController : public QObject {
   QLabel* m_return = nullptr;
   QLabel* m_speed = nullptr;
   QLabel* m_eta = nullptr;
+  QLabel* m_curriculum = nullptr;
 };
 
 /// "1h 02m", "3m 20s", "45s", or "—" for a negative (unknown) number of seconds.

@@ -14,6 +14,7 @@
 #include "app/studio/studio_workspace.h"
 #include "core/base/input_error.h"
 #include "core/train/run_env.h"
+#include "widgets/runs/run_event_log.h"
 #include "widgets/runs/run_metrics_loader.h"
 
 namespace dojo::app {
@@ -65,6 +66,19 @@ std::optional<widgets::EventMarker> paramEventMarker(const std::string& json) {
   marker.label = object.value("key").toString();
   marker.tooltip = marker.label + " " + jsonValueText(object.value("old")) + " → " + jsonValueText(object.value("new"));
   return marker;
+}
+
+std::optional<widgets::EventMarker> curriculumEventMarker(const std::string& json) {
+  // Only well-formed "curriculum" objects of an advance make a marker.
+  const QJsonDocument document = QJsonDocument::fromJson(QByteArray::fromStdString(json));
+  if (!document.isObject()) return std::nullopt;
+  const QJsonObject object = document.object();
+  if (object.value("type").toString() != "curriculum" || object.value("reason").toString() != "advance")
+    return std::nullopt;
+  return widgets::curriculumAdvanceMarker(object.value("step").toDouble(), object.value("wall_time").toDouble(),
+                                          jsonValueText(object.value("old")), jsonValueText(object.value("new")),
+                                          jsonValueText(object.value("success_rate")),
+                                          jsonValueText(object.value("window_episodes")));
 }
 
 TrainingController::TrainingController(QString workspace, widgets::MetricSeriesModel* model, QObject* parent)

@@ -154,4 +154,8 @@ inline constexpr double kDefaultControlPeriod = 0.02;
 /// tooltip "key old → new"; nothing for other events or malformed lines.
 std::optional<widgets::EventMarker> paramEventMarker(const std::string& json);
 
+/// The marker for a curriculum advance (an events.jsonl line of type "curriculum" with reason
+/// "advance"): label "λ new", tooltip with the old level and the window's success rate; nothing otherwise.
+std::optional<widgets::EventMarker> curriculumEventMarker(const std::string& json);
+
 }  // namespace dojo::app

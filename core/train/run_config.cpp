@@ -307,6 +307,17 @@ RunConfig resolveRunConfig(const Catalog& catalog, const RunConfigSources& sourc
   // Command-line overrides last, in the order given.
   for (const auto& o : sources.overrides) applyOverride(config, o);
 
+  // A curriculum needs a scene that declares one; the error names where it was switched on.
+  if (config.trainerConfig().curriculum.enabled && scene.curriculum.empty()) {
+    const char* key = "trainer.curriculum.enabled";
+    InputLocation where{doc.file, 0, 0, key};
+    if (present(doc.trainer) && present(doc.trainer["curriculum.enabled"]))
+      where = locate(doc.trainer["curriculum.enabled"], doc.file, key);
+    for (const auto& o : sources.overrides)
+      if (o.key == key || o.key == "curriculum.enabled") where = overrideWhere(o);
+    throw InputError(where, "scene '" + scene.id + "' declares no curriculum parameters; set it to false");
+  }
+
   // The algorithm must be able to act in every behaviour's spaces.
   if (algorithm.supports)
     for (const auto& [observation, action] : probe.spaces)

@@ -67,7 +67,7 @@ struct EvalResult {
 struct SessionEvent {
   /// Session step when it happened.
   long long step = 0;
-  /// "start", "pause", "resume", "stop", "finish", "param", "resume_from_checkpoint", "error".
+  /// "start", "pause", "resume", "stop", "finish", "param", "curriculum", "resume_from_checkpoint", "error".
   std::string type;
   /// The whole JSON line, including step, type and wall_time.
   std::string json;

@@ -56,6 +56,9 @@ RunEventLog RunEventLog::read(const QString& path) {
     event.key = object.value("key").toString();
     if (object.contains("old")) event.oldValue = valueText(object.value("old"));
     if (object.contains("new")) event.newValue = valueText(object.value("new"));
+    event.reason = object.value("reason").toString();
+    if (object.contains("success_rate")) event.successRate = valueText(object.value("success_rate"));
+    if (object.contains("window_episodes")) event.windowEpisodes = valueText(object.value("window_episodes"));
     QStringList detail;
     for (auto it = object.begin(); it != object.end(); ++it)
       if (!QStringList{"step", "wall_time", "type", "section", "key", "old", "new"}.contains(it.key()))
@@ -73,7 +76,24 @@ std::vector<RunEvent> RunEventLog::edits() const {
   return out;
 }
 
+EventMarker curriculumAdvanceMarker(double step, double wallTime, const QString& oldLevel, const QString& newLevel,
+                                    const QString& successRate, const QString& windowEpisodes) {
+  EventMarker marker;
+  marker.step = std::max(0.0, step);
+  marker.wallTime = std::max(0.0, wallTime);
+  marker.label = QString::fromUtf8("λ ") + newLevel;
+  marker.tooltip = QString::fromUtf8("curriculum level %1 → %2 (success rate %3 over %4 episodes)")
+                       .arg(oldLevel, newLevel, successRate, windowEpisodes);
+  return marker;
+}
+
 std::optional<EventMarker> eventMarker(const RunEvent& event) {
+  // Curriculum advances (a live edit of the level is already its "param" event).
+  if (event.type == "curriculum") {
+    if (event.reason != "advance") return std::nullopt;
+    return curriculumAdvanceMarker(static_cast<double>(event.step), event.wallTime, event.oldValue, event.newValue,
+                                   event.successRate, event.windowEpisodes);
+  }
   if (event.type != "param" || event.key.isEmpty()) return std::nullopt;
   EventMarker marker;
   marker.step = std::max(0.0, static_cast<double>(event.step));

@@ -1,0 +1,5 @@
+scene:
+  id: cartpole
+trainer:
+  steps: 1000
+  curriculum.enabled: true
