@@ -68,10 +68,10 @@ void SessionBridge::onEpisode(const core::EpisodeRecord& record) {
       add(keyFor(terms[i], record.behaviour), point);
     }
   }
-  // The curriculum level is the run's, not a behaviour's: no suffix.
+  // The curriculum level, keyed as the run folder's reader keys metrics.csv columns (suffixed with several behaviours).
   if (record.curriculumLevel) {
     point.value = *record.curriculumLevel;
-    add(keyOf(core::RunLog::Metrics, core::kColumnCurriculumLevel), point);
+    add(keyFor(keyOf(core::RunLog::Metrics, core::kColumnCurriculumLevel), record.behaviour), point);
   }
 }
 

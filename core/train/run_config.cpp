@@ -209,6 +209,13 @@ std::pair<std::string, std::string> qualifyKey(const RunConfig& config, const st
                                                const InputLocation& where, const std::vector<std::string>& sections) {
   const std::vector<std::string>& allowed = sections.empty() ? RunConfig::sectionNames() : sections;
   auto [section, bare] = splitQualified(key);
+  // A dotted key of its own (trainer's curriculum.window) is a bare key, not a section and key.
+  if (!section.empty() && std::find(allowed.begin(), allowed.end(), section) == allowed.end() &&
+      std::any_of(allowed.begin(), allowed.end(),
+                  [&](const std::string& name) { return config.section(name).has(key); })) {
+    section.clear();
+    bare = key;
+  }
 
   // A qualified key names its section, which must be one of the allowed ones.
   if (!section.empty()) {

@@ -234,9 +234,10 @@ TEST(CurriculumSession, LiveEditsOfLevelThresholdAndWindowApplyAtTheSafePoint) {
 }
 
 TEST(CurriculumSession, RefusedForAScenewithoutACurriculumBeforeWritingAnything) {
+  // A config switched on behind the resolver's back (as a stored config could be) is refused by the session.
   ScratchDir dir;
-  const RunConfig config = testing::configFromText(
-      testSceneCatalog(), "scene: {id: counting}\ntrainer: {curriculum.enabled: true, eval_every: 0}\n");
+  RunConfig config = testing::configFromText(testSceneCatalog(), "scene: {id: counting}\ntrainer: {eval_every: 0}\n");
+  config.trainer.set("curriculum.enabled", true);
   try {
     Session session(testSceneCatalog(), config, dir / "run");
     FAIL() << "no error";
@@ -245,6 +246,28 @@ TEST(CurriculumSession, RefusedForAScenewithoutACurriculumBeforeWritingAnything)
     EXPECT_NE(std::string(e.what()).find("declares no curriculum"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(std::filesystem::exists(dir / "run"));
+  // Resolving the config already refuses it, naming the file's line or the --set that switched it on.
+  try {
+    testing::configFromText(testSceneCatalog(), "scene: {id: counting}\ntrainer:\n  curriculum.enabled: true\n");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("test.yaml:3:23: trainer.curriculum.enabled: scene 'counting' declares no "
+                                         "curriculum parameters"),
+              std::string::npos)
+        << e.what();
+  }
+  try {
+    testing::configFromText(testSceneCatalog(), "scene: {id: counting}\n", {{"curriculum.enabled", "true", "--set"}});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--set curriculum.enabled: scene 'counting'"), std::string::npos) << e.what();
+  }
+  // The dotted keys work bare with --set too.
+  const RunConfig bare =
+      testing::configFromText(testSceneCatalog(), "scene: {id: curriculum_counting}\n",
+                              {{"curriculum.window", "5", "--set"}, {"curriculum.enabled", "true", "--set"}});
+  EXPECT_EQ(bare.trainerConfig().curriculum.window, 5);
+  EXPECT_TRUE(bare.trainerConfig().curriculum.enabled);
   // Without `enabled` the scene runs at its configured parameters and metrics.csv has no level column.
   runToEnd(testing::configFromText(testSceneCatalog(),
                                    "scene: {id: curriculum_counting}\n"
