@@ -59,12 +59,14 @@ class StudioCurriculumScreenshotTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(window.controller()->session()->state().curriculumLevel > 0.0, 60000);
     QTRY_VERIFY_WITH_TIMEOUT(window.sessionStatus()->curriculumText().startsWith("Level"), 60000);
     QVERIFY(window.plotModel()->events(runId).front().label.startsWith(QString::fromUtf8("λ ")));
-    // The level's plot ("curriculum/level", with a behaviour suffix when the scene has several).
-    QString levelKey;
+    // Show only the level's plots ("curriculum/level", suffixed when the scene has several
+    // behaviours), so they are on screen; the returns' plots show the same markers.
+    QStringList levelKeys;
     for (const QString& key : window.plotModel()->keysOfRun(runId))
-      if (key.startsWith("curriculum/level")) levelKey = key;
-    QVERIFY(!levelKey.isEmpty());
-    QVERIFY(window.plotPanel()->selectPlot(levelKey));
+      if (key.startsWith("curriculum/level")) levelKeys << key;
+    QVERIFY(!levelKeys.isEmpty());
+    window.plotPanel()->setShownKeys(levelKeys);
+    QVERIFY(window.plotPanel()->selectPlot(levelKeys.front()));
     QTest::qWait(300);
 
     // The whole window, the level plot in front, kept as an artifact and checked for content.
@@ -73,10 +75,12 @@ class StudioCurriculumScreenshotTest : public QObject {
     const QString saved =
         dojo::widgets_test::saveScreenshot(image, QDir(DOJO_ARTIFACT_DIR).filePath("studio_curriculum.png"));
     QVERIFY2(saved.isEmpty(), qPrintable(saved));
-    dojo::widgets::PlotWidget* level = window.plotPanel()->plotForKey(levelKey);
-    QVERIFY(level);
-    const QString curves = dojo::widgets_test::checkPlotCurves(*level, image, &window);
-    QVERIFY2(curves.isEmpty(), qPrintable(curves));
+    for (const QString& key : levelKeys) {
+      dojo::widgets::PlotWidget* level = window.plotPanel()->plotForKey(key);
+      QVERIFY(level);
+      const QString curves = dojo::widgets_test::checkPlotCurves(*level, image, &window);
+      QVERIFY2(curves.isEmpty(), qPrintable(curves));
+    }
     qInfo("%s", qPrintable(window.sessionStatus()->curriculumText()));
     window.controller()->stopAndWait();
   }
