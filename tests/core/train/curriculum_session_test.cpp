@@ -9,6 +9,7 @@
 
 #include "core/base/atomic_file.h"
 #include "core/train/checkpoint.h"
+#include "core/train/run_fork.h"
 #include "core/train/session.h"
 #include "tests/core/train/test_scene_catalog.h"
 #include "tests/core/train/train_test_support.h"
@@ -177,6 +178,36 @@ TEST(CurriculumSession, ResumeContinuesTheSameLevelsAndRows) {
   for (const char* file : {"metrics.csv", "train.csv", "eval.csv"})
     EXPECT_EQ(withoutWallTime(dir / "full" / file), withoutWallTime(dir / "cut" / file)) << file;
   EXPECT_EQ(eventsOfType(dir / "full", "curriculum"), eventsOfType(dir / "cut", "curriculum"));
+}
+
+TEST(CurriculumSession, ForksContinueTheParentsLevelsOrTakeAnEditedLevel) {
+  // The parent as in the resume test; forks from its step_1000 checkpoint.
+  ScratchDir dir;
+  runToEnd(curriculumConfig(4000, 100, 8, 0.55), dir / "parent");
+  const auto checkpoint = dir / "parent" / "checkpoints" / "step_1000.ckpt";
+  const RunConfig stored = testing::configFromText(testSceneCatalog(), readCheckpoint(checkpoint).configYaml);
+
+  // Unchanged: the same rows and λ trajectory as the parent.
+  auto same = forkRun(testSceneCatalog(), dir / "parent", checkpoint, stored, dir / "same");
+  same->start();
+  same->wait();
+  ASSERT_EQ(same->state().status, RunStatus::Finished) << same->state().error;
+  EXPECT_EQ(withoutWallTime(dir / "parent" / "metrics.csv"), withoutWallTime(dir / "same" / "metrics.csv"));
+  EXPECT_EQ(eventsOfType(dir / "parent", "curriculum"), eventsOfType(dir / "same", "curriculum"));
+
+  // With curriculum.level edited: the edit sets λ at the fork's first safe point.
+  RunConfig edited = stored;
+  edited.trainer.set("curriculum.level", 0.875);
+  auto higher = forkRun(testSceneCatalog(), dir / "parent", checkpoint, edited, dir / "higher");
+  higher->start();
+  higher->wait();
+  const auto events = eventsOfType(dir / "higher", "curriculum");
+  const auto edit = std::find_if(events.begin(), events.end(),
+                                 [](const std::string& line) { return field(line, "reason") == "\"edit\""; });
+  ASSERT_NE(edit, events.end());
+  EXPECT_EQ(field(*edit, "step"), "1000");
+  EXPECT_EQ(number(*edit, "new"), 0.875);
+  EXPECT_GE(metricsColumn(dir / "higher", "curriculum_level").back(), 0.875);
 }
 
 TEST(CurriculumSession, LiveEditsOfLevelThresholdAndWindowApplyAtTheSafePoint) {
