@@ -211,6 +211,13 @@ std::pair<std::string, std::string> qualifyKey(const RunConfig& config, const st
                                                const InputLocation& where, const std::vector<std::string>& sections) {
   const std::vector<std::string>& allowed = sections.empty() ? RunConfig::sectionNames() : sections;
   auto [section, bare] = splitQualified(key);
+  // A dotted key of its own (trainer's curriculum.window) is a bare key, not a section and key.
+  if (!section.empty() && std::find(allowed.begin(), allowed.end(), section) == allowed.end() &&
+      std::any_of(allowed.begin(), allowed.end(),
+                  [&](const std::string& name) { return config.section(name).has(key); })) {
+    section.clear();
+    bare = key;
+  }
 
   // A qualified key names its section, which must be one of the allowed ones.
   if (!section.empty()) {
@@ -308,6 +315,17 @@ RunConfig resolveRunConfig(const Catalog& catalog, const RunConfigSources& sourc
 
   // Command-line overrides last, in the order given.
   for (const auto& o : sources.overrides) applyOverride(config, o);
+
+  // A curriculum needs a scene that declares one; the error names where it was switched on.
+  if (config.trainerConfig().curriculum.enabled && scene.curriculum.empty()) {
+    const char* key = "trainer.curriculum.enabled";
+    InputLocation where{doc.file, 0, 0, key};
+    if (present(doc.trainer) && present(doc.trainer["curriculum.enabled"]))
+      where = locate(doc.trainer["curriculum.enabled"], doc.file, key);
+    for (const auto& o : sources.overrides)
+      if (o.key == key || o.key == "curriculum.enabled") where = overrideWhere(o);
+    throw InputError(where, "scene '" + scene.id + "' declares no curriculum parameters; set it to false");
+  }
 
   // The algorithm must be able to act in every behaviour's spaces.
   if (algorithm.supports)

@@ -5,6 +5,7 @@
 
 #include "core/env/reward_edits.h"
 #include "core/params/param_binding.h"
+#include "core/train/curriculum_settings.h"
 
 namespace dojo::core {
 
@@ -52,6 +53,8 @@ struct TrainerConfig {
   double replayBudgetMb = 100.0;
   /// Name of the behaviour of a scene run as copies (logs, plots, exports); empty: the default "agent".
   std::string behaviourName;
+  /// The curriculum keys (`curriculum.enabled`, `curriculum.window`, ...; core/train/curriculum_settings.h).
+  CurriculumSettings curriculum;
 
   template <class Binder>
   void describe(Binder& b) {
@@ -193,6 +196,7 @@ struct TrainerConfig {
                                     "(empty: agent); an ML-Agents config's behaviour name lands here.",
                             .group = "Run",
                             .when = ApplyWhen::Restart});
+    curriculum.describe(b);
   }
 };
 
