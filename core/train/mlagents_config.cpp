@@ -231,6 +231,7 @@ void Importer::checkKeys(const YAML::Node& mapping, const std::string& path, con
                          const std::vector<KnownKey>& known) {
   if (!mapping.IsMap()) throw InputError(locate(mapping, m_file, path), "expected a mapping");
   std::vector<std::string> names;
+  names.reserve(known.size());
   for (const auto& k : known) names.emplace_back(k.key);
   for (const auto& item : mapping) {
     const std::string key = item.first.Scalar();
@@ -299,7 +300,7 @@ bool Importer::boolean(const Field& f, bool fallback) const {
 
 std::string Importer::schedule(const Field& f, const std::string& fallback) const {
   if (!f.given) return fallback;
-  const std::string value = f.node.IsScalar() ? f.node.Scalar() : valueText(f.node);
+  std::string value = f.node.IsScalar() ? f.node.Scalar() : valueText(f.node);
   if (value != "linear" && value != "constant")
     throw InputError(f.where, "unknown schedule '" + value + "'" + didYouMean(value, {"linear", "constant"}) +
                                   "; expected linear or constant");

@@ -70,7 +70,7 @@ core::BodyVisual hullMesh() {
   return hull;
 }
 
-core::BodyVisual box(std::string name, Eigen::Vector3f size, const Eigen::Vector4f& color) {
+core::BodyVisual box(std::string name, const Eigen::Vector3f& size, const Eigen::Vector4f& color) {
   return {.name = std::move(name), .shape = core::BodyVisual::Shape::Box, .size = size, .color = color};
 }
 
@@ -134,7 +134,10 @@ void LunarLanderEnv::poses(core::PoseSnapshot& out) const {
   }
   // 2. Flags.
   const double flagBottom = kH / 4, flagTop = flagBottom + 50 / kScale;
-  const double flagX[2] = {kW / (kChunks - 1) * (kChunks / 2 - 1), kW / (kChunks - 1) * (kChunks / 2 + 1)};
+  // The pad's chunk indices, as Gymnasium's CHUNKS // 2 ∓ 1 (integer division on purpose).
+  constexpr int kPadLeftChunk = kChunks / 2 - 1;
+  constexpr int kPadRightChunk = kChunks / 2 + 1;
+  const double flagX[2] = {kW / (kChunks - 1) * kPadLeftChunk, kW / (kChunks - 1) * kPadRightChunk};
   for (int f = 0; f < 2; ++f) {
     at(kFlags + 2 * f).position = toWorld(flagX[f], 0.5 * (flagBottom + flagTop));
     at(kFlags + 2 * f + 1).position = toWorld(flagX[f] + 12.5 / kScale, flagTop - 5 / kScale);
