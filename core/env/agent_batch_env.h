@@ -98,6 +98,8 @@ class AgentBatchEnv {
   /// Drawing: the scene's bodies (of agent 0, or of the shared world) and their poses now.
   virtual RenderDescription renderDescription() const = 0;
   virtual void poses(PoseSnapshot& out) const = 0;
+  /// What agent 0's cameras saw at its last reset or step (empty for scenes without cameras).
+  virtual void cameraFrames(std::vector<CameraFrame>& out) const { out.clear(); }
 };
 
 }  // namespace dojo::core

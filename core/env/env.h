@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "core/base/camera_frame.h"
 #include "core/base/render_description.h"
 #include "core/env/reward_term.h"
 #include "core/env/space.h"
@@ -71,6 +72,8 @@ class Env {
   virtual RenderDescription renderDescription() const { return {}; }
   /// Where everything is now, indexed like renderDescription().bodies.
   virtual void poses(PoseSnapshot& out) const { out.poses.clear(); }
+  /// What the scene's cameras saw at the last reset or step (empty for scenes without cameras).
+  virtual void cameraFrames(std::vector<CameraFrame>& out) const { out.clear(); }
 
  protected:
   /// Σ weight · term, for implementations of step().

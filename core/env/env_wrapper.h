@@ -25,6 +25,7 @@ class EnvWrapper : public Env {
   void setParams(const ParamSet& params) override { m_inner->setParams(params); }
   RenderDescription renderDescription() const override { return m_inner->renderDescription(); }
   void poses(PoseSnapshot& out) const override { m_inner->poses(out); }
+  void cameraFrames(std::vector<CameraFrame>& out) const override { m_inner->cameraFrames(out); }
 
   /// The wrapped env.
   Env& inner() { return *m_inner; }

@@ -78,6 +78,7 @@ class PixelWrapper : public PixelEnv {
   void setParams(const ParamSet& params) override { m_inner->setParams(params); }
   RenderDescription renderDescription() const override { return m_inner->renderDescription(); }
   void poses(PoseSnapshot& out) const override { m_inner->poses(out); }
+  void cameraFrames(std::vector<CameraFrame>& out) const override { m_inner->cameraFrames(out); }
 
   /// The wrapped env.
   PixelEnv& inner() { return *m_inner; }
