@@ -1,5 +1,6 @@
 #include "core/env/env_factory.h"
 
+#include "core/env/discretized_action_env.h"
 #include "core/env/pixel_preprocessing.h"
 #include "core/env/reward_edit_env.h"
 #include "core/env/time_limit_env.h"
@@ -24,7 +25,8 @@ std::unique_ptr<Env> makeEnv(const SceneEntry& entry, const ParamSet& sceneParam
 std::unique_ptr<AgentBatchEnv> makeAgentBatchEnv(const SceneEntry& entry, const ParamSet& sceneParams,
                                                  const Eigen::VectorXd& rewardWeights, int numEnvs,
                                                  const NormalizeOptions& normalize, const RewardEdits& edits,
-                                                 const std::string& behaviourName) {
+                                                 const std::string& behaviourName,
+                                                 const ActionDiscretization& discretization) {
   if (numEnvs < 1) throw InputError({.key = "trainer.n_envs"}, "must be at least 1, got " + std::to_string(numEnvs));
 
   // Copies of a single-agent scene, or the scene's own batch env.
@@ -41,6 +43,9 @@ std::unique_ptr<AgentBatchEnv> makeAgentBatchEnv(const SceneEntry& entry, const 
     env = behaviourName.empty() ? std::make_unique<VecEnv>(std::move(copies))
                                 : std::make_unique<VecEnv>(std::move(copies), behaviourName);
   }
+
+  // The learner acts in discrete pads of the scene's Box actions when the run asks for it.
+  if (discretization.active()) env = std::make_unique<DiscretizedActionEnv>(std::move(env), discretization);
 
   // The run's reward weights, on every behaviour.
   if (rewardWeights.size() > 0)

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "core/env/action_discretization.h"
 #include "core/env/agent_batch_env.h"
 #include "core/env/reward_edits.h"
 #include "core/env/scene_registry.h"
@@ -21,11 +22,13 @@ namespace dojo::core {
 /// defaults), adds a RewardEditEnv when `edits` change anything and a VecNormalize outermost when
 /// `normalize` asks for observation or reward normalization. A non-empty `behaviourName` names the
 /// VecEnv's behaviour (a scene with its own batch env names its behaviours itself, and then refuses
-/// one). Throws InputError for a bad count, weights, edits or name.
+/// one). An active `discretization` puts a DiscretizedActionEnv right over the scene's batch.
+/// Throws InputError for a bad count, weights, edits, name or discretization.
 std::unique_ptr<AgentBatchEnv> makeAgentBatchEnv(const SceneEntry& entry, const ParamSet& sceneParams,
                                                  const Eigen::VectorXd& rewardWeights, int numEnvs,
                                                  const NormalizeOptions& normalize = {}, const RewardEdits& edits = {},
-                                                 const std::string& behaviourName = "");
+                                                 const std::string& behaviourName = "",
+                                                 const ActionDiscretization& discretization = {});
 
 /// One single-agent env of a scene with its pixel preprocessing (PixelPreprocessing keys among the
 /// scene's parameters) and its time limit applied (for tools that step one copy).

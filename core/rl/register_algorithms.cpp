@@ -3,6 +3,7 @@
 
 #include "core/rl/a2c/a2c_algorithm.h"
 #include "core/rl/ase/ase_algorithm.h"
+#include "core/rl/bdq/bdq_algorithm.h"
 #include "core/rl/cacla/cacla_algorithm.h"
 #include "core/rl/common/algorithm.h"
 #include "core/rl/dqn/dqn_algorithm.h"
@@ -22,6 +23,7 @@ void registerAll(AlgorithmRegistry& registry) {
   registerAse(registry);
   registerRandom(registry);
   registerCacla(registry);
+  registerBdq(registry);
 }
 
 }  // namespace dojo::rl

@@ -161,6 +161,13 @@ ChosenId chooseId(const std::string& flagValue, const char* flag, const std::vec
   return chosen;
 }
 
+// The hint after "cannot act": a bounded Box can be cut into pads for the discrete learners.
+std::string discretizeHint(const Space& action, const ActionDiscretization& discretization) {
+  if (action.kind != Space::Kind::Box || discretization.active() || !action.low.allFinite() || !action.high.allFinite())
+    return "";
+  return "; discrete learners can act on the Box through trainer.discretize_pads (2 to 33)";
+}
+
 }  // namespace
 
 ConfigOverride parseOverride(const std::string& text, const std::string& flag) {
@@ -327,13 +334,28 @@ RunConfig resolveRunConfig(const Catalog& catalog, const RunConfigSources& sourc
     throw InputError(where, "scene '" + scene.id + "' declares no curriculum parameters; set it to false");
   }
 
-  // The algorithm must be able to act in every behaviour's spaces.
+  // The algorithm must be able to act in every behaviour's spaces (the discretized ones when the run
+  // discretizes its actions; a bad discretization is reported where it was set).
+  const ActionDiscretization discretization = config.trainerConfig().actionDiscretization;
   if (algorithm.supports)
-    for (const auto& [observation, action] : probe.spaces)
+    for (const auto& [observation, sceneAction] : probe.spaces) {
+      Space action;
+      try {
+        action = discretizedSpace(sceneAction, discretization);
+      } catch (const InputError& error) {
+        const char* key = "trainer.discretize_pads";
+        InputLocation where{doc.file, 0, 0, key};
+        if (present(doc.trainer) && present(doc.trainer["discretize_pads"]))
+          where = locate(doc.trainer["discretize_pads"], doc.file, key);
+        for (const auto& o : sources.overrides)
+          if (o.key == key || o.key == "discretize_pads") where = overrideWhere(o);
+        throw InputError(where, error.message());
+      }
       if (!algorithm.supports(observation, action))
         throw InputError(algoChoice.where, "algorithm '" + algorithm.id + "' cannot act in scene '" + scene.id +
                                                "' (observations " + observation.describe() + ", actions " +
-                                               action.describe() + ")");
+                                               action.describe() + ")" + discretizeHint(action, discretization));
+    }
   return config;
 }
 

@@ -21,7 +21,7 @@ std::unique_ptr<AgentBatchEnv> makeRunEnv(const Catalog& catalog, const RunConfi
   const SceneEntry& scene = catalog.scene(config.sceneId, {"", 0, 0, "scene.id"});
   const TrainerConfig trainer = config.trainerConfig();
   auto env = makeAgentBatchEnv(scene, config.scene, {}, trainer.nEnvs, normalizeOptionsOf(config), trainer.rewardEdits,
-                               trainer.behaviourName);
+                               trainer.behaviourName, trainer.actionDiscretization);
   applyRewardWeights(*env, config.reward);
   return env;
 }

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "core/env/action_discretization.h"
 #include "core/env/reward_edits.h"
 #include "core/params/param_binding.h"
 #include "core/train/curriculum_settings.h"
@@ -53,6 +54,8 @@ struct TrainerConfig {
   double replayBudgetMb = 100.0;
   /// Name of the behaviour of a scene run as copies (logs, plots, exports); empty: the default "agent".
   std::string behaviourName;
+  /// Discrete pads over the scene's Box actions: discretize_pads, discretize_mode (core/env/action_discretization.h).
+  ActionDiscretization actionDiscretization;
   /// The curriculum keys (`curriculum.enabled`, `curriculum.window`, ...; core/train/curriculum_settings.h).
   CurriculumSettings curriculum;
 
@@ -196,6 +199,7 @@ struct TrainerConfig {
                                     "(empty: agent); an ML-Agents config's behaviour name lands here.",
                             .group = "Run",
                             .when = ApplyWhen::Restart});
+    actionDiscretization.describe(b);
     curriculum.describe(b);
   }
 };

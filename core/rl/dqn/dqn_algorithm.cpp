@@ -18,6 +18,9 @@
 //     training keep their own batch-sized buffers.
 //  7. A CNN extractor puts its trunk in front of the Q MLP in the same network, so clipping, the
 //     target copy and checkpoints cover both.
+//  8. dueling: true builds stable-baselines' dueling streams (dqn_q_function.h): Q = V + A − mean A,
+//     value and advantage MLPs of net_arch over the extracted features; one optimizer per part and
+//     one global gradient clip, so the update is the same as for the plain network.
 #include "core/rl/dqn/dqn_algorithm.h"
 
 #include <algorithm>
@@ -31,26 +34,6 @@
 
 namespace dojo::rl {
 namespace {
-
-nn::MlpSpec qNetworkSpec(const DqnConfig& config, int inputs, int actions) {
-  nn::MlpSpec spec;
-  spec.inputSize = inputs;
-  spec.hidden = config.netArch;
-  spec.outputSize = actions;
-  spec.activation = config.activationFn;
-  spec.normalization = config.normalization;
-  spec.init = nn::Init::TorchDefault;
-  return spec;
-}
-
-// The Q-network: the CNN trunk (when the extractor has one), then the MLP to one value per action.
-nn::Network makeQNetwork(const DqnConfig& config, const core::Space& observation, int actions, core::Rng& rng) {
-  nn::Network trunk = makeTrunk(config.features, observation, rng);
-  nn::Network head(qNetworkSpec(config, featureSize(trunk, observation), actions), rng);
-  if (trunk.layers().empty()) return head;
-  trunk.append(head);
-  return trunk;
-}
 
 nn::OptimizerOptions optimizerOptions(const DqnConfig& config) {
   nn::OptimizerOptions options;
@@ -78,13 +61,14 @@ DqnAlgorithm::DqnAlgorithm(const DqnConfig& config, const BehaviourInfo& behavio
       m_params(core::paramSetOf(config)),
       m_actionCount(behaviour.actionSpace.nvec.at(0)),
       m_workers(makeWorkers(config.features)),
-      m_q(makeQNetwork(config, behaviour.observationSpace, m_actionCount, rng())),
-      m_optimizer(optimizerOptions(config), static_cast<int>(m_q.parameters().size())),
+      m_q(config, behaviour.observationSpace, m_actionCount, rng()),
       m_explorationRate(config.explorationInitialEps) {
   m_prioritized = dynamic_cast<PrioritizedReplayBuffer*>(&buffer());
   m_q.setWorkers(m_workers);
   m_actingQ = m_q;
   m_qTarget = m_q;
+  for (nn::Network* part : m_q.parts())
+    m_optimizers.emplace_back(optimizerOptions(config), static_cast<int>(part->parameters().size()));
   // SB3's names; averaged over log_interval phases, the update count kept.
   m_statLoss = declareStat("train/loss");
   m_statQMean = declareStat("train/q_mean");
@@ -150,7 +134,7 @@ void DqnAlgorithm::syncTarget() {
 
 void DqnAlgorithm::train(int gradientSteps, const TrainingProgress& progress, std::vector<double>& phase) {
   const int batch = loopSettings().batchSize;
-  m_optimizer.setLearningRate(m_config.learningRate);
+  for (auto& optimizer : m_optimizers) optimizer.setLearningRate(m_config.learningRate);
   if (m_prioritized)
     m_prioritized->setBeta(linearInterpolation(m_config.prioritizedReplayBeta0, 1.0, 1.0, progress.remaining()));
   m_chosenQ.resize(1, batch);
@@ -181,8 +165,9 @@ void DqnAlgorithm::train(int gradientSteps, const TrainingProgress& progress, st
     // Backward, clip, step.
     m_q.zeroGradients();
     m_q.backward(m_gradQ);
-    if (m_config.maxGradNorm > 0.0) nn::clipGradientNorm(m_q.gradients(), static_cast<float>(m_config.maxGradNorm));
-    m_optimizer.step(m_q.parameters(), m_q.gradients());
+    if (m_config.maxGradNorm > 0.0) m_q.clipGradientNorm(static_cast<float>(m_config.maxGradNorm));
+    const auto parts = m_q.parts();
+    for (std::size_t k = 0; k < parts.size(); ++k) m_optimizers[k].step(parts[k]->parameters(), parts[k]->gradients());
 
     // New priorities from the TD errors of this batch.
     if (m_prioritized) {
@@ -229,7 +214,7 @@ void DqnAlgorithm::saveModel(core::BinaryWriter& out) const {
   writeStateHeader(out, "dqn", 1);
   m_q.save(out);
   m_qTarget.save(out);
-  m_optimizer.save(out);
+  for (const auto& optimizer : m_optimizers) optimizer.save(out);
   out.write<double>(m_explorationRate);
   out.write<std::int64_t>(m_stepsSinceTargetUpdate);
 }
@@ -238,7 +223,7 @@ void DqnAlgorithm::loadModel(core::BinaryReader& in) {
   readStateHeader(in, "dqn", {0, 1});  // 0: the bare tag of the same layout
   m_q.load(in);
   m_qTarget.load(in);
-  m_optimizer.load(in);
+  for (auto& optimizer : m_optimizers) optimizer.load(in);
   const double explorationRate = in.read<double>();
   const auto stepsSinceTargetUpdate = in.read<std::int64_t>();
   if (!(explorationRate >= 0.0 && explorationRate <= 1.0) || stepsSinceTargetUpdate < 0)
@@ -249,8 +234,10 @@ void DqnAlgorithm::loadModel(core::BinaryReader& in) {
 }
 
 PolicyExport DqnAlgorithm::exportPolicy() const {
-  // predict() is the greedy action of the acting copy of the Q-network.
-  return {"argmax", &m_actingQ};
+  // predict() is the greedy action of the acting copy of the Q-network; the dueling streams are not
+  // one network, so they are not exported.
+  if (m_actingQ.dueling()) return {};
+  return {"argmax", &m_actingQ.plain()};
 }
 
 void registerDqn(AlgorithmRegistry& registry) {

@@ -10,6 +10,7 @@
 #include "core/rl/common/feature_extractor.h"
 #include "core/rl/common/off_policy_algorithm.h"
 #include "core/rl/common/prioritized_replay_buffer.h"
+#include "core/rl/dqn/dqn_q_function.h"
 
 namespace dojo::rl {
 
@@ -55,6 +56,8 @@ struct DqnConfig : OffPolicySettings {
   nn::Normalization normalization = nn::Normalization::None;
   /// Use Double-DQN targets: the online network picks a′, the target network scores it (double_q).
   bool doubleQ = false;
+  /// Dueling streams Q = V + A − mean A, each of net_arch, over the extractor's features (dueling).
+  bool dueling = false;
   /// Optimizer (optimizer).
   nn::OptimizerOptions::Kind optimizer = nn::OptimizerOptions::Kind::Adam;
   /// L2 penalty (adam, sgd) or decoupled weight decay (adamw) (weight_decay, ≥ 0).
@@ -171,6 +174,11 @@ struct DqnConfig : OffPolicySettings {
                       .label = "Double DQN",
                       .help = "The online network picks the next action and the target network scores it.",
                       .group = "Targets"});
+    b.field(dueling, {.key = "dueling",
+                      .label = "Dueling",
+                      .help = "Separate value and advantage streams (each of net_arch) combined as Q = V + A − mean A, "
+                              "as stable-baselines' dueling DQN.",
+                      .group = "Network"});
     b.enumField(optimizer,
                 {.key = "optimizer", .label = "Optimizer", .help = "Gradient optimizer.", .group = "Optimizer"},
                 {{"adam", nn::OptimizerOptions::Kind::Adam},
@@ -228,8 +236,10 @@ class DqnAlgorithm final : public OffPolicyAlgorithm {
 
   /// The current ε.
   double explorationRate() const { return m_explorationRate; }
-  /// The online Q-network, for tests and export.
-  const nn::Network& qNetwork() const { return m_q; }
+  /// The online Q-network (plain form; empty when dueling), for tests and export.
+  const nn::Network& qNetwork() const { return m_q.plain(); }
+  /// The online Q-function, plain or dueling.
+  DqnQFunction& qFunction() { return m_q; }
 
  protected:
   void explore(const Eigen::MatrixXf& observations, Eigen::MatrixXf& bufferActions) override;
@@ -249,10 +259,10 @@ class DqnAlgorithm final : public OffPolicyAlgorithm {
   PrioritizedReplayBuffer* m_prioritized = nullptr;  // the buffer, when prioritized
 
   nn::SharedWorkerPool m_workers;  // learner_threads > 1: the pool the networks split their batch over
-  nn::Network m_q;                 // s → Q, its CNN trunk first when the extractor has one
-  nn::Network m_actingQ;           // copy of m_q for act() and predict(), synced after each phase
-  nn::Network m_qTarget;
-  nn::Optimizer m_optimizer;
+  DqnQFunction m_q;                // s → Q, its CNN trunk first when the extractor has one
+  DqnQFunction m_actingQ;          // copy of m_q for act() and predict(), synced after each phase
+  DqnQFunction m_qTarget;
+  std::vector<nn::Optimizer> m_optimizers;  // one per part of m_q (one when plain)
   double m_explorationRate;
   long long m_stepsSinceTargetUpdate = 0;
   // Statistics of a phase (means over its gradient steps).

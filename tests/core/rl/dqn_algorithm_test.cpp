@@ -182,6 +182,67 @@ TEST(DqnAlgorithm, L1LossLearnsTheChain) {
   EXPECT_DOUBLE_EQ(loop.evaluate(algo, 3, 1), 1.0);
 }
 
+TEST(DqnAlgorithm, DuelingStreamsAggregateAsValuePlusCentredAdvantage) {
+  // stable-baselines' dueling DQN: a value stream and an advantage stream, each net_arch, over the
+  // observation; Q = V + A − mean A. The Double-DQN target then reads these Q-values (hand values above).
+  DqnConfig config = chainConfig();
+  config.dueling = true;
+  core::Rng rng(4);
+  const core::Space obs = core::Space::box(Eigen::VectorXf::Zero(5), Eigen::VectorXf::Ones(5));
+  DqnQFunction q(config, obs, 3, rng);
+  const auto parts = q.parts();
+  ASSERT_EQ(parts.size(), 2u);  // value stream, advantage stream; no shared layers
+  EXPECT_EQ(parts[0]->outputSize(), 1);
+  EXPECT_EQ(parts[1]->outputSize(), 3);
+  EXPECT_EQ(parts[1]->layers().front()->outputSize(), 32);  // net_arch [32]
+  const Eigen::MatrixXf x = Eigen::MatrixXf::Random(5, 4);
+  const Eigen::MatrixXf values = q.forward(x);
+  const Eigen::MatrixXf v = parts[0]->forward(x);
+  const Eigen::MatrixXf a = parts[1]->forward(x);
+  for (int i = 0; i < 4; ++i)
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(values(k, i), v(0, i) + a(k, i) - a.col(i).mean(), 1e-5f);
+  // ∂Q_k/∂V = 1 for every k, and the advantages' gradient is centred: a gradient on one Q moves V by
+  // its full size and that action's advantage by (1 − 1/3) of it.
+  Eigen::MatrixXf grad = Eigen::MatrixXf::Zero(3, 4);
+  grad(1, 0) = 1.0f;
+  q.forward(x);
+  q.zeroGradients();
+  q.backward(grad);
+  const nn::Vector valueBias = parts[0]->gradients().tail(1);
+  EXPECT_FLOAT_EQ(valueBias[0], 1.0f);
+  const nn::Vector advantageBias = parts[1]->gradients().tail(3);
+  EXPECT_FLOAT_EQ(advantageBias[0], -1.0f / 3.0f);
+  EXPECT_FLOAT_EQ(advantageBias[1], 2.0f / 3.0f);
+  EXPECT_FLOAT_EQ(advantageBias[2], -1.0f / 3.0f);
+}
+
+TEST(DqnAlgorithm, DoubleDuelingDqnLearnsTheChainAndResumesExactly) {
+  DqnConfig config = chainConfig();
+  config.doubleQ = true;
+  config.dueling = true;
+  config.prioritizedReplay = true;
+  TinyLoop<ChainEnv> loop(ChainEnv{}, 1, 2);
+  DqnAlgorithm algo(config, loop.behaviour(), 5);
+  loop.train(algo, 3000, 3000);
+  Eigen::MatrixXf obs = Eigen::MatrixXf::Identity(5, 4), actions;
+  algo.predict(obs, actions);
+  for (int cell = 0; cell < 4; ++cell) EXPECT_EQ(actions(0, cell), 1.0f) << "cell " << cell;
+  EXPECT_TRUE(algo.exportPolicy().actionRule.empty());  // two streams: not one exportable network
+  // Resume: the same continuation from a saved state.
+  DqnAlgorithm resumed(config, loop.behaviour(), 77);
+  offpolicy_testing::loadState(resumed, offpolicy_testing::saveState(algo));
+  TinyLoop<ChainEnv> loopCopy = loop;
+  std::vector<float> actionsA, actionsB;
+  loop.train(algo, 200, 4000, nullptr, &actionsA);
+  loopCopy.train(resumed, 200, 4000, nullptr, &actionsB);
+  EXPECT_EQ(actionsA, actionsB);
+  EXPECT_EQ(offpolicy_testing::saveState(algo), offpolicy_testing::saveState(resumed));
+  // A plain DQN's state does not load into a dueling one.
+  config.dueling = false;
+  DqnAlgorithm plain(config, loop.behaviour(), 5);
+  EXPECT_THROW(offpolicy_testing::loadState(algo, offpolicy_testing::saveState(plain)), core::InputError);
+}
+
 TEST(DqnAlgorithm, SameSeedGivesIdenticalRuns) {
   DqnConfig config = chainConfig();
   config.prioritizedReplay = true;
