@@ -332,6 +332,8 @@ TEST(BdqAlgorithm, RegistryEntryTakesDiscreteActionsAndRefusesABox) {
   EXPECT_DOUBLE_EQ(params.number("learning_rate"), 1e-4);
   EXPECT_DOUBLE_EQ(params.number("batch_size"), 64);
   EXPECT_DOUBLE_EQ(params.number("target_update_interval"), 1000);
+  EXPECT_DOUBLE_EQ(params.number("buffer_size"), 1e6);
+  params.set("buffer_size", 1000LL);
   BehaviourInfo info;
   info.observationSpace = obs;
   info.actionSpace = box;
