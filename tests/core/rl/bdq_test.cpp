@@ -264,6 +264,39 @@ TEST(BdqAlgorithm, PrioritizedReplayLearnsTheBanditToo) {
   EXPECT_DOUBLE_EQ(loop.evaluate(algo, 3, 1), 1.5);
 }
 
+/// TwoBranchBandit seen as a 1 × 6 × 6 image (a fixed pattern), for the CNN extractor.
+struct ImageBandit : TwoBranchBandit {
+  core::Space observationSpace() const {
+    return core::Space::box(Eigen::VectorXf::Zero(36), Eigen::VectorXf::Ones(36), {1, 6, 6});
+  }
+  void reset(core::Rng&, Eigen::Ref<Eigen::VectorXf> obs) { fill(obs); }
+  static void fill(Eigen::Ref<Eigen::VectorXf> obs) {
+    for (Eigen::Index k = 0; k < obs.size(); ++k) obs[k] = static_cast<float>(k % 7) / 6.0f;
+  }
+  TinyStep step(const Eigen::Ref<const Eigen::VectorXf>& action, core::Rng& rng, Eigen::Ref<Eigen::VectorXf> obs) {
+    Eigen::VectorXf ignored(1);
+    const TinyStep out = TwoBranchBandit::step(action, rng, ignored);
+    fill(obs);
+    return out;
+  }
+};
+
+TEST(BdqAlgorithm, CnnExtractorFeedsTheSharedTrunk) {
+  TinyLoop<ImageBandit> loop(ImageBandit{}, 1, 2);
+  BdqConfig config = smallConfig();
+  config.features.extractor = Extractor::Custom;
+  config.features.conv = {4, 3, 1};
+  config.features.featuresDim = 16;
+  BdqAlgorithm algo(config, loop.behaviour(), 5);
+  EXPECT_EQ(algo.network().parts().front()->layers().front()->kind(), "image_features");
+  loop.train(algo, 1500, 1500);
+  EXPECT_DOUBLE_EQ(loop.evaluate(algo, 3, 1), 1.5);
+  // The CNN's weights are part of the exact resume.
+  BdqAlgorithm resumed(config, loop.behaviour(), 99);
+  offpolicy_testing::loadState(resumed, offpolicy_testing::saveState(algo));
+  EXPECT_EQ(offpolicy_testing::saveState(algo), offpolicy_testing::saveState(resumed));
+}
+
 TEST(BdqAlgorithm, SameSeedGivesIdenticalRuns) {
   BdqConfig config = smallConfig();
   config.prioritizedReplay = true;
