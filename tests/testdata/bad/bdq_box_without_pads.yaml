@@ -1,6 +1,9 @@
-# BDQ on the continuous lunar lander without discretizing its Box action: refused, with the hint.
+# BDQ on the continuous lunar lander with the discretization switched off (its preset cuts the
+# throttles into 5 pads): refused, with the hint.
 scene:
   id: lunar_lander
   params: {continuous: true}
 algorithm:
   id: bdq
+trainer:
+  discretize_pads: 0
