@@ -83,10 +83,14 @@ void ImageFeaturesLayer::initialize(core::Rng& rng, Init, float) {
 
 const Matrix& ImageFeaturesLayer::forward(const Matrix& input, bool training) {
   const Matrix* x = &input;
-  if (m_spec.imageChannels < m_spec.channels) {
+  const bool scaled = m_spec.inputScale != 1.0f;
+  if (m_spec.imageChannels < m_spec.channels || scaled) {
     const Eigen::Index rows = static_cast<Eigen::Index>(m_spec.imageChannels) * m_spec.height * m_spec.width;
     m_image.resize(rows, input.cols());
-    m_image = input.topRows(rows);
+    if (scaled)
+      m_image = input.topRows(rows) * m_spec.inputScale;
+    else
+      m_image = input.topRows(rows);
     x = &m_image;
   }
   for (const auto& layer : m_layers) x = &layer->forward(*x, training);
@@ -110,7 +114,7 @@ const Matrix& ImageFeaturesLayer::backward(const Matrix& gradOutput) {
   // Image rows from the first convolution, zeros for the channels it does not see, extras passed back.
   m_gradInput.resize(inputSize(), gradOutput.cols());
   m_gradInput.setZero();
-  m_gradInput.topRows(g->rows()) = *g;
+  m_gradInput.topRows(g->rows()) = *g * m_spec.inputScale;
   for (std::size_t i = 0; i < m_spec.extraIndices.size(); ++i)
     m_gradInput.row(m_spec.extraIndices[i]) += gradOutput.row(m_spec.featuresDim + static_cast<Eigen::Index>(i));
   return m_gradInput;
@@ -124,6 +128,8 @@ void ImageFeaturesLayer::saveState(core::BinaryWriter& out) const {
   out.write<std::int32_t>(static_cast<std::int32_t>(s.conv.size()));
   for (const ConvSpec& c : s.conv)
     for (int value : {c.filters, c.kernel, c.stride}) out.write<std::int32_t>(value);
+  // The input scale only when it is not 1, so files of unscaled trunks keep their earlier form.
+  if (s.inputScale != 1.0f) out.write<float>(s.inputScale);
 }
 
 void ImageFeaturesLayer::loadState(core::BinaryReader& in) {
@@ -139,10 +145,11 @@ void ImageFeaturesLayer::loadState(core::BinaryReader& in) {
   stored.conv.resize(static_cast<std::size_t>(convs));
   for (ConvSpec& c : stored.conv)
     for (int* field : {&c.filters, &c.kernel, &c.stride}) *field = in.read<std::int32_t>();
+  stored.inputScale = in.atEnd() ? 1.0f : in.read<float>();
   if (!(stored == m_spec))
     throw core::InputError({in.source()},
                            "network architecture mismatch: the image features (image geometry, "
-                           "convolutions, features_dim or extra features) differ from this network's");
+                           "convolutions, features_dim, extra features or input_scale) differ from this network's");
 }
 
 std::unique_ptr<Layer> ImageFeaturesLayer::cloneShape() const {

@@ -30,10 +30,13 @@ struct ImageFeaturesSpec {
   std::vector<ConvSpec> conv;
   /// Width of the fully connected ReLU layer after the flattened convolutions.
   int featuresDim = 512;
+  /// Factor applied to the image before the first convolution (1/255 turns 8-bit pixels into [0, 1],
+  /// as SB3's image normalization); the extra inputs are passed unscaled.
+  float inputScale = 1.0f;
   bool operator==(const ImageFeaturesSpec&) const = default;
 };
 
-/// conv → ReLU per ConvSpec, flatten, Linear → ReLU (featuresDim), then the extra inputs appended:
+/// (× inputScale), conv → ReLU per ConvSpec, flatten, Linear → ReLU (featuresDim), then the extra inputs appended:
 /// output = [features; x[extraIndices]]. Its parameters are the inner layers' in order, inside the
 /// slice the owning network binds. Invalid geometry (a convolution that does not fit, an extra index
 /// outside the input) throws core::InputError naming the key.
@@ -69,7 +72,7 @@ class ImageFeaturesLayer final : public Layer {
   ImageFeaturesSpec m_spec;
   std::vector<std::unique_ptr<Layer>> m_layers;
   bool m_inputGradientNeeded = true;
-  Matrix m_image;         // the leading imageChannels of the input, when there are more channels
+  Matrix m_image;         // the leading imageChannels of the input (scaled), when not the input itself
   Matrix m_gradFeatures;  // the CNN rows of the output gradient
   Matrix m_output;
   Matrix m_gradInput;

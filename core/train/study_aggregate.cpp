@@ -85,11 +85,14 @@ MetricStats meanAndSpread(const std::vector<double>& values, StudySpread spread)
   for (double v : values) sum += v;
   stats.mean = sum / static_cast<double>(values.size());
   if (values.size() < 2) return stats;
-  // Sample standard deviation (n − 1), doubled; divided by √n for the standard error.
+  // Sample standard deviation (n − 1): once, doubled, or doubled and divided by √n (standard error).
   double squares = 0.0;
   for (double v : values) squares += (v - stats.mean) * (v - stats.mean);
   const double sigma = std::sqrt(squares / static_cast<double>(values.size() - 1));
-  stats.spread = 2.0 * sigma / (spread == StudySpread::TwoSem ? std::sqrt(static_cast<double>(values.size())) : 1.0);
+  if (spread == StudySpread::OneSigma)
+    stats.spread = sigma;
+  else
+    stats.spread = 2.0 * sigma / (spread == StudySpread::TwoSem ? std::sqrt(static_cast<double>(values.size())) : 1.0);
   return stats;
 }
 
@@ -180,8 +183,10 @@ std::string aggregateMarkdown(const StudyAggregate& aggregate, const std::string
   // Title, description and a note on what ± means.
   std::string out = "# " + title + "\n\n";
   if (!description.empty()) out += description + "\n\n";
-  out += std::string("Mean ± ") +
-         (aggregate.spread == StudySpread::TwoSem ? "2 standard errors" : "2σ (sample standard deviation)") +
+  const char* spreadText = aggregate.spread == StudySpread::TwoSem     ? "2 standard errors"
+                           : aggregate.spread == StudySpread::OneSigma ? "1σ (sample standard deviation)"
+                                                                       : "2σ (sample standard deviation)";
+  out += std::string("Mean ± ") + spreadText +
          " over the finished seeds of each cell; `runs` counts finished runs of those planned, and a value computed "
          "from fewer runs says so as (n=k).\n\n";
 
@@ -214,39 +219,83 @@ std::string aggregateMarkdown(const StudyAggregate& aggregate, const std::string
   return out;
 }
 
+namespace {
+
+// One run's curve column as (x, value) per episode row in order: x is the env step or the episode
+// number (1, 2, ...), the value the row's own or the running mean over the last `window` rows.
+std::vector<std::pair<long long, double>> runSeries(const std::filesystem::path& dir, const StudyCurve& curve) {
+  std::vector<std::pair<long long, double>> series;
+  const CsvTable table = readRunLog(dir, RunLog::Metrics);
+  const int stepColumn = table.column(kColumnStep), valueColumn = table.column(curve.column);
+  if (stepColumn < 0 || valueColumn < 0) return series;
+  std::vector<double> recent;  // the values of the current window, oldest first (a ring)
+  double windowSum = 0.0;
+  long long episodes = 0;
+  for (std::size_t r = 0; r < table.rowCount(); ++r) {
+    const auto step = table.number(r, stepColumn);
+    const auto value = table.number(r, valueColumn);
+    if (!step || !value || !std::isfinite(*step) || !std::isfinite(*value)) continue;
+    ++episodes;
+    double y = *value;
+    if (curve.window > 0) {
+      const auto slot = static_cast<std::size_t>((episodes - 1) % curve.window);
+      if (recent.size() < static_cast<std::size_t>(curve.window)) {
+        recent.push_back(y);
+      } else {
+        windowSum -= recent[slot];
+        recent[slot] = y;
+      }
+      windowSum += y;
+      y = windowSum / static_cast<double>(recent.size());
+    }
+    series.emplace_back(curve.x == CurveAxis::Episodes ? episodes : static_cast<long long>(*step), y);
+  }
+  return series;
+}
+
+}  // namespace
+
 std::vector<CurvePoint> meanCurve(const std::vector<std::filesystem::path>& runDirs, const StudyCurve& curve,
                                   long long totalSteps, StudySpread spread) {
+  std::vector<std::vector<std::pair<long long, double>>> runs;
+  for (const auto& dir : runDirs) runs.push_back(runSeries(dir, curve));
+
+  // The x range: trainer.steps, or the most episodes of any run.
+  long long total = totalSteps;
+  if (curve.x == CurveAxis::Episodes) {
+    total = 0;
+    for (const auto& run : runs) total = std::max(total, run.empty() ? 0LL : run.back().first);
+  }
+  total = std::max(1LL, total);
   const int bins = curve.points;
-  const long long total = std::max(1LL, totalSteps);
   auto binEnd = [&](int j) { return (total * (j + 1) + bins - 1) / bins; };
 
-  // Per run: the mean of the column over the episodes ending in each bin, carried forward over empty bins.
+  // Per run and bin: without a window, the mean over the episodes ending in the bin, carried forward
+  // over empty bins; with one, the running mean at the bin's last episode. On the episode axis a run
+  // has no value past its last episode.
   std::vector<std::vector<double>> perRun;
-  for (const auto& dir : runDirs) {
-    const CsvTable table = readRunLog(dir, RunLog::Metrics);
-    const int stepColumn = table.column(kColumnStep), valueColumn = table.column(curve.column);
-    if (stepColumn < 0 || valueColumn < 0) continue;
-    std::vector<double> sum(static_cast<std::size_t>(bins), 0.0);
-    std::vector<int> count(static_cast<std::size_t>(bins), 0);
-    for (std::size_t r = 0; r < table.rowCount(); ++r) {
-      const auto step = table.number(r, stepColumn);
-      const auto value = table.number(r, valueColumn);
-      if (!step || !value || !std::isfinite(*step) || !std::isfinite(*value)) continue;
-      long long bin = (static_cast<long long>(*step) * bins + total - 1) / total - 1;
-      bin = std::clamp(bin, 0LL, static_cast<long long>(bins - 1));
-      sum[static_cast<std::size_t>(bin)] += *value;
-      ++count[static_cast<std::size_t>(bin)];
-    }
+  for (const auto& run : runs) {
+    if (run.empty()) continue;
     std::vector<double> values(static_cast<std::size_t>(bins), kNaN);
+    std::size_t next = 0;
     double last = kNaN;
-    for (std::size_t j = 0; j < values.size(); ++j) {
-      if (count[j] > 0) last = sum[j] / count[j];
-      values[j] = last;
+    for (int j = 0; j < bins; ++j) {
+      double sum = 0.0;
+      int count = 0;
+      while (next < run.size() && run[next].first <= binEnd(j)) {
+        sum += run[next].second;
+        last = run[next].second;
+        ++count;
+        ++next;
+      }
+      if (curve.x == CurveAxis::Episodes && run.back().first < binEnd(j)) break;
+      if (curve.window == 0 && count > 0) last = sum / count;
+      values[static_cast<std::size_t>(j)] = last;
     }
     perRun.push_back(std::move(values));
   }
 
-  // Across runs: mean ± spread per bin, leaving out bins where no run has a value yet.
+  // Across runs: mean ± spread per bin, leaving out bins where no run has a value.
   std::vector<CurvePoint> points;
   for (int j = 0; j < bins; ++j) {
     std::vector<double> atBin;
@@ -301,17 +350,22 @@ StudyAggregate readAggregateCsv(const std::filesystem::path& path) {
   return aggregate;
 }
 
-std::vector<CurvePoint> readCurveCsv(const std::filesystem::path& path) {
+std::vector<CurvePoint> readCurveCsv(const std::filesystem::path& path, std::string* xAxis) {
   if (!std::filesystem::exists(path)) throw InputError({path.string()}, "no such file");
   const CsvTable table = CsvTable::read(path);
-  if (table.header() != std::vector<std::string>{"step", "mean", "lo", "hi", "n"})
-    throw InputError({path.string(), 1, 0, ""}, "not a study curve: expected the header step,mean,lo,hi,n");
+  const std::vector<std::string> tail = {"mean", "lo", "hi", "n"};
+  const auto& header = table.header();
+  if (header.size() != 5 || (header[0] != "step" && header[0] != "episode") ||
+      !std::equal(tail.begin(), tail.end(), header.begin() + 1))
+    throw InputError({path.string(), 1, 0, ""},
+                     "not a study curve: expected the header step,mean,lo,hi,n or episode,mean,lo,hi,n");
+  if (xAxis) *xAxis = header[0];
   std::vector<CurvePoint> points;
   for (std::size_t r = 0; r < table.rowCount(); ++r) {
     std::optional<double> v[5];
     for (int c = 0; c < 5; ++c) v[c] = table.number(r, c);
     if (!v[0] || !v[1] || !v[2] || !v[3] || !v[4])
-      throw InputError({path.string(), table.line(r), 0, ""}, "expected five numbers step,mean,lo,hi,n");
+      throw InputError({path.string(), table.line(r), 0, ""}, "expected five numbers x,mean,lo,hi,n");
     points.push_back({static_cast<long long>(*v[0]), *v[1], *v[2], *v[3], static_cast<int>(*v[4])});
   }
   return points;
@@ -331,7 +385,7 @@ StudyAggregate writeStudyResults(const StudyPlan& plan, const std::filesystem::p
     for (const auto& run : plan.runs)
       if (run.cell == static_cast<int>(c) && runFinished(studyDir / run.folder)) dirs.push_back(studyDir / run.folder);
     const long long total = plan.cells[c].config.trainerConfig().steps;
-    std::string text = "step,mean,lo,hi,n\n";
+    std::string text = plan.file.curve.x == CurveAxis::Episodes ? "episode,mean,lo,hi,n\n" : "step,mean,lo,hi,n\n";
     for (const auto& p : meanCurve(dirs, plan.file.curve, total, plan.file.spread))
       text += std::to_string(p.step) + "," + formatNumber(p.mean) + "," + formatNumber(p.lo) + "," +
               formatNumber(p.hi) + "," + std::to_string(p.n) + "\n";

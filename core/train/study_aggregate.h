@@ -67,7 +67,7 @@ std::string aggregateMarkdown(const StudyAggregate& aggregate, const std::string
 
 /// One point of a cell's mean learning curve.
 struct CurvePoint {
-  /// The end of the step bin (env steps summed over agents).
+  /// The end of the bin on the curve's x axis (env steps summed over agents, or episodes).
   long long step = 0;
   /// Mean over runs of each run's bin value (the mean of the column over the episodes that ended
   /// in the bin, or the run's previous bin value when none did).
@@ -91,7 +91,7 @@ std::vector<CurvePoint> meanCurve(const std::vector<std::filesystem::path>& runD
 StudyAggregate readAggregateCsv(const std::filesystem::path& path);
 
 /// Reads a curves/<cell>.csv file back; throws InputError naming the file and line when malformed.
-std::vector<CurvePoint> readCurveCsv(const std::filesystem::path& path);
+std::vector<CurvePoint> readCurveCsv(const std::filesystem::path& path, std::string* xAxis = nullptr);
 
 /// Writes aggregate.csv, aggregate.md and curves/<cell>.csv (step,mean,lo,hi,n) for the finished
 /// runs of `plan` atomically into `studyDir`; returns the aggregate.

@@ -18,12 +18,13 @@ namespace {
 const std::vector<std::string> kTopKeys = {"name",   "description", "base_config", "base",    "seeds",
                                            "jobs",   "use_presets", "axes",        "metrics", "default_metrics",
                                            "spread", "curve"};
-const std::vector<std::string> kLevelKeys = {"scene", "algorithm", "config", "set"};
+const std::vector<std::string> kLevelKeys = {"scene", "algorithm", "config", "set", "seeds"};
 const std::vector<std::string> kMetricKeys = {"name", "source", "column"};
-const std::vector<std::string> kCurveKeys = {"column", "points"};
+const std::vector<std::string> kCurveKeys = {"column", "points", "x", "window"};
+const std::vector<std::string> kCurveAxisNames = {"steps", "episodes"};
 const std::vector<std::string> kSourceNames = {"summary",      "metrics_final", "metrics_sum",
                                                "metrics_mean", "eval_last",     "eval_best"};
-const std::vector<std::string> kSpreadNames = {"2sigma", "2sem"};
+const std::vector<std::string> kSpreadNames = {"2sigma", "2sem", "1sigma"};
 
 std::string joined(const std::vector<std::string>& words) {
   std::string out;
@@ -176,6 +177,7 @@ StudyLevel parseLevel(const Reader& r, const YAML::Node& nameNode, const YAML::N
   r.checkKeys(body, path, kLevelKeys);
   // A run config file (kept apart: it goes under the base), then the ids, then the explicit overrides.
   if (body["config"]) level.configOverrides = configFileOverrides(r, body["config"], path + ".config");
+  if (body["seeds"]) level.seedCount = static_cast<int>(r.integer(body["seeds"], path + ".seeds", 1, 100000));
   for (const char* id : {"scene", "algorithm"})
     if (const YAML::Node node = body[id])
       level.overrides.push_back(
@@ -321,12 +323,22 @@ StudyFile parseStudyText(const std::string& text, const std::string& fileName, c
       throw InputError(r.at(root["spread"], "spread"), "unknown spread '" + spread + "'" +
                                                            didYouMean(spread, kSpreadNames) +
                                                            "; expected one of: " + joined(kSpreadNames));
-    study.spread = found == kSpreadNames.begin() ? StudySpread::TwoSigma : StudySpread::TwoSem;
+    const StudySpread spreads[] = {StudySpread::TwoSigma, StudySpread::TwoSem, StudySpread::OneSigma};
+    study.spread = spreads[found - kSpreadNames.begin()];
   }
   if (const YAML::Node curve = root["curve"]) {
     r.checkKeys(curve, "curve", kCurveKeys);
     if (curve["column"]) study.curve.column = r.scalar(curve["column"], "curve.column");
     if (curve["points"]) study.curve.points = static_cast<int>(r.integer(curve["points"], "curve.points", 1, 100000));
+    if (curve["window"]) study.curve.window = static_cast<int>(r.integer(curve["window"], "curve.window", 0, 100000));
+    if (curve["x"]) {
+      const std::string x = r.scalar(curve["x"], "curve.x");
+      const auto found = std::find(kCurveAxisNames.begin(), kCurveAxisNames.end(), x);
+      if (found == kCurveAxisNames.end())
+        throw InputError(r.at(curve["x"], "curve.x"), "unknown axis '" + x + "'" + didYouMean(x, kCurveAxisNames) +
+                                                          "; expected one of: " + joined(kCurveAxisNames));
+      study.curve.x = found == kCurveAxisNames.begin() ? CurveAxis::Steps : CurveAxis::Episodes;
+    }
   }
   return study;
 }

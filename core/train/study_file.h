@@ -29,6 +29,9 @@ struct StudyLevel {
   std::vector<StudyOverride> configOverrides;
   /// Its own overrides in file order: `scene`, `algorithm`, then the `set` entries (over `base`).
   std::vector<StudyOverride> overrides;
+  /// `seeds: N`: a cell with this level runs only the study's first N seeds (0: all of them); a cell
+  /// with several such levels takes the smallest (e.g. 3 Pong runs beside 10 CartPole runs).
+  int seedCount = 0;
 };
 
 /// One axis of the grid: the cells are the Cartesian product of all axes' levels.
@@ -78,14 +81,30 @@ enum class StudySpread {
   TwoSigma,
   /// ± 2 × standard error of the mean (2σ / √n).
   TwoSem,
+  /// ± 1 × sample standard deviation (the band of the gym study seed's figures).
+  OneSigma,
 };
 
-/// The learning-curve files: one CSV per cell of a metrics.csv column binned by step.
+/// What a learning curve's x axis counts.
+enum class CurveAxis {
+  /// Env steps (summed over agents), bins over trainer.steps.
+  Steps,
+  /// Episodes, bins over the most episodes any run of the cell has.
+  Episodes,
+};
+
+/// The learning-curve files: one CSV per cell of a metrics.csv column binned by step or episode.
 struct StudyCurve {
   /// metrics.csv column to average (default: the episode return).
   std::string column = "return";
-  /// Number of step bins over trainer.steps. Range 1..100000.
+  /// Number of bins over the x axis. Range 1..100000.
   int points = 100;
+  /// The x axis (`x: steps | episodes`).
+  CurveAxis x = CurveAxis::Steps;
+  /// `window: N`: each run's value at a bin is the running mean of the column over its last N
+  /// episodes ending there (the seed's "100-episode running mean"); 0: the mean over the bin's
+  /// episodes. Range 0..100000.
+  int window = 0;
 };
 
 /// A parsed, structure-checked study file; parameter keys and values are checked by planStudy.

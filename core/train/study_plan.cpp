@@ -95,6 +95,15 @@ StudyCell resolveCell(const Catalog& catalog, const StudyFile& file, const Study
 
 }  // namespace
 
+std::size_t cellSeedCount(const StudyFile& file, const StudyCell& cell) {
+  std::size_t count = file.seeds.size();
+  for (std::size_t a = 0; a < file.axes.size() && a < cell.levels.size(); ++a)
+    for (const StudyLevel& level : file.axes[a].levels)
+      if (level.name == cell.levels[a] && level.seedCount > 0)
+        count = std::min(count, static_cast<std::size_t>(level.seedCount));
+  return count;
+}
+
 RunConfig StudyPlan::runConfig(const StudyRun& run) const {
   RunConfig config = cells.at(static_cast<std::size_t>(run.cell)).config;
   config.trainer.setFromText("seed", std::to_string(run.seed));
@@ -119,11 +128,15 @@ StudyPlan planStudy(const Catalog& catalog, const StudyFile& file, const StudyPl
     }
   }
 
-  // Each cell once per seed.
-  for (std::size_t c = 0; c < plan.cells.size(); ++c)
-    for (long long seed : file.seeds)
+  // Each cell once per seed, or per its first `seeds` seeds when one of its levels says so.
+  for (std::size_t c = 0; c < plan.cells.size(); ++c) {
+    const std::size_t count = std::min(file.seeds.size(), cellSeedCount(file, plan.cells[c]));
+    for (std::size_t k = 0; k < count; ++k) {
+      const long long seed = file.seeds[k];
       plan.runs.push_back({static_cast<int>(c), seed,
                            std::filesystem::path("runs") / plan.cells[c].name / ("seed" + std::to_string(seed))});
+    }
+  }
   return plan;
 }
 

@@ -54,6 +54,9 @@ struct StudyPlan {
   RunConfig runConfig(const StudyRun& run) const;
 };
 
+/// How many of the study's seeds a cell runs: all, or the smallest `seeds` of its levels.
+std::size_t cellSeedCount(const StudyFile& file, const StudyCell& cell);
+
 /// Expands and validates a study: for every cell, resolves defaults → preset → base_config →
 /// the levels' config files → base → the levels' scene/algorithm/set (InputError at the override's file, line and key
 /// for an unknown key, a bad value, an unknown scene or algorithm or a scene the algorithm cannot act in), then builds

@@ -185,10 +185,11 @@ void StudyBrowserWidget::onSelectionChanged() {
 void StudyBrowserWidget::updateCurves() {
   // One curve per selected cell, its ± spread as the band; a bad curve file is named.
   std::vector<CurveData> curves;
+  QString xAxis = "step";
   for (const QString& cell : selectedCells()) {
     std::vector<core::CurvePoint> points;
     QString error;
-    if (!loadStudyCurve(m_data.dir, cell, points, &error)) {
+    if (!loadStudyCurve(m_data.dir, cell, points, &error, &xAxis)) {
       showError(error);
       continue;
     }
@@ -203,6 +204,8 @@ void StudyBrowserWidget::updateCurves() {
     }
     curves.push_back(std::move(curve));
   }
+  // The x axis as the curve files count it (steps, or episodes for `curve.x: episodes`).
+  m_curves->setAxisLabels(xAxis == "episode" ? tr("episodes") : tr("env steps"), tr("curve column (mean over seeds)"));
   m_curves->setCurves(curves);
 }
 

@@ -102,12 +102,15 @@ bool loadStudyFolder(const QString& dir, StudyFolderData& out, QString* error) {
   return true;
 }
 
-bool loadStudyCurve(const QString& dir, const QString& cell, std::vector<core::CurvePoint>& out, QString* error) {
+bool loadStudyCurve(const QString& dir, const QString& cell, std::vector<core::CurvePoint>& out, QString* error,
+                    QString* xAxis) {
   out.clear();
   const QString path = QDir(dir).filePath("curves/" + cell + ".csv");
   if (!QFileInfo(path).isFile()) return true;
   try {
-    out = core::readCurveCsv(path.toStdString());
+    std::string axis;
+    out = core::readCurveCsv(path.toStdString(), &axis);
+    if (xAxis) *xAxis = QString::fromStdString(axis);
   } catch (const std::exception& e) {
     return failWith(error, QString::fromStdString(e.what()));
   }

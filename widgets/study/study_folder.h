@@ -46,9 +46,10 @@ bool loadStudyFolder(const QString& dir, StudyFolderData& out, QString* error = 
 bool isStudyFolder(const QString& dir);
 
 /// Reads curves/<cell>.csv of a study; an empty vector when the file does not exist yet. False
-/// with *error naming the file and line when it is malformed.
+/// with *error naming the file and line when it is malformed. `xAxis` gets the x column's name
+/// ("step" or "episode").
 bool loadStudyCurve(const QString& dir, const QString& cell, std::vector<core::CurvePoint>& out,
-                    QString* error = nullptr);
+                    QString* error = nullptr, QString* xAxis = nullptr);
 
 /// Newest modification time (ms since epoch) of study.json, aggregate.csv and curves/, for the
 /// refresh timer to see whether anything changed.

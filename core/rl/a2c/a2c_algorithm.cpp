@@ -24,7 +24,7 @@ namespace {
 constexpr std::uint32_t kA2cStateVersion = 3;  // 3: the online base's header, counters and StatReport
 
 SoftmaxNetworkSpec networkSpec(const A2cConfig& config, const BehaviourInfo& behaviour, int outputs) {
-  return config.networkSpec(behaviour.observationSpace.flatSize(), outputs);
+  return config.networkSpec(behaviour.observationSpace, outputs);
 }
 }  // namespace
 
@@ -33,7 +33,7 @@ A2cAlgorithm::A2cAlgorithm(const A2cConfig& config, const BehaviourInfo& behavio
       m_config(config),
       m_params(core::paramSetOf(config)),
       m_actor(networkSpec(config, behaviour, behaviour.actionSpace.nvec.at(0)), rng()),
-      m_critic(mlpSpecOf(networkSpec(config, behaviour, 1)), rng()),
+      m_critic(makeSoftmaxNetwork(networkSpec(config, behaviour, 1), rng())),
       m_criticOptimizer(adamWOf(networkSpec(config, behaviour, 1)), static_cast<int>(m_critic.parameters().size())),
       m_episodes(behaviour.numAgents, behaviour.observationSpace.flatSize(), behaviour.actionSpace.nvec.at(0)) {
   m_observations.setZero(behaviour.observationSpace.flatSize(), behaviour.numAgents);

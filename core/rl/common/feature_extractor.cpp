@@ -54,6 +54,7 @@ nn::ImageFeaturesSpec imageFeaturesSpec(const ExtractorSettings& settings, const
   for (int c = spec.imageChannels; c < spec.channels; ++c) spec.extraIndices.push_back(c * spec.height * spec.width);
   spec.conv = convolutions(settings);
   spec.featuresDim = settings.featuresDim;
+  spec.inputScale = static_cast<float>(settings.inputScale);
   return spec;
 }
 

@@ -32,6 +32,8 @@ struct ExtractorSettings {
   int featuresDim = 512;
   /// Trailing observation channels passed as one value each (their pixel [0, 0]) (extra_channels).
   int extraChannels = 0;
+  /// Factor on the image before the CNN (input_scale); 1/255 for 8-bit pixels.
+  double inputScale = 1.0;
   /// Threads the learner's networks split each minibatch over (learner_threads); results are
   /// deterministic for a fixed count.
   int learnerThreads = 1;
@@ -72,6 +74,14 @@ struct ExtractorSettings {
                             .min = 0,
                             .max = 64,
                             .group = "Network"});
+    b.field(inputScale, {.key = "input_scale",
+                         .label = "Image input scale",
+                         .help = "Factor applied to the image before the first convolution: 0.00392156862745098 "
+                                 "(1/255) turns 8-bit pixels (Pong's frames) into [0, 1] as SB3 does; the replay "
+                                 "buffer still stores the pixels as bytes.",
+                         .min = 1e-6,
+                         .max = 1e6,
+                         .group = "Network"});
     b.field(learnerThreads, {.key = "learner_threads",
                              .label = "Learner threads",
                              .help = "Threads each minibatch is split over in the network layers (deterministic "

@@ -13,8 +13,8 @@
 namespace dojo::rl {
 
 PrioritizedReplayBuffer::PrioritizedReplayBuffer(int capacity, int observationSize, int actionSize,
-                                                 const PrioritizedReplayOptions& options)
-    : ReplayBuffer(capacity, observationSize, actionSize),
+                                                 const PrioritizedReplayOptions& options, ObservationStorage storage)
+    : ReplayBuffer(capacity, observationSize, actionSize, storage),
       m_options(options),
       m_tree(capacity),
       m_beta(options.beta0) {}

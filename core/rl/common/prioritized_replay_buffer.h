@@ -22,7 +22,8 @@ struct PrioritizedReplayOptions {
 class PrioritizedReplayBuffer : public ReplayBuffer {
  public:
   /// Creates an empty buffer; see ReplayBuffer for the sizes.
-  PrioritizedReplayBuffer(int capacity, int observationSize, int actionSize, const PrioritizedReplayOptions& options);
+  PrioritizedReplayBuffer(int capacity, int observationSize, int actionSize, const PrioritizedReplayOptions& options,
+                          ObservationStorage storage = ObservationStorage::Float32);
 
   /// Stores a transition with the maximum priority seen so far (1 for the first).
   void add(const Eigen::Ref<const Eigen::VectorXf>& observation, const Eigen::Ref<const Eigen::VectorXf>& action,

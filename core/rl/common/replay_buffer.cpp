@@ -5,6 +5,21 @@
 #include <string>
 
 namespace dojo::rl {
+namespace {
+
+// A float observation as bytes: rounded to the nearest integer and clamped to 0..255.
+template <class Column>
+void storeBytes(const Eigen::Ref<const Eigen::VectorXf>& values, Column&& column) {
+  column = values.array().round().max(0.0f).min(255.0f).cast<std::uint8_t>().matrix();
+}
+
+}  // namespace
+
+ObservationStorage observationStorageFor(const core::Space& observationSpace) {
+  const bool pixels = observationSpace.kind == core::Space::Kind::Box && observationSpace.low.size() > 0 &&
+                      (observationSpace.low.array() == 0.0f).all() && (observationSpace.high.array() == 255.0f).all();
+  return pixels ? ObservationStorage::Byte : ObservationStorage::Float32;
+}
 
 void ReplayBatch::resize(int observationSize, int actionSize, int batchSize) {
   observations.resize(observationSize, batchSize);
@@ -16,13 +31,19 @@ void ReplayBatch::resize(int observationSize, int actionSize, int batchSize) {
   indices.resize(static_cast<std::size_t>(batchSize));
 }
 
-ReplayBuffer::ReplayBuffer(int capacity, int observationSize, int actionSize) : m_capacity(capacity) {
+ReplayBuffer::ReplayBuffer(int capacity, int observationSize, int actionSize, ObservationStorage storage)
+    : m_capacity(capacity), m_observationSize(observationSize), m_storage(storage) {
   if (capacity < 1 || observationSize < 1 || actionSize < 1)
     throw std::invalid_argument("ReplayBuffer sizes must be positive");
-  m_observations.setZero(observationSize, capacity);
+  if (storage == ObservationStorage::Byte) {
+    m_observationBytes.setZero(observationSize, capacity);
+    m_nextObservationBytes.setZero(observationSize, capacity);
+  } else {
+    m_observations.setZero(observationSize, capacity);
+    m_nextObservations.setZero(observationSize, capacity);
+  }
   m_actions.setZero(actionSize, capacity);
   m_rewards.setZero(capacity);
-  m_nextObservations.setZero(observationSize, capacity);
   m_terminated.setZero(capacity);
 }
 
@@ -37,10 +58,15 @@ int ReplayBuffer::store(const Eigen::Ref<const Eigen::VectorXf>& observation,
                         const Eigen::Ref<const Eigen::VectorXf>& nextObservation, bool terminated) {
   // Write the slot at the ring position, then advance it, wrapping to 0 when the end is reached.
   const int slot = m_position;
-  m_observations.col(slot) = observation;
+  if (m_storage == ObservationStorage::Byte) {
+    storeBytes(observation, m_observationBytes.col(slot));
+    storeBytes(nextObservation, m_nextObservationBytes.col(slot));
+  } else {
+    m_observations.col(slot) = observation;
+    m_nextObservations.col(slot) = nextObservation;
+  }
   m_actions.col(slot) = action;
   m_rewards[slot] = reward;
-  m_nextObservations.col(slot) = nextObservation;
   m_terminated[slot] = terminated ? 1.0f : 0.0f;
   if (++m_position == m_capacity) {
     m_position = 0;
@@ -61,26 +87,38 @@ void ReplayBuffer::sample(int batchSize, core::Rng& rng, ReplayBatch& out) {
 void ReplayBuffer::gather(ReplayBatch& out) const {
   for (int i = 0; i < static_cast<int>(out.indices.size()); ++i) {
     const int slot = out.indices[static_cast<std::size_t>(i)];
-    out.observations.col(i) = m_observations.col(slot);
+    if (m_storage == ObservationStorage::Byte) {
+      out.observations.col(i) = m_observationBytes.col(slot).cast<float>();
+      out.nextObservations.col(i) = m_nextObservationBytes.col(slot).cast<float>();
+    } else {
+      out.observations.col(i) = m_observations.col(slot);
+      out.nextObservations.col(i) = m_nextObservations.col(slot);
+    }
     out.actions.col(i) = m_actions.col(slot);
     out.rewards[i] = m_rewards[slot];
-    out.nextObservations.col(i) = m_nextObservations.col(slot);
     out.terminated[i] = m_terminated[slot];
   }
 }
 
 void ReplayBuffer::save(core::BinaryWriter& out) const {
-  // Shape first, then only the filled columns (a young buffer stays small on disk).
+  // Shape first, then only the filled columns (a young buffer stays small on disk). Byte storage writes
+  // its observations as bytes; the buffer reading them back has the same storage (the same config).
   out.write<std::int64_t>(m_capacity);
   out.write<std::int64_t>(observationSize());
   out.write<std::int64_t>(actionSize());
   out.write<std::int64_t>(m_position);
   out.write<std::uint8_t>(m_full ? 1 : 0);
   const int n = size();
-  out.writeMatrix(Eigen::MatrixXf(m_observations.leftCols(n)));
+  if (m_storage == ObservationStorage::Byte)
+    out.writeMatrix(ByteMatrix(m_observationBytes.leftCols(n)));
+  else
+    out.writeMatrix(Eigen::MatrixXf(m_observations.leftCols(n)));
   out.writeMatrix(Eigen::MatrixXf(m_actions.leftCols(n)));
   out.writeMatrix(Eigen::VectorXf(m_rewards.head(n)));
-  out.writeMatrix(Eigen::MatrixXf(m_nextObservations.leftCols(n)));
+  if (m_storage == ObservationStorage::Byte)
+    out.writeMatrix(ByteMatrix(m_nextObservationBytes.leftCols(n)));
+  else
+    out.writeMatrix(Eigen::MatrixXf(m_nextObservations.leftCols(n)));
   out.writeMatrix(Eigen::VectorXf(m_terminated.head(n)));
 }
 
@@ -98,10 +136,13 @@ void ReplayBuffer::load(core::BinaryReader& in) {
   const bool full = fullFlag == 1;
   const int n = full ? m_capacity : static_cast<int>(position);
   // Read everything before writing anything, so a truncated file leaves the buffer as it was.
-  const auto observations = in.readMatrix<Eigen::MatrixXf>(observationSize(), n);
+  const bool bytes = m_storage == ObservationStorage::Byte;
+  const auto observations = bytes ? Eigen::MatrixXf() : in.readMatrix<Eigen::MatrixXf>(observationSize(), n);
+  const auto observationBytes = bytes ? in.readMatrix<ByteMatrix>(observationSize(), n) : ByteMatrix();
   const auto actions = in.readMatrix<Eigen::MatrixXf>(actionSize(), n);
   const auto rewards = in.readMatrix<Eigen::VectorXf>(n, 1);
-  const auto nextObservations = in.readMatrix<Eigen::MatrixXf>(observationSize(), n);
+  const auto nextObservations = bytes ? Eigen::MatrixXf() : in.readMatrix<Eigen::MatrixXf>(observationSize(), n);
+  const auto nextObservationBytes = bytes ? in.readMatrix<ByteMatrix>(observationSize(), n) : ByteMatrix();
   const auto terminated = in.readMatrix<Eigen::VectorXf>(n, 1);
   if (!m_actionChoices.empty()) {
     for (Eigen::Index j = 0; j < std::min<Eigen::Index>(actions.rows(), m_actionChoices.size()); ++j) {
@@ -111,10 +152,15 @@ void ReplayBuffer::load(core::BinaryReader& in) {
         in.corrupt("replay action outside the action space");
     }
   }
-  m_observations.leftCols(n) = observations;
+  if (bytes) {
+    m_observationBytes.leftCols(n) = observationBytes;
+    m_nextObservationBytes.leftCols(n) = nextObservationBytes;
+  } else {
+    m_observations.leftCols(n) = observations;
+    m_nextObservations.leftCols(n) = nextObservations;
+  }
   m_actions.leftCols(n) = actions;
   m_rewards.head(n) = rewards;
-  m_nextObservations.leftCols(n) = nextObservations;
   m_terminated.head(n) = terminated;
   m_position = static_cast<int>(position);
   m_full = full;

@@ -1,5 +1,6 @@
 #pragma once
-// Uniform experience replay: a fixed-capacity ring of transitions stored as float columns.
+// Uniform experience replay: a fixed-capacity ring of transitions stored as columns, observations as
+// floats or, for 8-bit pixel observations, as bytes (a quarter of the memory).
 
 #include <utility>
 #include <vector>
@@ -8,6 +9,7 @@
 
 #include "core/base/binary_io.h"
 #include "core/base/rng.h"
+#include "core/env/space.h"
 
 namespace dojo::rl {
 
@@ -32,12 +34,21 @@ struct ReplayBatch {
   void resize(int observationSize, int actionSize, int batchSize);
 };
 
+/// How observations are kept: floats, or bytes for 8-bit pixel images (values 0..255, stored exactly).
+enum class ObservationStorage { Float32, Byte };
+
+/// Bytes for a Box whose every bound is [0, 255] (a pixel scene's frames hold integers there), else
+/// floats.
+ObservationStorage observationStorageFor(const core::Space& observationSpace);
+
 /// A ring buffer of (s, a, r, s′, terminated) transitions; when full the oldest one is overwritten.
 /// Storage is allocated once, in the constructor.
 class ReplayBuffer {
  public:
-  /// Creates an empty buffer of `capacity` ≥ 1 transitions with the given flat sizes ≥ 1.
-  ReplayBuffer(int capacity, int observationSize, int actionSize);
+  /// Creates an empty buffer of `capacity` ≥ 1 transitions with the given flat sizes ≥ 1. Byte storage
+  /// rounds each observation value to the nearest integer in 0..255.
+  ReplayBuffer(int capacity, int observationSize, int actionSize,
+               ObservationStorage storage = ObservationStorage::Float32);
   virtual ~ReplayBuffer() = default;
 
   /// Stores one transition in the next slot, overwriting the oldest when full.
@@ -54,7 +65,9 @@ class ReplayBuffer {
   /// The slot the next add() writes.
   int position() const { return m_position; }
   /// Flat observation size.
-  int observationSize() const { return static_cast<int>(m_observations.rows()); }
+  int observationSize() const { return m_observationSize; }
+  /// How observations are stored.
+  ObservationStorage observationStorage() const { return m_storage; }
   /// Flat action size.
   int actionSize() const { return static_cast<int>(m_actions.rows()); }
   /// Declares actions as indices: row j must hold an integer in 0..choices[j]−1, checked by load()
@@ -74,13 +87,20 @@ class ReplayBuffer {
   void gather(ReplayBatch& out) const;
 
  private:
+  using ByteMatrix = Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic>;
+
   int m_capacity;
+  int m_observationSize;
+  ObservationStorage m_storage;
   int m_position = 0;
   bool m_full = false;
+  // Observations live in the float pair or in the byte pair, as m_storage says; the other is empty.
   Eigen::MatrixXf m_observations;
+  Eigen::MatrixXf m_nextObservations;
+  ByteMatrix m_observationBytes;
+  ByteMatrix m_nextObservationBytes;
   Eigen::MatrixXf m_actions;
   Eigen::VectorXf m_rewards;
-  Eigen::MatrixXf m_nextObservations;
   Eigen::VectorXf m_terminated;
   std::vector<int> m_actionChoices;  // per action row, the number of valid indices (empty: Box actions)
 };

@@ -62,12 +62,13 @@ nn::OptimizerOptions optimizerOptions(const DqnConfig& config) {
 
 std::unique_ptr<ReplayBuffer> makeBuffer(const DqnConfig& config, const BehaviourInfo& behaviour) {
   const int observationSize = behaviour.observationSpace.flatSize();
-  if (!config.prioritizedReplay) return std::make_unique<ReplayBuffer>(config.bufferSize, observationSize, 1);
+  const ObservationStorage storage = observationStorageFor(behaviour.observationSpace);
+  if (!config.prioritizedReplay) return std::make_unique<ReplayBuffer>(config.bufferSize, observationSize, 1, storage);
   PrioritizedReplayOptions options;
   options.alpha = config.prioritizedReplayAlpha;
   options.beta0 = config.prioritizedReplayBeta0;
   options.epsilon = config.prioritizedReplayEps;
-  return std::make_unique<PrioritizedReplayBuffer>(config.bufferSize, observationSize, 1, options);
+  return std::make_unique<PrioritizedReplayBuffer>(config.bufferSize, observationSize, 1, options, storage);
 }
 
 }  // namespace

@@ -25,7 +25,7 @@ constexpr std::uint32_t kReinforceStateVersion = 2;  // 2: the online base's hea
 constexpr int kInitialCapacity = 2048;
 
 SoftmaxNetworkSpec policySpec(const ReinforceConfig& config, const BehaviourInfo& behaviour) {
-  return config.networkSpec(behaviour.observationSpace.flatSize(), behaviour.actionSpace.nvec.at(0));
+  return config.networkSpec(behaviour.observationSpace, behaviour.actionSpace.nvec.at(0));
 }
 }  // namespace
 

@@ -19,6 +19,23 @@ nn::MlpSpec mlpSpecOf(const SoftmaxNetworkSpec& spec) {
   return mlp;
 }
 
+nn::Network makeSoftmaxNetwork(const SoftmaxNetworkSpec& spec, core::Rng& rng) {
+  nn::Network network;
+  if (!spec.trunk) {
+    network = nn::Network(mlpSpecOf(spec), rng);
+  } else {
+    // The CNN first, then the MLP over its features.
+    network.setInputGradientNeeded(false);
+    network.add(std::make_unique<nn::ImageFeaturesLayer>(*spec.trunk));
+    network.layers().front()->initialize(rng, nn::Init::TorchDefault, 1.0f);
+    nn::MlpSpec head = mlpSpecOf(spec);
+    head.inputSize = network.outputSize();
+    network.append(nn::Network(head, rng));
+  }
+  if (spec.learnerThreads > 1) network.setWorkers(std::make_shared<nn::WorkerPool>(spec.learnerThreads));
+  return network;
+}
+
 nn::OptimizerOptions adamWOf(const SoftmaxNetworkSpec& spec) {
   nn::OptimizerOptions options;
   options.kind = nn::OptimizerOptions::Kind::AdamW;
@@ -37,7 +54,8 @@ void softmaxColumns(const Eigen::MatrixXf& logits, Eigen::MatrixXf& out) {
 }
 
 SoftmaxPolicy::SoftmaxPolicy(const SoftmaxNetworkSpec& spec, core::Rng& rng)
-    : m_network(mlpSpecOf(spec), rng), m_optimizer(adamWOf(spec), static_cast<int>(m_network.parameters().size())) {}
+    : m_network(makeSoftmaxNetwork(spec, rng)),
+      m_optimizer(adamWOf(spec), static_cast<int>(m_network.parameters().size())) {}
 
 const Eigen::MatrixXf& SoftmaxPolicy::probabilities(const Eigen::MatrixXf& observations) {
   softmaxColumns(m_network.forward(observations, false), m_probabilities);

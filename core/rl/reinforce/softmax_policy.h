@@ -1,8 +1,10 @@
 #pragma once
 // A categorical policy π(a|s) = softmax(MLP(s)) with its own AdamW optimizer, shared by the
-// policy-gradient learners (REINFORCE, A2C).
+// policy-gradient learners (REINFORCE, A2C); over image observations an optional CNN trunk sits
+// before the MLP.
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "core/base/binary_io.h"
@@ -10,6 +12,7 @@
 #include "core/nn/network.h"
 #include "core/nn/optimizer.h"
 #include "core/params/param_binding.h"
+#include "core/rl/common/feature_extractor.h"
 
 namespace dojo::rl {
 
@@ -29,12 +32,17 @@ struct SoftmaxNetworkSpec {
   double learningRate = 1e-3;
   /// AdamW decoupled weight decay (≥ 0).
   double weightDecay = 0.01;
+  /// A CNN trunk over the image observation before the MLP (the MLP then reads its features).
+  std::optional<nn::ImageFeaturesSpec> trunk;
+  /// Threads each minibatch is split over (1: single-threaded).
+  int learnerThreads = 1;
 };
 
 /// The network and AdamW settings of the softmax learners (REINFORCE's policy, A2C's actor and
 /// critic), declared once; the defaults are the maze experiment's tuned 2-layer values. A config
-/// derives from it and calls describeOptimizer() and describeNetwork() where the keys belong.
-struct SoftmaxLearnerSettings {
+/// derives from it and calls describeOptimizer() and describeNetwork() where the keys belong. The
+/// extractor keys (ExtractorSettings) put a CNN trunk in front of each network.
+struct SoftmaxLearnerSettings : ExtractorSettings {
   /// AdamW step size (learning_rate, > 0).
   double learningRate = 1e-3;
   /// AdamW decoupled weight decay (weight_decay, ≥ 0).
@@ -46,15 +54,20 @@ struct SoftmaxLearnerSettings {
   /// Hidden activation (activation_fn).
   nn::Activation activationFn = nn::Activation::Relu;
 
-  /// The spec of a network with these settings.
-  SoftmaxNetworkSpec networkSpec(int inputs, int outputs) const {
-    return {.inputs = inputs,
-            .outputs = outputs,
-            .hidden = netArch,
-            .normalization = normalization,
-            .activation = activationFn,
-            .learningRate = learningRate,
-            .weightDecay = weightDecay};
+  /// The spec of a network with these settings over `observation`; a CNN extractor on a space that is
+  /// not an image throws core::InputError naming the key.
+  SoftmaxNetworkSpec networkSpec(const core::Space& observation, int outputs) const {
+    SoftmaxNetworkSpec spec{.inputs = observation.flatSize(),
+                            .outputs = outputs,
+                            .hidden = netArch,
+                            .normalization = normalization,
+                            .activation = activationFn,
+                            .learningRate = learningRate,
+                            .weightDecay = weightDecay,
+                            .trunk = std::nullopt,
+                            .learnerThreads = learnerThreads};
+    if (usesCnn()) spec.trunk = imageFeaturesSpec(*this, observation);
+    return spec;
   }
   /// learning_rate (Live) and weight_decay (group "Optimizer").
   template <class Binder>
@@ -92,11 +105,15 @@ struct SoftmaxLearnerSettings {
     b.enumField(activationFn,
                 {.key = "activation_fn", .label = "Activation", .help = "Hidden-layer activation.", .group = "Network"},
                 nn::activationChoices({nn::Activation::Relu, nn::Activation::Tanh}));
+    describeExtractor(b);
   }
 };
 
-/// The MLP of a spec, with PyTorch's default initialization.
+/// The MLP of a spec (without its trunk), with PyTorch's default initialization.
 nn::MlpSpec mlpSpecOf(const SoftmaxNetworkSpec& spec);
+/// The whole network of a spec: the trunk (when there is one, never computing an input gradient)
+/// followed by the MLP, initialized from `rng` in layer order, split over `learnerThreads` threads.
+nn::Network makeSoftmaxNetwork(const SoftmaxNetworkSpec& spec, core::Rng& rng);
 /// AdamW options with the spec's learning rate and weight decay.
 nn::OptimizerOptions adamWOf(const SoftmaxNetworkSpec& spec);
 

@@ -65,7 +65,8 @@ nn::OptimizerOptions adam(double learningRate) {
 SacAlgorithm::SacAlgorithm(const SacConfig& config, const BehaviourInfo& behaviour, std::uint64_t seed)
     : OffPolicyAlgorithm(behaviour, config.loopSettings(), seed,
                          std::make_unique<ReplayBuffer>(config.bufferSize, behaviour.observationSpace.flatSize(),
-                                                        behaviour.actionSpace.flatSize())),
+                                                        behaviour.actionSpace.flatSize(),
+                                                        observationStorageFor(behaviour.observationSpace))),
       m_config(config),
       m_params(core::paramSetOf(config)),
       m_targetEntropy(config.targetEntropy != 0.0 ? static_cast<float>(config.targetEntropy)

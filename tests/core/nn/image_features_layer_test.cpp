@@ -119,5 +119,46 @@ TEST(ImageFeaturesLayer, LoadRefusesAnotherArchitectureOfEqualSize) {
   EXPECT_THROW(other.load(in2), core::InputError);
 }
 
+// input_scale: the CNN sees scale · image, so a scaled trunk on x equals an unscaled one on scale · x
+// (extras unscaled); gradients still match finite differences; the scale is part of the saved
+// architecture, and a trunk saved without one loads as scale 1.
+TEST(ImageFeaturesLayer, InputScaleMultipliesTheImageOnly) {
+  ImageFeaturesSpec scaledSpec = tinySpec();
+  scaledSpec.inputScale = 0.25f;
+  core::Rng rngA(6);
+  core::Rng rngB(6);
+  Network scaled;
+  scaled.add(std::make_unique<ImageFeaturesLayer>(scaledSpec));
+  scaled.layers().front()->initialize(rngA, Init::TorchDefault, 1.0f);
+  Network plain;
+  plain.add(std::make_unique<ImageFeaturesLayer>(tinySpec()));
+  plain.layers().front()->initialize(rngB, Init::TorchDefault, 1.0f);
+  core::Rng rng(7);
+  Matrix x = randomMatrix(scaled.inputSize(), 2, rng).array().abs();
+  Matrix xScaled = x;
+  xScaled.topRows(2 * 56) *= 0.25f;
+  const Matrix y = scaled.forward(x);
+  const Matrix expected = plain.forward(xScaled);
+  EXPECT_TRUE(y.topRows(5).isApprox(expected.topRows(5), 1e-6f));
+  EXPECT_EQ(y.row(5), x.row(2 * 56));
+
+  scaled.add(std::make_unique<LinearLayer>(6, 2));
+  scaled.layers().back()->initialize(rng, Init::TorchDefault, 1.0f);
+  const auto errors = checkGradients(scaled, scaled.parameters(), scaled.gradients(), x, false, 2e-3f, rng);
+  EXPECT_LT(errors.input, kGradientTolerance);
+  EXPECT_LT(errors.parameters, kGradientTolerance);
+
+  core::BinaryWriter plainFile;
+  plain.save(plainFile);
+  Network plainAgain;
+  plainAgain.add(std::make_unique<ImageFeaturesLayer>(tinySpec()));
+  core::BinaryReader in(plainFile.bytes(), "trunk.bin");
+  plainAgain.load(in);
+  Network scaledOnly;
+  scaledOnly.add(std::make_unique<ImageFeaturesLayer>(scaledSpec));
+  core::BinaryReader in2(plainFile.bytes(), "trunk.bin");
+  EXPECT_THROW(scaledOnly.load(in2), core::InputError);
+}
+
 }  // namespace
 }  // namespace dojo::nn

@@ -110,3 +110,56 @@ TEST(ReplayBuffer, LoadRefusesActionsThatAreNotValidIndices) {
 
 }  // namespace
 }  // namespace dojo::rl
+
+namespace dojo::rl {
+namespace {
+
+// A pixel space ([0, 255] everywhere) is stored as bytes; anything else (a normalized image, a plain
+// Box) as floats.
+TEST(ReplayBufferByteStorage, ChosenForPixelSpacesOnly) {
+  const auto pixels = core::Space::box(Eigen::VectorXf::Zero(8), Eigen::VectorXf::Constant(8, 255.0f), {2, 2, 2});
+  const auto normalized = core::Space::box(Eigen::VectorXf::Constant(8, -10.0f), Eigen::VectorXf::Constant(8, 10.0f));
+  const auto depth = core::Space::box(Eigen::VectorXf::Zero(8), Eigen::VectorXf::Constant(8, 2.0f));
+  EXPECT_EQ(observationStorageFor(pixels), ObservationStorage::Byte);
+  EXPECT_EQ(observationStorageFor(normalized), ObservationStorage::Float32);
+  EXPECT_EQ(observationStorageFor(depth), ObservationStorage::Float32);
+  EXPECT_EQ(observationStorageFor(core::Space::discrete(4)), ObservationStorage::Float32);
+}
+
+// Byte storage gives back integer pixels exactly, rounds others to the nearest integer in 0..255,
+// and survives a save/load round trip into a buffer with the same storage.
+TEST(ReplayBufferByteStorage, StoresPixelsExactlyAndRoundTrips) {
+  ReplayBuffer buffer(4, 3, 1, ObservationStorage::Byte);
+  const Eigen::Vector3f obs(0.0f, 128.0f, 255.0f);
+  const Eigen::Vector3f next(17.4f, -3.0f, 300.0f);
+  buffer.add(obs, Eigen::VectorXf::Constant(1, 2.0f), 1.5f, next, true);
+  core::Rng rng(3);
+  ReplayBatch batch;
+  buffer.sample(2, rng, batch);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(batch.observations.col(i), obs);
+    EXPECT_EQ(batch.nextObservations.col(i), Eigen::Vector3f(17.0f, 0.0f, 255.0f));
+    EXPECT_EQ(batch.rewards[i], 1.5f);
+    EXPECT_EQ(batch.terminated[i], 1.0f);
+  }
+  core::BinaryWriter out;
+  buffer.save(out);
+  ReplayBuffer restored(4, 3, 1, ObservationStorage::Byte);
+  core::BinaryReader in(out.bytes(), "buffer");
+  restored.load(in);
+  EXPECT_TRUE(in.atEnd());
+  core::Rng rng2(3);
+  ReplayBatch again;
+  restored.sample(2, rng2, again);
+  EXPECT_EQ(again.observations, batch.observations);
+  EXPECT_EQ(again.nextObservations, batch.nextObservations);
+  // The byte form is a quarter of the float form's observation bytes.
+  ReplayBuffer floats(4, 3, 1);
+  floats.add(obs, Eigen::VectorXf::Constant(1, 2.0f), 1.5f, next, true);
+  core::BinaryWriter floatOut;
+  floats.save(floatOut);
+  EXPECT_EQ(floatOut.bytes().size() - out.bytes().size(), 2u * 3u * 3u);
+}
+
+}  // namespace
+}  // namespace dojo::rl

@@ -340,6 +340,62 @@ TEST(StudyAggregate, MeanCurveBinsCarriesForwardAndAverages) {
   EXPECT_DOUBLE_EQ(points[3].mean, 6.0);
 }
 
+// The gym study's curves: x = episodes, each run's 3-episode running mean at the bin's last episode,
+// ± 1σ over the runs; a run has no value past its last episode.
+TEST(StudyAggregate, EpisodeCurveOfRunningMeansWithOneSigmaBands) {
+  ScratchDir dir;
+  fakeRun(dir / "r1", 1, {1, 2, 3, 4, 5, 6}, {0});
+  fakeRun(dir / "r2", 1, {3, 3, 3}, {0});
+  StudyCurve curve{"return", 2};
+  curve.x = CurveAxis::Episodes;
+  curve.window = 3;
+  const auto points = meanCurve({dir / "r1", dir / "r2"}, curve, 1000, StudySpread::OneSigma);
+  ASSERT_EQ(points.size(), 2u);
+  // Bin 1 ends at episode 3: r1 mean(1, 2, 3) = 2, r2 3 → 2.5 ± σ(2, 3) = 0.7071.
+  EXPECT_EQ(points[0].step, 3);
+  EXPECT_DOUBLE_EQ(points[0].mean, 2.5);
+  EXPECT_NEAR(points[0].hi - points[0].mean, std::sqrt(0.5), 1e-12);
+  EXPECT_EQ(points[0].n, 2);
+  // Bin 2 ends at episode 6: only r1 has it, mean(4, 5, 6) = 5.
+  EXPECT_EQ(points[1].step, 6);
+  EXPECT_DOUBLE_EQ(points[1].mean, 5.0);
+  EXPECT_EQ(points[1].n, 1);
+  EXPECT_DOUBLE_EQ(meanAndSpread({1, 2, 3}, StudySpread::OneSigma).spread, 1.0);
+}
+
+// `seeds: N` on a level runs that cell with the study's first N seeds only; the curve keys parse
+// and bad values name their key.
+TEST(StudyPlan, LevelSeedsLimitTheCellsRuns) {
+  const StudyPlan p = plan(
+      "seeds: [4, 5, 6]\n"
+      "base: {scene: {id: cartpole}, algorithm: {id: ppo}, trainer: {steps: 1000}}\n"
+      "axes:\n"
+      "  m:\n"
+      "    all: {set: {learning_rate: 1.0e-4}}\n"
+      "    few: {set: {learning_rate: 1.0e-3}, seeds: 1}\n"
+      "curve: {x: episodes, window: 100}\n"
+      "spread: 1sigma\n");
+  ASSERT_EQ(p.runs.size(), 4u);
+  EXPECT_EQ(p.runs[3].cell, 1);
+  EXPECT_EQ(p.runs[3].seed, 4);
+  EXPECT_EQ(p.file.curve.x, CurveAxis::Episodes);
+  EXPECT_EQ(p.file.curve.window, 100);
+  EXPECT_EQ(p.file.spread, StudySpread::OneSigma);
+  try {
+    parse("seeds: 1\naxes:\n  m:\n    a: {seeds: 0}\n");
+    FAIL() << "seeds: 0 on a level was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().key, "axes.m.a.seeds");
+  }
+  try {
+    parse("seeds: 1\ncurve: {x: epsiodes}\n");
+    FAIL() << "an unknown curve axis was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().key, "curve.x");
+    EXPECT_NE(std::string(e.what()).find("episodes"), std::string::npos);
+  }
+}
+
 TEST(StudyRunner, RefusesRunFoldersMadeWithAnotherConfig) {
   ScratchDir dir;
   const StudyPlan p = plan(tinyStudy());
