@@ -47,12 +47,14 @@ BranchingQSpec networkSpec(const BdqConfig& config, const std::vector<int>& bran
 std::unique_ptr<ReplayBuffer> makeBuffer(const BdqConfig& config, const BehaviourInfo& behaviour) {
   const int observationSize = behaviour.observationSpace.flatSize();
   const int actionSize = behaviour.actionSpace.flatSize();
-  if (!config.prioritizedReplay) return std::make_unique<ReplayBuffer>(config.bufferSize, observationSize, actionSize);
+  const ObservationStorage storage = observationStorageFor(behaviour.observationSpace);
+  if (!config.prioritizedReplay)
+    return std::make_unique<ReplayBuffer>(config.bufferSize, observationSize, actionSize, storage);
   PrioritizedReplayOptions options;
   options.alpha = config.prioritizedReplayAlpha;
   options.beta0 = config.prioritizedReplayBeta0;
   options.epsilon = config.prioritizedReplayEps;
-  return std::make_unique<PrioritizedReplayBuffer>(config.bufferSize, observationSize, actionSize, options);
+  return std::make_unique<PrioritizedReplayBuffer>(config.bufferSize, observationSize, actionSize, options, storage);
 }
 
 // Linear from `start` to `end` over `steps` env steps, or over the run's first `fraction` when steps is 0.
