@@ -40,5 +40,7 @@ std::unique_ptr<Command> makeReplayCommand();
 std::unique_ptr<Command> makeStudyCommand();
 /// `robodojo heatmap`: writes a maze learner's mean value estimate per cell as CSV.
 std::unique_ptr<Command> makeHeatmapCommand();
+/// `robodojo sweep`: an Optuna hyperparameter search whose trials are robodojo train runs.
+std::unique_ptr<Command> makeSweepCommand();
 
 }  // namespace dojo::app

@@ -1,4 +1,4 @@
-// robodojo study STUDY.yaml [--jobs N] [--out DIR] [--dry-run] [--aggregate-only]
+// robodojo study STUDY.yaml [--jobs N] [--out DIR] [--dry-run] [--aggregate-only] [--storage URL [--workers N]]
 #include <pthread.h>
 #include <signal.h>
 
@@ -10,8 +10,10 @@
 #include "app/app_catalog.h"
 #include "app/cli/cli_support.h"
 #include "app/cli/command.h"
+#include "app/cli/optuna_worker.h"
 #include "core/base/atomic_file.h"
 #include "core/train/study.h"
+#include "core/train/json_text.h"
 #include "core/train/study_aggregate.h"
 
 namespace dojo::app {
@@ -60,6 +62,10 @@ class StudyCommand final : public Command {
     sub->add_flag("--dry-run", m_dryRun, "Validate the study and print its grid without running anything.");
     sub->add_flag("--aggregate-only", m_aggregateOnly,
                   "Only rewrite aggregate.csv/md and curves/ from the finished runs.");
+    sub->add_option("--storage", m_storage,
+                    "Distribute the runs over workers on several machines through this Optuna storage "
+                    "(postgresql://user@host/db; the study folder must be shared).");
+    sub->add_option("--workers", m_workers, "With --storage: worker processes on this machine (default 1).");
     return sub;
   }
 
@@ -86,6 +92,12 @@ class StudyCommand final : public Command {
                                "no study folder with runs/ here; run the study first");
       return printResults(plan, studyDir);
     }
+    if (!m_storage.empty()) {
+      const int workers = m_workers.empty() ? 1 : static_cast<int>(parseIntegerFlag(m_workers, "--workers", 1, 64));
+      return runDistributed(plan, std::filesystem::absolute(studyDir), m_storage, workers);
+    }
+    if (!m_workers.empty())
+      throw core::InputError({"", 0, 0, "--workers"}, "needs --storage URL (use --jobs for a study on this machine)");
     return runStudy(plan, studyDir, jobs);
   }
 
@@ -161,7 +173,62 @@ class StudyCommand final : public Command {
     return kExitOk;
   }
 
-  std::string m_studyFile, m_jobs, m_out;
+  // The runs as Optuna trials enqueued once in `storage`; every worker (here and on other machines)
+  // takes the next one and runs `robodojo train` on its stored config; then the same aggregate.
+  static int runDistributed(const core::StudyPlan& plan, const std::filesystem::path& studyDir,
+                            const std::string& storage, int workers) {
+    checkStorageUrl(storage);
+    { core::StudyRunner check(appCatalog(), plan, studyDir, 1); }  // existing run folders must match the plan
+    std::string runs = "[";
+    for (std::size_t i = 0; i < plan.runs.size(); ++i) {
+      const auto config = std::filesystem::path("configs") / ("run_" + std::to_string(i) + ".yaml");
+      runs += (i ? "," : "") + core::JsonObject()
+                                   .string("folder", plan.runs[i].folder.string())
+                                   .string("config", (studyDir / config).string())
+                                   .string("config_text", plan.runConfig(plan.runs[i]).toYaml())
+                                   .str();
+    }
+    const std::string spec = core::JsonObject()
+                                 .string("kind", "study")
+                                 .string("name", plan.file.name)
+                                 .string("sweep_file", std::filesystem::absolute(plan.file.path).string())
+                                 .string("storage", storage)
+                                 .string("study_dir", studyDir.string())
+                                 .string("robodojo", robodojoExecutable())
+                                 .string("direction", "maximize")
+                                 .integer("max_retries", 3)
+                                 .raw("runs", runs + "]")
+                                 .str();
+    if (storage.rfind("sqlite:///", 0) == 0) std::filesystem::create_directories(studyDir);
+    if (const int code = runOptunaWorkerOnce("create", spec); code != kExitOk) return code;
+
+    // The folder as the local study makes it, plus each run's config for `robodojo train`.
+    std::filesystem::create_directories(studyDir / "configs");
+    std::filesystem::create_directories(studyDir / "runs");
+    for (std::size_t i = 0; i < plan.runs.size(); ++i)
+      core::writeFileAtomically(studyDir / "configs" / ("run_" + std::to_string(i) + ".yaml"),
+                                plan.runConfig(plan.runs[i]).toYaml());
+    std::error_code error;
+    if (std::filesystem::is_regular_file(plan.file.path, error))
+      core::writeFileAtomically(studyDir / "study.yaml", core::readWholeFile(plan.file.path));
+    core::writeFileAtomically(studyDir / "study_spec.json", spec);
+    std::cout << "study " << plan.file.name << ": " << plan.runs.size() << " runs through " << storage << " with "
+              << workers << " worker(s) here, folder " << studyDir.string() << std::endl;
+
+    const int code = runOptunaWorkers(studyDir / "study_spec.json", workers);
+    int unfinished = 0;
+    for (const auto& run : plan.runs) unfinished += core::runFinished(studyDir / run.folder) ? 0 : 1;
+    if (unfinished == 0) printResults(plan, studyDir);
+    if (code != kExitOk) return code;
+    if (unfinished > 0) {
+      std::cerr << "robodojo study: " << unfinished << " run(s) did not finish; see " << (studyDir / "logs").string()
+                << std::endl;
+      return kExitInternal;
+    }
+    return kExitOk;
+  }
+
+  std::string m_studyFile, m_jobs, m_out, m_storage, m_workers;
   bool m_dryRun = false;
   bool m_aggregateOnly = false;
 };
