@@ -15,6 +15,10 @@ packages=(
   clang-format clang-tidy clang libclang-rt-14-dev
   # 2D rigid bodies for the lunar_lander scene (Box2D 2.4.1).
   libbox2d-dev
+  # robodojo sweep and robodojo study --storage: Optuna 3.1 with SQLite or PostgreSQL storage
+  # (scripts/sweep_worker.py, run with /usr/bin/python3); the server for sweeps across machines
+  # and for the tests' throw-away cluster.
+  python3-optuna python3-psycopg2 postgresql
 )
 # Benchmarks compare against PyTorch on the CPU (Debian's build, run with /usr/bin/python3).
 # Debian's torch calls BLAS through libblas.so.3; OpenBLAS registers itself as that alternative with

@@ -27,6 +27,7 @@
 #include "app/studio/session_status_controller.h"
 #include "app/studio/studio_workspace.h"
 #include "app/studio/study_window.h"
+#include "app/studio/sweep_window.h"
 #include "widgets/editor/scene_editor_widget.h"
 #include "widgets/params/param_panel.h"
 #include "widgets/plots/metric_series_model.h"
@@ -121,6 +122,12 @@ void MainWindow::buildToolbarAndMenus() {
   });
   // A study folder (robodojo study --out DIR) opens its aggregate table and curves.
   file->addAction(tr("Open study…"), this, [this] { showStudyWindow(this); });
+  // A sweep folder (robodojo sweep --out DIR): trials, history, scatter, importances; a trial opens as a run.
+  const auto openTrialRun = [this](const QString& runDir) { openRunPlots({runDir}); };
+  file->addAction(tr("Open sweep…"), this, [this, openTrialRun] { showSweepWindow(this, {}, openTrialRun); });
+  file->addAction(tr("Start sweep…"), this, [this, openTrialRun] {
+    startSweepFromStudio(this, m_controller->workspace(), openTrialRun);
+  });
   file->addSeparator();
   auto* quitAction = new QAction(tr("Quit"), this);
   quitAction->setShortcut(QKeySequence::Quit);
