@@ -86,9 +86,9 @@ void checkStorageUrl(const std::string& url) {
   const bool ok = url.rfind("sqlite:///", 0) == 0 || url.rfind("postgresql://", 0) == 0 ||
                   url.rfind("postgresql+psycopg2://", 0) == 0;
   if (!ok)
-    throw core::InputError({"", 0, 0, "--storage"},
-                           "unsupported URL '" + url +
-                               "'; expected sqlite:///FILE or postgresql://user@host[:port]/database");
+    throw core::InputError(
+        {"", 0, 0, "--storage"},
+        "unsupported URL '" + url + "'; expected sqlite:///FILE or postgresql://user@host[:port]/database");
 }
 
 int runOptunaWorkerOnce(const std::string& command, const std::string& specJson,
@@ -121,7 +121,8 @@ int runOptunaWorkers(const std::filesystem::path& specFile, int count) {
     pids.push_back(spawn(args));
   }
   g_workerStopSignal.store(0);
-  struct sigaction action {}, oldInt{}, oldTerm{};
+  struct sigaction action {
+  }, oldInt{}, oldTerm{};
   action.sa_handler = onWorkerStopSignal;
   sigemptyset(&action.sa_mask);
   sigaction(SIGINT, &action, &oldInt);

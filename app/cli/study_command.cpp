@@ -12,8 +12,8 @@
 #include "app/cli/command.h"
 #include "app/cli/optuna_worker.h"
 #include "core/base/atomic_file.h"
-#include "core/train/study.h"
 #include "core/train/json_text.h"
+#include "core/train/study.h"
 #include "core/train/study_aggregate.h"
 
 namespace dojo::app {

@@ -91,15 +91,15 @@ class SweepCommand final : public Command {
     return core::sweepSpecJson(plan, extra.substr(1, extra.size() - 2));
   }
 
-  static void printSpace(const core::SweepPlan& plan, const std::filesystem::path& sweepDir,
-                         const std::string& storage, int workers) {
+  static void printSpace(const core::SweepPlan& plan, const std::filesystem::path& sweepDir, const std::string& storage,
+                         int workers) {
     const core::SweepFile& f = plan.file;
     std::cout << "sweep " << f.base.name << ": " << plan.baseConfig.sceneId << " with " << plan.baseConfig.algorithmId
-              << ", " << plan.baseConfig.trainerConfig().steps << " steps per trial; " << (f.maximize ? "maximize " : "minimize ")
-              << core::metricSourceName(f.objective.source) << " " << f.objective.column << "; sampler "
-              << core::sweepSamplerName(f.sampler) << ", pruner " << core::sweepPrunerName(f.pruner) << "; budget "
-              << f.trials << " trial(s); " << workers << " worker(s)\n  storage " << storage << "\n  folder "
-              << sweepDir.string() << "\n";
+              << ", " << plan.baseConfig.trainerConfig().steps << " steps per trial; "
+              << (f.maximize ? "maximize " : "minimize ") << core::metricSourceName(f.objective.source) << " "
+              << f.objective.column << "; sampler " << core::sweepSamplerName(f.sampler) << ", pruner "
+              << core::sweepPrunerName(f.pruner) << "; budget " << f.trials << " trial(s); " << workers
+              << " worker(s)\n  storage " << storage << "\n  folder " << sweepDir.string() << "\n";
     for (const auto& p : f.space) {
       std::cout << "  " << p.key << ": " << core::sweepParamTypeName(p.type);
       if (p.type == core::SweepParamType::Categorical) {

@@ -125,9 +125,8 @@ void MainWindow::buildToolbarAndMenus() {
   // A sweep folder (robodojo sweep --out DIR): trials, history, scatter, importances; a trial opens as a run.
   const auto openTrialRun = [this](const QString& runDir) { openRunPlots({runDir}); };
   file->addAction(tr("Open sweep…"), this, [this, openTrialRun] { showSweepWindow(this, {}, openTrialRun); });
-  file->addAction(tr("Start sweep…"), this, [this, openTrialRun] {
-    startSweepFromStudio(this, m_controller->workspace(), openTrialRun);
-  });
+  file->addAction(tr("Start sweep…"), this,
+                  [this, openTrialRun] { startSweepFromStudio(this, m_controller->workspace(), openTrialRun); });
   file->addSeparator();
   auto* quitAction = new QAction(tr("Quit"), this);
   quitAction->setShortcut(QKeySequence::Quit);

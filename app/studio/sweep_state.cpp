@@ -65,8 +65,10 @@ bool readSweepState(const QString& path, SweepState& state, QString& error) {
 
   // Importances, largest first.
   const QJsonObject importances = root.value("importances").toObject();
-  for (auto it = importances.begin(); it != importances.end(); ++it) out.importances.emplace_back(it.key(), it.value().toDouble());
-  std::sort(out.importances.begin(), out.importances.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  for (auto it = importances.begin(); it != importances.end(); ++it)
+    out.importances.emplace_back(it.key(), it.value().toDouble());
+  std::sort(out.importances.begin(), out.importances.end(),
+            [](const auto& a, const auto& b) { return a.second > b.second; });
   state = std::move(out);
   return true;
 }

@@ -1,5 +1,6 @@
 #include "app/studio/sweep_window.h"
 
+#include <qcustomplot.h>
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QDir>
@@ -17,7 +18,6 @@
 #include <QTableWidget>
 #include <QTimer>
 #include <QVBoxLayout>
-#include <qcustomplot.h>
 
 #include <cstdlib>
 
@@ -155,7 +155,8 @@ void SweepWindow::setRefreshInterval(int milliseconds) {
 
 void SweepWindow::refresh() {
   if (m_dir.isEmpty() || m_status->state() != QProcess::NotRunning) return;
-  m_status->start(workerPython(), {workerScript(), "status", m_dir + "/sweep.json", "--json", m_dir + "/sweep_state.json"});
+  m_status->start(workerPython(),
+                  {workerScript(), "status", m_dir + "/sweep.json", "--json", m_dir + "/sweep_state.json"});
 }
 
 void SweepWindow::showState(const SweepState& state) {
@@ -171,14 +172,15 @@ void SweepWindow::showState(const SweepState& state) {
     running += t.state == "RUNNING" || t.state == "WAITING";
   }
   const SweepTrial* best = m_state.trial(m_state.best);
-  m_summary->setText(tr("<b>%1</b>: %2 %3 — %4 complete, %5 pruned, %6 failed, %7 running or queued of %8; best: %9")
-                         .arg(m_state.name, m_state.direction, m_state.objective)
-                         .arg(complete)
-                         .arg(pruned)
-                         .arg(failed)
-                         .arg(running)
-                         .arg(m_state.budget)
-                         .arg(best ? tr("trial %1 = %2").arg(best->number).arg(valueText(best->value)) : tr("none yet")));
+  m_summary->setText(
+      tr("<b>%1</b>: %2 %3 — %4 complete, %5 pruned, %6 failed, %7 running or queued of %8; best: %9")
+          .arg(m_state.name, m_state.direction, m_state.objective)
+          .arg(complete)
+          .arg(pruned)
+          .arg(failed)
+          .arg(running)
+          .arg(m_state.budget)
+          .arg(best ? tr("trial %1 = %2").arg(best->number).arg(valueText(best->value)) : tr("none yet")));
   fillTable();
   const QStringList keys = m_state.paramKeys();
   QStringList listed;
@@ -319,7 +321,8 @@ void SweepWindow::drawImportances() {
   m_importance->yAxis->setTicker(ticker);
   m_importance->yAxis->setRange(-0.7, std::max(0, n - 1) + 0.7);
   m_importance->xAxis->setRange(0.0, 1.0);
-  m_importance->xAxis->setLabel(n == 0 ? tr("importance (needs at least 3 complete trials)") : tr("importance (fANOVA)"));
+  m_importance->xAxis->setLabel(n == 0 ? tr("importance (needs at least 3 complete trials)")
+                                       : tr("importance (fANOVA)"));
   m_importance->replot();
 }
 
@@ -351,13 +354,13 @@ SweepWindow* showSweepWindow(QWidget* parent, const QString& dir, std::function<
 SweepWindow* startSweepFromStudio(QWidget* parent, const QString& workspace,
                                   std::function<void(const QString&)> openRun) {
   // The sweep file, the worker count, then `robodojo sweep` detached (it outlives the studio).
-  const QString file = QFileDialog::getOpenFileName(
-      parent, QObject::tr("Start sweep"),
-      QString::fromStdString((core::resourceDir() / "sweeps").string()), QObject::tr("Sweep files (*.yaml *.yml)"));
+  const QString file = QFileDialog::getOpenFileName(parent, QObject::tr("Start sweep"),
+                                                    QString::fromStdString((core::resourceDir() / "sweeps").string()),
+                                                    QObject::tr("Sweep files (*.yaml *.yml)"));
   if (file.isEmpty()) return nullptr;
   bool ok = false;
-  const int workers = QInputDialog::getInt(parent, QObject::tr("Start sweep"), QObject::tr("Worker processes:"), 2, 1,
-                                           64, 1, &ok);
+  const int workers =
+      QInputDialog::getInt(parent, QObject::tr("Start sweep"), QObject::tr("Worker processes:"), 2, 1, 64, 1, &ok);
   if (!ok) return nullptr;
   const QString folder = QDir(workspace).absoluteFilePath("sweeps/" + QFileInfo(file).completeBaseName());
   QDir().mkpath(folder);

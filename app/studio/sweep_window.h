@@ -78,7 +78,8 @@ SweepWindow* showSweepWindow(QWidget* parent, const QString& dir = {},
                              std::function<void(const QString&)> openRun = {});
 
 /// Asks for a sweep file and starts `robodojo sweep FILE --workers N` detached on this machine,
-/// in <workspace>/sweeps/<file stem>, then opens its window. Returns the window, or nullptr when cancelled or the start failed.
+/// in <workspace>/sweeps/<file stem>, then opens its window. Returns the window, or nullptr when cancelled or the start
+/// failed.
 SweepWindow* startSweepFromStudio(QWidget* parent, const QString& workspace,
                                   std::function<void(const QString&)> openRun = {});
 

@@ -20,8 +20,8 @@ namespace dojo::core {
 namespace {
 
 const std::vector<std::string> kBaseKeys = {"name", "description", "base_config", "base", "use_presets"};
-const std::vector<std::string> kSweepKeys = {"space",   "objective", "direction", "sampler", "pruner",
-                                             "trials",  "timeout",   "seed",      "max_retries"};
+const std::vector<std::string> kSweepKeys = {"space",  "objective", "direction", "sampler",    "pruner",
+                                             "trials", "timeout",   "seed",      "max_retries"};
 const std::vector<std::string> kParamKeys = {"type", "low", "high", "log", "step", "choices", "when"};
 const std::vector<std::string> kObjectiveKeys = {"source", "column", "intermediate"};
 const std::vector<std::string> kSamplerKeys = {"name", "seed", "startup_trials"};
@@ -101,8 +101,8 @@ struct Reader {
     const std::string text = scalar(node, key);
     const auto found = std::find(names.begin(), names.end(), text);
     if (found == names.end())
-      throw InputError(at(node, key),
-                       "unknown value '" + text + "'" + didYouMean(text, names) + "; expected one of: " + joined(names));
+      throw InputError(at(node, key), "unknown value '" + text + "'" + didYouMean(text, names) +
+                                          "; expected one of: " + joined(names));
     return static_cast<std::size_t>(found - names.begin());
   }
 
@@ -182,7 +182,8 @@ SweepParam parseParam(const Reader& r, const YAML::Node& keyNode, const YAML::No
     }
   } else {
     // Float and int: low ≤ high, log only above zero, a positive step that is not combined with log.
-    if (body["choices"]) throw InputError(r.at(body["choices"], path + ".choices"), "only categorical parameters take choices");
+    if (body["choices"])
+      throw InputError(r.at(body["choices"], path + ".choices"), "only categorical parameters take choices");
     for (const char* bound : {"low", "high"})
       if (!body[bound]) throw InputError(r.at(body, path + "." + bound), "missing: the range's bounds are required");
     const bool isInt = p.type == SweepParamType::Int;
@@ -192,8 +193,8 @@ SweepParam parseParam(const Reader& r, const YAML::Node& keyNode, const YAML::No
     p.high = isInt ? static_cast<double>(r.integer(body["high"], path + ".high", -kIntLimit, kIntLimit))
                    : r.number(body["high"], path + ".high");
     if (p.low > p.high)
-      throw InputError(r.at(body["high"], path + ".high"), "invalid range: high " + formatNumber(p.high) +
-                                                               " is below low " + formatNumber(p.low));
+      throw InputError(r.at(body["high"], path + ".high"),
+                       "invalid range: high " + formatNumber(p.high) + " is below low " + formatNumber(p.low));
     if (body["log"]) p.log = r.boolean(body["log"], path + ".log");
     if (p.log && p.low <= 0.0)
       throw InputError(r.at(body["low"], path + ".low"), "invalid range: a log range needs low > 0");
@@ -208,10 +209,12 @@ SweepParam parseParam(const Reader& r, const YAML::Node& keyNode, const YAML::No
   // Conditional: `when: {other_key: value | [values]}` on an earlier categorical parameter.
   if (const YAML::Node when = body["when"]) {
     if (!when.IsMap() || when.size() != 1)
-      throw InputError(r.at(when, path + ".when"), "expected one `key: value` (or `key: [values]`) of an earlier categorical parameter");
+      throw InputError(r.at(when, path + ".when"),
+                       "expected one `key: value` (or `key: [values]`) of an earlier categorical parameter");
     const auto item = *when.begin();
     p.whenKey = item.first.Scalar();
-    const auto parent = std::find_if(earlier.begin(), earlier.end(), [&](const SweepParam& e) { return e.key == p.whenKey; });
+    const auto parent =
+        std::find_if(earlier.begin(), earlier.end(), [&](const SweepParam& e) { return e.key == p.whenKey; });
     if (parent == earlier.end() || parent->type != SweepParamType::Categorical)
       throw InputError(r.at(item.first, path + ".when"),
                        "'" + p.whenKey + "' is not a categorical parameter written earlier in the space");
@@ -286,14 +289,14 @@ void parseSweepPart(const Reader& r, const YAML::Node& root, SweepFile& sweep) {
   if (root["trials"]) sweep.trials = static_cast<int>(r.integer(root["trials"], "trials", 1, 100000));
   if (root["timeout"]) {
     sweep.timeout = r.number(root["timeout"], "timeout");
-    if (sweep.timeout < 0.0) throw InputError(r.at(root["timeout"], "timeout"), "must be 0 (none) or a number of seconds");
+    if (sweep.timeout < 0.0)
+      throw InputError(r.at(root["timeout"], "timeout"), "must be 0 (none) or a number of seconds");
   }
   if (root["max_retries"]) sweep.maxRetries = static_cast<int>(r.integer(root["max_retries"], "max_retries", 0, 100));
 
   // A grid needs a finite set of values per parameter.
   if (sweep.sampler == SweepSampler::Grid)
-    for (const auto& p : sweep.space)
-    {
+    for (const auto& p : sweep.space) {
       if (p.type == SweepParamType::Float && p.step == 0.0)
         throw InputError(p.where, "the grid sampler needs a `step` for float parameters (or make it categorical)");
       if (!p.whenKey.empty())

@@ -79,7 +79,9 @@ std::string PostgresCluster::url(const std::string& database) const {
   return "postgresql://dojo@127.0.0.1:" + std::to_string(m_port) + "/" + database;
 }
 
-void PostgresCluster::stop() const { run(kBin.string() + "/pg_ctl -D '" + m_dir.string() + "/data' -m immediate -w stop"); }
+void PostgresCluster::stop() const {
+  run(kBin.string() + "/pg_ctl -D '" + m_dir.string() + "/data' -m immediate -w stop");
+}
 
 bool PostgresCluster::restart() const {
   const std::string dir = m_dir.string();

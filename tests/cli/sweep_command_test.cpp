@@ -27,8 +27,8 @@ std::string tinySweep(int trials, long long steps = 2000) {
          "  scene: {id: cartpole, params: {max_episode_steps: 100}}\n"
          "  algorithm: {id: ppo, params: {n_steps: 32, batch_size: 64}}\n"
          "  trainer: {steps: " +
-         std::to_string(steps) + ", n_envs: 2, eval_every: " + quarter + ", eval_episodes: 2, checkpoint_every: " +
-         quarter +
+         std::to_string(steps) + ", n_envs: 2, eval_every: " + quarter +
+         ", eval_episodes: 2, checkpoint_every: " + quarter +
          ", log_every: 0}\n"
          "space:\n"
          "  algorithm.learning_rate: {type: float, low: 1.0e-4, high: 3.0e-3, log: true}\n"
@@ -72,7 +72,8 @@ void expectNoneLostOrDuplicated(const std::vector<StatusRow>& rows, int budget, 
   }
   EXPECT_EQ(counted, budget) << out;
   for (const auto& r : rows)
-    if (r.state == "FAIL") EXPECT_EQ(retries[r.number], 1) << "failed trial " << r.number << " not retried once\n" << out;
+    if (r.state == "FAIL")
+      EXPECT_EQ(retries[r.number], 1) << "failed trial " << r.number << " not retried once\n" << out;
   for (const auto& [failed, count] : retries) {
     const auto it = std::find_if(rows.begin(), rows.end(), [&](const StatusRow& r) { return r.number == failed; });
     EXPECT_TRUE(it != rows.end() && it->state == "FAIL") << "trial " << failed << " retried but not failed\n" << out;
@@ -88,8 +89,9 @@ std::vector<pid_t> childrenOf(pid_t pid) {
   return out;
 }
 
-#define REQUIRE_OPTUNA() \
-  if (!optunaAvailable()) GTEST_SKIP() << "/usr/bin/python3 cannot import optuna and psycopg2 (install python3-optuna)"
+#define REQUIRE_OPTUNA()                                                                                 \
+  if (!optunaAvailable()) GTEST_SKIP() << "/usr/bin/python3 cannot import optuna and psycopg2 (install " \
+                                          "python3-optuna)"
 
 TEST(CliSweep, ShippedSweepsValidate) {
   REQUIRE_OPTUNA();
@@ -219,7 +221,8 @@ TEST_F(CliSweepPostgres, KilledWorkerTrialIsRetriedAndNoneIsLostOrDuplicated) {
   const auto rows = parseStatus(status.out);
   expectNoneLostOrDuplicated(rows, 8, status.out);
   EXPECT_TRUE(std::any_of(rows.begin(), rows.end(), [](const StatusRow& r) { return r.state == "FAIL"; }))
-      << "the killed worker's trial should be FAIL and retried\n" << status.out;
+      << "the killed worker's trial should be FAIL and retried\n"
+      << status.out;
   EXPECT_NE(rb.out.find("retry of trial"), std::string::npos) << rb.out;
 }
 
