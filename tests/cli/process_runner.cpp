@@ -55,10 +55,10 @@ RobodojoProcess::~RobodojoProcess() {
 
 void RobodojoProcess::kill(int signal) const { ::kill(m_pid, signal); }
 
-ProcessResult RobodojoProcess::wait() {
+ProcessResult RobodojoProcess::wait(int seconds) {
   // Poll so a hung process cannot hang the test run.
   int status = 0;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
   while (::waitpid(m_pid, &status, WNOHANG) == 0) {
     if (std::chrono::steady_clock::now() > deadline) {
       ::kill(m_pid, SIGKILL);

@@ -28,8 +28,8 @@ class RobodojoProcess {
   ~RobodojoProcess();
   /// Sends a signal.
   void kill(int signal) const;
-  /// Waits for the end (at most 60 s, then kills it) and collects its output.
-  ProcessResult wait();
+  /// Waits for the end (at most `seconds`, then kills it) and collects its output.
+  ProcessResult wait(int seconds = 60);
   /// The process id.
   pid_t pid() const { return m_pid; }
 

@@ -211,8 +211,8 @@ TEST_F(CliSweepPostgres, KilledWorkerTrialIsRetriedAndNoneIsLostOrDuplicated) {
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   ::kill(worker, SIGKILL);
 
-  const ProcessResult ra = a.wait();
-  const ProcessResult rb = b.wait();
+  const ProcessResult ra = a.wait(240);
+  const ProcessResult rb = b.wait(240);
   EXPECT_EQ(ra.exitCode, 128 + SIGKILL) << ra.out << ra.err;
   ASSERT_EQ(rb.exitCode, 0) << rb.out << rb.err;
   EXPECT_EQ(ra.err.find("already exists"), std::string::npos) << ra.err;
