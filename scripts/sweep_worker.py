@@ -77,6 +77,9 @@ def masked(url):
 
 
 def first_line(error):
+    # Optuna wraps the driver's error; the cause says what happened ("connection refused").
+    while isinstance(error, optuna.exceptions.StorageInternalError) and (error.__cause__ or error.__context__):
+        error = error.__cause__ or error.__context__
     text = str(getattr(error, "orig", None) or error).strip()
     return text.splitlines()[0] if text else type(error).__name__
 

@@ -71,9 +71,9 @@ void expectNoneLostOrDuplicated(const std::vector<StatusRow>& rows, int budget, 
     if (r.retryOf >= 0) ++retries[r.retryOf];
   }
   EXPECT_EQ(counted, budget) << out;
-  for (const auto& r : rows)
-    if (r.state == "FAIL")
-      EXPECT_EQ(retries[r.number], 1) << "failed trial " << r.number << " not retried once\n" << out;
+  for (const auto& r : rows) {
+    if (r.state == "FAIL") EXPECT_EQ(retries[r.number], 1) << "failed trial " << r.number << " not retried\n" << out;
+  }
   for (const auto& [failed, count] : retries) {
     const auto it = std::find_if(rows.begin(), rows.end(), [&](const StatusRow& r) { return r.number == failed; });
     EXPECT_TRUE(it != rows.end() && it->state == "FAIL") << "trial " << failed << " retried but not failed\n" << out;
@@ -89,9 +89,10 @@ std::vector<pid_t> childrenOf(pid_t pid) {
   return out;
 }
 
-#define REQUIRE_OPTUNA()                                                                                 \
-  if (!optunaAvailable()) GTEST_SKIP() << "/usr/bin/python3 cannot import optuna and psycopg2 (install " \
-                                          "python3-optuna)"
+#define REQUIRE_OPTUNA()                                                         \
+  if (!optunaAvailable())                                                        \
+  GTEST_SKIP() << "/usr/bin/python3 cannot import optuna and psycopg2 (install " \
+                  "python3-optuna)"
 
 TEST(CliSweep, ShippedSweepsValidate) {
   REQUIRE_OPTUNA();
