@@ -19,6 +19,8 @@ packages=(
   # (scripts/sweep_worker.py, run with /usr/bin/python3); the server for sweeps across machines
   # and for the tests' throw-away cluster.
   python3-optuna python3-psycopg2 postgresql
+  # Optuna's parameter importances (fANOVA) need scikit-learn.
+  python3-sklearn
 )
 # Benchmarks compare against PyTorch on the CPU (Debian's build, run with /usr/bin/python3).
 # Debian's torch calls BLAS through libblas.so.3; OpenBLAS registers itself as that alternative with

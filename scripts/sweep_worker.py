@@ -480,8 +480,8 @@ def importances(study):
         return {}
     try:
         return {k: float(v) for k, v in optuna.importance.get_param_importances(study).items()}
-    except (ValueError, RuntimeError, ZeroDivisionError):
-        return {}
+    except (ImportError, ValueError, RuntimeError, ZeroDivisionError):
+        return {}  # fANOVA needs scikit-learn (python3-sklearn) and a search space shared by the trials
 
 
 def status(spec, json_path):

@@ -130,6 +130,15 @@ SweepWindow::SweepWindow(QWidget* parent) : QMainWindow(parent) {
   resize(1280, 800);
 }
 
+SweepWindow::~SweepWindow() {
+  m_timer->stop();
+  m_status->disconnect(this);
+  if (m_status->state() != QProcess::NotRunning) {
+    m_status->kill();
+    m_status->waitForFinished(2000);
+  }
+}
+
 bool SweepWindow::openSweep(const QString& dir) {
   m_dir = QFileInfo(dir).absoluteFilePath();
   setWindowTitle(tr("Sweep — %1").arg(QFileInfo(m_dir).fileName()));

@@ -23,6 +23,8 @@ class SweepWindow : public QMainWindow {
 
  public:
   explicit SweepWindow(QWidget* parent = nullptr);
+  /// Ends a refresh still running (without showing its result).
+  ~SweepWindow() override;
 
   /// Opens a sweep folder (it holds sweep.json); shows its last state at once and starts the
   /// refresh timer. False when the folder is no sweep folder.

@@ -72,7 +72,9 @@ void expectNoneLostOrDuplicated(const std::vector<StatusRow>& rows, int budget, 
   }
   EXPECT_EQ(counted, budget) << out;
   for (const auto& r : rows) {
-    if (r.state == "FAIL") EXPECT_EQ(retries[r.number], 1) << "failed trial " << r.number << " not retried\n" << out;
+    if (r.state == "FAIL") {
+      EXPECT_EQ(retries[r.number], 1) << "failed trial " << r.number << " not retried\n" << out;
+    }
   }
   for (const auto& [failed, count] : retries) {
     const auto it = std::find_if(rows.begin(), rows.end(), [&](const StatusRow& r) { return r.number == failed; });
