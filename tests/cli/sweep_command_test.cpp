@@ -114,14 +114,17 @@ TEST(CliSweep, BadSweepFilesExitTwoNamingFileLineAndKey) {
     std::string from, to, expected;
   };
   const std::vector<Case> cases = {
-      {"algorithm.n_epochs: {", "algorithm.n_epoch: {", "s.yaml:12:3: algorithm.n_epoch: unknown key"},
-      {"low: 2, high: 6", "low: 6, high: 2", "s.yaml:12:39: space.algorithm.n_epochs.high: invalid range"},
+      {"algorithm.n_epochs: {", "algorithm.n_epoch: {", "s.yaml:9:3: algorithm.n_epoch: unknown parameter 'n_epoch'"},
+      {"low: 2, high: 6", "low: 6, high: 2", "s.yaml:9:49: space.algorithm.n_epochs.high: invalid range"},
       {"low: 1.0e-4, high: 3.0e-3, log: true", "low: 0.0, high: 3.0e-3, log: true",
-       "s.yaml:11:41: space.algorithm.learning_rate.low: invalid range"},
-      {"low: 1.0e-4, high: 3.0e-3", "low: 1.0e-4, high: 30.0", "s.yaml:11:3: algorithm.learning_rate"},
-      {"choices: [tanh, relu]", "choices: [tanh, rellu]", "s.yaml:13:3: algorithm.activation_fn"},
-      {"pruner: {name: median", "pruner: {name: medain", "s.yaml:14:16: pruner: unknown value 'medain' (did you mean"},
-      {"trials: ", "trails: ", "s.yaml:16:1: trails: unknown key (did you mean 'trials'?)"},
+       "s.yaml:8:47: space.algorithm.learning_rate.low: invalid range: a log range needs low > 0"},
+      {"low: 1.0e-4, high: 3.0e-3", "low: 1.0e-4, high: 30.0",
+       "s.yaml:8:3: algorithm.learning_rate: 30.0 is out of range"},
+      {"choices: [tanh, relu]", "choices: [tanh, rellu]",
+       "s.yaml:10:3: algorithm.activation_fn: 'rellu' is not one of"},
+      {"pruner: {name: median", "pruner: {name: medain",
+       "s.yaml:11:16: pruner: unknown value 'medain' (did you mean 'median'?)"},
+      {"\ntrials: ", "\ntrails: ", "s.yaml:13:1: trails: unknown key (did you mean 'trials'?)"},
   };
   for (const auto& c : cases) {
     std::string text = tinySweep(4);
@@ -150,7 +153,7 @@ TEST(CliSweep, UnreachableOrUnsupportedStorageExitsTwoAndWritesNothing) {
   EXPECT_FALSE(std::filesystem::exists(dir / "sweeps"));
 }
 
-TEST(CliSweep, SqliteSweepWithTwoWorkersRunsItsBudgetAndContinues) {
+TEST(CliSweep, SqliteSweepWithTwoWorkersRunsItsBudgetAndContinuesSlow) {
   REQUIRE_OPTUNA();
   ScratchDir dir;
   writeText(dir / "s.yaml", tinySweep(4));
@@ -193,7 +196,7 @@ class CliSweepPostgres : public ::testing::Test {
 std::unique_ptr<PostgresCluster> CliSweepPostgres::s_cluster;
 std::string CliSweepPostgres::s_whyNot;
 
-TEST_F(CliSweepPostgres, KilledWorkerTrialIsRetriedAndNoneIsLostOrDuplicated) {
+TEST_F(CliSweepPostgres, KilledWorkerTrialIsRetriedAndNoneIsLostOrDuplicatedSlow) {
   ASSERT_TRUE(s_cluster->createDatabase("sweep_kill"));
   const std::string url = s_cluster->url("sweep_kill");
   ScratchDir dir;
