@@ -366,8 +366,11 @@ class TrialRunner:
             if time.time() - last_beat >= HEARTBEAT_INTERVAL / 2:
                 retrying("keeping the heartbeat", self.storage.record_heartbeat, trial._trial_id)
                 last_beat = time.time()
-            for step, value in read_csv_column(eval_csv, self.spec["intermediate_column"]):
-                if step in reported or self.spec.get("kind") == "study":
+            # A study's runs are not pruned, so only a sweep's trials report their evaluations.
+            evaluations = [] if self.spec.get("kind") == "study" else \
+                read_csv_column(eval_csv, self.spec["intermediate_column"])
+            for step, value in evaluations:
+                if step in reported:
                     continue
                 reported.add(step)
                 retrying("reporting an evaluation", trial.report, value, step)
