@@ -3,7 +3,10 @@
 // and writes the input gradient into a member buffer that is resized only when the batch size changes.
 #include "core/nn/activation_layers.h"
 
+#include <cmath>
 #include <stdexcept>
+
+#include "core/base/input_error.h"
 
 namespace dojo::nn {
 
@@ -40,6 +43,41 @@ const Matrix& ReluLayer::backward(const Matrix& gradOutput) {
 }
 
 std::unique_ptr<Layer> ReluLayer::cloneShape() const { return std::make_unique<ReluLayer>(m_features); }
+
+LeakyReluLayer::LeakyReluLayer(int features, float slope) : ActivationLayer(features), m_slope(slope) {
+  if (!std::isfinite(slope)) throw std::invalid_argument("leaky_relu: the slope must be finite");
+}
+
+const Matrix& LeakyReluLayer::forward(const Matrix& input, bool) {
+  // Keep x: the derivative depends on its sign (the output's sign is the same only for slope > 0).
+  m_input.resize(input.rows(), input.cols());
+  m_input = input;
+  m_output.resize(input.rows(), input.cols());
+  m_output.array() = (input.array() > 0.0f).select(input.array(), m_slope * input.array());
+  return m_output;
+}
+
+const Matrix& LeakyReluLayer::backward(const Matrix& gradOutput) {
+  // dx = g where x > 0, slope·g elsewhere.
+  m_gradInput.resize(gradOutput.rows(), gradOutput.cols());
+  m_gradInput.array() = (m_input.array() > 0.0f).select(gradOutput.array(), m_slope * gradOutput.array());
+  return m_gradInput;
+}
+
+void LeakyReluLayer::saveState(core::BinaryWriter& out) const { out.write<float>(m_slope); }
+
+void LeakyReluLayer::loadState(core::BinaryReader& in) {
+  // The slope is part of the architecture: another slope is a different network.
+  const auto slope = in.read<float>();
+  if (slope != m_slope)
+    throw core::InputError({in.source()}, "network architecture mismatch: leaky_relu slope is " +
+                                              std::to_string(slope) + " in the file, " + std::to_string(m_slope) +
+                                              " here");
+}
+
+std::unique_ptr<Layer> LeakyReluLayer::cloneShape() const {
+  return std::make_unique<LeakyReluLayer>(m_features, m_slope);
+}
 
 const Matrix& SigmoidLayer::forward(const Matrix& input, bool) {
   m_output.resize(input.rows(), input.cols());

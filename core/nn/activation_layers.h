@@ -1,5 +1,5 @@
 #pragma once
-// Element-wise activation layers: tanh, ReLU, logistic sigmoid, Swish and identity.
+// Element-wise activation layers: tanh, ReLU, leaky ReLU, logistic sigmoid, Swish and identity.
 
 #include "core/nn/layer.h"
 
@@ -37,6 +37,26 @@ class ReluLayer final : public ActivationLayer {
   const Matrix& forward(const Matrix& input, bool training) override;
   const Matrix& backward(const Matrix& gradOutput) override;
   std::unique_ptr<Layer> cloneShape() const override;
+};
+
+/// y = x for x > 0, slope·x otherwise (Maas et al. 2013; the gripper autoencoder's LeakyReLU 0.1). The
+/// gradient at exactly 0 is `slope`, as in PyTorch. The slope is the layer's state (saved, checked on load).
+class LeakyReluLayer final : public ActivationLayer {
+ public:
+  /// `features` > 0; `slope` finite (usually in (0, 1)), else std::invalid_argument.
+  LeakyReluLayer(int features, float slope);
+  std::string kind() const override { return "leaky_relu"; }
+  const Matrix& forward(const Matrix& input, bool training) override;
+  const Matrix& backward(const Matrix& gradOutput) override;
+  void saveState(core::BinaryWriter& out) const override;
+  void loadState(core::BinaryReader& in) override;
+  std::unique_ptr<Layer> cloneShape() const override;
+  /// The negative-side slope.
+  float slope() const { return m_slope; }
+
+ private:
+  float m_slope;
+  Matrix m_input;
 };
 
 /// y = 1 / (1 + e^−x); backward uses dx = g·y·(1 − y).

@@ -21,6 +21,11 @@ struct Conv2dShape {
   /// Zero padding added on every border in pixels (≥ 0).
   int padding = 0;
 
+  /// The padding of a 'same' convolution for an odd `kernel`: kernel / 2 on every border, so the
+  /// output is ceil(in / stride) pixels (Keras' 'same' puts the odd extra pixel of an even input at
+  /// the bottom and right instead; the sizes agree, the windows of strided layers shift by one).
+  static int samePadding(int kernel) { return kernel / 2; }
+
   /// Output height and width: (in + 2·padding − kernel) / stride + 1.
   int outHeight() const { return (inHeight + 2 * padding - kernel) / stride + 1; }
   int outWidth() const { return (inWidth + 2 * padding - kernel) / stride + 1; }

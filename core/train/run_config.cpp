@@ -9,6 +9,7 @@
 #include "core/env/env_factory.h"
 #include "core/params/yaml_load.h"
 #include "core/rl/common/algorithm.h"
+#include "core/train/encoder_observation.h"
 
 namespace dojo::core {
 namespace {
@@ -327,9 +328,11 @@ RunConfig resolveRunConfig(const Catalog& catalog, const RunConfigSources& sourc
     throw InputError(where, "scene '" + scene.id + "' declares no curriculum parameters; set it to false");
   }
 
-  // The algorithm must be able to act in every behaviour's spaces.
+  // The algorithm must be able to act in every behaviour's spaces (as observation: encoder makes them,
+  // which also checks the encoder file now, before anything is written).
+  const auto observed = observedSpaces(config.trainerConfig().observation, scene, probe.spaces);
   if (algorithm.supports)
-    for (const auto& [observation, action] : probe.spaces)
+    for (const auto& [observation, action] : observed)
       if (!algorithm.supports(observation, action))
         throw InputError(algoChoice.where, "algorithm '" + algorithm.id + "' cannot act in scene '" + scene.id +
                                                "' (observations " + observation.describe() + ", actions " +

@@ -3,6 +3,7 @@
 #include "core/base/input_error.h"
 #include "core/env/curriculum_param.h"
 #include "core/env/env_factory.h"
+#include "core/train/encoder_observation.h"
 
 namespace dojo::core {
 
@@ -20,7 +21,9 @@ NormalizeOptions normalizeOptionsOf(const RunConfig& config) {
 std::unique_ptr<AgentBatchEnv> makeRunEnv(const Catalog& catalog, const RunConfig& config) {
   const SceneEntry& scene = catalog.scene(config.sceneId, {"", 0, 0, "scene.id"});
   const TrainerConfig trainer = config.trainerConfig();
-  auto env = makeAgentBatchEnv(scene, config.scene, {}, trainer.nEnvs, normalizeOptionsOf(config), trainer.rewardEdits,
+  // observation: encoder wraps every copy of the scene in the frozen encoder.
+  const SceneEntry observed = withObservationSettings(scene, trainer.observation);
+  auto env = makeAgentBatchEnv(observed, config.scene, {}, trainer.nEnvs, normalizeOptionsOf(config), trainer.rewardEdits,
                                trainer.behaviourName);
   applyRewardWeights(*env, config.reward);
   return env;

@@ -6,6 +6,7 @@
 #include "core/env/reward_edits.h"
 #include "core/params/param_binding.h"
 #include "core/train/curriculum_settings.h"
+#include "core/train/observation_settings.h"
 
 namespace dojo::core {
 
@@ -55,6 +56,8 @@ struct TrainerConfig {
   std::string behaviourName;
   /// The curriculum keys (`curriculum.enabled`, `curriculum.window`, ...; core/train/curriculum_settings.h).
   CurriculumSettings curriculum;
+  /// What the learner observes (`observation`, `encoder_file`; core/train/observation_settings.h).
+  ObservationSettings observation;
 
   template <class Binder>
   void describe(Binder& b) {
@@ -197,6 +200,7 @@ struct TrainerConfig {
                             .group = "Run",
                             .when = ApplyWhen::Restart});
     curriculum.describe(b);
+    observation.describe(b);
   }
 };
 
