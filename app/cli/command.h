@@ -40,5 +40,7 @@ std::unique_ptr<Command> makeReplayCommand();
 std::unique_ptr<Command> makeStudyCommand();
 /// `robodojo heatmap`: writes a maze learner's mean value estimate per cell as CSV.
 std::unique_ptr<Command> makeHeatmapCommand();
+/// `robodojo autoencoder collect|train`: random-agent image datasets and the depth autoencoder.
+std::unique_ptr<Command> makeAutoencoderCommand();
 
 }  // namespace dojo::app

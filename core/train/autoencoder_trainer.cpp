@@ -31,7 +31,9 @@ void gather(const Eigen::MatrixXf& images, const std::vector<int>& indices, std:
   for (std::size_t i = begin; i < end; ++i) batch.col(static_cast<Eigen::Index>(i - begin)) = images.col(indices[i]);
 }
 
-void validateOptions(const AutoencoderTrainOptions& o) {
+}  // namespace
+
+void validateAutoencoderTrainOptions(const AutoencoderTrainOptions& o) {
   if (o.epochs < 1) throw InputError({.key = "--epochs"}, "must be at least 1, got " + std::to_string(o.epochs));
   if (o.batchSize < 1) throw InputError({.key = "--batch"}, "must be at least 1, got " + std::to_string(o.batchSize));
   if (!(o.learningRate > 0.0) || !std::isfinite(o.learningRate))
@@ -41,8 +43,6 @@ void validateOptions(const AutoencoderTrainOptions& o) {
   if (o.patience < 0) throw InputError({.key = "--patience"}, "must not be negative");
   if (o.threads < 1) throw InputError({.key = "--threads"}, "must be at least 1");
 }
-
-}  // namespace
 
 double reconstructionMse(AutoencoderModel& model, const Eigen::MatrixXf& images, int batchSize) {
   // Sum of squared errors in double, batch by batch, divided once at the end.
@@ -61,7 +61,7 @@ AutoencoderTrainResult trainAutoencoder(AutoencoderModel& model, const Eigen::Ma
                                         const AutoencoderTrainOptions& options,
                                         const AutoencoderEpochCallback& onEpoch,
                                         const AutoencoderBatchCallback& onBatch) {
-  validateOptions(options);
+  validateAutoencoderTrainOptions(options);
   if (images.rows() != model.spec.imageSize())
     throw InputError({.key = "images"}, "images have " + std::to_string(images.rows()) + " values, the model takes " +
                                             std::to_string(model.spec.imageSize()));

@@ -70,6 +70,9 @@ AutoencoderTrainResult trainAutoencoder(AutoencoderModel& model, const Eigen::Ma
                                         const AutoencoderEpochCallback& onEpoch = {},
                                         const AutoencoderBatchCallback& onBatch = {});
 
+/// Throws InputError naming the flag ("--epochs", "--batch", ...) of the first bad option.
+void validateAutoencoderTrainOptions(const AutoencoderTrainOptions& options);
+
 /// Mean squared reconstruction error over `images`, in batches of `batchSize`.
 double reconstructionMse(AutoencoderModel& model, const Eigen::MatrixXf& images, int batchSize = 256);
 

@@ -142,13 +142,14 @@ TEST(AutoencoderNetworks, RejectsSizesNotDivisibleByEight) {
 
 TEST(AutoencoderNetworks, WholeAutoencoderGradientsMatchFiniteDifferences) {
   // A small autoencoder (16 × 16, 2 filters, 3 latents): encoder then decoder as one network, every
-  // parameter and input checked.
+  // parameter and input checked. Slope 1 makes the LeakyReLUs kink-free, so no finite-difference
+  // step straddles a kink; the layers' own checks above cover the slope.
   core::Rng rng(5);
-  const AutoencoderSpec spec{.height = 16, .width = 16, .channels = 1, .filters = 2, .latent = 3};
+  const AutoencoderSpec spec{.height = 16, .width = 16, .channels = 1, .filters = 2, .latent = 3, .slope = 1.0f};
   Network net = makeEncoder(spec, rng);
   net.append(makeDecoder(spec, rng));
   const auto errors =
-      checkGradients(net, net.parameters(), net.gradients(), randomMatrix(256, 2, rng), true, 1e-2f, rng);
+      checkGradients(net, net.parameters(), net.gradients(), randomMatrix(256, 2, rng), true, 2e-3f, rng);
   EXPECT_LT(errors.input, kGradientTolerance);
   EXPECT_LT(errors.parameters, kGradientTolerance);
 }
