@@ -73,7 +73,9 @@ class AutoencoderCommand final : public Command {
     m_collect->add_option("--test-set", m_testSets, "Scene parameter for the test images only (test objects).")
         ->take_all();
     m_collect->add_option("--images", m_images, "Training images.")->default_val(18000)->check(CLI::Range(1, 10000000));
-    m_collect->add_option("--test-images", m_testImages, "Test images.")->default_val(2000)->check(CLI::Range(0, 10000000));
+    m_collect->add_option("--test-images", m_testImages, "Test images.")
+        ->default_val(2000)
+        ->check(CLI::Range(0, 10000000));
     m_collect->add_option("--seed", m_seed, "Seed of the random agent.")->default_val(1);
     m_collect->add_option("--camera", m_camera, "Camera whose depth is taken (default: the first).");
     m_collect->add_option("--channel", m_channel, "Channel of an image observation.")->default_val(0);
@@ -99,7 +101,9 @@ class AutoencoderCommand final : public Command {
     m_train->add_option("--seed", m_options.seed, "Seed of initialization, split and shuffles.")->default_val(1);
     m_train->add_option("--threads", m_options.threads, "Threads per batch.")->default_val(1);
     m_train->add_option("--latent", m_latent, "Latent features.")->default_val(100)->check(CLI::Range(1, 65536));
-    m_train->add_option("--filters", m_filters, "Filters per convolution.")->default_val(32)->check(CLI::Range(1, 4096));
+    m_train->add_option("--filters", m_filters, "Filters per convolution.")
+        ->default_val(32)
+        ->check(CLI::Range(1, 4096));
   }
 
   int runCollect() {

@@ -18,6 +18,7 @@
 #include <QToolBar>
 
 #include "app/app_catalog.h"
+#include "app/studio/autoencoder_window.h"
 #include "app/studio/export_controller.h"
 #include "app/studio/maze_editor_widget.h"
 #include "app/studio/new_session_dialog.h"
@@ -141,6 +142,7 @@ void MainWindow::buildToolbarAndMenus() {
         QFileDialog::getExistingDirectory(this, tr("Maze run folder"), workspaceRunsFolder(m_controller->workspace()));
     if (!dir.isEmpty()) showRunStepsToGoal(this, dir);
   });
+  tools->addAction(tr("Autoencoder…"), this, [this] { showAutoencoderWindow(this); });
 
   // View: each dock on and off; Export: the export controller's actions.
   QMenu* view = menuBar()->addMenu(tr("&View"));

@@ -41,8 +41,8 @@ EncodedObservationEnv::EncodedObservationEnv(std::unique_ptr<Env> inner, std::un
                                              const std::string& where)
     : EnvWrapper(std::move(inner)), m_encoder(std::move(encoder)) {
   if (!m_encoder) throw std::invalid_argument("EncodedObservationEnv needs an encoder");
-  m_observationSpace = encodedSpace(m_inner->observationSpace(), m_encoder->inputSize(), m_encoder->outputSize(),
-                                    where, &m_extras);
+  m_observationSpace =
+      encodedSpace(m_inner->observationSpace(), m_encoder->inputSize(), m_encoder->outputSize(), where, &m_extras);
   m_features.resize(m_encoder->outputSize());
 }
 

@@ -26,8 +26,8 @@ int readSize(BinaryReader& in, const std::string& file, const char* field, int m
     throw InputError({file, 0, 0, field}, error.message());
   }
   if (value < 1 || value > maxValue)
-    throw InputError({file, 0, 0, field}, "must be in 1.." + std::to_string(maxValue) + ", got " +
-                                              std::to_string(value));
+    throw InputError({file, 0, 0, field},
+                     "must be in 1.." + std::to_string(maxValue) + ", got " + std::to_string(value));
   return value;
 }
 

@@ -58,8 +58,7 @@ double reconstructionMse(AutoencoderModel& model, const Eigen::MatrixXf& images,
 }
 
 AutoencoderTrainResult trainAutoencoder(AutoencoderModel& model, const Eigen::MatrixXf& images,
-                                        const AutoencoderTrainOptions& options,
-                                        const AutoencoderEpochCallback& onEpoch,
+                                        const AutoencoderTrainOptions& options, const AutoencoderEpochCallback& onEpoch,
                                         const AutoencoderBatchCallback& onBatch) {
   validateAutoencoderTrainOptions(options);
   if (images.rows() != model.spec.imageSize())
@@ -68,8 +67,8 @@ AutoencoderTrainResult trainAutoencoder(AutoencoderModel& model, const Eigen::Ma
   const int count = static_cast<int>(images.cols());
   const int validationCount = static_cast<int>(std::lround(count * options.validationFraction));
   if (validationCount < 1 || count - validationCount < 1)
-    throw InputError({.key = "images"}, "need at least one training and one validation image, got " +
-                                            std::to_string(count) + " images");
+    throw InputError({.key = "images"},
+                     "need at least one training and one validation image, got " + std::to_string(count) + " images");
 
   // The split: a seeded permutation, the tail held out.
   Rng rng(options.seed ^ 0x5AE5AE5AE5ull);

@@ -32,8 +32,9 @@ SceneEntry withObservationSettings(const SceneEntry& scene, const ObservationSet
   std::shared_ptr<const ObservationEncoder> encoder = loadObservationEncoder(settings);
   if (!encoder) return scene;
   if (!scene.create)
-    throw InputError({.key = "trainer.observation"},
-                     "scene '" + scene.id + "' builds its own batch env; observation: encoder needs a scene run as copies");
+    throw InputError(
+        {.key = "trainer.observation"},
+        "scene '" + scene.id + "' builds its own batch env; observation: encoder needs a scene run as copies");
   SceneEntry wrapped = scene;
   const std::string where = settings.encoderFile;
   wrapped.create = [create = scene.create, encoder, where](const ParamSet& params) -> std::unique_ptr<Env> {
@@ -47,8 +48,9 @@ std::vector<std::pair<Space, Space>> observedSpaces(const ObservationSettings& s
   const auto encoder = loadObservationEncoder(settings);
   if (!encoder) return spaces;
   if (!scene.create)
-    throw InputError({.key = "trainer.observation"},
-                     "scene '" + scene.id + "' builds its own batch env; observation: encoder needs a scene run as copies");
+    throw InputError(
+        {.key = "trainer.observation"},
+        "scene '" + scene.id + "' builds its own batch env; observation: encoder needs a scene run as copies");
   for (auto& [observation, action] : spaces)
     observation = EncodedObservationEnv::encodedSpace(observation, encoder->inputSize(), encoder->outputSize(),
                                                       settings.encoderFile);

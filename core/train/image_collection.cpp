@@ -16,7 +16,8 @@
 namespace dojo::core {
 
 void randomAction(const Space& space, Rng& rng, Eigen::VectorXf& action) {
-  const Eigen::Index size = space.kind == Space::Kind::Box ? space.low.size() : static_cast<Eigen::Index>(space.nvec.size());
+  const Eigen::Index size =
+      space.kind == Space::Kind::Box ? space.low.size() : static_cast<Eigen::Index>(space.nvec.size());
   action.resize(size);
   for (Eigen::Index i = 0; i < size; ++i) {
     if (space.kind == Space::Kind::Box) {
@@ -69,8 +70,8 @@ class ImageTaker {
     }
     const Space& space = env.observationSpace();
     if (space.kind != Space::Kind::Box || space.shape.size() != 3)
-      throw InputError({.key = "--scene"}, "the scene has no cameras and its observation is not an image (" +
-                                               space.describe() + ")");
+      throw InputError({.key = "--scene"},
+                       "the scene has no cameras and its observation is not an image (" + space.describe() + ")");
     if (!m_options.blanked.empty())
       throw InputError({.key = "--blank"}, "blanking needs a scene with cameras (it reads their masks)");
     if (m_options.channel < 0 || m_options.channel >= space.shape[0])

@@ -41,8 +41,8 @@ void validateImageDataset(const ImageDataset& d, const std::string& where) {
   // Geometry, then shapes, then values.
   auto side = [&](int value, const char* field) {
     if (value < 1 || value > kMaxSide)
-      throw InputError({where, 0, 0, field}, "must be in 1.." + std::to_string(kMaxSide) + ", got " +
-                                                 std::to_string(value));
+      throw InputError({where, 0, 0, field},
+                       "must be in 1.." + std::to_string(kMaxSide) + ", got " + std::to_string(value));
   };
   side(d.height, "height");
   side(d.width, "width");
@@ -53,7 +53,8 @@ void validateImageDataset(const ImageDataset& d, const std::string& where) {
                                                  std::to_string(d.imageSize()) + " (channels × height × width)");
     if (!m.allFinite()) throw InputError({where, 0, 0, field}, "holds a value that is not finite");
   };
-  if (!std::isfinite(d.scale) || d.scale == 0.0f) throw InputError({where, 0, 0, "scale"}, "must be finite and non-zero");
+  if (!std::isfinite(d.scale) || d.scale == 0.0f)
+    throw InputError({where, 0, 0, "scale"}, "must be finite and non-zero");
   images(d.train, "train");
   images(d.test, "test");
   if (d.train.cols() == 0) throw InputError({where, 0, 0, "train"}, "holds no images");
@@ -73,7 +74,8 @@ std::size_t writeImageDataset(const std::filesystem::path& path, const ImageData
   // One zstd frame inside the checksummed container.
   const std::string& raw = payload.bytes();
   std::string compressed(ZSTD_compressBound(raw.size()), '\0');
-  const std::size_t size = ZSTD_compress(compressed.data(), compressed.size(), raw.data(), raw.size(), compressionLevel);
+  const std::size_t size =
+      ZSTD_compress(compressed.data(), compressed.size(), raw.data(), raw.size(), compressionLevel);
   if (ZSTD_isError(size)) throw std::runtime_error(std::string("zstd compression failed: ") + ZSTD_getErrorName(size));
   compressed.resize(size);
   BinaryWriter container;
@@ -98,8 +100,7 @@ ImageDataset readImageDataset(const std::filesystem::path& path) {
     throw InputError({file, 0, 0, "payload"}, "not a valid zstd frame of the announced size");
   std::string raw(rawSize, '\0');
   const std::size_t got = ZSTD_decompress(raw.data(), raw.size(), compressed.data(), compressed.size());
-  if (ZSTD_isError(got) || got != rawSize)
-    throw InputError({file, 0, 0, "payload"}, "cannot decompress the images");
+  if (ZSTD_isError(got) || got != rawSize) throw InputError({file, 0, 0, "payload"}, "cannot decompress the images");
 
   // The fields, then the whole dataset's checks.
   BinaryReader in(std::move(raw), file);

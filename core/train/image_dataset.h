@@ -34,8 +34,7 @@ void validateImageDataset(const ImageDataset& dataset, const std::string& where)
 
 /// Writes the dataset atomically (container "DOJOIMG1", one zstd frame at `compressionLevel`);
 /// returns the file size in bytes.
-std::size_t writeImageDataset(const std::filesystem::path& path, const ImageDataset& dataset,
-                              int compressionLevel = 3);
+std::size_t writeImageDataset(const std::filesystem::path& path, const ImageDataset& dataset, int compressionLevel = 3);
 
 /// Reads and validates a dataset file; anything wrong throws InputError naming the file and field.
 ImageDataset readImageDataset(const std::filesystem::path& path);

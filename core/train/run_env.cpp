@@ -23,8 +23,8 @@ std::unique_ptr<AgentBatchEnv> makeRunEnv(const Catalog& catalog, const RunConfi
   const TrainerConfig trainer = config.trainerConfig();
   // observation: encoder wraps every copy of the scene in the frozen encoder.
   const SceneEntry observed = withObservationSettings(scene, trainer.observation);
-  auto env = makeAgentBatchEnv(observed, config.scene, {}, trainer.nEnvs, normalizeOptionsOf(config), trainer.rewardEdits,
-                               trainer.behaviourName);
+  auto env = makeAgentBatchEnv(observed, config.scene, {}, trainer.nEnvs, normalizeOptionsOf(config),
+                               trainer.rewardEdits, trainer.behaviourName);
   applyRewardWeights(*env, config.reward);
   return env;
 }

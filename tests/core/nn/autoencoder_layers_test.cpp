@@ -52,9 +52,7 @@ TEST(LeakyReluLayer, GradientsMatchFiniteDifferences) {
   }
 }
 
-TEST(LeakyReluLayer, RejectsANonFiniteSlope) {
-  EXPECT_THROW(LeakyReluLayer(3, std::nanf("")), std::invalid_argument);
-}
+TEST(LeakyReluLayer, RejectsANonFiniteSlope) { EXPECT_THROW(LeakyReluLayer(3, std::nanf("")), std::invalid_argument); }
 
 TEST(Upsample2xLayer, CopiesEachPixelIntoItsBlock) {
   // 2 channels of 2 × 3: output 2 × 4 × 6, out(c, y, x) = in(c, y / 2, x / 2).

@@ -276,7 +276,8 @@ TEST(EncodedObservationEnv, OutputEqualsTheEncoderForwardPlusTheWidth) {
                    {"nope.ae"});
   AutoencoderModel big = AutoencoderModel::create({.height = 32, .width = 32, .filters = 2, .latent = 4}, 1);
   writeAutoencoderFile(dir / "big.ae", big);
-  const SceneEntry mismatched = withObservationSettings(entry, {.observation = "encoder", .encoderFile = (dir / "big.ae").string()});
+  const SceneEntry mismatched =
+      withObservationSettings(entry, {.observation = "encoder", .encoderFile = (dir / "big.ae").string()});
   expectInputError([&] { mismatched.create(ParamSet()); }, {"big.ae", "encoder_file"});
 }
 
