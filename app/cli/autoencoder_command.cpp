@@ -3,6 +3,7 @@
 //
 // collect: a random agent's images (camera depth or image observation) into DIR/images.dataset.
 // train: the spec's autoencoder on a dataset, with loss.csv, encoder.ae and the test-set MSE in RUN.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iomanip>

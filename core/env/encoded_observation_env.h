@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/env/env_wrapper.h"
 #include "core/env/observation_encoder.h"

@@ -7,6 +7,7 @@
 //      `patience` epochs without one, training stops. The best copy is put back at the end.
 #include "core/train/autoencoder_trainer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numeric>
