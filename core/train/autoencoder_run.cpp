@@ -2,6 +2,7 @@
 // watcher sees the curves grow), then the model and the summary, every file written atomically.
 #include "core/train/autoencoder_run.h"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -9,6 +10,7 @@
 #include "core/base/input_error.h"
 #include "core/train/csv_table.h"
 #include "core/train/json_text.h"
+#include "core/train/reconstruction_figure.h"
 
 namespace dojo::core {
 namespace {
@@ -76,6 +78,13 @@ AutoencoderRunSummary runAutoencoderTraining(const ImageDataset& dataset, const 
       .integer("threads", options.train.threads)
       .integer("latent", options.spec.latent);
   writeFileAtomically(options.folder / kAutoencoderSummaryFile, json.str() + "\n");
+  // The figure: the first test images beside their reconstructions.
+  if (dataset.test.cols() > 0 && dataset.channels == 1) {
+    const Eigen::MatrixXf shown = dataset.test.leftCols(std::min<Eigen::Index>(8, dataset.test.cols()));
+    const Eigen::MatrixXf rebuilt = model.reconstruct(shown);
+    writeFileAtomically(options.folder / kAutoencoderFigureFile,
+                        reconstructionFigurePgm(shown, rebuilt, dataset.width, dataset.height));
+  }
   return summary;
 }
 

@@ -16,6 +16,8 @@ namespace dojo::core {
 inline constexpr const char* kAutoencoderLossFile = "loss.csv";
 inline constexpr const char* kAutoencoderModelFile = "encoder.ae";
 inline constexpr const char* kAutoencoderSummaryFile = "summary.json";
+/// The first (up to 8) test images beside their reconstructions, binary PGM.
+inline constexpr const char* kAutoencoderFigureFile = "reconstructions.pgm";
 
 /// What runAutoencoderTraining needs.
 struct AutoencoderRunOptions {
@@ -44,8 +46,8 @@ struct AutoencoderRunSummary {
 
 /// Trains the spec's autoencoder on dataset.train (validation split inside it), rewriting loss.csv
 /// atomically after every epoch (columns epoch, train_mse, validation_mse, seconds), then writes
-/// encoder.ae and summary.json atomically. Bad options or folder throw InputError before anything
-/// is written.
+/// encoder.ae, summary.json and (with test images) reconstructions.pgm atomically. Bad options or
+/// folder throw InputError before anything is written.
 AutoencoderRunSummary runAutoencoderTraining(const ImageDataset& dataset, const AutoencoderRunOptions& options);
 
 /// Per-epoch losses of a run folder's loss.csv.

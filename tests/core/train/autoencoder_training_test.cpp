@@ -175,6 +175,10 @@ TEST(AutoencoderRun, WritesLossCurvesModelAndSummary) {
   AutoencoderModel written = readAutoencoderFile(summary.encoderPath);
   EXPECT_NEAR(reconstructionMse(written, d.test), summary.testMse, 1e-12);
   EXPECT_TRUE(fs::exists(options.folder / kAutoencoderSummaryFile));
+  // The figure: 8 rows of two 48-pixel tiles (zoom 3) with 2-pixel gaps.
+  const std::string figure = readWholeFile(options.folder / kAutoencoderFigureFile);
+  EXPECT_EQ(figure.rfind("P5\n102 402\n255\n", 0), 0u) << figure.substr(0, 20);
+  EXPECT_EQ(figure.size(), std::string("P5\n102 402\n255\n").size() + 102u * 402u);
   EXPECT_GT(summary.secondsPer1000Images, 0.0);
   // A second run into the same folder is refused before anything changes.
   expectInputError([&] { runAutoencoderTraining(d, options); }, {"--out"});
