@@ -7,12 +7,14 @@
 
 namespace dojo::core {
 
-std::unique_ptr<Env> makeEnv(const SceneEntry& entry, const ParamSet& sceneParams) {
+std::unique_ptr<Env> makeEnv(const SceneEntry& entry, const ParamSet& sceneParams, const EnvCopyWrapper& wrapCopy) {
   if (!entry.create) throw InputError({.key = "scene.id"}, "scene '" + entry.id + "' only runs as a batch env");
   auto env = entry.create(sceneParams);
   // A pixel scene's preprocessing wrappers (its PixelPreprocessing keys), inside the time limit.
   if (const auto preprocessing = pixelPreprocessingOf(sceneParams))
     env = applyPixelPreprocessing(std::move(env), *preprocessing);
+  // The caller's wrapper (observation: encoder) sees the preprocessed observation.
+  if (wrapCopy) env = wrapCopy(std::move(env));
   // The time limit lives in the pipeline, so scenes stay time-unaware.
   if (sceneParams.has("max_episode_steps")) {
     const auto limit = static_cast<long long>(sceneParams.number("max_episode_steps"));
@@ -24,12 +26,15 @@ std::unique_ptr<Env> makeEnv(const SceneEntry& entry, const ParamSet& sceneParam
 std::unique_ptr<AgentBatchEnv> makeAgentBatchEnv(const SceneEntry& entry, const ParamSet& sceneParams,
                                                  const Eigen::VectorXd& rewardWeights, int numEnvs,
                                                  const NormalizeOptions& normalize, const RewardEdits& edits,
-                                                 const std::string& behaviourName) {
+                                                 const std::string& behaviourName, const EnvCopyWrapper& wrapCopy) {
   if (numEnvs < 1) throw InputError({.key = "trainer.n_envs"}, "must be at least 1, got " + std::to_string(numEnvs));
 
   // Copies of a single-agent scene, or the scene's own batch env.
   std::unique_ptr<AgentBatchEnv> env;
   if (entry.createBatch) {
+    if (wrapCopy)
+      throw InputError({.key = "trainer.observation"},
+                       "scene '" + entry.id + "' builds its own batch env; its copies cannot be wrapped");
     if (!behaviourName.empty())
       throw InputError({.key = "trainer.behaviour_name"},
                        "scene '" + entry.id + "' names its own behaviours; leave behaviour_name empty");
@@ -37,7 +42,7 @@ std::unique_ptr<AgentBatchEnv> makeAgentBatchEnv(const SceneEntry& entry, const 
   } else {
     std::vector<std::unique_ptr<Env>> copies;
     copies.reserve(static_cast<std::size_t>(numEnvs));
-    for (int i = 0; i < numEnvs; ++i) copies.push_back(makeEnv(entry, sceneParams));
+    for (int i = 0; i < numEnvs; ++i) copies.push_back(makeEnv(entry, sceneParams, wrapCopy));
     env = behaviourName.empty() ? std::make_unique<VecEnv>(std::move(copies))
                                 : std::make_unique<VecEnv>(std::move(copies), behaviourName);
   }

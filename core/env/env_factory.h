@@ -2,6 +2,7 @@
 // The env pipeline: scene copies → pixel preprocessing → time limit → VecEnv → reward edits →
 // normalizer, as the trainer and evaluator use it.
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -15,20 +16,27 @@
 
 namespace dojo::core {
 
+/// Wraps one scene copy after its pixel preprocessing and inside its time limit (the frozen encoder
+/// of `trainer.observation: encoder`, core/train/encoder_observation.h); empty: no wrapper.
+using EnvCopyWrapper = std::function<std::unique_ptr<Env>(std::unique_ptr<Env>)>;
+
 /// Builds what a run steps: `numEnvs` ≥ 1 copies from entry.create (each wrapped in a TimeLimitEnv
 /// when `sceneParams` has `max_episode_steps` > 0) joined in a VecEnv, or entry.createBatch when
 /// the scene provides it; then sets `rewardWeights` on every behaviour (empty: the scene's
 /// defaults), adds a RewardEditEnv when `edits` change anything and a VecNormalize outermost when
 /// `normalize` asks for observation or reward normalization. A non-empty `behaviourName` names the
 /// VecEnv's behaviour (a scene with its own batch env names its behaviours itself, and then refuses
-/// one). Throws InputError for a bad count, weights, edits or name.
+/// one). `wrapCopy` wraps every copy (a scene with its own batch env refuses it). Throws InputError for
+/// a bad count, weights, edits or name.
 std::unique_ptr<AgentBatchEnv> makeAgentBatchEnv(const SceneEntry& entry, const ParamSet& sceneParams,
                                                  const Eigen::VectorXd& rewardWeights, int numEnvs,
                                                  const NormalizeOptions& normalize = {}, const RewardEdits& edits = {},
-                                                 const std::string& behaviourName = "");
+                                                 const std::string& behaviourName = "",
+                                                 const EnvCopyWrapper& wrapCopy = {});
 
 /// One single-agent env of a scene with its pixel preprocessing (PixelPreprocessing keys among the
-/// scene's parameters) and its time limit applied (for tools that step one copy).
-std::unique_ptr<Env> makeEnv(const SceneEntry& entry, const ParamSet& sceneParams);
+/// scene's parameters), then `wrapCopy` (when set), and its time limit applied (for tools that step
+/// one copy).
+std::unique_ptr<Env> makeEnv(const SceneEntry& entry, const ParamSet& sceneParams, const EnvCopyWrapper& wrapCopy = {});
 
 }  // namespace dojo::core

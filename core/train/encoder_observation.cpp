@@ -28,19 +28,13 @@ std::unique_ptr<ObservationEncoder> loadObservationEncoder(const ObservationSett
   return std::make_unique<NetworkObservationEncoder>(readAutoencoderFile(settings.encoderFile));
 }
 
-SceneEntry withObservationSettings(const SceneEntry& scene, const ObservationSettings& settings) {
+EnvCopyWrapper observationWrapper(const ObservationSettings& settings) {
   std::shared_ptr<const ObservationEncoder> encoder = loadObservationEncoder(settings);
-  if (!encoder) return scene;
-  if (!scene.create)
-    throw InputError(
-        {.key = "trainer.observation"},
-        "scene '" + scene.id + "' builds its own batch env; observation: encoder needs a scene run as copies");
-  SceneEntry wrapped = scene;
+  if (!encoder) return {};
   const std::string where = settings.encoderFile;
-  wrapped.create = [create = scene.create, encoder, where](const ParamSet& params) -> std::unique_ptr<Env> {
-    return std::make_unique<EncodedObservationEnv>(create(params), encoder->clone(), where);
+  return [encoder, where](std::unique_ptr<Env> env) -> std::unique_ptr<Env> {
+    return std::make_unique<EncodedObservationEnv>(std::move(env), encoder->clone(), where);
   };
-  return wrapped;
 }
 
 std::vector<std::pair<Space, Space>> observedSpaces(const ObservationSettings& settings, const SceneEntry& scene,

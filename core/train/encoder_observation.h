@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/env/env_factory.h"
 #include "core/env/observation_encoder.h"
 #include "core/env/scene_registry.h"
 #include "core/env/space.h"
@@ -35,10 +36,10 @@ class NetworkObservationEncoder final : public ObservationEncoder {
 /// throws InputError naming the file and its field (or trainer.encoder_file when empty).
 std::unique_ptr<ObservationEncoder> loadObservationEncoder(const ObservationSettings& settings);
 
-/// `scene` itself when observation is "scene"; else a copy whose create() wraps every env in an
-/// EncodedObservationEnv over a clone of the encoder. A scene that builds its own batch env cannot
-/// be wrapped per copy: InputError at trainer.observation.
-SceneEntry withObservationSettings(const SceneEntry& scene, const ObservationSettings& settings);
+/// The env pipeline's copy wrapper for `settings` (makeAgentBatchEnv's wrapCopy): empty when
+/// observation is "scene"; else one that wraps every (preprocessed) scene copy in an
+/// EncodedObservationEnv over a clone of the file's encoder, loaded once here.
+EnvCopyWrapper observationWrapper(const ObservationSettings& settings);
 
 /// The observation spaces a learner sees under `settings`: `spaces` (observation, action per
 /// behaviour) with every observation replaced by the encoded one. Checks the encoder file and that

@@ -22,9 +22,8 @@ std::unique_ptr<AgentBatchEnv> makeRunEnv(const Catalog& catalog, const RunConfi
   const SceneEntry& scene = catalog.scene(config.sceneId, {"", 0, 0, "scene.id"});
   const TrainerConfig trainer = config.trainerConfig();
   // observation: encoder wraps every copy of the scene in the frozen encoder.
-  const SceneEntry observed = withObservationSettings(scene, trainer.observation);
-  auto env = makeAgentBatchEnv(observed, config.scene, {}, trainer.nEnvs, normalizeOptionsOf(config),
-                               trainer.rewardEdits, trainer.behaviourName);
+  auto env = makeAgentBatchEnv(scene, config.scene, {}, trainer.nEnvs, normalizeOptionsOf(config), trainer.rewardEdits,
+                               trainer.behaviourName, observationWrapper(trainer.observation));
   applyRewardWeights(*env, config.reward);
   return env;
 }

@@ -255,8 +255,7 @@ TEST(EncodedObservationEnv, OutputEqualsTheEncoderForwardPlusTheWidth) {
   SceneEntry entry;
   entry.id = "squares";
   entry.create = [](const ParamSet&) { return std::make_unique<SquareEnv>(); };
-  const SceneEntry wrapped = withObservationSettings(entry, settings);
-  auto env = wrapped.create(ParamSet());
+  auto env = makeEnv(entry, ParamSet(), observationWrapper(settings));
   ASSERT_EQ(env->observationSpace().flatSize(), 9);
   SquareEnv reference;
   Eigen::VectorXf raw, encoded;
@@ -275,14 +274,14 @@ TEST(EncodedObservationEnv, OutputEqualsTheEncoderForwardPlusTheWidth) {
   const auto spaces = observedSpaces(settings, entry, {{reference.observationSpace(), reference.actionSpace()}});
   EXPECT_EQ(spaces[0].first.flatSize(), 9);
   // Bad settings: no file, a missing file, an encoder of another image size.
-  expectInputError([&] { withObservationSettings(entry, {.observation = "encoder"}); }, {"trainer.encoder_file"});
-  expectInputError([&] { withObservationSettings(entry, {.observation = "encoder", .encoderFile = "nope.ae"}); },
-                   {"nope.ae"});
+  EXPECT_FALSE(observationWrapper({.observation = "scene"}));
+  expectInputError([&] { observationWrapper({.observation = "encoder"}); }, {"trainer.encoder_file"});
+  expectInputError([&] { observationWrapper({.observation = "encoder", .encoderFile = "nope.ae"}); }, {"nope.ae"});
   AutoencoderModel big = AutoencoderModel::create({.height = 32, .width = 32, .filters = 2, .latent = 4}, 1);
   writeAutoencoderFile(dir / "big.ae", big);
-  const SceneEntry mismatched =
-      withObservationSettings(entry, {.observation = "encoder", .encoderFile = (dir / "big.ae").string()});
-  expectInputError([&] { mismatched.create(ParamSet()); }, {"big.ae", "encoder_file"});
+  const EnvCopyWrapper mismatched =
+      observationWrapper({.observation = "encoder", .encoderFile = (dir / "big.ae").string()});
+  expectInputError([&] { makeEnv(entry, ParamSet(), mismatched); }, {"big.ae", "encoder_file"});
 }
 
 }  // namespace
