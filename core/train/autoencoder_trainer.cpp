@@ -1,8 +1,9 @@
 // Autoencoder training:
 //   1. A seeded permutation splits the images: its last validationFraction are held out.
-//   2. Each epoch reshuffles the training indices (same Rng), gathers each minibatch into one
-//      matrix, runs decoder(encoder(x)), takes the MSE against x (mean over pixels and images, as
-//      Keras' 'mse' and PyTorch's MSELoss) and steps one Adam over the encoder and one over the decoder.
+//   2. Each epoch reshuffles the training indices (same Rng), runs each minibatch through
+//      decoder(encoder(x)) in chunks of 16 images (gradients accumulated, weighted by share), takes
+//      the MSE against x (mean over pixels and images, as Keras' 'mse' and PyTorch's MSELoss) and
+//      steps one Adam over the encoder and one over the decoder.
 //   3. After the epoch the validation MSE decides: a new best keeps a copy of both networks; after
 //      `patience` epochs without one, training stops. The best copy is put back at the end.
 #include "core/train/autoencoder_trainer.h"
@@ -19,6 +20,9 @@
 
 namespace dojo::core {
 namespace {
+
+// Images per forward/backward pass inside a minibatch (memory, not the optimization's batch size).
+constexpr std::size_t kChunk = 16;
 
 // Fisher–Yates with our Rng, so the order is the same on every platform.
 void shuffle(std::vector<int>& indices, Rng& rng) {
@@ -46,6 +50,7 @@ void validateAutoencoderTrainOptions(const AutoencoderTrainOptions& o) {
 }
 
 double reconstructionMse(AutoencoderModel& model, const Eigen::MatrixXf& images, int batchSize) {
+  batchSize = std::min(batchSize, static_cast<int>(kChunk));
   // Sum of squared errors in double, batch by batch, divided once at the end.
   if (images.cols() == 0) return 0.0;
   double sum = 0.0;
@@ -110,13 +115,24 @@ AutoencoderTrainResult trainAutoencoder(AutoencoderModel& model, const Eigen::Ma
     for (int b = 0; b < batches; ++b) {
       const std::size_t begin = static_cast<std::size_t>(b) * options.batchSize;
       const std::size_t end = std::min(trainIndices.size(), begin + options.batchSize);
-      gather(images, trainIndices, begin, end, batch);
       model.encoder.zeroGradients();
       model.decoder.zeroGradients();
-      const nn::Matrix& latent = model.encoder.forward(batch, true);
-      const nn::Matrix& output = model.decoder.forward(latent, true);
-      lossSum += nn::mseLoss(output, batch, gradient);
-      model.encoder.backward(model.decoder.backward(gradient));
+      // The batch in chunks of kChunk images: the convolutions' im2col buffers grow with the images
+      // they hold (64 × 64 × 32 × 7² floats per image), so a whole batch of 128 would need gigabytes.
+      // Each chunk's MSE gradient is weighted by its share of the batch, so the summed gradients are
+      // exactly the batch mean's.
+      double batchLoss = 0.0;
+      for (std::size_t first = begin; first < end; first += kChunk) {
+        const std::size_t last = std::min(end, first + kChunk);
+        const float share = static_cast<float>(last - first) / static_cast<float>(end - begin);
+        gather(images, trainIndices, first, last, batch);
+        const nn::Matrix& latent = model.encoder.forward(batch, true);
+        const nn::Matrix& output = model.decoder.forward(latent, true);
+        batchLoss += share * nn::mseLoss(output, batch, gradient);
+        gradient *= share;
+        model.encoder.backward(model.decoder.backward(gradient));
+      }
+      lossSum += batchLoss;
       encoderOptimizer.step(model.encoder.parameters(), model.encoder.gradients());
       decoderOptimizer.step(model.decoder.parameters(), model.decoder.gradients());
       if (onBatch) onBatch(epoch, b + 1, batches);
@@ -125,7 +141,7 @@ AutoencoderTrainResult trainAutoencoder(AutoencoderModel& model, const Eigen::Ma
     e.epoch = epoch;
     e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     e.trainMse = lossSum / batches;
-    e.validationMse = reconstructionMse(model, validation, options.batchSize);
+    e.validationMse = reconstructionMse(model, validation);
 
     // Early stopping on the validation MSE; the best weights are kept aside.
     e.best = e.validationMse < best;
