@@ -42,5 +42,7 @@ std::unique_ptr<Command> makeStudyCommand();
 std::unique_ptr<Command> makeHeatmapCommand();
 /// `robodojo sweep`: an Optuna hyperparameter search whose trials are robodojo train runs.
 std::unique_ptr<Command> makeSweepCommand();
+/// `robodojo autoencoder collect|train`: random-agent image datasets and the depth autoencoder.
+std::unique_ptr<Command> makeAutoencoderCommand();
 
 }  // namespace dojo::app

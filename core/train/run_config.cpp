@@ -9,6 +9,7 @@
 #include "core/env/env_factory.h"
 #include "core/params/yaml_load.h"
 #include "core/rl/common/algorithm.h"
+#include "core/train/encoder_observation.h"
 
 namespace dojo::core {
 namespace {
@@ -334,11 +335,13 @@ RunConfig resolveRunConfig(const Catalog& catalog, const RunConfigSources& sourc
     throw InputError(where, "scene '" + scene.id + "' declares no curriculum parameters; set it to false");
   }
 
-  // The algorithm must be able to act in every behaviour's spaces (the discretized ones when the run
-  // discretizes its actions; a bad discretization is reported where it was set).
+  // The algorithm must be able to act in every behaviour's spaces: the observations as `observation:
+  // encoder` makes them (which also checks the encoder file now, before anything is written), the
+  // discretized actions when the run discretizes them (a bad discretization is reported where it was set).
   const ActionDiscretization discretization = config.trainerConfig().actionDiscretization;
+  const auto observed = observedSpaces(config.trainerConfig().observation, scene, probe.spaces);
   if (algorithm.supports)
-    for (const auto& [observation, sceneAction] : probe.spaces) {
+    for (const auto& [observation, sceneAction] : observed) {
       Space action;
       try {
         action = discretizedSpace(sceneAction, discretization);

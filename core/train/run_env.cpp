@@ -3,6 +3,7 @@
 #include "core/base/input_error.h"
 #include "core/env/curriculum_param.h"
 #include "core/env/env_factory.h"
+#include "core/train/encoder_observation.h"
 
 namespace dojo::core {
 
@@ -20,8 +21,10 @@ NormalizeOptions normalizeOptionsOf(const RunConfig& config) {
 std::unique_ptr<AgentBatchEnv> makeRunEnv(const Catalog& catalog, const RunConfig& config) {
   const SceneEntry& scene = catalog.scene(config.sceneId, {"", 0, 0, "scene.id"});
   const TrainerConfig trainer = config.trainerConfig();
+  // observation: encoder wraps every copy of the scene in the frozen encoder.
   auto env = makeAgentBatchEnv(scene, config.scene, {}, trainer.nEnvs, normalizeOptionsOf(config), trainer.rewardEdits,
-                               trainer.behaviourName, trainer.actionDiscretization);
+                               trainer.behaviourName, trainer.actionDiscretization,
+                               observationWrapper(trainer.observation));
   applyRewardWeights(*env, config.reward);
   return env;
 }

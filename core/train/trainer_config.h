@@ -7,6 +7,7 @@
 #include "core/env/reward_edits.h"
 #include "core/params/param_binding.h"
 #include "core/train/curriculum_settings.h"
+#include "core/train/observation_settings.h"
 
 namespace dojo::core {
 
@@ -58,6 +59,8 @@ struct TrainerConfig {
   ActionDiscretization actionDiscretization;
   /// The curriculum keys (`curriculum.enabled`, `curriculum.window`, ...; core/train/curriculum_settings.h).
   CurriculumSettings curriculum;
+  /// What the learner observes (`observation`, `encoder_file`; core/train/observation_settings.h).
+  ObservationSettings observation;
 
   template <class Binder>
   void describe(Binder& b) {
@@ -201,6 +204,7 @@ struct TrainerConfig {
                             .when = ApplyWhen::Restart});
     actionDiscretization.describe(b);
     curriculum.describe(b);
+    observation.describe(b);
   }
 };
 
