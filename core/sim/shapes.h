@@ -47,6 +47,8 @@ struct Material {
   float friction = 0.5f;
   /// Coefficient of restitution, in [0, 1].
   float restitution = 0.0f;
+  /// Rolling friction coefficient (resists rolling of round bodies), in [0, 1]; not a scene-file key.
+  float rollingFriction = 0.0f;
 };
 
 /// A rigid pose in metres with a unit quaternion (the core::Pose the viewport draws).

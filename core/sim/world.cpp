@@ -142,6 +142,7 @@ int World::addBody(const BodySpec& spec) {
   info.m_startWorldTransform = toRigid(body, toBt(spec.pose));
   info.m_friction = spec.material.friction;
   info.m_restitution = spec.material.restitution;
+  info.m_rollingFriction = spec.material.rollingFriction;
   body.body = std::make_unique<btRigidBody>(info);
   if (spec.mass > 0.0f) body.body->setActivationState(DISABLE_DEACTIVATION);
   m_world->addRigidBody(body.body.get(), spec.collisionGroup, spec.collisionMask);

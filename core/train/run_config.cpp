@@ -300,7 +300,20 @@ RunConfig resolveRunConfig(const Catalog& catalog, const RunConfigSources& sourc
   layer(config.scene, preset, preset.sceneParams, "scene.params.");
   layer(config.scene, doc, doc.sceneParams, "scene.params.");
 
-  const SceneProbe probe = probeScene(scene, config.scene);
+  // A scene's own cross-key check names only the key; point it at the document's line when it is there.
+  SceneProbe probe;
+  try {
+    probe = probeScene(scene, config.scene);
+  } catch (const InputError& e) {
+    const std::string prefix = "scene.params.";
+    const std::string& key = e.where().key;
+    if (!e.where().file.empty() || key.rfind(prefix, 0) != 0) throw;
+    const std::string bare = key.substr(prefix.size());
+    for (const RunDocument* from : {&doc, &preset})
+      if (present(from->sceneParams) && present(from->sceneParams[bare]))
+        throw InputError(locate(from->sceneParams[bare], from->file, key), e.message());
+    throw;
+  }
   config.reward = ParamSet(rewardWeightSpecs(probe.terms));
   layer(config.reward, preset, preset.rewardWeights, "reward.weights.");
   layer(config.reward, doc, doc.rewardWeights, "reward.weights.");
