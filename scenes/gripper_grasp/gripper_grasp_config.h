@@ -23,6 +23,8 @@ enum class GraspObservation { Depth, DepthWidth, Rgbd };
 struct GripperGraspConfig {
   /// `floor`, `tray` or a scene-file path.
   std::string scene = "floor";
+  /// A scene file to use instead of `scene` (empty: none); `robodojo train --scene-file` sets it.
+  std::string sceneFile;
   GraspTask task = GraspTask::Full;
   GraspReward reward = GraspReward::Shaped;
   GraspObservation observation = GraspObservation::DepthWidth;
@@ -85,6 +87,12 @@ struct GripperGraspConfig {
                             "with a wsg50_gripper robot and a camera.",
                     .group = "Scene",
                     .when = R});
+    b.field(sceneFile, {.key = "scene_file",
+                        .label = "Scene file",
+                        .help = "Scene file (YAML) used instead of 'scene' when not empty: static scenery, one "
+                                "wsg50_gripper robot and its camera.",
+                        .group = "Scene",
+                        .when = R});
     b.enumField(task,
                 {.key = "task",
                  .label = "Task",

@@ -122,7 +122,7 @@ GripperGraspConfig gripperGraspConfigFrom(const core::ParamSet& params) {
 
 GripperGraspEnv::GripperGraspEnv(const GripperGraspConfig& config)
     : m_config(config),
-      m_scene(loadGraspScene(config.scene, config.solverIterations)),
+      m_scene(loadGraspScene(config.sceneFile.empty() ? config.scene : config.sceneFile, config.solverIterations)),
       m_settings(settingsOf(config)),
       m_nextSettings(settingsOf(config)),
       m_world(std::make_unique<GraspWorld>(m_scene, std::vector<sim::BodySpec>{})),

@@ -1,0 +1,4 @@
+scene:
+  id: gripper_grasp
+  params:
+    object_count: 7
