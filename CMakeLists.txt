@@ -48,6 +48,9 @@ find_package(CLI11 REQUIRED)
 find_package(Bullet REQUIRED)
 find_package(box2d 2.4 CONFIG REQUIRED)  # lunar_lander only (linked to dojo_scenes)
 find_package(Threads REQUIRED)
+# ONNX model export (core/train/onnx_*): Debian's libonnx-dev protos over libprotobuf.
+find_package(Protobuf REQUIRED)
+find_package(ONNX CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 

@@ -40,3 +40,4 @@ target_link_libraries(dojo_rl PUBLIC dojo_env dojo_nn PRIVATE dojo_warnings)
 
 dojo_core_library(dojo_train train)
 target_link_libraries(dojo_train PUBLIC dojo_rl dojo_env PkgConfig::ZSTD)
+target_link_libraries(dojo_train PRIVATE onnx_proto)

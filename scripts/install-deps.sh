@@ -15,12 +15,29 @@ packages=(
   clang-format clang-tidy clang libclang-rt-14-dev
   # 2D rigid bodies for the lunar_lander scene (Box2D 2.4.1).
   libbox2d-dev
+  # ONNX model export: Debian's ONNX protos (onnx/onnx_pb.h, libonnx_proto) over protobuf.
+  libonnx-dev libprotobuf-dev protobuf-compiler
 )
 # Benchmarks compare against PyTorch on the CPU (Debian's build, run with /usr/bin/python3).
 # Debian's torch calls BLAS through libblas.so.3; OpenBLAS registers itself as that alternative with
 # a higher priority than the reference BLAS, so torch runs on OpenBLAS (pinned to one thread).
 if [ "${1:-}" = "--bench" ]; then
   packages+=(python3 python3-torch python3-numpy libopenblas0-pthread)
+fi
+
+# --onnx: ONNX Runtime (CPU) for checking exported models, from the npm registry at the versions
+# pinned in scripts/onnxruntime/package-lock.json, into scripts/onnxruntime/node_modules. Its install
+# script only fetches GPU binaries, so it is skipped; the CPU library ships inside the package.
+# Uses the machine's node and npm (Debian's npm package conflicts with NodeSource's nodejs).
+if [ "${1:-}" = "--onnx" ]; then
+  onnx_dir="$(cd "$(dirname "$0")" && pwd)/onnxruntime"
+  if [ -f "$onnx_dir/node_modules/onnxruntime-node/package.json" ]; then
+    echo "install-deps: onnxruntime-node present"
+  elif command -v npm >/dev/null 2>&1; then
+    (cd "$onnx_dir" && npm ci --ignore-scripts --no-audit --no-fund) || echo "install-deps: onnxruntime-node not installed; the ONNX Runtime tests will skip" >&2
+  else
+    echo "install-deps: npm not found; the ONNX Runtime tests will skip" >&2
+  fi
 fi
 
 # Only ask apt when something is missing, so a warm machine starts at once.

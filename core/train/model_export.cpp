@@ -3,8 +3,9 @@
 #include <cmath>
 #include <type_traits>
 
-#include "core/env/vec_normalize.h"
 #include "core/nn/batch_norm_layer.h"
+#include "core/nn/conv2d_layer.h"
+#include "core/nn/image_features_layer.h"
 #include "core/nn/layer_norm_layer.h"
 #include "core/nn/linear_layer.h"
 #include "core/train/json_text.h"
@@ -36,8 +37,10 @@ std::string jsonIntArray(const std::vector<int>& values) {
   return out + "]";
 }
 
+}  // namespace
+
 // A space: kind and what its kind needs.
-std::string spaceJson(const Space& space) {
+std::string modelSpaceJson(const Space& space) {
   JsonObject o;
   switch (space.kind) {
     case Space::Kind::Box:
@@ -54,10 +57,47 @@ std::string spaceJson(const Space& space) {
   return o.str();
 }
 
+namespace {
+
+std::string layerJson(const nn::Layer& layer, const float* parameters, const std::string& where);
+
+// A convolution: geometry, filters as rows of the out × (in · k²) matrix, biases.
+std::string convJson(const nn::Conv2dLayer& conv) {
+  const nn::Conv2dShape& s = conv.shape();
+  JsonObject o;
+  o.string("kind", "conv2d").integer("in", conv.inputSize()).integer("out", conv.outputSize());
+  o.integer("in_channels", s.inChannels).integer("in_height", s.inHeight).integer("in_width", s.inWidth);
+  o.integer("out_channels", s.outChannels).integer("kernel", s.kernel).integer("stride", s.stride);
+  o.integer("padding", s.padding);
+  std::string rows = "[";
+  for (Eigen::Index r = 0; r < conv.weight().rows(); ++r) rows += (r ? "," : "") + jsonArray(conv.weight().row(r));
+  o.raw("weight", rows + "]").raw("bias", jsonArray(conv.bias()));
+  return o.str();
+}
+
+// The CNN trunk: its geometry and inner layers (conv2d, relu, …, linear, relu).
+std::string imageFeaturesJson(const nn::ImageFeaturesLayer& layer, const std::string& where) {
+  const nn::ImageFeaturesSpec& s = layer.spec();
+  JsonObject o;
+  o.string("kind", "image_features").integer("in", layer.inputSize()).integer("out", layer.outputSize());
+  o.integer("channels", s.channels).integer("height", s.height).integer("width", s.width);
+  o.integer("image_channels", s.imageChannels).raw("extra_indices", jsonIntArray(s.extraIndices));
+  o.integer("features_dim", s.featuresDim);
+  std::string inner = "[";
+  for (std::size_t i = 0; i < layer.layers().size(); ++i) {
+    const nn::Layer& sub = *layer.layers()[i];
+    const auto* conv = dynamic_cast<const nn::Conv2dLayer*>(&sub);
+    inner += (i ? "," : "") + (conv ? convJson(*conv) : layerJson(sub, nullptr, where));
+  }
+  o.raw("layers", inner + "]");
+  return o.str();
+}
+
 // One layer: its kind, sizes and parameters (a Linear weight as rows of the out × in matrix).
 std::string layerJson(const nn::Layer& layer, const float* parameters, const std::string& where) {
   JsonObject o;
   o.string("kind", layer.kind()).integer("in", layer.inputSize()).integer("out", layer.outputSize());
+  if (const auto* image = dynamic_cast<const nn::ImageFeaturesLayer*>(&layer)) return imageFeaturesJson(*image, where);
   if (const auto* linear = dynamic_cast<const nn::LinearLayer*>(&layer)) {
     std::string rows = "[";
     for (Eigen::Index r = 0; r < linear->weight().rows(); ++r)
@@ -95,39 +135,34 @@ std::string networkJson(const nn::Network& network, const std::string& where) {
 }
 
 // Observation normalization as applied before the network, or null.
-std::string normalizationJson(const AgentBatchEnv& env, int behaviour) {
-  auto* normalizer = findNormalizer(const_cast<AgentBatchEnv&>(env));
-  if (!normalizer) return "null";
-  const NormalizerStatistics stats = normalizer->statistics(behaviour);
-  if (!stats.normalizeObservation) return "null";
+std::string normalizationJson(const std::optional<ObservationNormalization>& n) {
+  if (!n) return "null";
   JsonObject o;
-  o.raw("mean", jsonArray(stats.obsMean)).raw("var", jsonArray(stats.obsVar)).number("epsilon", stats.epsilon);
-  o.number("clip", stats.clipObs).number("count", stats.obsCount);
+  o.raw("mean", jsonArray(n->mean)).raw("var", jsonArray(n->var)).number("epsilon", n->epsilon);
+  o.number("clip", n->clip).number("count", n->count);
   return o.str();
 }
 
 }  // namespace
 
-std::string exportModelJson(const RestoredRun& run) {
+std::string modelJson(const PolicyModel& model, const std::string& where) {
   // One entry per behaviour: spaces, normalization, rule and network.
-  const std::string where = run.checkpointPath.string();
   std::string behaviours = "[";
-  for (int b = 0; b < run.env->numBehaviours(); ++b) {
-    const BehaviourInfo& info = run.env->behaviour(b);
-    const rl::PolicyExport policy = run.learners[static_cast<std::size_t>(b)]->exportPolicy();
-    if (policy.actionRule.empty() || !policy.network)
-      throw InputError({where}, "algorithm '" + run.config.algorithmId + "' cannot export its policy");
+  for (std::size_t b = 0; b < model.behaviours.size(); ++b) {
+    const BehaviourModel& m = model.behaviours[b];
     JsonObject o;
-    o.string("name", info.name).raw("observation_space", spaceJson(info.observationSpace));
-    o.raw("action_space", spaceJson(info.actionSpace)).raw("observation_normalization", normalizationJson(*run.env, b));
-    o.string("action_rule", policy.actionRule).raw("network", networkJson(*policy.network, where));
+    o.string("name", m.name).raw("observation_space", modelSpaceJson(m.observationSpace));
+    o.raw("action_space", modelSpaceJson(m.actionSpace)).raw("observation_normalization", normalizationJson(m.normalization));
+    o.string("action_rule", m.actionRule).raw("network", networkJson(m.network, where));
     behaviours += (b ? "," : "") + o.str();
   }
-  JsonObject model;
-  model.string("format", "robodojo-model").integer("version", 1).string("scene", run.config.sceneId);
-  model.string("algorithm", run.config.algorithmId).integer("step", run.checkpoint.steps);
-  model.raw("behaviours", behaviours + "]");
-  return model.str() + "\n";
+  JsonObject doc;
+  doc.string("format", "robodojo-model").integer("version", 1).string("scene", model.scene);
+  doc.string("algorithm", model.algorithm).integer("step", model.step);
+  doc.raw("behaviours", behaviours + "]");
+  return doc.str() + "\n";
 }
+
+std::string exportModelJson(const RestoredRun& run) { return modelJson(policyModelOf(run), run.checkpointPath.string()); }
 
 }  // namespace dojo::core

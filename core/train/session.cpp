@@ -105,6 +105,7 @@ Session::Session(const Catalog& catalog, RunConfig config, const std::filesystem
   // The run folder: resolved config, log headers, first summary and the start event.
   m_run.create(m_logWriter->headers());
   writeFileAtomically(m_run.configPath(), m_config.toYaml());
+  openTensorBoard(-1);
   // A scene built from a file keeps a copy of it, so the run folder alone reproduces the run.
   if (const auto sceneFile = sceneFileOf(m_config); !sceneFile.empty())
     writeFileAtomically(m_run.root() / "scene.yaml", readWholeFile(sceneFile));
@@ -144,6 +145,15 @@ Session::Session(ResumeTag, const Catalog& catalog, const CheckpointData& checkp
   m_stepsAtStart = checkpoint.steps;
   m_startTime = std::chrono::steady_clock::now();
   m_pendingConfig = m_config;
+  openTensorBoard(m_steps);
+}
+
+void Session::openTensorBoard(long long resumedAtStep) {
+  // One new event file per session; a resume marks the checkpoint's step.
+  if (!m_trainer.tensorboard) return;
+  std::vector<std::string> names;
+  for (const BehaviourInfo& b : m_behaviours) names.push_back(b.name);
+  m_tensorboard = std::make_unique<TensorBoardWriter>(m_run.root(), m_logWriter->schema(), names, resumedAtStep);
 }
 
 std::unique_ptr<Session> Session::resumeRun(const Catalog& catalog, const std::filesystem::path& runDir,
@@ -521,6 +531,7 @@ bool Session::stepOnce() {
     record.behaviourName = m_env->behaviour(b).name;
     record.wallTime = wallTime();
     m_run.append(RunLog::Train, m_logWriter->updateRow(record));
+    if (m_tensorboard) m_tensorboard->update(record);
     for (auto* callback : m_callbacks) callback->onUpdate(record);
   }
 
@@ -558,6 +569,7 @@ void Session::logEpisode(int behaviour, const EpisodeSummary& summary) {
 
   // One metrics.csv row; term columns this behaviour lacks stay empty.
   m_run.append(RunLog::Metrics, m_logWriter->episodeRow(record));
+  if (m_tensorboard) m_tensorboard->episode(record);
   m_recorder->episodeFinished(record);
   for (auto* callback : m_callbacks) callback->onEpisode(record);
 }
@@ -582,6 +594,7 @@ void Session::runEvaluation() {
                                             static_cast<std::uint64_t>(m_trainer.evalSeed), m_env.get());
   result.step = m_steps;
   m_run.append(RunLog::Eval, m_logWriter->evalRow(result));
+  if (m_tensorboard) m_tensorboard->evaluation(result);
   if (m_recorder->rules().eval) recordEvaluationEpisode();
 
   // Remember it, and keep the state that produced the best mean return so far.
@@ -755,6 +768,7 @@ void Session::emitEvent(const std::string& type, const std::function<void(JsonOb
   o.number("wall_time", std::round(wallTime() * 1000.0) / 1000.0);
   SessionEvent event{m_steps, type, o.str()};
   m_run.append(RunLog::Events, event.json);
+  if (m_tensorboard) m_tensorboard->event(m_steps, type, event.json);
   for (auto* callback : m_callbacks) callback->onEvent(event);
 }
 

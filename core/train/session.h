@@ -25,6 +25,7 @@
 #include "core/train/run_directory.h"
 #include "core/train/run_lock.h"
 #include "core/train/run_log_writer.h"
+#include "core/train/tensorboard_writer.h"
 #include "core/train/session_callback.h"
 
 namespace dojo::core {
@@ -134,6 +135,8 @@ class Session {
   void finish(RunStatus status, const std::string& error = {});
   void publishState();
   void writeSummary(RunStatus status, const std::string& error = {});
+  // Opens the TensorBoard event file when the trainer asks for one (resumedAtStep < 0: a fresh run).
+  void openTensorBoard(long long resumedAtStep);
   void emitEvent(const std::string& type, const std::function<void(class JsonObject&)>& fields);
   rl::TrainingProgress progress(int behaviour) const;
   double wallTime() const;
@@ -160,6 +163,8 @@ class Session {
   int m_totalAgents = 0;
   // The lines of metrics.csv, train.csv and eval.csv (the schema fixed by the env and learners).
   std::unique_ptr<RunLogWriter> m_logWriter;
+  // The TensorBoard event file when trainer.tensorboard (else null).
+  std::unique_ptr<TensorBoardWriter> m_tensorboard;
   // λ and its success window when trainer.curriculum.enabled (else null), and the scene's declaration.
   std::unique_ptr<CurriculumSchedule> m_curriculum;
   std::vector<CurriculumParam> m_curriculumParams;

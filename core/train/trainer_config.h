@@ -39,6 +39,8 @@ struct TrainerConfig {
   int keepCheckpoints = 3;
   /// Report progress every this many steps (0: never). Range 0..10^12.
   long long logEvery = 1000;
+  /// Also write a TensorBoard event file (events.out.tfevents.*) in the run folder.
+  bool tensorboard = false;
   /// Keep about one training episode per this many episodes of the run as a replay (0: off). Range 0..10^9.
   long long recordEveryN = 0;
   /// Keep each training episode whose return beats every earlier kept-as-best one.
@@ -151,6 +153,12 @@ struct TrainerConfig {
                        .unit = "steps",
                        .group = "Run",
                        .when = ApplyWhen::Live});
+    b.field(tensorboard, {.key = "tensorboard",
+                          .label = "TensorBoard log",
+                          .help = "Also write a TensorBoard event file (events.out.tfevents.*) in the run folder: "
+                                  "returns, lengths, reward terms, learner statistics, evaluations and events.",
+                          .group = "Run",
+                          .when = ApplyWhen::Restart});
     b.field(recordEveryN,
             {.key = "record_every_n",
              .label = "Record every N episodes",

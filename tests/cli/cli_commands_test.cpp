@@ -152,10 +152,10 @@ TEST(Cli, TrainThenEvalThenRollout) {
   EXPECT_EQ(model.rfind("{\"format\":\"robodojo-model\",\"version\":1,\"scene\":\"cartpole\",\"algorithm\":\"ppo\"", 0),
             0u);
   EXPECT_NE(model.find("\"action_rule\":\"argmax\""), std::string::npos);
-  const ProcessResult badFormat = runRobodojo({"export", "run", "--format", "onnx", "--out", "m.onnx"}, dir.path());
+  const ProcessResult badFormat = runRobodojo({"export", "run", "--format", "tflite", "--out", "m.tflite"}, dir.path());
   EXPECT_EQ(badFormat.exitCode, 2);
   EXPECT_NE(badFormat.err.find("--format"), std::string::npos) << badFormat.err;
-  EXPECT_FALSE(std::filesystem::exists(dir / "m.onnx"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "m.tflite"));
 }
 
 TEST(Cli, TrainPicksADefaultFolderAndRefusesToReuseIt) {
