@@ -78,8 +78,9 @@ class EvalCommand final : public Command {
     const core::TrainerConfig trainer = opened.config.trainerConfig();
     core::Evaluator evaluator([&] { return core::makeEvaluationEnv(appCatalog(), opened.config); });
     const long long usedSeed = seed >= 0 ? seed : trainer.evalSeed;
-    const core::EvalResult result = evaluator.evaluate(
-        opened.pointers(), static_cast<int>(episodes > 0 ? episodes : trainer.evalEpisodes), static_cast<std::uint64_t>(usedSeed));
+    const core::EvalResult result =
+        evaluator.evaluate(opened.pointers(), static_cast<int>(episodes > 0 ? episodes : trainer.evalEpisodes),
+                           static_cast<std::uint64_t>(usedSeed));
     if (m_json) {
       core::JsonObject o;
       o.string("model", m_model).string("scene", opened.config.sceneId).string("algorithm", opened.model.algorithm);

@@ -18,7 +18,9 @@ class ExportCommand final : public Command {
   CLI::App* declare(CLI::App& parent) override {
     CLI::App* sub = parent.add_subcommand("export", "Export a checkpoint's policy as a portable model file.");
     sub->add_option("target", m_target, "A run folder (its newest valid checkpoint) or a .ckpt file.")->required();
-    sub->add_option("--format", m_format, "Model format: json (architecture, weights, normalization, spaces) or onnx (the same as one ONNX graph: obs → action).")
+    sub->add_option("--format", m_format,
+                    "Model format: json (architecture, weights, normalization, spaces) or onnx (the same as one ONNX "
+                    "graph: obs → action).")
         ->default_val("json");
     sub->add_option("--out", m_out, "File to write (written atomically).")->required();
     return sub;
@@ -31,8 +33,7 @@ class ExportCommand final : public Command {
     const core::RestoredRun run = core::restoreRun(appCatalog(), folderArgument(m_target));
     const core::PolicyModel model = core::policyModelOf(run);
     const std::string where = run.checkpointPath.string();
-    const std::string text =
-        m_format == "json" ? core::modelJson(model, where) : core::writeOnnxModel(model, where);
+    const std::string text = m_format == "json" ? core::modelJson(model, where) : core::writeOnnxModel(model, where);
     try {
       core::writeFileAtomically(m_out, text);
     } catch (const std::runtime_error& e) {

@@ -152,7 +152,8 @@ std::string modelJson(const PolicyModel& model, const std::string& where) {
     const BehaviourModel& m = model.behaviours[b];
     JsonObject o;
     o.string("name", m.name).raw("observation_space", modelSpaceJson(m.observationSpace));
-    o.raw("action_space", modelSpaceJson(m.actionSpace)).raw("observation_normalization", normalizationJson(m.normalization));
+    o.raw("action_space", modelSpaceJson(m.actionSpace))
+        .raw("observation_normalization", normalizationJson(m.normalization));
     o.string("action_rule", m.actionRule).raw("network", networkJson(m.network, where));
     behaviours += (b ? "," : "") + o.str();
   }
@@ -163,6 +164,8 @@ std::string modelJson(const PolicyModel& model, const std::string& where) {
   return doc.str() + "\n";
 }
 
-std::string exportModelJson(const RestoredRun& run) { return modelJson(policyModelOf(run), run.checkpointPath.string()); }
+std::string exportModelJson(const RestoredRun& run) {
+  return modelJson(policyModelOf(run), run.checkpointPath.string());
+}
 
 }  // namespace dojo::core

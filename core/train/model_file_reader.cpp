@@ -32,7 +32,8 @@ bool sameSpace(const Space& a, const Space& b) {
   if (a.kind != b.kind || a.flatSize() != b.flatSize() || a.nvec != b.nvec) return false;
   if (a.kind != Space::Kind::Box) return true;
   for (Eigen::Index i = 0; i < a.low.size(); ++i) {
-    const bool lowSame = a.low[i] == b.low[i] || std::abs(a.low[i] - b.low[i]) <= 1e-5f * std::max(1.0f, std::abs(b.low[i]));
+    const bool lowSame =
+        a.low[i] == b.low[i] || std::abs(a.low[i] - b.low[i]) <= 1e-5f * std::max(1.0f, std::abs(b.low[i]));
     const bool highSame =
         a.high[i] == b.high[i] || std::abs(a.high[i] - b.high[i]) <= 1e-5f * std::max(1.0f, std::abs(b.high[i]));
     if (!lowSame || !highSame) return false;
@@ -65,8 +66,9 @@ void requireModelFits(const PolicyModel& model, int b, const Space& observation,
                                                                    " but scene '" + sceneId + "' gives " +
                                                                    observation.describe());
   if (!sameSpace(m.actionSpace, action))
-    throw InputError({file, 0, 0, key + ".action_space"},
-                     trained + "acts in " + m.actionSpace.describe() + " but scene '" + sceneId + "' takes " + action.describe());
+    throw InputError(
+        {file, 0, 0, key + ".action_space"},
+        trained + "acts in " + m.actionSpace.describe() + " but scene '" + sceneId + "' takes " + action.describe());
 }
 
 }  // namespace dojo::core

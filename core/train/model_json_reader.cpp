@@ -45,7 +45,8 @@ std::vector<float> numbers(const YAML::Node& node, const std::string& file, cons
 std::vector<int> integers(const YAML::Node& node, const std::string& file, const std::string& key) {
   if (!node.IsSequence()) throw InputError(at(file, node, key), "expected a list of integers");
   std::vector<int> out;
-  for (std::size_t i = 0; i < node.size(); ++i) out.push_back(scalar<int>(node[i], file, key + "[" + std::to_string(i) + "]"));
+  for (std::size_t i = 0; i < node.size(); ++i)
+    out.push_back(scalar<int>(node[i], file, key + "[" + std::to_string(i) + "]"));
   return out;
 }
 // Rows of a matrix, flattened row-major.
@@ -64,7 +65,8 @@ std::vector<float> rows(const YAML::Node& node, const std::string& file, const s
 Space readModelSpace(const YAML::Node& node, const std::string& file, const std::string& key) {
   const auto kind = scalar<std::string>(child(node, "kind", file, key), file, key + ".kind");
   if (kind == "discrete") return Space::discrete(scalar<int>(child(node, "n", file, key), file, key + ".n"));
-  if (kind == "multi_discrete") return Space::multiDiscrete(integers(child(node, "nvec", file, key), file, key + ".nvec"));
+  if (kind == "multi_discrete")
+    return Space::multiDiscrete(integers(child(node, "nvec", file, key), file, key + ".nvec"));
   if (kind != "box") throw InputError(at(file, node, key + ".kind"), "unknown space kind '" + kind + "'");
   const float inf = std::numeric_limits<float>::infinity();
   const auto low = numbers(child(node, "low", file, key), file, key + ".low", -inf);
@@ -119,7 +121,8 @@ LayerData layer(const YAML::Node& node, const std::string& file, const std::stri
     for (std::size_t i = 0; i < inner.size(); ++i) {
       d.inner.push_back(layer(inner[i], file, key + ".layers[" + std::to_string(i) + "]"));
       if (d.inner.back().kind == "conv2d")
-        d.image.conv.push_back({d.inner.back().conv.outChannels, d.inner.back().conv.kernel, d.inner.back().conv.stride});
+        d.image.conv.push_back(
+            {d.inner.back().conv.outChannels, d.inner.back().conv.kernel, d.inner.back().conv.stride});
     }
   }
   return d;
@@ -157,7 +160,8 @@ PolicyModel readModelJson(const std::string& text, const std::string& file) {
     m.actionSpace = space(child(node, "action_space", file, key), file, key + ".action_space");
     m.actionRule = scalar<std::string>(child(node, "action_rule", file, key), file, key + ".action_rule");
     if (!isKnownActionRule(m.actionRule))
-      throw InputError(at(file, node["action_rule"], key + ".action_rule"), "unknown action rule '" + m.actionRule + "'");
+      throw InputError(at(file, node["action_rule"], key + ".action_rule"),
+                       "unknown action rule '" + m.actionRule + "'");
     if (const YAML::Node n = child(node, "observation_normalization", file, key); !n.IsNull()) {
       const std::string nk = key + ".observation_normalization";
       ObservationNormalization norm;

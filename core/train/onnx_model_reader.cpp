@@ -24,7 +24,9 @@ class GraphView {
       m_groups[n.name().substr(0, slash)].push_back(&n);
     }
   }
-  InputError error(const std::string& key, const std::string& message) const { return InputError({m_file, 0, 0, key}, message); }
+  InputError error(const std::string& key, const std::string& message) const {
+    return InputError({m_file, 0, 0, key}, message);
+  }
   // The nodes of a group (empty when there is none).
   const std::vector<const onnx::NodeProto*>& group(const std::string& name) const {
     static const std::vector<const onnx::NodeProto*> none;
@@ -37,7 +39,8 @@ class GraphView {
     const onnx::TensorProto& t = tensor(name, onnx::TensorProto::FLOAT);
     std::vector<float> values(t.float_data().begin(), t.float_data().end());
     if (count >= 0 && static_cast<long long>(values.size()) != count)
-      throw error("initializer " + name, "expected " + std::to_string(count) + " values, found " + std::to_string(values.size()));
+      throw error("initializer " + name,
+                  "expected " + std::to_string(count) + " values, found " + std::to_string(values.size()));
     return values;
   }
   std::vector<long long> ints(const std::string& name) const {
@@ -98,8 +101,13 @@ LayerData convOf(const GraphView& g, const std::string& group, int c, int h, int
     throw g.error("initializer " + conv.input(1), "expected filters [out, " + std::to_string(c) + ", k, k]");
   LayerData d;
   d.kind = "conv2d";
-  d.conv = {c, h, w, static_cast<int>(dims[0]), static_cast<int>(dims[2]),
-            static_cast<int>(GraphView::attribute(conv, "strides", 1)), static_cast<int>(GraphView::attribute(conv, "pads", 0))};
+  d.conv = {c,
+            h,
+            w,
+            static_cast<int>(dims[0]),
+            static_cast<int>(dims[2]),
+            static_cast<int>(GraphView::attribute(conv, "strides", 1)),
+            static_cast<int>(GraphView::attribute(conv, "pads", 0))};
   if (d.conv.padding != 0) throw g.error("graph.node " + group, "only valid (unpadded) convolutions are read");
   d.in = d.conv.inputSize();
   d.out = d.conv.outputSize();
@@ -190,16 +198,19 @@ LayerData layerOf(const GraphView& g, const std::string& group, int in) {
 PolicyModel readModelOnnx(const std::string& bytes, const std::string& file) {
   // The protobuf, its versions and our metadata.
   onnx::ModelProto proto;
-  if (!proto.ParseFromString(bytes)) throw InputError({file, 0, 0, "ModelProto"}, "not an ONNX model (protobuf does not parse)");
+  if (!proto.ParseFromString(bytes))
+    throw InputError({file, 0, 0, "ModelProto"}, "not an ONNX model (protobuf does not parse)");
   std::map<std::string, std::string> meta;
   for (const auto& entry : proto.metadata_props()) meta[entry.key()] = entry.value();
   if (meta["robodojo.format"] != "robodojo-onnx")
     throw InputError({file, 0, 0, "metadata_props.robodojo.format"},
                      "not an ONNX model written by robodojo export (only those are read)");
   if (meta["robodojo.version"] != std::to_string(kOnnxFormatVersion))
-    throw InputError({file, 0, 0, "metadata_props.robodojo.version"}, "unsupported version '" + meta["robodojo.version"] + "'");
+    throw InputError({file, 0, 0, "metadata_props.robodojo.version"},
+                     "unsupported version '" + meta["robodojo.version"] + "'");
   if (proto.opset_import_size() != 1 || proto.opset_import(0).version() != kOnnxOpset)
-    throw InputError({file, 0, 0, "opset_import"}, "expected the default domain at opset " + std::to_string(kOnnxOpset));
+    throw InputError({file, 0, 0, "opset_import"},
+                     "expected the default domain at opset " + std::to_string(kOnnxOpset));
   PolicyModel model;
   model.scene = meta["robodojo.scene"];
   model.algorithm = meta["robodojo.algorithm"];
@@ -245,11 +256,14 @@ PolicyModel readModelOnnx(const std::string& bytes, const std::string& file) {
       n.var = Eigen::Map<const Eigen::VectorXf>(scale.data(), size).cast<double>().array().square();
       n.epsilon = 0.0;
       n.clip = clip[0];
-      if ((n.var.array() <= 0.0).any()) throw InputError({file, 0, 0, "initializer " + prefix + "normalize.std"}, "must be positive");
+      if ((n.var.array() <= 0.0).any())
+        throw InputError({file, 0, 0, "initializer " + prefix + "normalize.std"}, "must be positive");
       m.normalization = n;
     }
     std::vector<LayerData> layers;
-    for (int i = 0; g.hasGroup(prefix + "layer" + std::to_string(i)) || g.hasGroup(prefix + "layer" + std::to_string(i) + ".0"); ++i) {
+    for (int i = 0;
+         g.hasGroup(prefix + "layer" + std::to_string(i)) || g.hasGroup(prefix + "layer" + std::to_string(i) + ".0");
+         ++i) {
       layers.push_back(layerOf(g, prefix + "layer" + std::to_string(i), size));
       layers.back().where.file = file;
       for (auto& inner : layers.back().inner) inner.where = layers.back().where;
@@ -259,8 +273,10 @@ PolicyModel readModelOnnx(const std::string& bytes, const std::string& file) {
     m.network = buildModelNetwork(layers);
     // The head must apply the declared rule.
     const auto& head = g.group(prefix + "head");
-    const char* needed = m.actionRule == "argmax" ? "ArgMax" : m.actionRule == "multi_argmax" ? "Split"
-                         : m.actionRule == "clip" ? "Min" : "Tanh";
+    const char* needed = m.actionRule == "argmax"         ? "ArgMax"
+                         : m.actionRule == "multi_argmax" ? "Split"
+                         : m.actionRule == "clip"         ? "Min"
+                                                          : "Tanh";
     g.op(head, needed, prefix + "head");
     model.behaviours.push_back(std::move(m));
   }

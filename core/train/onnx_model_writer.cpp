@@ -124,8 +124,12 @@ std::string addActivation(GraphBuilder& g, const std::string& group, const std::
     g.node(group, "Sigmoid", {x}, group + ".sigmoid");
     g.node(group, "Mul", {x, group + ".sigmoid"}, group + ".out");
   } else {
-    g.node(group, kind == "tanh" ? "Tanh" : kind == "relu" ? "Relu" : kind == "sigmoid" ? "Sigmoid" : "Identity", {x},
-           group + ".out");
+    g.node(group,
+           kind == "tanh"      ? "Tanh"
+           : kind == "relu"    ? "Relu"
+           : kind == "sigmoid" ? "Sigmoid"
+                               : "Identity",
+           {x}, group + ".out");
   }
   return group + ".out";
 }
@@ -176,22 +180,22 @@ std::string addLayer(GraphBuilder& g, const std::string& group, const nn::Layer&
     return addImageFeatures(g, group, *image, x);
   if (kind == "layer_norm") {
     const Eigen::Map<const Eigen::VectorXf> gain(parameters, size), bias(parameters + size, size);
-    auto& n = g.node(group, "LayerNormalization",
-                     {x, g.floats(group + ".gain", {size}, toFloats(gain)),
-                      g.floats(group + ".bias", {size}, toFloats(bias))},
-                     group + ".out");
+    auto& n = g.node(
+        group, "LayerNormalization",
+        {x, g.floats(group + ".gain", {size}, toFloats(gain)), g.floats(group + ".bias", {size}, toFloats(bias))},
+        group + ".out");
     GraphBuilder::attribute(n, "axis", std::int64_t{-1});
     GraphBuilder::attributeFloat(n, "epsilon", nn::LayerNormLayer::kEpsilon);
     return group + ".out";
   }
   if (const auto* norm = dynamic_cast<const nn::BatchNormLayer*>(&layer)) {
     const Eigen::Map<const Eigen::VectorXf> gamma(parameters, size), beta(parameters + size, size);
-    auto& n = g.node(group, "BatchNormalization",
-                     {x, g.floats(group + ".gamma", {size}, toFloats(gamma)),
-                      g.floats(group + ".beta", {size}, toFloats(beta)),
-                      g.floats(group + ".running_mean", {size}, toFloats(norm->runningMean())),
-                      g.floats(group + ".running_var", {size}, toFloats(norm->runningVariance()))},
-                     group + ".out");
+    auto& n = g.node(
+        group, "BatchNormalization",
+        {x, g.floats(group + ".gamma", {size}, toFloats(gamma)), g.floats(group + ".beta", {size}, toFloats(beta)),
+         g.floats(group + ".running_mean", {size}, toFloats(norm->runningMean())),
+         g.floats(group + ".running_var", {size}, toFloats(norm->runningVariance()))},
+        group + ".out");
     GraphBuilder::attributeFloat(n, "epsilon", nn::BatchNormLayer::kEpsilon);
     return group + ".out";
   }
@@ -212,7 +216,8 @@ std::string addNormalization(GraphBuilder& g, const std::string& group, const Ob
   g.node(group, "Sub", {x, g.floats(group + ".mean", {size}, mean)}, group + ".centered");
   g.node(group, "Div", {group + ".centered", g.floats(group + ".std", {size}, scale)}, group + ".scaled");
   const auto clip = static_cast<float>(n.clip);
-  g.node(group, "Clip", {group + ".scaled", g.floats(group + ".min", {}, {-clip}), g.floats(group + ".max", {}, {clip})},
+  g.node(group, "Clip",
+         {group + ".scaled", g.floats(group + ".min", {}, {-clip}), g.floats(group + ".max", {}, {clip})},
          group + ".out");
   return group + ".out";
 }
@@ -221,7 +226,8 @@ std::string addNormalization(GraphBuilder& g, const std::string& group, const Ob
 std::string leadingColumns(GraphBuilder& g, const std::string& group, const std::string& y, int outputs, int count) {
   if (outputs == count) return y;
   g.node(group, "Slice",
-         {y, g.ints(group + ".slice_starts", {0}), g.ints(group + ".slice_ends", {count}), g.ints(group + ".slice_axes", {1})},
+         {y, g.ints(group + ".slice_starts", {0}), g.ints(group + ".slice_ends", {count}),
+          g.ints(group + ".slice_axes", {1})},
          group + ".head");
   return group + ".head";
 }
@@ -324,8 +330,9 @@ std::string writeOnnxModel(const PolicyModel& model, const std::string& where) {
     }
     addActionRule(g, prefix + "head", b, x, names.action);
     g.value(graph.mutable_output(), names.action,
-            b.actionRule == "argmax" ? 1 : b.actionRule == "multi_argmax" ? static_cast<int>(b.actionSpace.nvec.size())
-                                                                          : static_cast<int>(b.actionSpace.low.size()));
+            b.actionRule == "argmax"         ? 1
+            : b.actionRule == "multi_argmax" ? static_cast<int>(b.actionSpace.nvec.size())
+                                             : static_cast<int>(b.actionSpace.low.size()));
   }
   std::string bytes;
   if (!proto.SerializeToString(&bytes)) throw InputError({where}, "the ONNX model could not be serialized");

@@ -21,8 +21,8 @@ PolicyModel policyModelOf(const RestoredRun& run) {
     if (policy.actionRule.empty() || !policy.network)
       throw InputError({run.checkpointPath.string()},
                        "algorithm '" + run.config.algorithmId + "' cannot export its policy");
-    BehaviourModel behaviour{info.name, info.observationSpace, info.actionSpace, std::nullopt, policy.actionRule,
-                             *policy.network};
+    BehaviourModel behaviour{info.name,    info.observationSpace, info.actionSpace,
+                             std::nullopt, policy.actionRule,     *policy.network};
     // The normalizer's statistics, when it normalized this behaviour's observations.
     if (normalizer) {
       const NormalizerStatistics stats = normalizer->statistics(b);
@@ -45,7 +45,8 @@ void evaluatePolicy(BehaviourModel& behaviour, const Eigen::MatrixXf& rawObserva
   if (const auto& n = behaviour.normalization) {
     for (Eigen::Index c = 0; c < x.cols(); ++c)
       for (Eigen::Index r = 0; r < x.rows(); ++r)
-        x(r, c) = static_cast<float>(std::clamp((x(r, c) - n->mean[r]) / std::sqrt(n->var[r] + n->epsilon), -n->clip, n->clip));
+        x(r, c) = static_cast<float>(
+            std::clamp((x(r, c) - n->mean[r]) / std::sqrt(n->var[r] + n->epsilon), -n->clip, n->clip));
   }
   const Eigen::MatrixXf& out = behaviour.network.forward(x, false);
   const Space& space = behaviour.actionSpace;

@@ -25,8 +25,8 @@
 #include "core/train/run_directory.h"
 #include "core/train/run_lock.h"
 #include "core/train/run_log_writer.h"
-#include "core/train/tensorboard_writer.h"
 #include "core/train/session_callback.h"
+#include "core/train/tensorboard_writer.h"
 
 namespace dojo::core {
 

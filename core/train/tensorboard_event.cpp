@@ -14,7 +14,9 @@ void varint(std::string& out, std::uint64_t value) {
   }
   out.push_back(static_cast<char>(value));
 }
-void key(std::string& out, int field, int wireType) { varint(out, (static_cast<std::uint64_t>(field) << 3) | wireType); }
+void key(std::string& out, int field, int wireType) {
+  varint(out, (static_cast<std::uint64_t>(field) << 3) | wireType);
+}
 void int64Field(std::string& out, int field, long long value) {
   key(out, field, 0);
   varint(out, static_cast<std::uint64_t>(value));

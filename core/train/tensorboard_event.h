@@ -12,8 +12,7 @@ namespace dojo::core {
 /// SummaryMetadata: plugin_data 1; PluginData: plugin_name 1; TensorProto: dtype 1, tensor_shape 2,
 /// string_val 8; SessionLog: status 1, START = 1).
 namespace tb_fields {
-inline constexpr int kEventWallTime = 1, kEventStep = 2, kEventFileVersion = 3, kEventSummary = 5,
-                     kEventSessionLog = 6;
+inline constexpr int kEventWallTime = 1, kEventStep = 2, kEventFileVersion = 3, kEventSummary = 5, kEventSessionLog = 6;
 inline constexpr int kSummaryValue = 1, kValueTag = 1, kValueSimpleValue = 2, kValueTensor = 8, kValueMetadata = 9;
 inline constexpr int kMetadataPluginData = 1, kPluginName = 1;
 inline constexpr int kTensorDtype = 1, kTensorShape = 2, kTensorStringVal = 8, kDtypeString = 7;

@@ -59,8 +59,7 @@ void TensorBoardWriter::episode(const EpisodeRecord& record) {
   // The behaviour's own terms, named as the metrics.csv columns.
   const std::vector<int>& columns = m_schema.termColumns(record.behaviour);
   for (std::size_t k = 0; k < columns.size() && static_cast<Eigen::Index>(k) < e.termSums.size(); ++k)
-    write(scalarEvent(now, record.step,
-                      "reward/" + m_schema.rewardTerms()[static_cast<std::size_t>(columns[k])] + s,
+    write(scalarEvent(now, record.step, "reward/" + m_schema.rewardTerms()[static_cast<std::size_t>(columns[k])] + s,
                       static_cast<float>(e.termSums[static_cast<Eigen::Index>(k)])));
   m_out.flush();
 }

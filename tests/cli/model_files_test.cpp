@@ -21,10 +21,11 @@ double jsonField(const std::string& json, const std::string& key) {
 
 TEST(ModelFiles, ExportedJsonAndOnnxEvaluateAsTheRun) {
   ScratchDir dir;
-  writeText(dir / "run.yaml",
-            "scene:\n  id: cartpole\n  params: {max_episode_steps: 200}\nalgorithm:\n  id: ppo\n  params: {n_steps: 64, "
-            "batch_size: 64, n_epochs: 4, learning_rate: 0.001}\ntrainer:\n  seed: 4\n  steps: 6000\n  n_envs: 2\n  "
-            "eval_every: 0\n  checkpoint_every: 6000\n  log_every: 0\n  normalize_observation: true\n");
+  writeText(
+      dir / "run.yaml",
+      "scene:\n  id: cartpole\n  params: {max_episode_steps: 200}\nalgorithm:\n  id: ppo\n  params: {n_steps: 64, "
+      "batch_size: 64, n_epochs: 4, learning_rate: 0.001}\ntrainer:\n  seed: 4\n  steps: 6000\n  n_envs: 2\n  "
+      "eval_every: 0\n  checkpoint_every: 6000\n  log_every: 0\n  normalize_observation: true\n");
   ASSERT_EQ(runRobodojo({"train", "run.yaml", "--out", "run"}, dir.path()).exitCode, 0);
   ASSERT_EQ(runRobodojo({"export", "run", "--format", "json", "--out", "model.json"}, dir.path()).exitCode, 0);
   const ProcessResult onnx = runRobodojo({"export", "run", "--format", "onnx", "--out", "model.onnx"}, dir.path());
@@ -96,8 +97,8 @@ TEST(ModelFiles, ShippedModelsPlayInTheirScenes) {
     const std::string ext = entry.path().extension().string();
     if (ext != ".json" && ext != ".onnx") continue;
     ++models;
-    const ProcessResult r =
-        runRobodojo({"eval", "--model", entry.path().string(), "--episodes", "4", "--seed", "100", "--json"}, dir.path());
+    const ProcessResult r = runRobodojo(
+        {"eval", "--model", entry.path().string(), "--episodes", "4", "--seed", "100", "--json"}, dir.path());
     ASSERT_EQ(r.exitCode, 0) << entry.path() << ": " << r.err;
     EXPECT_GT(jsonField(r.out, "mean_return"), 100.0) << entry.path() << ": " << r.out;
   }

@@ -7,8 +7,8 @@
 #include <optional>
 #include <string>
 
-#include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
+#include <Eigen/Core>
 
 #include <array>
 #include <cstdio>
@@ -51,8 +51,8 @@ inline std::optional<std::string> onnxRuntimeMissing(const std::filesystem::path
 }
 
 inline std::map<std::string, Eigen::MatrixXf> runOnnxRuntime(const std::filesystem::path& sourceDir,
-                                                      const std::filesystem::path& model,
-                                                      const std::map<std::string, Eigen::MatrixXf>& inputs) {
+                                                             const std::filesystem::path& model,
+                                                             const std::map<std::string, Eigen::MatrixXf>& inputs) {
   // Inputs as JSON: a column of ours is a row of ONNX's [N, D], so the memory order is the same.
   std::string json = "{";
   for (const auto& [name, m] : inputs) {
@@ -63,8 +63,8 @@ inline std::map<std::string, Eigen::MatrixXf> runOnnxRuntime(const std::filesyst
   }
   const std::filesystem::path inputFile = model.string() + ".inputs.json";
   std::ofstream(inputFile) << json << "}";
-  const auto [out, status] = detail::capture("node '" + detail::scriptOf(sourceDir).string() + "' '" + model.string() + "' '" +
-                                     inputFile.string() + "' 2>&1");
+  const auto [out, status] = detail::capture("node '" + detail::scriptOf(sourceDir).string() + "' '" + model.string() +
+                                             "' '" + inputFile.string() + "' 2>&1");
   if (status != 0) throw std::runtime_error("onnxruntime failed: " + out);
 
   // Outputs back into features × samples matrices.

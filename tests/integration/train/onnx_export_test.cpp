@@ -23,7 +23,7 @@ using namespace testing;
 
 const std::filesystem::path kSource = DOJO_SOURCE_DIR;
 
-#define SKIP_WITHOUT_ONNX_RUNTIME()                                                  \
+#define SKIP_WITHOUT_ONNX_RUNTIME() \
   if (const auto missing = onnxRuntimeMissing(kSource)) GTEST_SKIP() << *missing;
 
 // |a − b| ≤ 1e-5 · max(1, |b|), element by element.
@@ -180,8 +180,11 @@ TEST(OnnxExport, DqnBatchNormMatchesRuntime) {
 TEST(OnnxExport, DqnCnnWithExtraChannelMatchesRuntime) {
   SKIP_WITHOUT_ONNX_RUNTIME();
   checkFreshLearner("dqn", image(3, 12, 12), Space::discrete(4),
-                    {{"extractor", "custom"}, {"conv", "[8, 3, 1, 8, 3, 2]"}, {"features_dim", "16"},
-                     {"extra_channels", "1"}, {"net_arch", "[16]"}},
+                    {{"extractor", "custom"},
+                     {"conv", "[8, 3, 1, 8, 3, 2]"},
+                     {"features_dim", "16"},
+                     {"extra_channels", "1"},
+                     {"net_arch", "[16]"}},
                     0.0, 1.0);
 }
 

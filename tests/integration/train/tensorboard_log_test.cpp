@@ -94,8 +94,10 @@ DecodedEvent decodeEvent(const std::string& bytes) {
           for (const Field& t : decode(x.bytes))
             if (t.number == 8) text = t.bytes;
       }
-      if (simple) e.scalars.emplace_back(tag, *simple);
-      else e.texts.emplace_back(tag, text);
+      if (simple)
+        e.scalars.emplace_back(tag, *simple);
+      else
+        e.texts.emplace_back(tag, text);
     }
   }
   return e;
@@ -167,8 +169,8 @@ TEST(TfRecord, Crc32cOfTheStandardCheckString) {
 TEST(TensorBoardLog, MatchesTheCsvLogsAndHoldsTheLiveEdit) {
   ScratchDir dir;
   {
-    Session session(testing::catalog(),
-                    configFromText(testing::catalog(), smallRunYaml(800, "  tensorboard: true\n")), dir / "run");
+    Session session(testing::catalog(), configFromText(testing::catalog(), smallRunYaml(800, "  tensorboard: true\n")),
+                    dir / "run");
     session.start(true);
     session.submit("algorithm", "learning_rate", "0.0005");
     session.resume();
@@ -200,8 +202,8 @@ TEST(TensorBoardLog, MatchesTheCsvLogsAndHoldsTheLiveEdit) {
 TEST(TensorBoardLog, ResumeStartsANewFileMarkedAtTheCheckpoint) {
   ScratchDir dir;
   {
-    Session session(testing::catalog(),
-                    configFromText(testing::catalog(), smallRunYaml(800, "  tensorboard: true\n")), dir / "run");
+    Session session(testing::catalog(), configFromText(testing::catalog(), smallRunYaml(800, "  tensorboard: true\n")),
+                    dir / "run");
     session.start();
     session.wait();
   }
