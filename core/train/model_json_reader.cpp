@@ -42,6 +42,14 @@ std::vector<float> numbers(const YAML::Node& node, const std::string& file, cons
     out.push_back(node[i].IsNull() ? nullValue : scalar<float>(node[i], file, key + "[" + std::to_string(i) + "]"));
   return out;
 }
+// Normalization statistics are doubles in the file (VecNormalize keeps them in double).
+Eigen::VectorXd doubles(const YAML::Node& node, const std::string& file, const std::string& key) {
+  if (!node.IsSequence()) throw InputError(at(file, node, key), "expected a list of numbers");
+  Eigen::VectorXd out(static_cast<Eigen::Index>(node.size()));
+  for (std::size_t i = 0; i < node.size(); ++i)
+    out[static_cast<Eigen::Index>(i)] = scalar<double>(node[i], file, key + "[" + std::to_string(i) + "]");
+  return out;
+}
 std::vector<int> integers(const YAML::Node& node, const std::string& file, const std::string& key) {
   if (!node.IsSequence()) throw InputError(at(file, node, key), "expected a list of integers");
   std::vector<int> out;
@@ -165,10 +173,8 @@ PolicyModel readModelJson(const std::string& text, const std::string& file) {
     if (const YAML::Node n = child(node, "observation_normalization", file, key); !n.IsNull()) {
       const std::string nk = key + ".observation_normalization";
       ObservationNormalization norm;
-      const auto mean = numbers(child(n, "mean", file, nk), file, nk + ".mean");
-      const auto var = numbers(child(n, "var", file, nk), file, nk + ".var");
-      norm.mean = Eigen::Map<const Eigen::VectorXf>(mean.data(), static_cast<Eigen::Index>(mean.size())).cast<double>();
-      norm.var = Eigen::Map<const Eigen::VectorXf>(var.data(), static_cast<Eigen::Index>(var.size())).cast<double>();
+      norm.mean = doubles(child(n, "mean", file, nk), file, nk + ".mean");
+      norm.var = doubles(child(n, "var", file, nk), file, nk + ".var");
       norm.epsilon = scalar<double>(child(n, "epsilon", file, nk), file, nk + ".epsilon");
       norm.clip = scalar<double>(child(n, "clip", file, nk), file, nk + ".clip");
       if (norm.mean.size() != m.observationSpace.flatSize() || norm.var.size() != norm.mean.size() ||

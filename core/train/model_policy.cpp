@@ -24,8 +24,7 @@ OpenedModel openModelForScene(const Catalog& catalog, const std::filesystem::pat
   sources.algorithmId = catalog.algorithms.contains(model.algorithm) ? model.algorithm : "random";
   sources.presetDir = presetDir;
   sources.overrides = {{"trainer.normalize_observation", "false", "--model"},
-                       {"trainer.normalize_reward", "false", "--model"},
-                       {"trainer.n_envs", "1", "--model"}};
+                       {"trainer.normalize_reward", "false", "--model"}};
   try {
     opened.config = resolveRunConfig(catalog, sources);
   } catch (const InputError&) {

@@ -21,12 +21,13 @@ double jsonField(const std::string& json, const std::string& key) {
 
 TEST(ModelFiles, ExportedJsonAndOnnxEvaluateAsTheRun) {
   ScratchDir dir;
-  writeText(
-      dir / "run.yaml",
-      "scene:\n  id: cartpole\n  params: {max_episode_steps: 200}\nalgorithm:\n  id: ppo\n  params: {n_steps: 64, "
-      "batch_size: 64, n_epochs: 4, learning_rate: 0.001}\ntrainer:\n  seed: 4\n  steps: 6000\n  n_envs: 2\n  "
-      "eval_every: 0\n  checkpoint_every: 6000\n  log_every: 0\n  normalize_observation: true\n");
-  ASSERT_EQ(runRobodojo({"train", "run.yaml", "--out", "run"}, dir.path()).exitCode, 0);
+  // The cartpole PPO preset (so `eval --model` builds the same evaluation env), normalized observations.
+  const ProcessResult trained =
+      runRobodojo({"train", "--scene", "cartpole", "--algo", "ppo", "--steps", "3000", "--set",
+                   "normalize_observation=true", "--set", "batch_size=64", "--set", "n_epochs=2", "--set",
+                   "eval_every=0", "--set", "checkpoint_every=3000", "--out", "run"},
+                  dir.path());
+  ASSERT_EQ(trained.exitCode, 0) << trained.err;
   ASSERT_EQ(runRobodojo({"export", "run", "--format", "json", "--out", "model.json"}, dir.path()).exitCode, 0);
   const ProcessResult onnx = runRobodojo({"export", "run", "--format", "onnx", "--out", "model.onnx"}, dir.path());
   ASSERT_EQ(onnx.exitCode, 0) << onnx.err;
