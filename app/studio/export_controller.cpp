@@ -13,6 +13,7 @@
 #include "app/studio/training_controller.h"
 #include "core/train/checkpoint.h"
 #include "core/train/model_export.h"
+#include "core/train/onnx_model_writer.h"
 #include "core/train/restored_run.h"
 #include "widgets/plots/metric_series_model.h"
 #include "widgets/plots/plot_panel.h"
@@ -71,6 +72,14 @@ void ExportController::populateMenu(QMenu* menu) {
       return emit problem(tr("Cannot export the model"), tr("No run is selected and no run has started."));
     const QString path = QFileDialog::getSaveFileName(m_dialogParent, tr("Export model"),
                                                       QFileInfo(source).fileName() + ".json", tr("JSON (*.json)"));
+    if (!path.isEmpty()) exportModel(source, path);
+  });
+  menu->addAction(tr("Model as ONNX…"), this, [this] {
+    const QString source = subjectRunDirectory();
+    if (source.isEmpty())
+      return emit problem(tr("Cannot export the model"), tr("No run is selected and no run has started."));
+    const QString path = QFileDialog::getSaveFileName(m_dialogParent, tr("Export model"),
+                                                      QFileInfo(source).fileName() + ".onnx", tr("ONNX (*.onnx)"));
     if (!path.isEmpty()) exportModel(source, path);
   });
   menu->addAction(tr("Checkpoint file…"), this, [this] {
@@ -144,7 +153,11 @@ bool ExportController::exportModel(const QString& source, const QString& path) {
   const QString from = selectedCheckpointOr(source);
   try {
     const core::RestoredRun run = core::restoreRun(appCatalog(), from.toStdString());
-    const std::string json = core::exportModelJson(run);
+    // ONNX by the file's suffix, else the JSON model.
+    const core::PolicyModel model = core::policyModelOf(run);
+    const std::string json = path.endsWith(".onnx", Qt::CaseInsensitive)
+                                 ? core::writeOnnxModel(model, run.checkpointPath.string())
+                                 : core::modelJson(model, run.checkpointPath.string());
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly) || file.write(json.data(), static_cast<qint64>(json.size())) < 0 ||
         !file.commit())
