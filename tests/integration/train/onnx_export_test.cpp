@@ -184,6 +184,7 @@ TEST(OnnxExport, DqnCnnWithExtraChannelMatchesRuntime) {
                      {"conv", "[8, 3, 1, 8, 3, 2]"},
                      {"features_dim", "16"},
                      {"extra_channels", "1"},
+                     {"buffer_size", "64"},
                      {"net_arch", "[16]"}},
                     0.0, 1.0);
 }
@@ -191,8 +192,12 @@ TEST(OnnxExport, DqnCnnWithExtraChannelMatchesRuntime) {
 TEST(OnnxExport, SacCnnMatchesRuntime) {
   SKIP_WITHOUT_ONNX_RUNTIME();
   checkFreshLearner("sac", image(2, 10, 10), box(2, 2.0f),
-                    {{"extractor", "custom"}, {"conv", "[4, 3, 1]"}, {"features_dim", "8"}, {"net_arch", "[8]"}}, 0.0,
-                    1.0);
+                    {{"extractor", "custom"},
+                     {"conv", "[4, 3, 1]"},
+                     {"features_dim", "8"},
+                     {"net_arch", "[8]"},
+                     {"buffer_size", "64"}},
+                    0.0, 1.0);
 }
 
 }  // namespace
