@@ -61,7 +61,11 @@ void requireModelFits(const PolicyModel& model, int b, const Space& observation,
   const BehaviourModel& m = model.behaviours.at(static_cast<std::size_t>(b));
   const std::string key = "behaviours[" + std::to_string(b) + "]";
   const std::string trained = "the model (trained on '" + model.scene + "') ";
-  if (!sameSpace(m.observationSpace, observation))
+  // A normalized model stores the normalized space (bounds ±clip): then only the shape must agree.
+  const bool sameShape = m.observationSpace.kind == observation.kind &&
+                         m.observationSpace.flatSize() == observation.flatSize() &&
+                         m.observationSpace.shape == observation.shape;
+  if (!(sameSpace(m.observationSpace, observation) || (m.normalization && sameShape)))
     throw InputError({file, 0, 0, key + ".observation_space"}, trained + "observes " + m.observationSpace.describe() +
                                                                    " but scene '" + sceneId + "' gives " +
                                                                    observation.describe());
