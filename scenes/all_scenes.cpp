@@ -3,6 +3,7 @@
 
 #include "scenes/bimanual_reach/bimanual_reach_env.h"
 #include "scenes/cartpole/cartpole_env.h"
+#include "scenes/crawler/crawler_env.h"
 #include "scenes/lunar_lander/lunar_lander_env.h"
 #include "scenes/maze/maze_env.h"
 #include "scenes/pendulum/pendulum_env.h"
@@ -17,6 +18,7 @@ void registerAll(core::SceneRegistry& registry) {
   registerPendulum(registry);
   registerPong(registry);
   registerLunarLander(registry);
+  registerCrawler(registry);
 }
 
 }  // namespace dojo::scenes

@@ -30,10 +30,11 @@ std::unique_ptr<AgentBatchEnv> makeAgentBatchEnv(const SceneEntry& entry, const 
   // Copies of a single-agent scene, or the scene's own batch env.
   std::unique_ptr<AgentBatchEnv> env;
   if (entry.createBatch) {
-    if (!behaviourName.empty())
+    env = entry.createBatch(sceneParams, numEnvs);
+    // A scene's own batch env names its behaviours; a given name must be that one behaviour's.
+    if (!behaviourName.empty() && (env->numBehaviours() != 1 || env->behaviour(0).name != behaviourName))
       throw InputError({.key = "trainer.behaviour_name"},
                        "scene '" + entry.id + "' names its own behaviours; leave behaviour_name empty");
-    env = entry.createBatch(sceneParams, numEnvs);
   } else {
     std::vector<std::unique_ptr<Env>> copies;
     copies.reserve(static_cast<std::size_t>(numEnvs));

@@ -1,8 +1,9 @@
 // MultiBodyRobot: revolute and prismatic trees as Featherstone multibodies.
 //
-// 1. Links are set up with setupRevolute or setupPrismatic, frames coinciding with the parent's at
-//    zero position, so the axis given in the parent's frame is also the axis in the link's frame.
-//    A prismatic link's centre sits at parentToJoint + jointToCenter + q·axis from its parent's.
+// 1. Links are set up with setupRevolute or setupPrismatic; at zero position a link's frame is the
+//    parent's turned by frameRotation (Bullet's rotParentToThis is its inverse), and the axis is
+//    given in the link's frame. A prismatic link's centre sits at parentToJoint + jointToCenter +
+//    q·axis from its parent's.
 // 2. Inertia comes from the collision shape; every link gets a collider, whose filter decides
 //    whether it touches anything (reach training runs collision-free, grasping does not).
 // 3. Each joint has a btMultiBodyJointLimitConstraint and a btMultiBodyJointMotor in position mode:
@@ -15,6 +16,7 @@
 #include "core/sim/multibody_robot.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -65,22 +67,23 @@ MultiBodyRobot::MultiBodyRobot(const RobotSpec& spec, btMultiBodyDynamicsWorld& 
     auto shape = makeCollisionShape(link.shape);
     btVector3 inertia(0, 0, 0);
     shape->calculateLocalInertia(link.mass, inertia);
+    const btQuaternion parentToThis = toBt(link.frameRotation.normalized()).inverse();
     if (link.fixed)
-      m_body->setupFixed(i, link.mass, inertia, link.parent, btQuaternion::getIdentity(), toBt(link.parentToJoint),
+      m_body->setupFixed(i, link.mass, inertia, link.parent, parentToThis, toBt(link.parentToJoint),
                          toBt(link.jointToCenter), true);
     else if (link.prismatic)
-      m_body->setupPrismatic(i, link.mass, inertia, link.parent, btQuaternion::getIdentity(),
-                             toBt(link.axis.normalized()), toBt(link.parentToJoint), toBt(link.jointToCenter), true);
+      m_body->setupPrismatic(i, link.mass, inertia, link.parent, parentToThis, toBt(link.axis.normalized()),
+                             toBt(link.parentToJoint), toBt(link.jointToCenter), true);
     else
-      m_body->setupRevolute(i, link.mass, inertia, link.parent, btQuaternion::getIdentity(),
-                            toBt(link.axis.normalized()), toBt(link.parentToJoint), toBt(link.jointToCenter), true);
+      m_body->setupRevolute(i, link.mass, inertia, link.parent, parentToThis, toBt(link.axis.normalized()),
+                            toBt(link.parentToJoint), toBt(link.jointToCenter), true);
     linkShapes.push_back(std::move(shape));
   }
   m_body->finalizeMultiDof();
   m_body->setCanSleep(false);
   m_body->setHasSelfCollision(false);
-  m_body->setLinearDamping(0.0f);
-  m_body->setAngularDamping(0.0f);
+  m_body->setLinearDamping(m_spec.linearDamping);
+  m_body->setAngularDamping(m_spec.angularDamping);
   m_body->setUseGyroTerm(true);
   m_body->setMaxCoordinateVelocity(std::max(
       1.0, 4.0 * [&] {
@@ -196,6 +199,32 @@ void MultiBodyRobot::resetJoint(int joint, double angle) {
   refreshKinematics();
 }
 
+void MultiBodyRobot::resetBase(const Pose& pose) {
+  m_body->setBaseWorldTransform(toBt(pose));
+  m_body->setBaseVel(btVector3(0, 0, 0));
+  m_body->setBaseOmega(btVector3(0, 0, 0));
+  refreshKinematics();
+}
+
+void MultiBodyRobot::linkVelocities(std::vector<Eigen::Vector3f>& linear, std::vector<Eigen::Vector3f>& angular) const {
+  // Featherstone's tree velocities are in each link's frame (the base's in the world); the
+  // colliders' bases turn the links' into world coordinates.
+  const int n = numJoints();
+  btAlignedObjectArray<btVector3> omega, velocity;
+  omega.resize(n + 1);
+  velocity.resize(n + 1);
+  m_body->compTreeLinkVelocities(&omega[0], &velocity[0]);
+  linear.resize(static_cast<std::size_t>(n + 1));
+  angular.resize(static_cast<std::size_t>(n + 1));
+  linear[0] = fromBt(m_body->getBaseVel());
+  angular[0] = fromBt(m_body->getBaseOmega());
+  for (int i = 0; i < n; ++i) {
+    const btMatrix3x3& basis = m_colliders[static_cast<std::size_t>(i + 1)]->getWorldTransform().getBasis();
+    linear[static_cast<std::size_t>(i + 1)] = fromBt(basis * velocity[i + 1]);
+    angular[static_cast<std::size_t>(i + 1)] = fromBt(basis * omega[i + 1]);
+  }
+}
+
 void MultiBodyRobot::refreshKinematics() {
   // Recompute every cached link transform and collider pose from the joint angles.
   btAlignedObjectArray<btQuaternion> worldToLocal;
@@ -251,6 +280,13 @@ void MultiBodyRobot::appendPoses(std::vector<Pose>& out) const {
 }
 
 void MultiBodyRobot::saveState(core::BinaryWriter& out) const {
+  // A floating base first: its raw rotation, position and velocities (fixed bases write nothing).
+  if (m_spec.baseMass > 0.0f) {
+    const btQuaternion& q = m_body->getWorldToBaseRot();
+    for (int k = 0; k < 4; ++k) out.write<float>(q[k]);
+    for (const btVector3& v : {m_body->getBasePos(), m_body->getBaseVel(), m_body->getBaseOmega()})
+      for (int k = 0; k < 3; ++k) out.write<float>(v[k]);
+  }
   out.write<std::int32_t>(numJoints());
   for (int i = 0; i < numJoints(); ++i) {
     const bool fixed = m_spec.links[static_cast<std::size_t>(i)].fixed;
@@ -261,7 +297,13 @@ void MultiBodyRobot::saveState(core::BinaryWriter& out) const {
 }
 
 void MultiBodyRobot::loadState(core::BinaryReader& in) {
-  // Read everything first, then apply: angles, velocities, motor targets, cached kinematics.
+  // Read everything first, then apply: base, angles, velocities, motor targets, cached kinematics.
+  std::array<float, 13> base{};
+  if (m_spec.baseMass > 0.0f)
+    for (float& value : base) {
+      value = in.read<float>();
+      if (!std::isfinite(value)) in.corrupt("robot base state");
+    }
   if (in.read<std::int32_t>() != numJoints()) in.corrupt("robot joint count");
   std::vector<float> angles, speeds;
   std::vector<double> targets;
@@ -271,6 +313,12 @@ void MultiBodyRobot::loadState(core::BinaryReader& in) {
     targets.push_back(in.read<double>());
     if (!std::isfinite(angles.back()) || !std::isfinite(speeds.back()) || !std::isfinite(targets.back()))
       in.corrupt("robot joint state");
+  }
+  if (m_spec.baseMass > 0.0f) {
+    m_body->setWorldToBaseRot(btQuaternion(base[0], base[1], base[2], base[3]));
+    m_body->setBasePos(btVector3(base[4], base[5], base[6]));
+    m_body->setBaseVel(btVector3(base[7], base[8], base[9]));
+    m_body->setBaseOmega(btVector3(base[10], base[11], base[12]));
   }
   for (int i = 0; i < numJoints(); ++i) {
     const auto k = static_cast<std::size_t>(i);

@@ -34,9 +34,14 @@ struct LinkSpec {
   float mass = 0.1f;
   /// RGBA drawing colour in [0, 1].
   Eigen::Vector4f color = Eigen::Vector4f(0.8f, 0.8f, 0.8f, 1.0f);
-  /// Unit joint axis, in the parent's frame (the frames coincide at zero angle): the hinge axis, or
-  /// the direction a prismatic link slides in as its position grows.
+  /// Unit joint axis, in this link's frame (the parent's frame turned by `frameRotation`; with the
+  /// default identity the frames coincide at zero angle): the hinge axis, or the direction a
+  /// prismatic link slides in as its position grows.
   Eigen::Vector3f axis = Eigen::Vector3f::UnitY();
+  /// The link frame's orientation in the parent's frame at zero joint position (its columns are the
+  /// link's x, y, z axes in parent coordinates). Identity keeps the frames aligned; a rotation puts a
+  /// link off the parent's axes, as a leg at an azimuth or a URDF joint origin's rpy does.
+  Eigen::Quaternionf frameRotation = Eigen::Quaternionf::Identity();
   /// From the parent's centre of mass to the joint, in the parent's frame, m.
   Eigen::Vector3f parentToJoint = Eigen::Vector3f::Zero();
   /// From the joint to this link's centre of mass (its shape's centre), in this link's frame, m.
@@ -74,6 +79,10 @@ struct RobotSpec {
   std::vector<LinkSpec> links;
   /// Motor position gain: the fraction of the angle error the motor tries to remove per step, in (0, 1].
   double positionGain = 0.3;
+  /// Velocity damping of a floating base and its links per second, in [0, 1] (Bullet's btMultiBody
+  /// linear and angular damping; 0 for none).
+  float linearDamping = 0.0f;
+  float angularDamping = 0.0f;
 };
 
 /// A robot in a World; joints are numbered like RobotSpec::links (fixed links count as joints
@@ -116,6 +125,14 @@ class MultiBodyRobot {
   /// Teleports a joint to a position (clamped to its limits) at rest, and makes it the motor target.
   void resetJoint(int joint, double angle);
 
+  /// Teleports a floating base to a pose at rest (a fixed base only moves); joints keep their angles.
+  void resetBase(const Pose& pose);
+  /// World linear and angular velocities of the base's and every link's centre of mass, m/s and
+  /// rad/s: index 0 is the base, 1 + i link i (resized to numJoints() + 1).
+  void linkVelocities(std::vector<Eigen::Vector3f>& linear, std::vector<Eigen::Vector3f>& angular) const;
+  /// The Bullet multibody (contact queries match colliders against it).
+  const btMultiBody& multiBody() const { return *m_body; }
+
   /// Changes the collision mask of a link's collider (−1: the base) while the robot is in the world.
   void setCollisionMask(int link, int mask);
   /// World position of a joint's pivot, m.
@@ -136,7 +153,7 @@ class MultiBodyRobot {
   /// Appends the poses in the order of visuals().
   void appendPoses(std::vector<Pose>& out) const;
 
-  /// Writes joint angles, velocities and motor targets.
+  /// Writes joint angles, velocities and motor targets (and a floating base's pose and velocity).
   void saveState(core::BinaryWriter& out) const;
   /// Reads saveState(); throws InputError on a joint-count mismatch.
   void loadState(core::BinaryReader& in);

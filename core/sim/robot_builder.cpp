@@ -1,6 +1,7 @@
 // The robot builders of this build, one line each.
 #include "core/sim/robot_builder.h"
 
+#include "core/sim/crawler_robot.h"
 #include "core/sim/humanoid_upper_body.h"
 #include "core/sim/wsg50_gripper.h"
 
@@ -11,6 +12,7 @@ const RobotBuilderRegistry& robotBuilderRegistry() {
     RobotBuilderRegistry r;
     registerHumanoidUpperBody(r);
     registerWsg50Gripper(r);
+    registerCrawler(r);
     return r;
   }();
   return registry;

@@ -286,6 +286,39 @@ std::vector<ContactPair> World::contactPairs(float margin) const {
   return out;
 }
 
+void World::touchingParts(int body, float margin, std::vector<std::vector<std::uint8_t>>& touching) const {
+  // Reset the flags, then mark each robot part that shares a manifold point with the body.
+  touching.resize(static_cast<std::size_t>(numRobots()));
+  for (int r = 0; r < numRobots(); ++r)
+    touching[static_cast<std::size_t>(r)].assign(static_cast<std::size_t>(robot(r).numJoints() + 1), 0);
+  const btCollisionObject* target = m_bodies[static_cast<std::size_t>(body)].body.get();
+  for (int m = 0; m < m_dispatcher->getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = m_dispatcher->getManifoldByIndexInternal(m);
+    const btCollisionObject* other = nullptr;
+    if (manifold->getBody0() == target)
+      other = manifold->getBody1();
+    else if (manifold->getBody1() == target)
+      other = manifold->getBody0();
+    if (!other) continue;
+    const auto* collider = btMultiBodyLinkCollider::upcast(other);
+    if (!collider) continue;
+    bool close = false;
+    for (int p = 0; p < manifold->getNumContacts() && !close; ++p)
+      close = manifold->getContactPoint(p).getDistance() <= margin;
+    if (!close) continue;
+    for (int r = 0; r < numRobots(); ++r)
+      if (&robot(r).multiBody() == collider->m_multiBody) {
+        touching[static_cast<std::size_t>(r)][static_cast<std::size_t>(collider->m_link + 1)] = 1;
+        break;
+      }
+  }
+}
+
+void World::updatePairs() {
+  m_world->updateAabbs();
+  m_world->computeOverlappingPairs();
+}
+
 void World::clearContactCache() {
   // Forget every persistent manifold (their warm-start impulses cannot be restored).
   btOverlappingPairCache* pairs = m_world->getBroadphase()->getOverlappingPairCache();

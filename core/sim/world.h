@@ -2,6 +2,7 @@
 // World: a Bullet multibody dynamics world stepped at a fixed time step, with named rigid bodies
 // and Featherstone robots, pose snapshots for the viewport and exact state save/restore.
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -135,6 +136,14 @@ class World {
   /// ignoring collision filters, except a robot's parts against each other; `a` comes before `b`
   /// in collider order (bodies, then each robot's base and links), pairs in that order.
   std::vector<ContactPair> contactPairs(float margin) const;
+  /// After a step: for every robot, which of its parts (base first, then the links) touch body
+  /// `body` — a contact point of the last step's collision detection within `margin` m (≥ 0).
+  /// Reads the dispatcher's manifolds, so it costs one pass over the touching pairs; `touching`
+  /// is resized to numRobots() lists of numJoints() + 1 flags.
+  void touchingParts(int body, float margin, std::vector<std::vector<std::uint8_t>>& touching) const;
+  /// Finds the broadphase pairs of the current poses now (as the next step would), so that pairs
+  /// that always overlap (everything against an infinite plane) exist in construction order.
+  void updatePairs();
   /// Drops cached contact points so that the next step starts without warm-start data.
   void clearContactCache();
 

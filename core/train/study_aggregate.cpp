@@ -40,6 +40,38 @@ std::optional<std::vector<double>> finiteColumn(const std::filesystem::path& run
   return values;
 }
 
+// The goal metrics of the crawler study (t_g, n_s, Δn_s): from metrics.csv rows whose success
+// column is > 0, in file order (the episodes' end order).
+std::optional<double> goalMetric(const std::filesystem::path& runDir, const StudyMetric& metric) {
+  constexpr std::size_t kWindow = 100;
+  const CsvTable table = readRunLog(runDir, RunLog::Metrics);
+  const int flag = table.column(metric.column);
+  const int length = table.column("length");
+  const int step = table.column("step");
+  const int wall = table.column("wall_time");
+  if (flag < 0 || length < 0 || step < 0 || wall < 0) return std::nullopt;
+  std::vector<std::size_t> successes;
+  for (std::size_t row = 0; row < table.rowCount(); ++row) {
+    const auto value = table.number(row, flag);
+    if (value && *value > 0.0) successes.push_back(row);
+  }
+  if (successes.empty()) return std::nullopt;
+  if (metric.source == MetricSource::FirstSuccessWall) return table.number(successes.front(), wall);
+  if (metric.source == MetricSource::FirstSuccessStep) return table.number(successes.front(), step);
+  // Mean length over rows [from, to) of the successes.
+  auto meanLength = [&](std::size_t from, std::size_t to) {
+    double sum = 0.0;
+    for (std::size_t k = from; k < to; ++k) sum += table.number(successes[k], length).value_or(0.0);
+    return sum / static_cast<double>(to - from);
+  };
+  const std::size_t n = successes.size();
+  const double last = meanLength(n > kWindow ? n - kWindow : 0, n);
+  if (metric.source == MetricSource::SuccessLengthLast) return last;
+  const double first = meanLength(0, std::min(n, kWindow));
+  if (!(first > 0.0)) return std::nullopt;
+  return (last / first - 1.0) * 100.0;
+}
+
 // A summary.json field: the key as written, else a dotted path into nested objects.
 std::optional<double> summaryField(const std::filesystem::path& path, const std::string& key) {
   YAML::Node root;
@@ -118,6 +150,16 @@ std::optional<double> readRunMetric(const std::filesystem::path& runDir, const S
       if (metric.source == MetricSource::MetricsFinal) return values->back();
       return sum / static_cast<double>(values->size());
     }
+    case MetricSource::MetricsMax: {
+      const auto values = finiteColumn(runDir, RunLog::Metrics, metric.column);
+      if (!values || values->empty()) return std::nullopt;
+      return *std::max_element(values->begin(), values->end());
+    }
+    case MetricSource::FirstSuccessWall:
+    case MetricSource::FirstSuccessStep:
+    case MetricSource::SuccessLengthLast:
+    case MetricSource::SuccessLengthChange:
+      return goalMetric(runDir, metric);
     case MetricSource::EvalLast:
     case MetricSource::EvalBest: {
       const auto values = finiteColumn(runDir, RunLog::Eval, metric.column);

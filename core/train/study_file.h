@@ -53,6 +53,17 @@ enum class MetricSource {
   EvalLast,
   /// The largest value of an eval.csv column.
   EvalBest,
+  /// The largest value of a metrics.csv column (f_r: `return`).
+  MetricsMax,
+  /// t_g in wall seconds: metrics.csv `wall_time` of the first episode whose `column` (a success
+  /// flag such as `success`) is > 0.
+  FirstSuccessWall,
+  /// t_g in env steps: metrics.csv `step` of that first episode.
+  FirstSuccessStep,
+  /// n_s: the mean `length` of the last 100 episodes whose `column` is > 0.
+  SuccessLengthLast,
+  /// Δn_s in %: (n_s over the last 100 successful episodes / over the first 100 − 1) · 100.
+  SuccessLengthChange,
 };
 
 /// The study-file spelling of a source ("summary", "metrics_final", ...).
