@@ -21,10 +21,17 @@ const std::vector<std::string> kTopKeys = {"name",   "description", "base_config
 const std::vector<std::string> kLevelKeys = {"scene", "algorithm", "config", "set"};
 const std::vector<std::string> kMetricKeys = {"name", "source", "column"};
 const std::vector<std::string> kCurveKeys = {"column", "points"};
-const std::vector<std::string> kSourceNames = {"summary",      "metrics_final", "metrics_sum",
-                                               "metrics_mean", "eval_last",     "eval_best",
-                                               "metrics_max",  "first_success_wall", "first_success_step",
-                                               "success_length_last", "success_length_change"};
+const std::vector<std::string> kSourceNames = {"summary",
+                                               "metrics_final",
+                                               "metrics_sum",
+                                               "metrics_mean",
+                                               "eval_last",
+                                               "eval_best",
+                                               "metrics_max",
+                                               "first_success_wall",
+                                               "first_success_step",
+                                               "success_length_last",
+                                               "success_length_change"};
 const std::vector<std::string> kSpreadNames = {"2sigma", "2sem"};
 
 std::string joined(const std::vector<std::string>& words) {

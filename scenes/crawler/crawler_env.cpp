@@ -21,12 +21,12 @@ constexpr std::uint32_t kSnapshotVersion = 1;
 constexpr std::uint32_t kBatchSaveVersion = 1;
 constexpr const char* kBehaviourName = "Crawler";
 
-core::Space observationSpace() {
+core::Space crawlerObservationSpace() {
   const float inf = std::numeric_limits<float>::infinity();
   return core::Space::box(Eigen::VectorXf::Constant(kCrawlerObservationSize, -inf),
                           Eigen::VectorXf::Constant(kCrawlerObservationSize, inf));
 }
-core::Space actionSpace() {
+core::Space crawlerActionSpace() {
   return core::Space::box(Eigen::VectorXf::Constant(kCrawlerActionSize, -1.0f),
                           Eigen::VectorXf::Constant(kCrawlerActionSize, 1.0f));
 }
@@ -48,8 +48,8 @@ CrawlerSceneConfig crawlerConfigFrom(const core::ParamSet& params, sim::SceneDes
 
 CrawlerEnv::CrawlerEnv(const sim::SceneDescription& scene, const CrawlerSceneConfig& config)
     : m_arena(std::make_unique<CrawlerArena>(scene, config, 1)),
-      m_observationSpace(observationSpace()),
-      m_actionSpace(actionSpace()),
+      m_observationSpace(crawlerObservationSpace()),
+      m_actionSpace(crawlerActionSpace()),
       m_rewardTerms(crawlerRewardTerms()),
       m_action(Eigen::MatrixXf::Zero(kCrawlerActionSize, 1)) {
   m_rewardWeights = Eigen::VectorXd::Ones(kCrawlerTermCount);
@@ -108,8 +108,8 @@ CrawlerBatchEnv::CrawlerBatchEnv(const sim::SceneDescription& scene, const Crawl
     : m_arena(std::make_unique<CrawlerArena>(scene, config, numAgents)), m_drawn(numAgents) {
   if (numAgents < 1) throw core::InputError({.key = "trainer.n_envs"}, "must be at least 1");
   m_info.name = kBehaviourName;
-  m_info.observationSpace = observationSpace();
-  m_info.actionSpace = actionSpace();
+  m_info.observationSpace = crawlerObservationSpace();
+  m_info.actionSpace = crawlerActionSpace();
   m_info.numAgents = numAgents;
   m_info.rewardTerms = crawlerRewardTerms();
   m_info.definesSuccess = true;

@@ -108,7 +108,8 @@ double bareBulletStepsPerSecond(const sim::RobotSpec& spec, const sim::WorldSett
       motors[static_cast<std::size_t>(i)]->setVelocityTarget(0.0f, 1.0f);
       motors[static_cast<std::size_t>(i)]->setErp(1.0f);
       motors[static_cast<std::size_t>(i)]->setRhsClamp(static_cast<btScalar>(link.maxSpeed));
-      motors[static_cast<std::size_t>(i)]->setMaxAppliedImpulse(static_cast<btScalar>(rng.uniform() * link.maxForce * dt));
+      motors[static_cast<std::size_t>(i)]->setMaxAppliedImpulse(
+          static_cast<btScalar>(rng.uniform() * link.maxForce * dt));
     }
     for (int s = 0; s < period; ++s) world.stepSimulation(dt, 0, dt);
     // Keep it walking the same terrain: back to the start pose when it tips over.
@@ -156,7 +157,8 @@ double batchDecisionsPerSecond(const char* mode, int agents, int decisionsPerAge
   const double start = nowSeconds();
   for (int d = 0; d < decisionsPerAgent; ++d) {
     core::AgentBatch& batch = env->batch(0);
-    for (Eigen::Index i = 0; i < batch.actions.cols(); ++i) batch.actions.col(i) = env->behaviour(0).actionSpace.sample(rng);
+    for (Eigen::Index i = 0; i < batch.actions.cols(); ++i)
+      batch.actions.col(i) = env->behaviour(0).actionSpace.sample(rng);
     env->step();
   }
   return static_cast<double>(agents) * decisionsPerAgent / (nowSeconds() - start);
@@ -175,7 +177,8 @@ int main(int argc, char** argv) {
   }
   // 1. One robot: bare Bullet beside the scene, alternating twice to even out the machine's load.
   sim::SceneDescription description;
-  const scenes::CrawlerSceneConfig config = scenes::crawlerConfigFrom(core::ParamSet(scene().paramSpecs()), description);
+  const scenes::CrawlerSceneConfig config =
+      scenes::crawlerConfigFrom(core::ParamSet(scene().paramSpecs()), description);
   scenes::CrawlerArena arena(description, config, 1);
   const sim::RobotSpec spec = arena.robot(0).spec();
   const sim::WorldSettings settings = arena.world().settings();

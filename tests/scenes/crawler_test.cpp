@@ -31,8 +31,8 @@ std::unique_ptr<CrawlerEnv> makeEnv(core::ParamSet params = defaults()) {
 Eigen::VectorXf standAction(double kneeDeg) {
   Eigen::VectorXf a = Eigen::VectorXf::Ones(kCrawlerActionSize);
   for (int leg = 0; leg < 4; ++leg) {
-    a[2 * leg] = 1.0f;       // lift at its upper limit 0°: horizontal
-    a[2 * leg + 1] = 0.0f;   // yaw centred
+    a[2 * leg] = 1.0f;      // lift at its upper limit 0°: horizontal
+    a[2 * leg + 1] = 0.0f;  // yaw centred
     a[8 + leg] = static_cast<float>(2.0 * kneeDeg / 150.0 - 1.0);
   }
   return a;
@@ -100,8 +100,8 @@ TEST(Crawler, DriveHoldsTheStandingPose) {
 
 TEST(Crawler, ObservationLayoutAtTheStart) {
   auto env = makeEnv();
-  ASSERT_EQ(env->observationSpace().shape(), std::vector<int>{158});
-  ASSERT_EQ(env->actionSpace().shape(), std::vector<int>{20});
+  ASSERT_EQ(env->observationSpace().shape, std::vector<int>{158});
+  ASSERT_EQ(env->actionSpace().shape, std::vector<int>{20});
   Eigen::VectorXf o;
   env->reset(5, o);
   ASSERT_EQ(o.size(), 158);
@@ -147,7 +147,7 @@ TEST(Crawler, RewardTermsStayInRangeAndAFallEndsWithMinusOne) {
   for (int step = 0; step < 600; ++step) {
     env->step(env->actionSpace().sample(rng), r);
     ASSERT_GE(r.rewardTerms[kVelLook], 0.0);
-    ASSERT_LE(r.rewardTerms[kVelLook], 5.0);  // ≤ 1 per physics step, 5 per decision
+    ASSERT_LE(r.rewardTerms[kVelLook], 5.0);    // ≤ 1 per physics step, 5 per decision
     ASSERT_EQ(r.rewardTerms[kEncourage], 0.0);  // ML-Agents preset
     ASSERT_EQ(r.rewardTerms[kBodyPos], 0.0);
     ASSERT_NEAR(r.reward, r.rewardTerms.sum(), 1e-12);
@@ -202,8 +202,9 @@ TEST(Crawler, TwentyFiveAgentBatchIsDeterministicInBothWorldModes) {
 }
 
 TEST(Crawler, SceneFileWithoutAFloorIsRefused) {
-  const std::string text = "robots:\n  - {name: c, builder: crawler, position: [0, 0, 2.15]}\n"
-                           "markers:\n  - {name: target_area, kind: area, position: [0, 0, 0.5], size: [80, 80, 1]}\n";
+  const std::string text =
+      "robots:\n  - {name: c, builder: crawler, position: [0, 0, 2.15]}\n"
+      "markers:\n  - {name: target_area, kind: area, position: [0, 0, 0.5], size: [80, 80, 1]}\n";
   const sim::SceneDescription scene = sim::parseSceneText(text, "<no floor>");
   EXPECT_THROW(CrawlerArena(scene, CrawlerSceneConfig{}, 1), core::InputError);
 }

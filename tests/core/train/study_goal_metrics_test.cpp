@@ -2,10 +2,10 @@
 // hand-made metrics.csv.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 #include "core/train/study_aggregate.h"
 
@@ -24,8 +24,8 @@ std::filesystem::path writeRun() {
     const bool success = row == 10 || (row > 10 && row % 2 == 0);
     const int length = success ? (row < 130 ? 300 : 100) : 1000;
     const double wall = row == 10 ? 12.5 : 10.0 + row;
-    out << 100 * (row + 1) << "," << row + 1 << ",Crawler,0," << (row == 77 ? 950.5 : row * 0.5) << "," << length
-        << "," << (success ? 1 : 0) << "," << wall << "\n";
+    out << 100 * (row + 1) << "," << row + 1 << ",Crawler,0," << (row == 77 ? 950.5 : row * 0.5) << "," << length << ","
+        << (success ? 1 : 0) << "," << wall << "\n";
   }
   return dir;
 }
