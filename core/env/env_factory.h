@@ -21,7 +21,7 @@ namespace dojo::core {
 /// defaults), adds a RewardEditEnv when `edits` change anything and a VecNormalize outermost when
 /// `normalize` asks for observation or reward normalization. A non-empty `behaviourName` names the
 /// VecEnv's behaviour (a scene with its own batch env names its behaviours itself, and then refuses
-/// one). Throws InputError for a bad count, weights, edits or name.
+/// any other name than its single behaviour's). Throws InputError for a bad count, weights, edits or name.
 std::unique_ptr<AgentBatchEnv> makeAgentBatchEnv(const SceneEntry& entry, const ParamSet& sceneParams,
                                                  const Eigen::VectorXd& rewardWeights, int numEnvs,
                                                  const NormalizeOptions& normalize = {}, const RewardEdits& edits = {},
