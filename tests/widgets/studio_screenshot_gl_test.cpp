@@ -1,5 +1,6 @@
 // The studio main window at 1280 × 800 under Xvfb while the default session trains; the
-// screenshot is saved as DOJO_ARTIFACT_DIR/studio_training.png.
+// screenshot is saved as DOJO_ARTIFACT_DIR/studio_training.png (and studio_crawler.png for the
+// 25-agent crawler).
 
 #include <QtTest>
 
@@ -97,6 +98,33 @@ class StudioScreenshotTest : public QObject {
     for (dojo::widgets::PlotWidget* plot : window.plotPanel()->shownPlots()) plot->replotNow();
     const QImage image = window.grab().toImage();
     const QString check = checkStudioShot(window, image, "studio_bimanual.png");
+    QVERIFY2(check.isEmpty(), qPrintable(check));
+    window.controller()->stopAndWait();
+  }
+
+  void screenshotOfTheCrawler() {
+    // The crawler's PPO preset: 25 agents of one behaviour in a shared world, all drawn.
+    QTemporaryDir workspace;
+    QVERIFY(workspace.isValid());
+    dojo::app::MainWindow window(workspace.path());
+    window.setCloseQuestionHook([] { return true; });
+    window.setConfig(dojo::app::presetConfig("crawler", "ppo"));
+    window.resize(1280, 800);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.viewport()->isRendererReady());
+    window.speedCombo()->setCurrentIndex(window.speedCombo()->count() - 1);
+    window.trainAction()->trigger();
+    const QString runId = window.controller()->runId();
+    auto count = [&](const char* key) {
+      const auto* series = window.plotModel()->series(runId, QString::fromLatin1(key));
+      return series ? series->size() : std::size_t{0};
+    };
+    QTRY_VERIFY_WITH_TIMEOUT(count("rollout/ep_return") >= 100, 240000);
+    QTest::qWait(300);
+    for (dojo::widgets::PlotWidget* plot : window.plotPanel()->shownPlots()) plot->replotNow();
+    const QImage image = window.grab().toImage();
+    const QString check = checkStudioShot(window, image, "studio_crawler.png");
     QVERIFY2(check.isEmpty(), qPrintable(check));
     window.controller()->stopAndWait();
   }
