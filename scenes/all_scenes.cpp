@@ -4,6 +4,7 @@
 #include "scenes/bimanual_reach/bimanual_reach_env.h"
 #include "scenes/cartpole/cartpole_env.h"
 #include "scenes/gripper_grasp/gripper_grasp_env.h"
+#include "scenes/crawler/crawler_env.h"
 #include "scenes/lunar_lander/lunar_lander_env.h"
 #include "scenes/maze/maze_env.h"
 #include "scenes/pendulum/pendulum_env.h"
@@ -19,6 +20,7 @@ void registerAll(core::SceneRegistry& registry) {
   registerPong(registry);
   registerLunarLander(registry);
   registerGripperGrasp(registry);
+  registerCrawler(registry);
 }
 
 }  // namespace dojo::scenes

@@ -27,9 +27,9 @@ using EnvCopyWrapper = std::function<std::unique_ptr<Env>(std::unique_ptr<Env>)>
 /// defaults), adds a RewardEditEnv when `edits` change anything and a VecNormalize outermost when
 /// `normalize` asks for observation or reward normalization. A non-empty `behaviourName` names the
 /// VecEnv's behaviour (a scene with its own batch env names its behaviours itself, and then refuses
-/// one). An active `discretization` puts a DiscretizedActionEnv right over the scene's batch.
-/// `wrapCopy` wraps every copy (a scene with its own batch env refuses it). Throws InputError for a
-/// bad count, weights, edits, name or discretization.
+/// any other name than its single behaviour's). An active `discretization` puts a
+/// DiscretizedActionEnv right over the scene's batch. `wrapCopy` wraps every copy (a scene with its
+/// own batch env refuses it). Throws InputError for a bad count, weights, edits, name or discretization.
 std::unique_ptr<AgentBatchEnv> makeAgentBatchEnv(const SceneEntry& entry, const ParamSet& sceneParams,
                                                  const Eigen::VectorXd& rewardWeights, int numEnvs,
                                                  const NormalizeOptions& normalize = {}, const RewardEdits& edits = {},
