@@ -50,6 +50,11 @@ find_package(box2d 2.4 CONFIG REQUIRED)  # lunar_lander only (linked to dojo_sce
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+# URDF robots (core/sim/urdf_*): liburdfdom parses, tinyxml2 finds line numbers, assimp reads meshes.
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
+pkg_check_modules(CONSOLE_BRIDGE REQUIRED IMPORTED_TARGET console_bridge)
+find_package(assimp REQUIRED)
 
 if(DOJO_BUILD_GUI)
   find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets PrintSupport Svg Test)

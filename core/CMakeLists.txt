@@ -28,6 +28,8 @@ target_link_libraries(dojo_env PUBLIC dojo_params)
 dojo_core_library(dojo_sim sim)
 target_include_directories(dojo_sim SYSTEM PUBLIC ${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR})
 target_link_libraries(dojo_sim PUBLIC dojo_params BulletDynamics BulletCollision LinearMath)
+# URDF import: liburdfdom (+ console_bridge for its messages), tinyxml2 for lines, assimp for meshes.
+target_link_libraries(dojo_sim PRIVATE PkgConfig::URDFDOM PkgConfig::TINYXML2 PkgConfig::CONSOLE_BRIDGE assimp::assimp)
 
 dojo_core_library(dojo_nn nn)
 target_link_libraries(dojo_nn PUBLIC dojo_base)

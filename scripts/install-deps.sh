@@ -15,6 +15,8 @@ packages=(
   clang-format clang-tidy clang libclang-rt-14-dev
   # 2D rigid bodies for the lunar_lander scene (Box2D 2.4.1).
   libbox2d-dev
+  # URDF robots: liburdfdom, tinyxml2 for line numbers, assimp for meshes.
+  liburdfdom-dev libtinyxml2-dev libassimp-dev
 )
 # Benchmarks compare against PyTorch on the CPU (Debian's build, run with /usr/bin/python3).
 # Debian's torch calls BLAS through libblas.so.3; OpenBLAS registers itself as that alternative with

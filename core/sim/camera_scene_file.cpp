@@ -36,9 +36,9 @@ std::vector<std::string> drawableNames(const SceneDescription& scene) {
   std::vector<std::string> names;
   for (const BodySpec& body : scene.bodies) names.push_back(body.name);
   for (const SceneRobot& robot : scene.robots) {
-    const RobotSpec spec = robotBuilderRegistry()
-                               .find(robot.builder, {.file = scene.file, .line = robot.line}, "robot builder")
-                               .build(robot.params, robot.pose, robot.name);
+    const RobotSpec spec = buildRobot(
+        robotBuilderRegistry().find(robot.builder, {.file = scene.file, .line = robot.line}, "robot builder"),
+        robot.params, robot.pose, robot.name, std::filesystem::path(scene.file).parent_path());
     names.push_back(robot.name + "/base");
     for (const LinkSpec& link : spec.links) names.push_back(robot.name + "/" + link.name);
   }

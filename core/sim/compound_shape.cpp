@@ -114,19 +114,35 @@ std::string compoundPieceProblem(const ShapeSpec& piece) {
   return positive ? "" : "a piece needs volume: its sizes must be positive";
 }
 
-std::unique_ptr<btCollisionShape> makeCompoundShape(const ShapeSpec& shape) {
+namespace {
+
+// The pieces' shapes, each at `toFrame` · piece pose.
+std::unique_ptr<btCollisionShape> compoundIn(const ShapeSpec& shape, const btTransform& toFrame) {
   if (shape.pieces.empty() || shape.pieces.size() > kMaxCompoundPieces)
     throw std::invalid_argument("a compound needs 1 to " + std::to_string(kMaxCompoundPieces) + " pieces");
   for (const CompoundPiece& piece : shape.pieces)
     if (const std::string problem = compoundPieceProblem(piece.shape); !problem.empty())
       throw std::invalid_argument(problem);
-  // Children relative to the principal frame the body moves in.
-  const btTransform toPrincipal = detail::toBt(principalFrame(shape).pose).inverse();
   auto compound = std::make_unique<OwningCompoundShape>();
   for (const CompoundPiece& piece : shape.pieces)
-    compound->addOwnedChild(toPrincipal * detail::toBt(piece.pose), makeCollisionShape(piece.shape));
+    compound->addOwnedChild(toFrame * detail::toBt(piece.pose), makeCollisionShape(piece.shape));
   compound->recalculateLocalAabb();
   return compound;
+}
+
+}  // namespace
+
+std::unique_ptr<btCollisionShape> makeCompoundShapeInBodyFrame(const ShapeSpec& shape) {
+  btTransform identity;
+  identity.setIdentity();
+  return compoundIn(shape, identity);
+}
+
+std::unique_ptr<btCollisionShape> makeCompoundShape(const ShapeSpec& shape) {
+  if (shape.pieces.empty())
+    throw std::invalid_argument("a compound needs 1 to " + std::to_string(kMaxCompoundPieces) + " pieces");
+  // Children relative to the principal frame the body moves in.
+  return compoundIn(shape, detail::toBt(principalFrame(shape).pose).inverse());
 }
 
 HullMesh compoundMesh(const ShapeSpec& shape) {

@@ -22,6 +22,10 @@ std::string compoundPieceProblem(const ShapeSpec& piece);
 /// the frame its rigid body moves in. Throws std::invalid_argument for a bad piece or no piece.
 std::unique_ptr<btCollisionShape> makeCompoundShape(const ShapeSpec& shape);
 
+/// A btCompoundShape of the pieces' collision shapes placed at their own poses in the body frame,
+/// for a robot link whose frame is its given inertial frame. Throws as makeCompoundShape.
+std::unique_ptr<btCollisionShape> makeCompoundShapeInBodyFrame(const ShapeSpec& shape);
+
 /// Every piece's surface as triangles in the body frame: convex meshes as their hulls,
 /// primitives as the hulls of points on their surfaces (boxes exact, round shapes faceted).
 HullMesh compoundMesh(const ShapeSpec& shape);

@@ -1,7 +1,8 @@
 // MultiBodyRobot: revolute and prismatic trees as Featherstone multibodies.
 //
 // 1. Links are set up with setupRevolute or setupPrismatic, frames coinciding with the parent's at
-//    zero position, so the axis given in the parent's frame is also the axis in the link's frame.
+//    zero position unless `frameRotation` turns them (URDF joint origins, legs off the parent's
+//    axes), so the axis is given in the link's frame, which is the parent's by default.
 //    A prismatic link's centre sits at parentToJoint + jointToCenter + q·axis from its parent's.
 // 2. Inertia comes from the collision shape; every link gets a collider, whose filter decides
 //    whether it touches anything (reach training runs collision-free, grasping does not).
@@ -26,12 +27,23 @@
 
 #include "core/base/input_error.h"
 #include "core/sim/bullet_convert.h"
+#include "core/sim/compound_shape.h"
 #include "core/sim/world.h"
 
 namespace dojo::sim {
 
 using detail::fromBt;
 using detail::toBt;
+
+namespace {
+
+// A link's collision shape; a compound in a given inertial frame keeps its pieces where they are.
+std::unique_ptr<btCollisionShape> makeRobotShape(const ShapeSpec& shape, bool inertialFrameGiven) {
+  if (shape.kind == ShapeKind::Compound && inertialFrameGiven) return makeCompoundShapeInBodyFrame(shape);
+  return makeCollisionShape(shape);
+}
+
+}  // namespace
 
 MultiBodyRobot::MultiBodyRobot(const RobotSpec& spec, btMultiBodyDynamicsWorld& world, double timeStep)
     : m_spec(spec), m_world(world), m_timeStep(timeStep) {
@@ -42,19 +54,25 @@ MultiBodyRobot::MultiBodyRobot(const RobotSpec& spec, btMultiBodyDynamicsWorld& 
     if (link.parent < -1 || link.parent >= i)
       throw std::invalid_argument("link '" + link.name + "': parent must come first");
     if (!(link.lower <= link.upper)) throw std::invalid_argument("link '" + link.name + "': lower limit above upper");
-    if (!(link.mass > 0.0f) || !(link.maxForce > 0.0) || !(link.maxSpeed > 0.0))
-      throw std::invalid_argument("link '" + link.name + "': mass, force and speed must be positive");
-    // A link's frame is its centre of mass, which a compound's body frame need not be.
-    if (link.shape.kind == ShapeKind::Compound)
+    if (!(link.mass > 0.0f) || !(link.maxForce >= 0.0) || !(link.maxSpeed > 0.0))
+      throw std::invalid_argument("link '" + link.name + "': mass and speed must be positive, force not negative");
+    // A link's frame is its centre of mass, which a compound's body frame need not be, unless the
+    // frame is a given inertial frame.
+    if (link.shape.kind == ShapeKind::Compound && !link.inertia)
       throw std::invalid_argument("link '" + link.name + "': robot links cannot be compound shapes");
+    if (link.inertia && !(link.inertia->array() > 0.0f).all())
+      throw std::invalid_argument("link '" + link.name + "': inertia must be positive");
   }
-  if (m_spec.baseShape.kind == ShapeKind::Compound)
+  if (m_spec.baseShape.kind == ShapeKind::Compound && !m_spec.baseInertia)
     throw std::invalid_argument("robot '" + m_spec.name + "': the base cannot be a compound shape");
 
   // The base: fixed when massless, with inertia from its shape otherwise.
-  auto baseShape = makeCollisionShape(m_spec.baseShape);
+  auto baseShape = makeRobotShape(m_spec.baseShape, m_spec.baseInertia.has_value());
   btVector3 baseInertia(0, 0, 0);
-  if (m_spec.baseMass > 0.0f) baseShape->calculateLocalInertia(m_spec.baseMass, baseInertia);
+  if (m_spec.baseMass > 0.0f && m_spec.baseInertia)
+    baseInertia = toBt(*m_spec.baseInertia);
+  else if (m_spec.baseMass > 0.0f)
+    baseShape->calculateLocalInertia(m_spec.baseMass, baseInertia);
   m_body = std::make_unique<btMultiBody>(n, m_spec.baseMass, baseInertia, m_spec.baseMass <= 0.0f, false);
   m_body->setBaseWorldTransform(toBt(m_spec.basePose));
 
@@ -62,18 +80,23 @@ MultiBodyRobot::MultiBodyRobot(const RobotSpec& spec, btMultiBodyDynamicsWorld& 
   std::vector<std::unique_ptr<btCollisionShape>> linkShapes;
   for (int i = 0; i < n; ++i) {
     const LinkSpec& link = m_spec.links[static_cast<std::size_t>(i)];
-    auto shape = makeCollisionShape(link.shape);
+    auto shape = makeRobotShape(link.shape, link.inertia.has_value());
     btVector3 inertia(0, 0, 0);
-    shape->calculateLocalInertia(link.mass, inertia);
+    if (link.inertia)
+      inertia = toBt(*link.inertia);
+    else
+      shape->calculateLocalInertia(link.mass, inertia);
+    // Bullet's rotParentToThis turns parent-frame vectors into this frame: the inverse of ours.
+    const btQuaternion parentToThis = toBt(link.frameRotation.normalized().conjugate());
     if (link.fixed)
-      m_body->setupFixed(i, link.mass, inertia, link.parent, btQuaternion::getIdentity(), toBt(link.parentToJoint),
+      m_body->setupFixed(i, link.mass, inertia, link.parent, parentToThis, toBt(link.parentToJoint),
                          toBt(link.jointToCenter), true);
     else if (link.prismatic)
-      m_body->setupPrismatic(i, link.mass, inertia, link.parent, btQuaternion::getIdentity(),
-                             toBt(link.axis.normalized()), toBt(link.parentToJoint), toBt(link.jointToCenter), true);
+      m_body->setupPrismatic(i, link.mass, inertia, link.parent, parentToThis, toBt(link.axis.normalized()),
+                             toBt(link.parentToJoint), toBt(link.jointToCenter), true);
     else
-      m_body->setupRevolute(i, link.mass, inertia, link.parent, btQuaternion::getIdentity(),
-                            toBt(link.axis.normalized()), toBt(link.parentToJoint), toBt(link.jointToCenter), true);
+      m_body->setupRevolute(i, link.mass, inertia, link.parent, parentToThis, toBt(link.axis.normalized()),
+                            toBt(link.parentToJoint), toBt(link.jointToCenter), true);
     linkShapes.push_back(std::move(shape));
   }
   m_body->finalizeMultiDof();
@@ -121,10 +144,13 @@ MultiBodyRobot::MultiBodyRobot(const RobotSpec& spec, btMultiBodyDynamicsWorld& 
   for (int i = 0; i < n; ++i) {
     const LinkSpec& link = m_spec.links[static_cast<std::size_t>(i)];
     if (link.fixed) continue;
-    auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(m_body.get(), i, static_cast<btScalar>(link.lower),
-                                                                   static_cast<btScalar>(link.upper));
-    m_world.addMultiBodyConstraint(limit.get());
-    m_limits[static_cast<std::size_t>(i)] = std::move(limit);
+    // A continuous joint (infinite limits) has no limit constraint.
+    if (std::isfinite(link.lower) && std::isfinite(link.upper)) {
+      auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(m_body.get(), i, static_cast<btScalar>(link.lower),
+                                                                     static_cast<btScalar>(link.upper));
+      m_world.addMultiBodyConstraint(limit.get());
+      m_limits[static_cast<std::size_t>(i)] = std::move(limit);
+    }
     auto motor = std::make_unique<btMultiBodyJointMotor>(m_body.get(), i, 0, 0.0f,
                                                          static_cast<btScalar>(link.maxForce * m_timeStep));
     m_world.addMultiBodyConstraint(motor.get());

@@ -3,10 +3,12 @@
 // joint limits and position-controlled motors of bounded force and speed.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "core/base/binary_io.h"
 #include "core/sim/shapes.h"
@@ -41,10 +43,10 @@ struct LinkSpec {
   Eigen::Vector3f parentToJoint = Eigen::Vector3f::Zero();
   /// From the joint to this link's centre of mass (its shape's centre), in this link's frame, m.
   Eigen::Vector3f jointToCenter = Eigen::Vector3f::Zero();
-  /// Joint limits, rad (prismatic: m), lower ≤ upper.
+  /// Joint limits, rad (prismatic: m), lower ≤ upper; both infinite: no limit (a continuous joint).
   double lower = -3.14159;
   double upper = 3.14159;
-  /// Largest motor torque, N·m (prismatic: force, N), > 0.
+  /// Largest motor torque, N·m (prismatic: force, N), ≥ 0 (0: a passive joint).
   double maxForce = 10.0;
   /// Largest joint speed the motor commands, rad/s (prismatic: m/s), > 0.
   double maxSpeed = 3.0;
@@ -55,6 +57,13 @@ struct LinkSpec {
   bool fixed = false;
   /// A prismatic joint instead of a revolute one: the link slides along `axis` (ignored when fixed).
   bool prismatic = false;
+  /// Orientation of this link's frame in its parent's frame at zero joint position (identity: the
+  /// frames coincide). When it is not the identity, `axis` is given in this link's frame.
+  Eigen::Quaternionf frameRotation = Eigen::Quaternionf::Identity();
+  /// Principal moments of inertia about the link frame's axes, kg·m² (all > 0), when the link frame
+  /// is a given inertial frame (URDF); unset: computed from the shape. With it set the shape may be
+  /// a compound whose pieces are placed directly in the link frame.
+  std::optional<Eigen::Vector3f> inertia;
 };
 
 /// A whole robot: a base (fixed when its mass is 0) and its links.
@@ -68,6 +77,8 @@ struct RobotSpec {
   Eigen::Vector4f baseColor = Eigen::Vector4f(0.8f, 0.8f, 0.8f, 1.0f);
   /// Pose of the base's centre.
   Pose basePose;
+  /// Principal moments of inertia of the base about its frame's axes, kg·m² (as LinkSpec::inertia).
+  std::optional<Eigen::Vector3f> baseInertia;
   /// Collision group and mask of the base's collider.
   int baseCollisionGroup = 1 << 2;
   int baseCollisionMask = 0;

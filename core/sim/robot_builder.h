@@ -1,6 +1,7 @@
 #pragma once
 // The robot-builder registry: scene files name a builder id, give its parameters and a pose.
 
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
@@ -24,7 +25,16 @@ struct RobotBuilderEntry {
   /// Builds the robot's spec from validated parameters, placed at `pose`, named `name`.
   /// Throws InputError (key = the parameter) for values that are individually valid but inconsistent.
   std::function<RobotSpec(const core::ParamSet& params, const Pose& pose, const std::string& name)> build;
+  /// Optional, for builders that read files (`urdf`): build() with relative paths resolved against
+  /// `folder` (the scene file's); used instead of build() when set.
+  std::function<RobotSpec(const core::ParamSet& params, const Pose& pose, const std::string& name,
+                          const std::filesystem::path& folder)>
+      buildInFolder;
 };
+
+/// Builds with `entry`'s buildInFolder when it has one (paths relative to `folder`), else build().
+RobotSpec buildRobot(const RobotBuilderEntry& entry, const core::ParamSet& params, const Pose& pose,
+                     const std::string& name, const std::filesystem::path& folder);
 
 using RobotBuilderRegistry = core::Registry<RobotBuilderEntry>;
 

@@ -308,8 +308,10 @@ SceneRobot robotFrom(Parser& p, const YAML::Node& entry, const std::string& pref
   robot.pose = p.pose(entry, prefix);
   // Build once so that inconsistent parameters fail here, with the entry's location.
   try {
-    builder.build(robot.params, robot.pose, robot.name);
+    buildRobot(builder, robot.params, robot.pose, robot.name, std::filesystem::path(p.file()).parent_path());
   } catch (const InputError& e) {
+    // Errors inside a file the builder read (a URDF) already name that file and line.
+    if (!e.where().file.empty()) throw;
     const YAML::Node params = entry["params"];
     const YAML::Node node = params && params[e.where().key] ? params[e.where().key] : entry;
     throw InputError(p.at(node, prefix + "params." + e.where().key), e.message());
@@ -457,9 +459,9 @@ void applySceneParams(const SceneDescription& scene, core::ParamSet& params) {
 void buildWorld(const SceneDescription& scene, World& world, const std::function<void(RobotSpec&)>& adjust) {
   for (const BodySpec& body : scene.bodies) world.addBody(body);
   for (const SceneRobot& robot : scene.robots) {
-    RobotSpec spec = robotBuilderRegistry()
-                         .find(robot.builder, {.file = scene.file, .line = robot.line}, "robot builder")
-                         .build(robot.params, robot.pose, robot.name);
+    RobotSpec spec = buildRobot(
+        robotBuilderRegistry().find(robot.builder, {.file = scene.file, .line = robot.line}, "robot builder"),
+        robot.params, robot.pose, robot.name, std::filesystem::path(scene.file).parent_path());
     if (adjust) adjust(spec);
     world.addRobot(spec);
   }

@@ -2,6 +2,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 
 #include "core/sim/robot_builder.h"
 #include "widgets/editor/scene_edits.h"
@@ -161,7 +162,8 @@ void setMarkerProperty(sim::SceneMarker& marker, const std::string& key, const P
   }
 }
 
-void setRobotProperty(sim::SceneRobot& robot, const std::string& key, const ParamValue& value) {
+void setRobotProperty(sim::SceneRobot& robot, const std::string& key, const ParamValue& value,
+                      const std::filesystem::path& folder) {
   if (key == "position") {
     robot.pose.position = toVector(std::get<Vec3>(value));
   } else if (key == "rotation") {
@@ -172,7 +174,7 @@ void setRobotProperty(sim::SceneRobot& robot, const std::string& key, const Para
     params.set(key.substr(7), value, {.key = key});
     const auto& builder = sim::robotBuilderRegistry().find(robot.builder, {.key = "builder"}, "robot builder");
     try {
-      builder.build(params, robot.pose, robot.name);
+      sim::buildRobot(builder, params, robot.pose, robot.name, folder);
     } catch (const core::InputError& e) {
       throw core::InputError({.key = "params." + e.where().key}, e.message());
     }
@@ -210,7 +212,8 @@ void setSceneItemProperty(sim::SceneDescription& scene, const SceneItem& item, c
     if (key == "name") return renameSceneItem(scene, item, std::get<std::string>(value));
     const auto i = static_cast<std::size_t>(item.index);
     if (item.kind == SceneItem::Kind::Body) setBodyProperty(scene.bodies[i], key, value);
-    if (item.kind == SceneItem::Kind::Robot) setRobotProperty(scene.robots[i], key, value);
+    if (item.kind == SceneItem::Kind::Robot)
+      setRobotProperty(scene.robots[i], key, value, std::filesystem::path(scene.file).parent_path());
     if (item.kind == SceneItem::Kind::Marker) setMarkerProperty(scene.markers[i], key, value);
   } catch (const std::bad_variant_access&) {
     throw core::InputError({.key = key}, "value of the wrong type");

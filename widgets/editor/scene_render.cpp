@@ -1,5 +1,7 @@
 #include "widgets/editor/scene_render.h"
 
+#include <filesystem>
+
 #include "core/sim/camera_frustum.h"
 #include "core/sim/camera_sensor.h"
 #include "core/sim/robot_builder.h"
@@ -109,7 +111,8 @@ SceneRender renderScene(const sim::SceneDescription& scene) {
     try {
       sim::World world(scene.world);
       const auto& builder = sim::robotBuilderRegistry().find(robot.builder, {.key = "builder"}, "robot builder");
-      world.addRobot(builder.build(robot.params, robot.pose, robot.name));
+      world.addRobot(sim::buildRobot(builder, robot.params, robot.pose, robot.name,
+                                     std::filesystem::path(scene.file).parent_path()));
       const std::vector<core::BodyVisual> visuals = world.visuals();
       std::vector<core::Pose> poses;
       world.poses(poses);
