@@ -7,6 +7,7 @@
 #include "scenes/maze/maze_env.h"
 #include "scenes/pendulum/pendulum_env.h"
 #include "scenes/pong/pong_env.h"
+#include "scenes/urdf_reach/urdf_reach_env.h"
 
 namespace dojo::scenes {
 
@@ -17,6 +18,7 @@ void registerAll(core::SceneRegistry& registry) {
   registerPendulum(registry);
   registerPong(registry);
   registerLunarLander(registry);
+  registerUrdfReach(registry);
 }
 
 }  // namespace dojo::scenes

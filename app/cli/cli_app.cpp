@@ -40,6 +40,7 @@ int runCli(int argc, char** argv) {
   commands.push_back(makeReplayCommand());
   commands.push_back(makeStudyCommand());
   commands.push_back(makeHeatmapCommand());
+  commands.push_back(makeUrdfCommand());
   std::vector<CLI::App*> subcommands;
   try {
     for (auto& command : commands) subcommands.push_back(command->declare(app));

@@ -40,5 +40,7 @@ std::unique_ptr<Command> makeReplayCommand();
 std::unique_ptr<Command> makeStudyCommand();
 /// `robodojo heatmap`: writes a maze learner's mean value estimate per cell as CSV.
 std::unique_ptr<Command> makeHeatmapCommand();
+/// `robodojo urdf`: prints a URDF robot as it will be built (links, joints, collision shapes).
+std::unique_ptr<Command> makeUrdfCommand();
 
 }  // namespace dojo::app

@@ -192,6 +192,11 @@ void MainWindow::connectControllers() {
   connect(m_sessionActions->newSessionAction(), &QAction::triggered, this, &MainWindow::newSessionInteractively);
   connect(m_sessionActions->openConfigAction(), &QAction::triggered, this, &MainWindow::openConfigInteractively);
 
+  // Viewport → session: Ctrl+drag pushes a body of the running session.
+  m_viewport->setPushEnabled(true);
+  connect(m_viewport, &widgets::ViewportWidget::pushMoved, m_controller, &TrainingController::push);
+  connect(m_viewport, &widgets::ViewportWidget::pushReleased, m_controller, &TrainingController::endPush);
+
   // Controller → window: log lines, Restart locks, config and scene changes.
   connect(m_controller, &TrainingController::message, this, &MainWindow::appendLog);
   connect(m_controller, &TrainingController::phaseChanged, this,

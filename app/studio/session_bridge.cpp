@@ -112,6 +112,7 @@ void SessionBridge::onEvent(const core::SessionEvent& event) {
   // Every event goes to the log; applied parameter edits and curriculum advances also become plot markers.
   auto marker = paramEventMarker(event.json);
   if (!marker) marker = curriculumEventMarker(event.json);
+  if (!marker) marker = pushEventMarker(event.json);
   if (marker) {
     std::lock_guard lock(m_mutex);
     m_pending.markers.push_back(*marker);

@@ -81,6 +81,22 @@ std::optional<widgets::EventMarker> curriculumEventMarker(const std::string& jso
                                           jsonValueText(object.value("window_episodes")));
 }
 
+std::optional<widgets::EventMarker> pushEventMarker(const std::string& json) {
+  // Only well-formed "push" objects with a body make a marker.
+  const QJsonDocument document = QJsonDocument::fromJson(QByteArray::fromStdString(json));
+  if (!document.isObject()) return std::nullopt;
+  const QJsonObject object = document.object();
+  if (object.value("type").toString() != "push" || !object.contains("body")) return std::nullopt;
+  widgets::EventMarker marker;
+  marker.step = std::max(0.0, object.value("start").toDouble());
+  marker.wallTime = std::max(0.0, object.value("wall_time").toDouble() - object.value("duration").toDouble());
+  marker.label = QStringLiteral("push");
+  marker.tooltip = QStringLiteral("push %1: up to %2 N for %3 steps (%4 s)")
+                       .arg(object.value("body").toString(), jsonValueText(object.value("force")),
+                            jsonValueText(object.value("duration_steps")), jsonValueText(object.value("duration")));
+  return marker;
+}
+
 TrainingController::TrainingController(QString workspace, widgets::MetricSeriesModel* model, QObject* parent)
     : QObject(parent), m_workspace(std::move(workspace)), m_model(model) {
   m_tick.setInterval(kTickIntervalMs);
@@ -235,6 +251,14 @@ void TrainingController::setSpeed(TrainingSpeed speed) {
   const bool unpaced = speedFactor(speed) == 0.0;
   if (unpaced && !wasUnpaced) m_session->resume();
   if (!unpaced && wasUnpaced) m_session->pause();
+}
+
+void TrainingController::push(const core::PushSpring& spring) {
+  if (m_session && m_sessionActive) m_session->setPush(spring);
+}
+
+void TrainingController::endPush() {
+  if (m_session && m_sessionActive) m_session->endPush();
 }
 
 bool TrainingController::editParam(const QString& section, const QString& key, const core::ParamValue& value) {

@@ -75,6 +75,10 @@ class TrainingController : public QObject {
   /// running session (validated there) or, without one, to the config. False (and an error
   /// message) when it was refused.
   bool editParam(const QString& section, const QString& key, const core::ParamValue& value);
+  /// Starts or moves a push on the running session (the viewport's Ctrl+drag); no-op without one.
+  void push(const core::PushSpring& spring);
+  /// Ends the push; the session records it in events.jsonl. No-op without a session.
+  void endPush();
 
   /// Where the controller stands.
   Phase phase() const { return m_phase; }
@@ -157,5 +161,7 @@ std::optional<widgets::EventMarker> paramEventMarker(const std::string& json);
 /// The marker for a curriculum advance (an events.jsonl line of type "curriculum" with reason
 /// "advance"): label "λ new", tooltip with the old level and the window's success rate; nothing otherwise.
 std::optional<widgets::EventMarker> curriculumEventMarker(const std::string& json);
+/// The plot marker of a "push" event line (the body and the peak force), or nothing.
+std::optional<widgets::EventMarker> pushEventMarker(const std::string& json);
 
 }  // namespace dojo::app

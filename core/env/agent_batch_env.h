@@ -100,6 +100,8 @@ class AgentBatchEnv {
   virtual void poses(PoseSnapshot& out) const = 0;
   /// What agent 0's cameras saw at its last reset or step (empty for scenes without cameras).
   virtual void cameraFrames(std::vector<CameraFrame>& out) const { out.clear(); }
+  /// Pushes a drawable of agent 0 (or of the shared world) during the next step (Env::applyPush).
+  virtual bool applyPush(const ExternalPush& push) { return false; }
 };
 
 }  // namespace dojo::core

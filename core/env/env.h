@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "core/base/camera_frame.h"
+#include "core/base/external_push.h"
 #include "core/base/render_description.h"
 #include "core/env/reward_term.h"
 #include "core/env/space.h"
@@ -74,6 +75,9 @@ class Env {
   virtual void poses(PoseSnapshot& out) const { out.poses.clear(); }
   /// What the scene's cameras saw at the last reset or step (empty for scenes without cameras).
   virtual void cameraFrames(std::vector<CameraFrame>& out) const { out.clear(); }
+  /// Applies an external force to a drawable during the next step only (the studio's push);
+  /// returns false when the scene has no physics to push (the default) or the index is no body.
+  virtual bool applyPush(const ExternalPush& push) { return false; }
 
  protected:
   /// Σ weight · term, for implementations of step().

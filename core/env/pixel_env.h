@@ -79,6 +79,7 @@ class PixelWrapper : public PixelEnv {
   RenderDescription renderDescription() const override { return m_inner->renderDescription(); }
   void poses(PoseSnapshot& out) const override { m_inner->poses(out); }
   void cameraFrames(std::vector<CameraFrame>& out) const override { m_inner->cameraFrames(out); }
+  bool applyPush(const ExternalPush& push) override { return m_inner->applyPush(push); }
 
   /// The wrapped env.
   PixelEnv& inner() { return *m_inner; }

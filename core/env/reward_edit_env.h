@@ -46,6 +46,7 @@ class RewardEditEnv final : public AgentBatchEnv {
 
   RenderDescription renderDescription() const override { return m_inner->renderDescription(); }
   void poses(PoseSnapshot& out) const override { m_inner->poses(out); }
+  bool applyPush(const ExternalPush& push) override { return m_inner->applyPush(push); }
 
   /// The edits in use.
   const RewardEdits& edits() const { return m_edits; }

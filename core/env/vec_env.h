@@ -39,6 +39,7 @@ class VecEnv final : public AgentBatchEnv {
   RenderDescription renderDescription() const override { return m_envs.front()->renderDescription(); }
   void poses(PoseSnapshot& out) const override { m_envs.front()->poses(out); }
   void cameraFrames(std::vector<CameraFrame>& out) const override { m_envs.front()->cameraFrames(out); }
+  bool applyPush(const ExternalPush& push) override { return m_envs.front()->applyPush(push); }
 
   /// Copy i (for tests and tools; stepping it directly bypasses the accumulators).
   Env& env(int i) { return *m_envs[static_cast<std::size_t>(i)]; }

@@ -193,6 +193,20 @@ void MultiBodyRobot::addJointForce(int joint, double force) {
   m_body->addJointTorque(joint, static_cast<btScalar>(force));
 }
 
+bool MultiBodyRobot::addExternalForce(int link, const Eigen::Vector3f& point, const Eigen::Vector3f& force) {
+  // The frame's origin is the centre of mass, so the torque is (point − origin) × force.
+  if (link < 0 && m_spec.baseMass <= 0.0f) return false;
+  const Eigen::Vector3f torque = (point - linkPose(link).position).cross(force);
+  if (link < 0) {
+    m_body->addBaseForce(toBt(force));
+    m_body->addBaseTorque(toBt(torque));
+  } else {
+    m_body->addLinkForce(link, toBt(force));
+    m_body->addLinkTorque(link, toBt(torque));
+  }
+  return true;
+}
+
 void MultiBodyRobot::setMotorTarget(int joint, double angle) {
   // The motor chases the clamped target at bounded speed: velocity gain·error/dt, at most maxSpeed.
   const LinkSpec& link = m_spec.links[static_cast<std::size_t>(joint)];

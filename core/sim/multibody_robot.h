@@ -124,6 +124,9 @@ class MultiBodyRobot {
   /// Adds a generalised force (N·m for revolute, N along the axis for prismatic joints) on the
   /// joint for the next step only (Bullet clears applied forces after each step).
   void addJointForce(int joint, double force);
+  /// Adds a force (N, world) at a world point (m) on link `link` (−1: the base) for the next step
+  /// only, as a force at the centre of mass plus its torque; false for a fixed base.
+  bool addExternalForce(int link, const Eigen::Vector3f& point, const Eigen::Vector3f& force);
   /// Teleports a joint to a position (clamped to its limits) at rest, and makes it the motor target.
   void resetJoint(int joint, double angle);
 

@@ -201,6 +201,26 @@ void World::poses(std::vector<Pose>& out) const {
   for (const auto& robot : m_robots) robot->appendPoses(out);
 }
 
+bool World::applyExternalForce(int drawable, const Eigen::Vector3f& point, const Eigen::Vector3f& force) {
+  // Rigid bodies: a force at a point relative to the centre of mass (cleared after each step).
+  if (drawable < 0) return false;
+  if (drawable < numBodies()) {
+    btRigidBody& body = *m_bodies[static_cast<std::size_t>(drawable)].body;
+    if (body.getInvMass() <= 0.0f) return false;
+    body.activate(true);
+    body.applyForce(toBt(force), toBt(point) - body.getCenterOfMassPosition());
+    return true;
+  }
+  // Robots: the drawable is a base or a link; Bullet clears these forces after each step too.
+  int index = drawable - numBodies();
+  for (auto& robot : m_robots) {
+    const int count = robot->numJoints() + 1;
+    if (index < count) return robot->addExternalForce(index - 1, point, force);
+    index -= count;
+  }
+  return false;
+}
+
 void World::saveState(core::BinaryWriter& out) const {
   // Layout: version, clock, every body (transform, velocities), every robot.
   out.write<std::uint32_t>(kStateVersion);

@@ -125,6 +125,10 @@ class World {
   std::vector<core::BodyVisual> visuals() const;
   /// Poses in the order of visuals(); resizes `out` only when the count changes.
   void poses(std::vector<Pose>& out) const;
+  /// Applies `force` (N, world) at `point` (m, world) to drawable `drawable` (visuals() order: bodies,
+  /// then each robot's base and links) during the next step only; false for an index out of range,
+  /// a static body or a fixed robot base.
+  bool applyExternalForce(int drawable, const Eigen::Vector3f& point, const Eigen::Vector3f& force);
 
   /// Writes every dynamic quantity (body poses and velocities, joint angles, velocities and
   /// motor targets, the clock) so that loadState() continues the same trajectory.

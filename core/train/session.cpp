@@ -495,6 +495,7 @@ bool Session::stepOnce() {
     AgentBatch& batch = m_env->batch(b);
     m_learners[static_cast<std::size_t>(b)]->act(batch.observations, batch.actions);
   }
+  applyPush();
   m_recorder->beforeStep(*m_env);
   m_env->step();
   m_recorder->afterStep(*m_env);
@@ -674,6 +675,7 @@ void Session::finish(RunStatus status, const std::string& error) {
       emitEvent("error", [&](JsonObject& o) { o.string("message", error); });
     } else {
       // Rewritten even when this step has one already, so its line counts include the closing event.
+      if (m_push) finishPush();
       emitEvent(status == RunStatus::Finished ? "finish" : "stop", {});
       writePeriodicCheckpoint();
     }

@@ -2,6 +2,7 @@
 // Session: one training run on a worker thread, driven by commands (start, pause, resume, step,
 // step-until-update, stop) and live parameter edits, writing its run directory as it goes.
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -14,6 +15,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/base/external_push.h"
 #include "core/base/rng.h"
 #include "core/env/agent_batch_env.h"
 #include "core/rl/common/algorithm.h"
@@ -87,6 +89,14 @@ class Session {
   /// As submit() with a typed value (as the GUI's editors produce).
   void submitValue(const std::string& section, const std::string& key, const ParamValue& value);
 
+  /// Starts a push or moves its target: a spring on a drawable of agent 0 (or the shared world),
+  /// turned into a force from the drawable's pose before every step until endPush() (the studio's
+  /// Ctrl+drag). Thread-safe; takes effect at the next step.
+  void setPush(const PushSpring& spring);
+  /// Ends the push; the worker writes it to events.jsonl as a "push" event (body, force, start,
+  /// duration). Thread-safe; a no-op without a push.
+  void endPush();
+
   /// The config the run started with (or resumed from), before later edits.
   const RunConfig& initialConfig() const { return m_initialConfig; }
   /// The config with every edit submitted so far (applied or still queued), for editors to show.
@@ -137,6 +147,9 @@ class Session {
   void emitEvent(const std::string& type, const std::function<void(class JsonObject&)>& fields);
   rl::TrainingProgress progress(int behaviour) const;
   double wallTime() const;
+  // Pushes (session_push.cpp): take the requested spring, apply it before the step, log it when it ends.
+  void applyPush();
+  void finishPush();
 
   // Configuration: the initial one, the worker's current one, and the one edits are validated against.
   const Catalog& m_catalog;
@@ -201,6 +214,22 @@ class Session {
   bool m_running = false;
   long long m_stepBudget = -1;
   bool m_untilUpdate = false;
+
+  // The push the caller asked for (under m_mutex), a flag for "changed", and the worker's copy.
+  std::optional<PushSpring> m_requestedPush;
+  std::atomic<bool> m_pushChanged{false};
+  struct ActivePush {
+    PushSpring spring;
+    std::string bodyName;
+    long long startStep = 0;
+    double startWall = 0.0;
+    long long steps = 0;
+    double peakForce = 0.0;
+    Eigen::Vector3d forceSum = Eigen::Vector3d::Zero();
+    bool applied = false;
+  };
+  std::optional<ActivePush> m_push;
+  PoseSnapshot m_pushPoses;
 
   std::vector<SessionCallback*> m_callbacks;
   std::thread m_worker;

@@ -226,7 +226,7 @@ void ViewportWidget::paintGL() {
   m_renderer.render(m_scene, m_camera, overlay, static_cast<int>(std::lround(width() * ratio)),
                     static_cast<int>(std::lround(height() * ratio)));
   countFrame();
-  if (m_showFps || m_followBody >= 0) paintOverlay();
+  if (m_showFps || m_followBody >= 0 || m_push.active()) paintOverlay();
 }
 
 void ViewportWidget::countFrame() {
@@ -250,6 +250,17 @@ void ViewportWidget::paintOverlay() {
     painter.drawText(8, y, m_fps > 0.0 ? QStringLiteral("%1 FPS").arg(m_fps, 0, 'f', 1) : QStringLiteral("– FPS"));
     y += 18;
   }
+  // The push spring: a line from the grabbed point (where the body is now) to the target.
+  if (m_push.active() && m_push.body() < static_cast<int>(m_scene.description().bodies.size())) {
+    const OrbitCamera camera = sizedCamera();
+    const Eigen::Vector2f a = camera.project(m_push.anchorWorld(m_scene.pose(m_push.body())));
+    const Eigen::Vector2f b = camera.project(m_push.target());
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.setPen(QPen(QColor(255, 90, 60), 2.0));
+    painter.drawLine(QPointF(a.x(), a.y()), QPointF(b.x(), b.y()));
+    painter.drawEllipse(QPointF(b.x(), b.y()), 4.0, 4.0);
+    painter.setPen(QColor(230, 230, 230));
+  }
   if (m_followBody >= 0)
     painter.drawText(
         8, y,
@@ -257,10 +268,41 @@ void ViewportWidget::paintOverlay() {
             .arg(QString::fromStdString(m_scene.description().bodies[static_cast<std::size_t>(m_followBody)].name)));
 }
 
+void ViewportWidget::setPushEnabled(bool on) {
+  if (!on && m_push.active()) {
+    m_push.end();
+    emit pushReleased();
+  }
+  m_pushEnabled = on;
+  update();
+}
+
+void ViewportWidget::setPushSpring(double stiffness, double maxForce) {
+  m_pushStiffness = stiffness;
+  m_pushMaxForce = maxForce;
+}
+
+core::PushSpring ViewportWidget::currentPush() const {
+  if (!m_push.active()) return {.body = -1};
+  return {.body = m_push.body(),
+          .localAnchor = m_push.localAnchor(),
+          .target = m_push.target(),
+          .stiffness = m_pushStiffness,
+          .maxForce = m_pushMaxForce};
+}
+
 void ViewportWidget::mousePressEvent(QMouseEvent* event) {
-  // Other buttons are ignored while an edit drag holds the left one.
+  // Other buttons are ignored while an edit drag or a push holds the left one.
   event->accept();
-  if (m_editGesture) return;
+  if (m_editGesture || m_push.active()) return;
+  // Ctrl+left on a body starts a push (outside edit mode, when enabled).
+  if (m_pushEnabled && !m_editMode && event->button() == Qt::LeftButton &&
+      (event->modifiers() & Qt::ControlModifier) &&
+      m_push.begin(m_scene, sizedCamera(), editPixel(event->position()))) {
+    emit pushMoved(currentPush());
+    update();
+    return;
+  }
   m_dragButton = event->button();
   m_pressPosition = m_lastPosition = event->position().toPoint();
   m_dragged = false;
@@ -276,6 +318,12 @@ void ViewportWidget::mousePressEvent(QMouseEvent* event) {
 
 void ViewportWidget::mouseMoveEvent(QMouseEvent* event) {
   const bool shift = event->modifiers() & Qt::ShiftModifier;
+  if (m_push.active()) {
+    if (m_push.move(sizedCamera(), editPixel(event->position()))) emit pushMoved(currentPush());
+    update();
+    event->accept();
+    return;
+  }
   if (m_editGesture) {
     if (m_edit.move(editPixel(event->position()), shift, sizedCamera(), m_scene)) update();
     event->accept();
@@ -303,6 +351,16 @@ void ViewportWidget::mouseMoveEvent(QMouseEvent* event) {
 }
 
 void ViewportWidget::mouseReleaseEvent(QMouseEvent* event) {
+  // A push ends with the left button.
+  if (m_push.active()) {
+    if (event->button() == Qt::LeftButton) {
+      m_push.end();
+      emit pushReleased();
+      update();
+    }
+    event->accept();
+    return;
+  }
   // An edit drag ends with its button.
   if (m_editGesture) {
     if (event->button() == m_dragButton) {

@@ -7,9 +7,11 @@
 #include <QOpenGLWidget>
 #include <QPoint>
 
+#include "core/base/external_push.h"
 #include "core/base/render_description.h"
 #include "widgets/viewport/edit_target.h"
 #include "widgets/viewport/orbit_camera.h"
+#include "widgets/viewport/push_drag.h"
 #include "widgets/viewport/scene_draw_list.h"
 #include "widgets/viewport/viewport_edit_controller.h"
 #include "widgets/viewport/viewport_renderer.h"
@@ -92,6 +94,14 @@ class ViewportWidget : public QOpenGLWidget {
   /// Bodies drawn with a warning tint and outline (for overlap / outside / mass-ratio warnings).
   void setHighlightedBodies(const std::vector<int>& bodies);
 
+  /// Ctrl+left drag on a body pushes it (the Train tab): pushMoved while dragging, pushReleased at
+  /// the end, the spring drawn as a line. Off by default and in edit mode.
+  void setPushEnabled(bool on);
+  /// The spring's stiffness (N/m) and force cap (N) of later pushes.
+  void setPushSpring(double stiffness, double maxForce);
+  /// The push in progress (body −1 when none).
+  core::PushSpring currentPush() const;
+
   /// 640 × 480.
   QSize sizeHint() const override;
   /// True when initializeGL compiled the shaders (false before the first show or on a bad context).
@@ -111,6 +121,10 @@ class ViewportWidget : public QOpenGLWidget {
   void editTargetDragFinished(int index, const dojo::core::Pose& before, const dojo::core::Pose& after);
   /// A drag was cancelled with Escape; the target is back at its start pose.
   void editTargetDragCancelled(int index);
+  /// A push started or its target moved (Ctrl+left drag on a body, push enabled).
+  void pushMoved(const dojo::core::PushSpring& spring);
+  /// The push ended (the button was released).
+  void pushReleased();
 
  protected:
   void initializeGL() override;
@@ -148,6 +162,12 @@ class ViewportWidget : public QOpenGLWidget {
   bool m_editGesture = false;
   bool m_pressHitTarget = false;
   std::vector<int> m_highlightedBodies;
+
+  // Ctrl+drag pushes.
+  PushDrag m_push;
+  bool m_pushEnabled = false;
+  double m_pushStiffness = 100.0;
+  double m_pushMaxForce = 300.0;
 
   // FPS counter.
   bool m_showFps = false;

@@ -1,0 +1,14 @@
+# The crawler read from its URDF (resources/robots/crawler.urdf) on a floor, dropped from the spec's
+# 2.15 m (crawler-spec §1.1). `robodojo urdf resources/robots/crawler.urdf` prints the model.
+gravity: [0, 0, -9.81]
+time_step: 0.013333333        # 75 Hz, the ML-Agents Crawler's fixed step
+solver_iterations: 12
+
+bodies:
+  - {name: floor, shape: plane, size: [20, 20], static: true, friction: 0.6, color: [0.35, 0.37, 0.40, 1]}
+
+robots:
+  - name: crawler
+    builder: urdf
+    params: {file: ../robots/crawler.urdf, friction: 0.6}
+    position: [0, 0, 2.15]
