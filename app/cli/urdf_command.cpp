@@ -11,9 +11,9 @@
 
 #include "app/cli/command.h"
 #include "core/base/input_error.h"
-#include "core/train/json_text.h"
 #include "core/sim/urdf_robot.h"
 #include "core/sim/world.h"
+#include "core/train/json_text.h"
 
 namespace dojo::app {
 namespace {
@@ -42,7 +42,8 @@ std::string pieceText(const sim::UrdfCollision& c) {
   std::ostringstream out;
   out << sim::shapeName(c.shape.kind) << " size " << vec(c.shape.size) << " at " << vec(c.origin.position) << " rpy "
       << vec(rpy(c.origin.orientation));
-  if (!c.meshFile.empty()) out << " mesh " << c.meshFile << " (" << c.meshVertices << " vertices, " << c.hullVertices << " on the hull)";
+  if (!c.meshFile.empty())
+    out << " mesh " << c.meshFile << " (" << c.meshVertices << " vertices, " << c.hullVertices << " on the hull)";
   return out.str();
 }
 
@@ -56,12 +57,13 @@ void printText(const sim::UrdfModel& model, const sim::RobotSpec& spec) {
             << model.joints.size() << " joints (" << moving << " moving), total mass " << core::formatNumber(total)
             << " kg, base " << (spec.baseMass > 0.0f ? "floating" : "fixed") << "\n";
   for (const auto& link : model.links) {
-    std::cout << "link " << link.name << " (line " << link.line << "): mass " << core::formatNumber(link.mass) << " kg\n";
+    std::cout << "link " << link.name << " (line " << link.line << "): mass " << core::formatNumber(link.mass)
+              << " kg\n";
     if (link.mass > 0.0) {
-      std::cout << "  inertial origin " << vec(link.inertialOrigin.position) << " rpy " << vec(rpy(link.inertialOrigin.orientation))
-                << ", inertia [ixx iyy izz ixy ixz iyz] [" << link.inertia(0, 0) << " " << link.inertia(1, 1) << " "
-                << link.inertia(2, 2) << " " << link.inertia(0, 1) << " " << link.inertia(0, 2) << " " << link.inertia(1, 2)
-                << "]\n";
+      std::cout << "  inertial origin " << vec(link.inertialOrigin.position) << " rpy "
+                << vec(rpy(link.inertialOrigin.orientation)) << ", inertia [ixx iyy izz ixy ixz iyz] ["
+                << link.inertia(0, 0) << " " << link.inertia(1, 1) << " " << link.inertia(2, 2) << " "
+                << link.inertia(0, 1) << " " << link.inertia(0, 2) << " " << link.inertia(1, 2) << "]\n";
       std::cout << "  principal frame " << vec(link.principalFrame.position) << " quaternion "
                 << quat(link.principalFrame.orientation) << ", moments " << vec(link.principalMoments) << " kg m^2\n";
     }
@@ -75,10 +77,10 @@ void printText(const sim::UrdfModel& model, const sim::RobotSpec& spec) {
               << joint.parent << " -> " << joint.child << ", origin " << vec(joint.origin.position) << " rpy "
               << vec(rpy(joint.origin.orientation));
     if (joint.type != sim::UrdfJointType::Fixed)
-      std::cout << ", axis " << vec(joint.axis) << ", limits [" << limitText(joint.lower) << ", " << limitText(joint.upper)
-                << "], effort " << core::formatNumber(joint.effort) << ", velocity " << core::formatNumber(joint.velocity)
-                << " (motor speed " << core::formatNumber(built.maxSpeed) << "), damping "
-                << core::formatNumber(joint.damping);
+      std::cout << ", axis " << vec(joint.axis) << ", limits [" << limitText(joint.lower) << ", "
+                << limitText(joint.upper) << "], effort " << core::formatNumber(joint.effort) << ", velocity "
+                << core::formatNumber(joint.velocity) << " (motor speed " << core::formatNumber(built.maxSpeed)
+                << "), damping " << core::formatNumber(joint.damping);
     std::cout << "\n  multibody: parent com -> pivot " << vec(built.parentToJoint) << ", pivot -> com "
               << vec(built.jointToCenter) << ", frame rotation " << quat(built.frameRotation) << ", axis "
               << vec(built.axis) << ", shape " << sim::shapeName(built.shape.kind) << "\n";
@@ -102,10 +104,12 @@ void printJson(const sim::UrdfModel& model, const sim::RobotSpec& spec) {
     const Eigen::Matrix3d& i = link.inertia;
     core::JsonObject o;
     o.string("name", link.name).integer("line", link.line).number("mass", link.mass);
-    o.raw("inertial_xyz", vec(link.inertialOrigin.position)).raw("inertial_quaternion", quat(link.inertialOrigin.orientation));
+    o.raw("inertial_xyz", vec(link.inertialOrigin.position))
+        .raw("inertial_quaternion", quat(link.inertialOrigin.orientation));
     o.raw("inertia", "[" + jsonNumber(i(0, 0)) + "," + jsonNumber(i(1, 1)) + "," + jsonNumber(i(2, 2)) + "," +
                          jsonNumber(i(0, 1)) + "," + jsonNumber(i(0, 2)) + "," + jsonNumber(i(1, 2)) + "]");
-    o.raw("principal_xyz", vec(link.principalFrame.position)).raw("principal_quaternion", quat(link.principalFrame.orientation));
+    o.raw("principal_xyz", vec(link.principalFrame.position))
+        .raw("principal_quaternion", quat(link.principalFrame.orientation));
     o.raw("principal_moments", vec(link.principalMoments)).raw("collisions", "[" + collisions + "]");
     links += (links.empty() ? "" : ",") + o.str();
   }
@@ -115,10 +119,13 @@ void printJson(const sim::UrdfModel& model, const sim::RobotSpec& spec) {
     core::JsonObject o;
     o.string("name", joint.name).integer("line", joint.line).string("type", sim::urdfJointTypeName(joint.type));
     o.string("parent", joint.parent).string("child", joint.child);
-    o.raw("xyz", vec(joint.origin.position)).raw("quaternion", quat(joint.origin.orientation)).raw("axis", vec(joint.axis));
+    o.raw("xyz", vec(joint.origin.position))
+        .raw("quaternion", quat(joint.origin.orientation))
+        .raw("axis", vec(joint.axis));
     o.number("lower", joint.lower).number("upper", joint.upper).number("effort", joint.effort);
     o.number("velocity", joint.velocity).number("damping", joint.damping).number("motor_speed", built.maxSpeed);
-    o.raw("multibody_parent_to_pivot", vec(built.parentToJoint)).raw("multibody_pivot_to_com", vec(built.jointToCenter));
+    o.raw("multibody_parent_to_pivot", vec(built.parentToJoint))
+        .raw("multibody_pivot_to_com", vec(built.jointToCenter));
     o.raw("multibody_frame_rotation", quat(built.frameRotation)).raw("multibody_axis", vec(built.axis));
     joints += (joints.empty() ? "" : ",") + o.str();
   }

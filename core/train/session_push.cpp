@@ -6,7 +6,8 @@
 //    computes the capped spring force and hands it to the env (Env::applyPush) for that step.
 // 3. When it ends (or the run does) one "push" event goes to events.jsonl: the body's name and
 //    index, the start step, the duration in env steps and wall seconds, the peak force and the
-//    mean force vector (N), the spring's stiffness, and whether the scene could apply it.
+//    mean force vector (N), the spring's stiffness, whether the scene could apply it, and the
+//    grabbed point (body frame) and the last target (world), so a replay can draw the spring.
 #include <cmath>
 
 #include "core/train/json_text.h"
@@ -43,8 +44,8 @@ void Session::applyPush() {
       const RenderDescription render = m_env->renderDescription();
       const auto index = static_cast<std::size_t>(requested->body);
       if (requested->body < 0 || index >= render.bodies.size()) return;
-      m_push = ActivePush{.spring = *requested, .bodyName = render.bodies[index].name, .startStep = m_steps,
-                          .startWall = wallTime()};
+      m_push = ActivePush{
+          .spring = *requested, .bodyName = render.bodies[index].name, .startStep = m_steps, .startWall = wallTime()};
     }
   }
   if (!m_push) return;
@@ -66,8 +67,8 @@ void Session::finishPush() {
   // One event per push, written when it ends.
   const ActivePush push = *m_push;
   m_push.reset();
-  const Eigen::Vector3d mean = push.steps > 0 ? Eigen::Vector3d(push.forceSum / static_cast<double>(push.steps))
-                                              : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d mean =
+      push.steps > 0 ? Eigen::Vector3d(push.forceSum / static_cast<double>(push.steps)) : Eigen::Vector3d::Zero();
   emitEvent("push", [&](JsonObject& o) {
     o.string("body", push.bodyName).integer("body_index", push.spring.body);
     o.integer("start", push.startStep).integer("duration_steps", push.steps);
@@ -75,6 +76,10 @@ void Session::finishPush() {
     o.number("force", push.peakForce);
     o.raw("mean_force", "[" + jsonNumber(mean.x()) + "," + jsonNumber(mean.y()) + "," + jsonNumber(mean.z()) + "]");
     o.number("stiffness", push.spring.stiffness).boolean("applied", push.applied);
+    const Eigen::Vector3f& a = push.spring.localAnchor;
+    const Eigen::Vector3f& t = push.spring.target;
+    o.raw("local_anchor", "[" + jsonNumber(a.x()) + "," + jsonNumber(a.y()) + "," + jsonNumber(a.z()) + "]");
+    o.raw("target", "[" + jsonNumber(t.x()) + "," + jsonNumber(t.y()) + "," + jsonNumber(t.z()) + "]");
   });
 }
 

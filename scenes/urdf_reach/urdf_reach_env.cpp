@@ -12,8 +12,8 @@
 //    success (and termination) when the distance is below success_distance.
 // 5. Reset: joints at 0 (clamped into their limits) at rest, the target uniform in the
 //    `target_area` marker; the seed reseeds the stream.
-// 6. Pushes (the studio's Ctrl+drag) go to World::applyExternalForce; the target marker drawn
-//    last cannot be pushed.
+// 6. Pushes (the studio's Ctrl+drag) go to World::applyExternalForce before each physics step of
+//    the next action; the target marker drawn last cannot be pushed.
 #include "scenes/urdf_reach/urdf_reach_env.h"
 
 #include <algorithm>
@@ -43,7 +43,8 @@ sim::SceneDescription loadScene(const std::string& sceneFile) {
 
 UrdfReachEnv::UrdfReachEnv(const UrdfReachConfig& config) : m_config(config), m_scene(loadScene(config.sceneFile)) {
   // The world, without robot contacts; the moving joints, the tip and the target area.
-  if (m_scene.robots.empty()) throw core::InputError({.file = m_scene.file, .key = "robots"}, "the scene needs a robot");
+  if (m_scene.robots.empty())
+    throw core::InputError({.file = m_scene.file, .key = "robots"}, "the scene needs a robot");
   m_area = m_scene.requireMarker("target_area", sim::SceneMarker::Kind::Area);
   m_world = std::make_unique<sim::World>(m_scene.world);
   sim::buildWorld(m_scene, *m_world, [](sim::RobotSpec& spec) {
@@ -52,7 +53,8 @@ UrdfReachEnv::UrdfReachEnv(const UrdfReachConfig& config) : m_config(config), m_
   });
   for (int j = 0; j < robot().numJoints(); ++j)
     if (!robot().spec().links[static_cast<std::size_t>(j)].fixed) m_joints.push_back(j);
-  if (m_joints.empty()) throw core::InputError({.file = m_scene.file, .key = "robots"}, "the robot has no moving joint");
+  if (m_joints.empty())
+    throw core::InputError({.file = m_scene.file, .key = "robots"}, "the robot has no moving joint");
   m_tip = robot().findLink(config.tipLink);
   if (m_tip < 0) throw core::InputError({.key = "tip_link"}, "the robot has no link '" + config.tipLink + "'");
 
@@ -61,7 +63,8 @@ UrdfReachEnv::UrdfReachEnv(const UrdfReachConfig& config) : m_config(config), m_
   const Eigen::Index obs = 2 * n + 6;
   m_observationSpace = core::Space::box(Eigen::VectorXf::Constant(obs, -1e6f), Eigen::VectorXf::Constant(obs, 1e6f));
   m_rewardWeights = Eigen::VectorXd(2);
-  for (std::size_t k = 0; k < kTerms.size(); ++k) m_rewardWeights[static_cast<Eigen::Index>(k)] = kTerms[k].defaultWeight;
+  for (std::size_t k = 0; k < kTerms.size(); ++k)
+    m_rewardWeights[static_cast<Eigen::Index>(k)] = kTerms[k].defaultWeight;
 }
 
 const std::vector<core::RewardTermSpec>& UrdfReachEnv::rewardTerms() const { return kTerms; }
@@ -82,7 +85,12 @@ void UrdfReachEnv::step(const Eigen::VectorXf& action, core::StepResult& out) {
     const double a = std::clamp(static_cast<double>(action[static_cast<Eigen::Index>(k)]), -1.0, 1.0);
     robot().setMotorTarget(j, robot().motorTarget(j) + a * m_config.actionScale);
   }
-  for (int s = 0; s < m_config.frameSkip; ++s) m_world->step();
+  // A push lasts the whole action: Bullet clears applied forces after every physics step.
+  for (int s = 0; s < m_config.frameSkip; ++s) {
+    if (m_push && s > 0) m_world->applyExternalForce(m_push->body, m_push->point, m_push->force);
+    m_world->step();
+  }
+  m_push.reset();
   const double distance = (tipPosition() - m_target).norm();
   out.rewardTerms.resize(2);
   out.rewardTerms[0] = -distance;
@@ -135,6 +143,7 @@ void UrdfReachEnv::restore(const std::string& snapshot) {
   if (!in.atEnd()) in.corrupt("trailing bytes");
   m_target = target;
   m_rng = rng;
+  m_push.reset();
 }
 
 core::RenderDescription UrdfReachEnv::renderDescription() const {
@@ -158,7 +167,10 @@ void UrdfReachEnv::poses(core::PoseSnapshot& out) const {
 }
 
 bool UrdfReachEnv::applyPush(const core::ExternalPush& push) {
-  return m_world->applyExternalForce(push.body, push.point, push.force);
+  // Applied now for the first physics step, kept for the others of the next action.
+  if (!m_world->applyExternalForce(push.body, push.point, push.force)) return false;
+  m_push = push;
+  return true;
 }
 
 void registerUrdfReach(core::SceneRegistry& registry) {

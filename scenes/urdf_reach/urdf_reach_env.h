@@ -3,6 +3,7 @@
 // a target drawn in an area marker; every moving joint is one action (a position-target change).
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -107,6 +108,8 @@ class UrdfReachEnv final : public core::Env {
   core::Space m_actionSpace;
   core::Rng m_rng;
   Eigen::Vector3f m_target = Eigen::Vector3f::Zero();
+  // A push for the physics steps of the next action (applyPush), cleared after it.
+  std::optional<core::ExternalPush> m_push;
 };
 
 /// Registers `urdf_reach`.

@@ -42,7 +42,8 @@ TEST(UrdfReach, PushThroughTheEnvMovesTheTool) {
   core::StepResult out;
   for (int s = 0; s < 20; ++s) {
     pushed.poses(poses);
-    ASSERT_TRUE(pushed.applyPush({.body = tool, .point = poses.poses[static_cast<std::size_t>(tool)].position,
+    ASSERT_TRUE(pushed.applyPush({.body = tool,
+                                  .point = poses.poses[static_cast<std::size_t>(tool)].position,
                                   .force = Eigen::Vector3f(0, 150, 0)}));
     pushed.step(Eigen::VectorXf::Zero(4), out);
     still.step(Eigen::VectorXf::Zero(4), out);

@@ -296,8 +296,7 @@ void ViewportWidget::mousePressEvent(QMouseEvent* event) {
   event->accept();
   if (m_editGesture || m_push.active()) return;
   // Ctrl+left on a body starts a push (outside edit mode, when enabled).
-  if (m_pushEnabled && !m_editMode && event->button() == Qt::LeftButton &&
-      (event->modifiers() & Qt::ControlModifier) &&
+  if (m_pushEnabled && !m_editMode && event->button() == Qt::LeftButton && (event->modifiers() & Qt::ControlModifier) &&
       m_push.begin(m_scene, sizedCamera(), editPixel(event->position()))) {
     emit pushMoved(currentPush());
     update();

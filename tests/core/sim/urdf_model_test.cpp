@@ -50,8 +50,8 @@ core::InputError loadError(const std::filesystem::path& path) {
 TEST(UrdfModel, TestArmParsesWithItsJointsLimitsAndShapes) {
   const UrdfModel model = loadUrdfModel(kRobots / "test_arm.urdf");
   EXPECT_EQ(model.name, "test_arm");
-  ASSERT_EQ(model.links.size(), 7u);
-  ASSERT_EQ(model.joints.size(), 6u);
+  ASSERT_EQ(model.links.size(), 6u);
+  ASSERT_EQ(model.joints.size(), 5u);
   const std::vector<std::string> order = {"pedestal", "upper_arm", "forearm", "wrist_link", "hand", "tool"};
   for (std::size_t i = 0; i < order.size(); ++i) EXPECT_EQ(model.links[i].name, order[i]);
   EXPECT_EQ(model.links[0].mass, 0.0);
@@ -72,7 +72,7 @@ TEST(UrdfModel, TestArmParsesWithItsJointsLimitsAndShapes) {
   EXPECT_NEAR(mesh.shape.size.z(), 0.3f, 1e-6f);
   EXPECT_EQ(model.links[2].collisions.size(), 2u);
   EXPECT_EQ(model.links[2].collisions[0].shape.kind, ShapeKind::Cylinder);
-  EXPECT_EQ(model.links[2].line, 32);
+  EXPECT_EQ(model.links[2].line, 31);
 }
 
 TEST(UrdfModel, NonDiagonalInertiaIsDiagonalisedIntoThePrincipalFrame) {
@@ -247,7 +247,7 @@ TEST(UrdfBuilder, SceneFileResolvesTheUrdfNextToIt) {
   World world(scene.world);
   buildWorld(scene, world);
   ASSERT_EQ(world.numRobots(), 1);
-  EXPECT_EQ(world.robot(0).numJoints(), 6);
+  EXPECT_EQ(world.robot(0).numJoints(), 5);
   const SceneDescription crawler = loadSceneFile(core::resourceDir() / "scenes/crawler_urdf.yaml");
   World crawlerWorld(crawler.world);
   buildWorld(crawler, crawlerWorld);

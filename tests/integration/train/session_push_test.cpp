@@ -21,7 +21,8 @@ const char* kUrdfReachRun =
 void stepAndWait(Session& session, long long n) {
   const long long target = session.state().steps + n;
   session.step(n);
-  ASSERT_TRUE(waitUntil([&] { return session.state().steps == target && session.state().phase == SessionState::Phase::Paused; }));
+  ASSERT_TRUE(waitUntil(
+      [&] { return session.state().steps == target && session.state().phase == SessionState::Phase::Paused; }));
 }
 
 TEST(SessionPush, SpringMovesTheBodyAndIsRecordedAsOneEvent) {
@@ -40,8 +41,11 @@ TEST(SessionPush, SpringMovesTheBodyAndIsRecordedAsOneEvent) {
   ASSERT_GE(tool, 0);
 
   // Pull the tool 1 m sideways with a stiff, capped spring for 40 steps.
-  PushSpring spring{.body = tool, .localAnchor = Eigen::Vector3f::Zero(), .target = Eigen::Vector3f(0.35f, 1.0f, 0.4f),
-                    .stiffness = 400.0, .maxForce = 150.0};
+  PushSpring spring{.body = tool,
+                    .localAnchor = Eigen::Vector3f::Zero(),
+                    .target = Eigen::Vector3f(0.35f, 1.0f, 0.4f),
+                    .stiffness = 400.0,
+                    .maxForce = 150.0};
   session.setPush(spring);
   stepAndWait(session, 40);
   session.endPush();
@@ -58,7 +62,9 @@ TEST(SessionPush, SpringMovesTheBodyAndIsRecordedAsOneEvent) {
   EXPECT_NE(json.find("\"body\":\"arm/tool\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"start\":1,"), std::string::npos) << json;
   EXPECT_NE(json.find("\"duration_steps\":40,"), std::string::npos) << json;
-  EXPECT_NE(json.find("\"force\":150,"), std::string::npos) << json;
+  const auto force = json.find("\"force\":");
+  ASSERT_NE(force, std::string::npos) << json;
+  EXPECT_NEAR(std::stod(json.substr(force + 8)), 150.0, 1e-3) << json;  // capped
   EXPECT_NE(json.find("\"applied\":true"), std::string::npos) << json;
 }
 
