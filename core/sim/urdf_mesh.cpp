@@ -2,9 +2,12 @@
 //
 // 1. assimp reads the file with duplicate vertices joined; its node hierarchy is walked so each
 //    mesh's vertices get their node's transform (DAE files place meshes by nodes).
-// 2. Only vertex positions matter: the collision shape is their convex hull.
+// 2. Only vertex positions matter: the collision shape is their convex hull. Exact duplicates are
+//    dropped (assimp keeps an STL's per-facet corners apart).
 #include "core/sim/urdf_mesh.h"
 
+#include <array>
+#include <set>
 #include <stdexcept>
 #include <vector>
 
@@ -38,8 +41,13 @@ Eigen::Matrix3Xf loadMeshVertices(const std::filesystem::path& path, const Eigen
   std::vector<Eigen::Vector3f> points;
   collect(*scene, *scene->mRootNode, aiMatrix4x4(), points);
   if (points.empty()) throw std::runtime_error("the mesh has no vertices");
-  Eigen::Matrix3Xf out(3, static_cast<Eigen::Index>(points.size()));
-  for (std::size_t i = 0; i < points.size(); ++i) out.col(static_cast<Eigen::Index>(i)) = points[i].cwiseProduct(scale);
+  // Exact duplicates (STL repeats every corner per facet) once each, in first-seen order.
+  std::set<std::array<float, 3>> seen;
+  std::vector<Eigen::Vector3f> unique;
+  for (const Eigen::Vector3f& p : points)
+    if (seen.insert({p.x(), p.y(), p.z()}).second) unique.push_back(p);
+  Eigen::Matrix3Xf out(3, static_cast<Eigen::Index>(unique.size()));
+  for (std::size_t i = 0; i < unique.size(); ++i) out.col(static_cast<Eigen::Index>(i)) = unique[i].cwiseProduct(scale);
   return out;
 }
 

@@ -163,7 +163,7 @@ TEST(UrdfModel, BadFilesNameFileLineAndElement) {
       {"urdf_cycle.urdf", 4, "link[a]", "cycle"},
       {"urdf_zero_mass.urdf", 6, "link[arm].inertial.mass", "needs a mass > 0"},
       {"urdf_missing_mesh.urdf", 6, "link[base].collision[0].mesh", "not found"},
-      {"urdf_malformed.urdf", 5, "xml", "malformed XML"},
+      {"urdf_malformed.urdf", 4, "xml", "malformed XML"},  // the <collision> left open
   };
   for (const Case& c : cases) {
     const core::InputError e = loadError(kBad / c.file);
