@@ -9,6 +9,7 @@
 #include "scenes/maze/maze_env.h"
 #include "scenes/pendulum/pendulum_env.h"
 #include "scenes/pong/pong_env.h"
+#include "scenes/urdf_reach/urdf_reach_env.h"
 
 namespace dojo::scenes {
 
@@ -21,6 +22,7 @@ void registerAll(core::SceneRegistry& registry) {
   registerLunarLander(registry);
   registerGripperGrasp(registry);
   registerCrawler(registry);
+  registerUrdfReach(registry);
 }
 
 }  // namespace dojo::scenes

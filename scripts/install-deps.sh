@@ -23,6 +23,8 @@ packages=(
   python3-sklearn
   # ONNX model export: Debian's ONNX protos (onnx/onnx_pb.h, libonnx_proto) over protobuf.
   libonnx-dev libprotobuf-dev protobuf-compiler
+  # URDF robots: liburdfdom, tinyxml2 for line numbers, assimp for meshes.
+  liburdfdom-dev libtinyxml2-dev libassimp-dev
 )
 # Benchmarks compare against PyTorch on the CPU (Debian's build, run with /usr/bin/python3).
 # Debian's torch calls BLAS through libblas.so.3; OpenBLAS registers itself as that alternative with

@@ -42,6 +42,7 @@ int runCli(int argc, char** argv) {
   commands.push_back(makeHeatmapCommand());
   commands.push_back(makeSweepCommand());
   commands.push_back(makeAutoencoderCommand());
+  commands.push_back(makeUrdfCommand());
   std::vector<CLI::App*> subcommands;
   try {
     for (auto& command : commands) subcommands.push_back(command->declare(app));

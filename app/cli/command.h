@@ -44,5 +44,7 @@ std::unique_ptr<Command> makeHeatmapCommand();
 std::unique_ptr<Command> makeSweepCommand();
 /// `robodojo autoencoder collect|train`: random-agent image datasets and the depth autoencoder.
 std::unique_ptr<Command> makeAutoencoderCommand();
+/// `robodojo urdf`: prints a URDF robot as it will be built (links, joints, collision shapes).
+std::unique_ptr<Command> makeUrdfCommand();
 
 }  // namespace dojo::app

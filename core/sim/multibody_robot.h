@@ -3,10 +3,12 @@
 // joint limits and position-controlled motors of bounded force and speed.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "core/base/binary_io.h"
 #include "core/sim/shapes.h"
@@ -46,10 +48,10 @@ struct LinkSpec {
   Eigen::Vector3f parentToJoint = Eigen::Vector3f::Zero();
   /// From the joint to this link's centre of mass (its shape's centre), in this link's frame, m.
   Eigen::Vector3f jointToCenter = Eigen::Vector3f::Zero();
-  /// Joint limits, rad (prismatic: m), lower ≤ upper.
+  /// Joint limits, rad (prismatic: m), lower ≤ upper; both infinite: no limit (a continuous joint).
   double lower = -3.14159;
   double upper = 3.14159;
-  /// Largest motor torque, N·m (prismatic: force, N), > 0.
+  /// Largest motor torque, N·m (prismatic: force, N), ≥ 0 (0: a passive joint).
   double maxForce = 10.0;
   /// Largest joint speed the motor commands, rad/s (prismatic: m/s), > 0.
   double maxSpeed = 3.0;
@@ -60,6 +62,10 @@ struct LinkSpec {
   bool fixed = false;
   /// A prismatic joint instead of a revolute one: the link slides along `axis` (ignored when fixed).
   bool prismatic = false;
+  /// Principal moments of inertia about the link frame's axes, kg·m² (all > 0), when the link frame
+  /// is a given inertial frame (URDF); unset: computed from the shape. With it set the shape may be
+  /// a compound whose pieces are placed directly in the link frame.
+  std::optional<Eigen::Vector3f> inertia;
 };
 
 /// A whole robot: a base (fixed when its mass is 0) and its links.
@@ -73,6 +79,8 @@ struct RobotSpec {
   Eigen::Vector4f baseColor = Eigen::Vector4f(0.8f, 0.8f, 0.8f, 1.0f);
   /// Pose of the base's centre.
   Pose basePose;
+  /// Principal moments of inertia of the base about its frame's axes, kg·m² (as LinkSpec::inertia).
+  std::optional<Eigen::Vector3f> baseInertia;
   /// Collision group and mask of the base's collider.
   int baseCollisionGroup = 1 << 2;
   int baseCollisionMask = 0;
@@ -122,6 +130,9 @@ class MultiBodyRobot {
   /// Adds a generalised force (N·m for revolute, N along the axis for prismatic joints) on the
   /// joint for the next step only (Bullet clears applied forces after each step).
   void addJointForce(int joint, double force);
+  /// Adds a force (N, world) at a world point (m) on link `link` (−1: the base) for the next step
+  /// only, as a force at the centre of mass plus its torque; false for a fixed base.
+  bool addExternalForce(int link, const Eigen::Vector3f& point, const Eigen::Vector3f& force);
   /// Teleports a joint to a position (clamped to its limits) at rest, and makes it the motor target.
   void resetJoint(int joint, double angle);
 
