@@ -1,11 +1,16 @@
-// robodojo eval RUN_DIR|CHECKPOINT [--episodes N] [--seed N] [--json]
+// robodojo eval RUN_DIR|CHECKPOINT [--episodes N] [--seed N] [--set key=value]... [--json]
+//
+// The evaluation protocol: a fixed, seeded sequence of episodes (core/train/episode_sequence_eval.h;
+// episode k starts from the same state for every policy), scene parameters from the run's
+// trainer.eval_set and then --set, and the success rate with a 95 % Wilson interval.
 #include <cstdio>
 #include <iostream>
 
 #include "app/app_catalog.h"
 #include "app/cli/cli_support.h"
 #include "app/cli/command.h"
-#include "core/train/evaluator.h"
+#include "core/train/episode_sequence_eval.h"
+#include "core/train/eval_scene_overrides.h"
 #include "core/train/json_text.h"
 #include "core/train/restored_run.h"
 #include "core/train/run_env.h"
@@ -25,45 +30,65 @@ class EvalCommand final : public Command {
     CLI::App* sub = parent.add_subcommand("eval", "Evaluate a checkpoint's deterministic policy.");
     sub->add_option("target", m_target, "A run folder (its newest valid checkpoint) or a .ckpt file.")->required();
     sub->add_option("--episodes", m_episodes, "Episodes to run (default: the run's trainer.eval_episodes).");
-    sub->add_option("--seed", m_seed, "Seed of the evaluation env (default: the run's trainer.eval_seed).");
+    sub->add_option("--seed", m_seed, "Seed of the episode sequence (default: the run's trainer.eval_seed).");
+    sub->add_option("--set", m_sets,
+                    "Scene parameter for the evaluation, key=value (such as scene.object_split=test); "
+                    "applied after the run's trainer.eval_set. Repeatable.");
     sub->add_flag("--json", m_json, "Print one JSON object instead of text.");
     return sub;
   }
 
   int run() override {
-    // Flags first (cheap to check), then the checkpoint, then the episodes on a fresh env copy.
+    // Flags first (cheap to check), then the checkpoint, then the scene parameters of the evaluation.
     const long long episodes = m_episodes.empty() ? -1 : parseIntegerFlag(m_episodes, "--episodes", 1, 1000000);
-    const long long seed = m_seed.empty() ? -1 : parseIntegerFlag(m_seed, "--seed", 0, 4611686018427387904LL);
+    const long long seedFlag = m_seed.empty() ? -1 : parseIntegerFlag(m_seed, "--seed", 0, 4611686018427387904LL);
+    std::vector<core::ConfigOverride> sets;
+    for (const std::string& text : m_sets) sets.push_back(core::parseOverride(text, "--set"));
     core::RestoredRun run = core::restoreRun(appCatalog(), folderArgument(m_target));
     const core::TrainerConfig trainer = run.config.trainerConfig();
-    core::Evaluator evaluator([&] { return core::makeEvaluationEnv(appCatalog(), run.config); });
-    const core::EvalResult result =
-        evaluator.evaluate(run.learnerPointers(), static_cast<int>(episodes > 0 ? episodes : trainer.evalEpisodes),
-                           static_cast<std::uint64_t>(seed >= 0 ? seed : trainer.evalSeed), run.env.get());
+
+    // The run's evaluation parameters, then --set (scene keys only), baked into the config.
+    core::RunConfig evalConfig = core::withEvalSceneOverrides(run.config);
+    evalConfig.trainer.set("eval_set", std::string());
+    for (const core::ConfigOverride& o : sets) core::applyOverride(evalConfig, o, {"scene"});
+
+    // The fixed episode sequence on fresh envs.
+    const int count = static_cast<int>(episodes > 0 ? episodes : trainer.evalEpisodes);
+    const long long seed = seedFlag >= 0 ? seedFlag : trainer.evalSeed;
+    core::Evaluator evaluator([&] { return core::makeEvaluationEnv(appCatalog(), evalConfig); });
+    const core::EpisodeSequenceResult result = core::evaluateEpisodeSequence(
+        evaluator, run.learnerPointers(), count, static_cast<std::uint64_t>(seed), run.env.get());
 
     if (m_json) {
       core::JsonObject o;
       o.string("checkpoint", run.checkpointPath.string()).string("scene", run.config.sceneId);
       o.string("algorithm", run.config.algorithmId).integer("step", run.checkpoint.steps);
-      o.integer("episodes", result.episodes).integer("seed", seed >= 0 ? seed : trainer.evalSeed);
-      o.number("mean_return", result.meanReturn).number("std_return", result.stdReturn);
+      o.integer("episodes", count).integer("seed", seed);
+      o.number("mean_return", result.meanReturn).number("std_return", result.sdReturn);
       o.number("mean_length", result.meanLength);
-      if (result.definesSuccess) o.number("success_rate", result.successRate);
+      if (result.definesSuccess) {
+        o.integer("successes", result.successCount).number("success_rate", result.successRate);
+        o.number("success_low", result.successInterval.low).number("success_high", result.successInterval.high);
+      }
       std::cout << o.str() << std::endl;
       return kExitOk;
     }
     std::cout << "checkpoint:  " << run.checkpointPath.string() << " (step " << run.checkpoint.steps << ", "
               << run.config.sceneId << " with " << run.config.algorithmId << ")\n"
-              << "episodes:    " << result.episodes << "\n"
-              << "mean return: " << fixed(result.meanReturn, 3) << " +- " << fixed(result.stdReturn, 3) << "\n"
+              << "episodes:    " << count << " (seed " << seed << ")\n"
+              << "mean return: " << fixed(result.meanReturn, 3) << " +- " << fixed(result.sdReturn, 3) << " (SD)\n"
               << "mean length: " << fixed(result.meanLength, 1) << "\n";
-    if (result.definesSuccess) std::cout << "success:     " << fixed(100.0 * result.successRate, 1) << "%\n";
+    if (result.definesSuccess)
+      std::cout << "success:     " << fixed(100.0 * result.successRate, 1) << "% (" << result.successCount << "/"
+                << count << "), 95% Wilson interval [" << fixed(100.0 * result.successInterval.low, 1) << "%, "
+                << fixed(100.0 * result.successInterval.high, 1) << "%]\n";
     std::cout << std::flush;
     return kExitOk;
   }
 
  private:
   std::string m_target, m_episodes, m_seed;
+  std::vector<std::string> m_sets;
   bool m_json = false;
 };
 

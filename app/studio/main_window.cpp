@@ -27,6 +27,7 @@
 #include "app/studio/session_status_controller.h"
 #include "app/studio/studio_workspace.h"
 #include "app/studio/study_window.h"
+#include "widgets/camera/camera_view_widget.h"
 #include "widgets/editor/scene_editor_widget.h"
 #include "widgets/params/param_panel.h"
 #include "widgets/plots/metric_series_model.h"
@@ -64,6 +65,7 @@ MainWindow::MainWindow(const QString& workspace, QWidget* parent) : QMainWindow(
   connect(m_poseTimer, &QTimer::timeout, this, [this] {
     core::PoseSnapshot poses;
     if (m_controller->takeLatestPoses(poses)) m_viewport->setPoses(poses);
+    takeCameraFrames();
   });
   m_poseTimer->start();
 
@@ -144,7 +146,8 @@ void MainWindow::buildToolbarAndMenus() {
 
   // View: each dock on and off; Export: the export controller's actions.
   QMenu* view = menuBar()->addMenu(tr("&View"));
-  for (QDockWidget* dock : {m_paramDock, m_plotDock, m_runsDock, m_logDock}) view->addAction(dock->toggleViewAction());
+  for (QDockWidget* dock : {m_paramDock, m_plotDock, m_runsDock, m_logDock, m_cameraDock})
+    view->addAction(dock->toggleViewAction());
   m_exports->populateMenu(menuBar()->addMenu(tr("E&xport")));
 }
 
@@ -185,6 +188,31 @@ void MainWindow::buildDocks() {
   addDockWidget(Qt::BottomDockWidgetArea, m_runsDock);
   tabifyDockWidget(m_plotDock, m_runsDock);
   m_plotDock->raise();
+
+  // The cameras on the right, hidden until a scene with cameras hands out frames.
+  m_cameraView = new widgets::CameraViewWidget(this);
+  m_cameraDock = new QDockWidget(tr("Cameras"), this);
+  m_cameraDock->setObjectName("camerasDock");
+  m_cameraDock->setWidget(m_cameraView);
+  addDockWidget(Qt::RightDockWidgetArea, m_cameraDock);
+  m_cameraDock->hide();
+}
+
+void MainWindow::takeCameraFrames() {
+  // New frames: shown (the dock opens once per scene with cameras); none: the scene has no cameras.
+  std::vector<core::CameraFrame> frames;
+  if (!m_controller->takeLatestCameraFrames(frames)) return;
+  if (frames.empty()) {
+    m_cameraView->clear();
+    m_cameraDock->hide();
+    m_cameraDockShown = false;
+    return;
+  }
+  m_cameraView->setFrames(frames);
+  if (!m_cameraDockShown) {
+    m_cameraDock->show();
+    m_cameraDockShown = true;
+  }
 }
 
 void MainWindow::connectControllers() {
@@ -237,6 +265,7 @@ void MainWindow::showScene() {
   m_viewport->setRenderDescription(m_controller->renderDescription());
   core::PoseSnapshot poses;
   if (m_controller->takeLatestPoses(poses)) m_viewport->setPoses(poses);
+  takeCameraFrames();
 }
 
 void MainWindow::onParamEdited(const QString& section, const QString& key, const core::ParamValue& newValue,

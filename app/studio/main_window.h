@@ -20,6 +20,7 @@ class QTabWidget;
 class QTimer;
 
 namespace dojo::widgets {
+class CameraViewWidget;
 class MetricSeriesModel;
 class ParamPanel;
 class PlotPanel;
@@ -139,6 +140,10 @@ class MainWindow : public QMainWindow {
   QDockWidget* plotDock() const { return m_plotDock; }
   QDockWidget* runsDock() const { return m_runsDock; }
   QDockWidget* logDock() const { return m_logDock; }
+  /// The camera dock (right side): shown while the scene has cameras, hidden otherwise.
+  QDockWidget* cameraDock() const { return m_cameraDock; }
+  /// The camera dock's view of agent 0's cameras (live while training, at most 10 frames a second).
+  widgets::CameraViewWidget* cameraView() const { return m_cameraView; }
 
   /// Toolbar actions, for menus and tests (owned by sessionActions()).
   QAction* newSessionAction() const;
@@ -164,6 +169,7 @@ class MainWindow : public QMainWindow {
   void connectControllers();
   void rebuildParams();
   void showScene();
+  void takeCameraFrames();
   void appendLog(const QString& text, bool error);
   void onParamEdited(const QString& section, const QString& key, const core::ParamValue& newValue,
                      const core::ParamValue& oldValue);
@@ -192,6 +198,10 @@ class MainWindow : public QMainWindow {
   QDockWidget* m_plotDock = nullptr;
   QDockWidget* m_logDock = nullptr;
   QDockWidget* m_runsDock = nullptr;
+  QDockWidget* m_cameraDock = nullptr;
+  widgets::CameraViewWidget* m_cameraView = nullptr;
+  // Whether the camera dock was shown for the current scene's cameras (so a user may close it).
+  bool m_cameraDockShown = false;
   bool m_docksSized = false;
 
   MessageHook m_messageHook;

@@ -140,12 +140,19 @@ void SessionBridge::onFinished(const core::SessionState& state) {
 
 void SessionBridge::onStep(const core::AgentBatchEnv& env, long long) {
   // Poses for the viewport, at most 30 times a second; the rest of the steps cost one clock read.
-  if (!m_poseSink) return;
+  if (!m_poseSink && !m_cameraSink) return;
   const auto now = std::chrono::steady_clock::now();
-  if (now - m_lastPoses < std::chrono::milliseconds(33)) return;
-  m_lastPoses = now;
-  env.poses(m_poses);
-  m_poseSink(m_poses);
+  if (m_poseSink && now - m_lastPoses >= std::chrono::milliseconds(33)) {
+    m_lastPoses = now;
+    env.poses(m_poses);
+    m_poseSink(m_poses);
+  }
+  // Camera frames for the camera dock, decimated further (a scene without cameras hands out none).
+  if (m_cameraSink && now - m_lastFrames >= std::chrono::milliseconds(1000 / kCameraFramesPerSecond)) {
+    m_lastFrames = now;
+    env.cameraFrames(m_frames);
+    if (!m_frames.empty()) m_cameraSink(m_frames);
+  }
 }
 
 }  // namespace dojo::app

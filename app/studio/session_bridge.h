@@ -38,6 +38,14 @@ class SessionBridge : public core::SessionCallback {
 
   /// Where pose snapshots go (called on the worker thread, at most 30 times a second).
   void setPoseSink(std::function<void(const core::PoseSnapshot&)> sink) { m_poseSink = std::move(sink); }
+  /// Where camera frames go (called on the worker thread at most kCameraFramesPerSecond times a
+  /// second, and only when the scene has cameras): agent 0's frames, copied at the same safe point
+  /// as the poses.
+  void setCameraSink(std::function<void(const std::vector<core::CameraFrame>&)> sink) {
+    m_cameraSink = std::move(sink);
+  }
+  /// The camera sink's rate bound: images are larger than poses, and a person reads a few a second.
+  static constexpr int kCameraFramesPerSecond = 10;
 
   /// Moves everything collected since the last call into `out` (which is cleared first).
   void take(Pending& out);
@@ -66,6 +74,9 @@ class SessionBridge : public core::SessionCallback {
   std::function<void(const core::PoseSnapshot&)> m_poseSink;
   std::chrono::steady_clock::time_point m_lastPoses{};
   core::PoseSnapshot m_poses;
+  std::function<void(const std::vector<core::CameraFrame>&)> m_cameraSink;
+  std::chrono::steady_clock::time_point m_lastFrames{};
+  std::vector<core::CameraFrame> m_frames;
 };
 
 }  // namespace dojo::app

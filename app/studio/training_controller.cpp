@@ -106,15 +106,18 @@ void TrainingController::buildPreview() {
   // One env of the config, reset, gives the scene's look and first poses.
   m_renderDescription = {};
   core::PoseSnapshot poses;
+  std::vector<core::CameraFrame> frames;
   try {
     std::unique_ptr<core::AgentBatchEnv> env = core::makeRunEnv(appCatalog(), m_config);
     env->reset(static_cast<std::uint64_t>(m_config.trainerConfig().seed));
     m_renderDescription = env->renderDescription();
     env->poses(poses);
+    env->cameraFrames(frames);
   } catch (const std::exception& e) {
     emit message(tr("Cannot preview the scene: %1").arg(e.what()), true);
   }
   publishPoses(poses);
+  publishCameraFrames(frames);
 }
 
 bool TrainingController::isSessionActive() const { return m_sessionActive; }
@@ -146,6 +149,7 @@ void TrainingController::attachSession(std::unique_ptr<core::Session> session) {
   m_session.reset();
   m_bridge = std::make_unique<SessionBridge>(session->behaviours());
   m_bridge->setPoseSink([this](const core::PoseSnapshot& poses) { publishPoses(poses); });
+  m_bridge->setCameraSink([this](const std::vector<core::CameraFrame>& frames) { publishCameraFrames(frames); });
   session->addCallback(m_bridge.get());
   m_session = std::move(session);
   // The run gets its own traces in the plots.
@@ -280,6 +284,20 @@ void TrainingController::publishPoses(const core::PoseSnapshot& snapshot) {
   std::lock_guard lock(m_poseMutex);
   m_poses = snapshot;
   ++m_poseVersion;
+}
+
+bool TrainingController::takeLatestCameraFrames(std::vector<core::CameraFrame>& out) {
+  std::lock_guard lock(m_frameMutex);
+  if (m_frameVersionTaken == m_frameVersion) return false;
+  m_frameVersionTaken = m_frameVersion;
+  out = m_frames;
+  return true;
+}
+
+void TrainingController::publishCameraFrames(const std::vector<core::CameraFrame>& frames) {
+  std::lock_guard lock(m_frameMutex);
+  m_frames = frames;
+  ++m_frameVersion;
 }
 
 void TrainingController::flush() {

@@ -4,12 +4,14 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <vector>
 
 #include <QElapsedTimer>
 #include <QObject>
 #include <QString>
 #include <QTimer>
 
+#include "core/base/camera_frame.h"
 #include "core/base/render_description.h"
 #include "core/train/run_config.h"
 #include "core/train/session.h"
@@ -97,6 +99,11 @@ class TrainingController : public QObject {
   bool takeLatestPoses(core::PoseSnapshot& out);
   /// Publishes poses for the viewport; thread-safe, callable from the worker.
   void publishPoses(const core::PoseSnapshot& snapshot);
+  /// Copies the newest camera frames into `out` when they changed since the last call (a new scene
+  /// without cameras changes them to none); thread-safe.
+  bool takeLatestCameraFrames(std::vector<core::CameraFrame>& out);
+  /// Publishes camera frames for the camera dock; thread-safe, callable from the worker.
+  void publishCameraFrames(const std::vector<core::CameraFrame>& frames);
 
   /// Moves what the worker collected to the model and refreshes the state (the timer calls it).
   void flush();
@@ -145,6 +152,11 @@ class TrainingController : public QObject {
   core::PoseSnapshot m_poses;
   long long m_poseVersion = 0;
   long long m_poseVersionTaken = 0;
+  // The camera dock's data: the newest frames, with their own change counter.
+  std::mutex m_frameMutex;
+  std::vector<core::CameraFrame> m_frames;
+  long long m_frameVersion = 0;
+  long long m_frameVersionTaken = 0;
 };
 
 /// Seconds of simulated time per env step used for real-time pacing (no scene reports its own yet).

@@ -46,6 +46,7 @@ class RewardEditEnv final : public AgentBatchEnv {
 
   RenderDescription renderDescription() const override { return m_inner->renderDescription(); }
   void poses(PoseSnapshot& out) const override { m_inner->poses(out); }
+  void cameraFrames(std::vector<CameraFrame>& out) const override { m_inner->cameraFrames(out); }
 
   /// The edits in use.
   const RewardEdits& edits() const { return m_edits; }

@@ -31,6 +31,7 @@ class TimeLimitEnv final : public Env {
 
   RenderDescription renderDescription() const override { return m_inner->renderDescription(); }
   void poses(PoseSnapshot& out) const override { m_inner->poses(out); }
+  void cameraFrames(std::vector<CameraFrame>& out) const override { m_inner->cameraFrames(out); }
 
   /// The step limit per episode.
   long long maxEpisodeSteps() const { return m_maxEpisodeSteps; }

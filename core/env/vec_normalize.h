@@ -72,6 +72,7 @@ class VecNormalize final : public AgentBatchEnv {
 
   RenderDescription renderDescription() const override { return m_inner->renderDescription(); }
   void poses(PoseSnapshot& out) const override { m_inner->poses(out); }
+  void cameraFrames(std::vector<CameraFrame>& out) const override { m_inner->cameraFrames(out); }
 
   /// Whether statistics are updated (true while training, false to freeze them for evaluation).
   void setTraining(bool training) { m_training = training; }

@@ -81,6 +81,7 @@ void EpisodeCapture::grow() {
   m_actions.conservativeResize(Eigen::NoChange, columns);
   m_rewards.conservativeResize(columns);
   m_terms.conservativeResize(Eigen::NoChange, columns);
+  for (ReplayCameraTrack& track : m_cameras) track.reserveSteps(static_cast<int>(columns));
 }
 
 void EpisodeCapture::beforeStep(AgentBatchEnv& env, int behaviour, int agent) {
@@ -93,6 +94,24 @@ void EpisodeCapture::beforeStep(AgentBatchEnv& env, int behaviour, int agent) {
   const AgentBatch& batch = env.batch(behaviour);
   m_observations.col(m_steps) = batch.observations.col(agent);
   m_actions.col(m_steps) = batch.actions.col(agent);
+  if (m_captureCameras) captureCameras(env);
+}
+
+void EpisodeCapture::captureCameras(const AgentBatchEnv& env) {
+  // What the cameras saw when the action was chosen; the tracks are laid out again only when the
+  // cameras change (a new scene), so a steady run copies into storage it already has.
+  env.cameraFrames(m_frames);
+  if (m_frames.empty() && m_cameras.empty()) return;
+  bool same = m_frames.size() == m_cameras.size();
+  for (std::size_t c = 0; same && c < m_frames.size(); ++c) same = m_cameras[c].matches(m_frames[c]);
+  if (!same) {
+    m_cameras.clear();
+    for (const CameraFrame& frame : m_frames) {
+      m_cameras.push_back(ReplayCameraTrack::layoutOf(frame));
+      m_cameras.back().reserveSteps(static_cast<int>(m_rewards.size()));
+    }
+  }
+  for (std::size_t c = 0; c < m_frames.size(); ++c) m_cameras[c].store(m_steps, m_frames[c]);
 }
 
 void EpisodeCapture::afterStep(AgentBatchEnv& env, int behaviour, int agent) {
@@ -108,6 +127,24 @@ void EpisodeCapture::copyTo(ReplayEpisode& episode) const {
   episode.actions = m_actions.leftCols(m_steps);
   episode.rewards = m_rewards.head(m_steps);
   episode.termValues = m_terms.leftCols(m_steps);
+  // Only the cameras seen at every step of the episode, trimmed to its steps.
+  episode.cameras.clear();
+  for (const ReplayCameraTrack& track : m_cameras) {
+    if (track.steps < m_steps) continue;
+    ReplayCameraTrack& kept = episode.cameras.emplace_back();
+    kept.name = track.name;
+    kept.width = track.width;
+    kept.height = track.height;
+    kept.nearPlane = track.nearPlane;
+    kept.farPlane = track.farPlane;
+    kept.hasRgb = track.hasRgb;
+    kept.hasMask = track.hasMask;
+    kept.steps = m_steps;
+    const auto n = static_cast<std::ptrdiff_t>(track.pixels()) * m_steps;
+    kept.depth.assign(track.depth.begin(), track.depth.begin() + n);
+    if (kept.hasRgb) kept.rgb.assign(track.rgb.begin(), track.rgb.begin() + 3 * n);
+    if (kept.hasMask) kept.mask.assign(track.mask.begin(), track.mask.begin() + n);
+  }
 }
 
 void EpisodeCapture::swap(EpisodeCapture& other) noexcept {
@@ -117,6 +154,8 @@ void EpisodeCapture::swap(EpisodeCapture& other) noexcept {
   m_rewards.swap(other.m_rewards);
   m_terms.swap(other.m_terms);
   std::swap(m_steps, other.m_steps);
+  std::swap(m_captureCameras, other.m_captureCameras);
+  m_cameras.swap(other.m_cameras);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -142,6 +181,7 @@ EpisodeRecorder::EpisodeRecorder(std::filesystem::path replaysDir, RunInfo info,
 
 void EpisodeRecorder::setRules(const RecordingRules& rules) {
   m_rules = rules;
+  for (EpisodeCapture* c : {&m_capture, &m_latest, &m_evalCapture}) c->setCaptureCameras(rules.cameras);
   // Turned off: drop the partial episode so a later start is clean.
   if (!m_rules.any()) {
     m_capturing = false;

@@ -30,6 +30,8 @@ struct RecordingRules {
   bool eval = false;
   /// Disk budget of the replays folder in MiB; the least valuable files go first. > 0.
   double budgetMb = 100.0;
+  /// Store what the scene's cameras saw at every step (scenes without cameras store nothing).
+  bool cameras = true;
 
   /// True when any rule keeps episodes.
   bool any() const { return everyN > 0 || best || worst || latest || eval; }
@@ -60,7 +62,12 @@ class EpisodeCapture {
   /// Sizes the buffers for `bodies` poses and the behaviour's spaces and terms; forgets any episode.
   void configure(int bodies, int observationSize, int actionSize, int termCount, int initialSteps = 1024);
   /// Forgets the captured steps (keeps the storage).
-  void clear() { m_steps = 0; }
+  void clear() {
+    m_steps = 0;
+    for (ReplayCameraTrack& track : m_cameras) track.steps = 0;
+  }
+  /// Whether beforeStep also captures the env's camera frames (on by default).
+  void setCaptureCameras(bool on) { m_captureCameras = on; }
   /// Captures the state before a step: poses of `env`, observation and action of `agent` of `behaviour`.
   void beforeStep(AgentBatchEnv& env, int behaviour, int agent);
   /// Captures what the step earned (raw reward and unweighted terms) of the same agent.
@@ -74,12 +81,18 @@ class EpisodeCapture {
 
  private:
   void grow();
+  void captureCameras(const AgentBatchEnv& env);
 
   Eigen::MatrixXf m_poses, m_observations, m_actions;
   Eigen::VectorXf m_rewards;
   Eigen::MatrixXd m_terms;
   PoseSnapshot m_snapshot;
   int m_steps = 0;
+  // Camera images: the env's frames of this step, and one track per camera (laid out at the first
+  // frame of a camera, so scenes without cameras cost nothing).
+  bool m_captureCameras = true;
+  std::vector<CameraFrame> m_frames;
+  std::vector<ReplayCameraTrack> m_cameras;
 };
 
 /// Records agent 0 of one behaviour (the agent whose world the env's poses show) every step while

@@ -7,6 +7,13 @@
 
 namespace dojo::core {
 
+bool isBetterEvaluation(const EvalResult& candidate, const std::optional<EvalResult>& best) {
+  if (!best) return true;
+  if (candidate.definesSuccess && best->definesSuccess && candidate.successRate != best->successRate)
+    return candidate.successRate > best->successRate;
+  return candidate.meanReturn > best->meanReturn;
+}
+
 Evaluator::Evaluator(EnvMaker makeEnv) : m_makeEnv(std::move(makeEnv)) {
   if (!m_makeEnv) throw std::invalid_argument("Evaluator: no env maker");
 }

@@ -3,6 +3,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "core/env/agent_batch_env.h"
@@ -15,6 +16,10 @@ namespace dojo::core {
 /// given seed at every evaluation (an env's later resets continue its streams, so reusing one would
 /// make results depend on earlier evaluations); evaluating never touches the training env's or
 /// the learners' streams.
+/// Whether `candidate` beats the best evaluation so far (none: it does): by success rate when the
+/// scene defines success, a tie broken by the higher mean return; else by mean return alone.
+bool isBetterEvaluation(const EvalResult& candidate, const std::optional<EvalResult>& best);
+
 class Evaluator {
  public:
   /// Builds the env of one evaluation; it must match the training env's behaviours and agent counts.

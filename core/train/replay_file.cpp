@@ -180,6 +180,11 @@ void packPoses(const PoseSnapshot& snapshot, int bodies, float* column) {
   }
 }
 
+void ReplayEpisode::cameraFrames(int t, std::vector<CameraFrame>& out) const {
+  out.resize(cameras.size());
+  for (std::size_t c = 0; c < cameras.size(); ++c) cameras[c].frameAt(t, out[c]);
+}
+
 void ReplayEpisode::setPoses(int t, const PoseSnapshot& snapshot) {
   packPoses(snapshot, bodies(), poses.col(t).data());
 }
@@ -205,6 +210,12 @@ void validateReplay(const ReplayEpisode& e, const std::string& source) {
   if (e.termValues.rows() != static_cast<Eigen::Index>(e.header.terms.size()))
     fail("term_values", "has " + std::to_string(e.termValues.rows()) + " terms, the header lists " +
                             std::to_string(e.header.terms.size()));
+  for (const ReplayCameraTrack& track : e.cameras) {
+    const std::size_t n = track.pixels() * static_cast<std::size_t>(steps);
+    if (track.depth.size() < n || (track.hasRgb && track.rgb.size() < 3 * n) ||
+        (track.hasMask && track.mask.size() < n))
+      fail("cameras." + track.name, "holds fewer than " + std::to_string(steps) + " steps of images");
+  }
   if (!std::isfinite(e.header.timeStepSeconds) || e.header.timeStepSeconds <= 0.0)
     fail("time_step", "must be a positive number of seconds");
   if (!std::isfinite(e.header.render.cameraDistance) || e.header.render.cameraDistance <= 0.0f)
@@ -222,6 +233,7 @@ std::string encodeReplay(const ReplayEpisode& episode, int compressionLevel) {
   payload.writeMatrix(episode.actions);
   payload.writeMatrix(episode.rewards);
   payload.writeMatrix(episode.termValues);
+  writeCameraTracks(payload, episode.cameras, episode.steps());
 
   // One zstd frame, then the checksummed container around its size and bytes.
   const std::string& raw = payload.bytes();
@@ -238,7 +250,8 @@ std::string encodeReplay(const ReplayEpisode& episode, int compressionLevel) {
 
 ReplayEpisode decodeReplay(std::string bytes, const std::string& source) {
   // The container: magic, version, size and checksum (InputError naming the file when wrong).
-  BinaryReader outer = BinaryReader::fromContainer(std::move(bytes), source, kReplayMagic, 1, kReplayVersion);
+  std::uint32_t version = 0;
+  BinaryReader outer = BinaryReader::fromContainer(std::move(bytes), source, kReplayMagic, 1, kReplayVersion, &version);
   const auto rawSize = readField(source, "payload_size", [&] { return outer.read<std::uint64_t>(); });
   if (rawSize > kMaxPayloadBytes)
     throw InputError({source, 0, 0, "payload_size"}, "implausible size " + std::to_string(rawSize));
@@ -263,6 +276,8 @@ ReplayEpisode decodeReplay(std::string bytes, const std::string& source) {
   e.actions = readField(source, "actions", [&] { return in.readMatrix<Eigen::MatrixXf>(); });
   e.rewards = readField(source, "rewards", [&] { return in.readMatrix<Eigen::VectorXf>(-1, 1); });
   e.termValues = readField(source, "term_values", [&] { return in.readMatrix<Eigen::MatrixXd>(); });
+  // Version 2 added the cameras' images; version 1 files have none.
+  if (version >= 2) e.cameras = readField(source, "cameras", [&] { return readCameraTracks(in, e.steps()); });
   if (!in.atEnd())
     throw InputError({source, 0, 0, "payload"}, std::to_string(in.remaining()) + " unexpected bytes after the data");
   validateReplay(e, source);

@@ -10,13 +10,15 @@
 #include <Eigen/Core>
 
 #include "core/base/render_description.h"
+#include "core/train/replay_camera.h"
 
 namespace dojo::core {
 
 /// The 8 magic bytes that open every replay file.
 inline constexpr const char* kReplayMagic = "DOJOREPL";
-/// The format version this build writes (and the newest it reads).
-inline constexpr std::uint32_t kReplayVersion = 1;
+/// The format version this build writes (and the newest it reads): 2 added the camera section;
+/// version 1 files (no cameras) are still read.
+inline constexpr std::uint32_t kReplayVersion = 2;
 /// Floats per body and step in ReplayEpisode::poses: position x, y, z, then quaternion w, x, y, z.
 inline constexpr int kReplayPoseFloats = 7;
 
@@ -97,6 +99,8 @@ struct ReplayEpisode {
   Eigen::VectorXf rewards;
   /// terms × T: unweighted reward term values of the step.
   Eigen::MatrixXd termValues;
+  /// What the scene's cameras saw before each step (empty for scenes without cameras, version 1 files).
+  std::vector<ReplayCameraTrack> cameras;
 
   /// Number of steps T.
   int steps() const { return static_cast<int>(rewards.size()); }
@@ -106,6 +110,8 @@ struct ReplayEpisode {
   void poseSnapshot(int t, PoseSnapshot& out) const;
   /// Stores `snapshot` (one pose per body) as column `t` of `poses`.
   void setPoses(int t, const PoseSnapshot& snapshot);
+  /// The camera images of step `t`, one frame per camera (none without cameras); reuses `out`.
+  void cameraFrames(int t, std::vector<CameraFrame>& out) const;
 };
 
 /// Checks shapes and values (dimensions agree, finite time step, ...); throws InputError naming

@@ -9,6 +9,7 @@
 #include "core/env/env_factory.h"
 #include "core/params/yaml_load.h"
 #include "core/rl/common/algorithm.h"
+#include "core/train/eval_scene_overrides.h"
 
 namespace dojo::core {
 namespace {
@@ -325,6 +326,16 @@ RunConfig resolveRunConfig(const Catalog& catalog, const RunConfigSources& sourc
     for (const auto& o : sources.overrides)
       if (o.key == key || o.key == "curriculum.enabled") where = overrideWhere(o);
     throw InputError(where, "scene '" + scene.id + "' declares no curriculum parameters; set it to false");
+  }
+
+  // The evaluation's scene parameters must be valid scene parameters; errors name where they were set.
+  {
+    InputLocation where{doc.file, 0, 0, "trainer.eval_set"};
+    if (present(doc.trainer) && present(doc.trainer["eval_set"]))
+      where = locate(doc.trainer["eval_set"], doc.file, "trainer.eval_set");
+    for (const auto& o : sources.overrides)
+      if (o.key == "trainer.eval_set" || o.key == "eval_set") where = {"", 0, 0, "--set " + o.key};
+    validateEvalSceneOverrides(config, where);
   }
 
   // The algorithm must be able to act in every behaviour's spaces.

@@ -1,5 +1,7 @@
 #include "core/train/run_env.h"
 
+#include "core/train/eval_scene_overrides.h"
+
 #include "core/base/input_error.h"
 #include "core/env/curriculum_param.h"
 #include "core/env/env_factory.h"
@@ -40,7 +42,8 @@ RunConfig configAtCurriculumLevel(const Catalog& catalog, const RunConfig& confi
 }
 
 std::unique_ptr<AgentBatchEnv> makeEvaluationEnv(const Catalog& catalog, const RunConfig& config) {
-  return makeRunEnv(catalog, configAtCurriculumLevel(catalog, config, 1.0));
+  // The full task, then the evaluation's own scene parameters (trainer.eval_set) on top.
+  return makeRunEnv(catalog, withEvalSceneOverrides(configAtCurriculumLevel(catalog, config, 1.0)));
 }
 
 void applyRewardWeights(AgentBatchEnv& env, const ParamSet& reward) {

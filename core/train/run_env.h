@@ -23,7 +23,8 @@ std::unique_ptr<AgentBatchEnv> makeRunEnv(const Catalog& catalog, const RunConfi
 /// no curriculum.
 RunConfig configAtCurriculumLevel(const Catalog& catalog, const RunConfig& config, double level);
 
-/// The env evaluations use: as makeRunEnv, with the curriculum (when enabled) at λ = 1, the full task.
+/// The env evaluations use: as makeRunEnv, with the curriculum (when enabled) at λ = 1, the full task,
+/// and trainer.eval_set's scene parameters over the training ones.
 std::unique_ptr<AgentBatchEnv> makeEvaluationEnv(const Catalog& catalog, const RunConfig& config);
 
 /// Sets each behaviour's weights from a `reward` section (terms it lacks keep their default weight).

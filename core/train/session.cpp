@@ -465,6 +465,7 @@ RecordingRules Session::recordingRules() const {
   rules.latest = m_trainer.recordLatest;
   rules.eval = m_trainer.recordEval;
   rules.budgetMb = m_trainer.replayBudgetMb;
+  rules.cameras = m_trainer.recordCameras;
   return rules;
 }
 
@@ -584,8 +585,8 @@ void Session::runEvaluation() {
   m_run.append(RunLog::Eval, m_logWriter->evalRow(result));
   if (m_recorder->rules().eval) recordEvaluationEpisode();
 
-  // Remember it, and keep the state that produced the best mean return so far.
-  const bool best = !m_bestEval || result.meanReturn > m_bestEval->meanReturn;
+  // Remember it, and keep the state that produced the best evaluation so far (isBetterEvaluation).
+  const bool best = isBetterEvaluation(result, m_bestEval);
   m_lastEval = result;
   if (best) m_bestEval = result;
   for (auto* callback : m_callbacks) callback->onEvaluation(result, best);

@@ -33,6 +33,8 @@ struct TrainerConfig {
   int evalEpisodes = 10;
   /// Seed of the evaluation env, the same at every evaluation. Range 0..2^62.
   long long evalSeed = 1000;
+  /// Scene parameters evaluations use instead of the training ones: "key=value; key=value" (empty: none).
+  std::string evalSet;
   /// Write a checkpoint every this many steps (0: only at the end). Range 0..10^12.
   long long checkpointEvery = 10000;
   /// How many periodic checkpoints to keep (the newest ones; best.ckpt is kept apart). Range 1..10^6.
@@ -51,6 +53,8 @@ struct TrainerConfig {
   bool recordEval = false;
   /// Disk budget of the run's replays folder in MiB. Range [0.01, 10^6].
   double replayBudgetMb = 100.0;
+  /// Store the scene's camera images (depth, RGB, mask) at every step of a replay.
+  bool recordCameras = true;
   /// Name of the behaviour of a scene run as copies (logs, plots, exports); empty: the default "agent".
   std::string behaviourName;
   /// The curriculum keys (`curriculum.enabled`, `curriculum.window`, ...; core/train/curriculum_settings.h).
@@ -128,6 +132,12 @@ struct TrainerConfig {
                        .max = kMaxSeed,
                        .group = "Evaluation",
                        .when = ApplyWhen::Live});
+    b.field(evalSet, {.key = "eval_set",
+                      .label = "Evaluation scene parameters",
+                      .help = "Scene parameters evaluations use instead of the training ones, as key=value pairs "
+                              "separated by ';' (such as object_split=validation); empty: the training ones.",
+                      .group = "Evaluation",
+                      .when = ApplyWhen::Live});
     b.field(checkpointEvery, {.key = "checkpoint_every",
                               .label = "Checkpoint every",
                               .help = "Steps between checkpoints (0: only at the end of the run).",
@@ -188,6 +198,13 @@ struct TrainerConfig {
              .min = 0.01,
              .max = 1e6,
              .unit = "MiB",
+             .group = "Recording",
+             .when = ApplyWhen::Live});
+    b.field(recordCameras,
+            {.key = "record_cameras",
+             .label = "Record camera images",
+             .help = "Store what the scene's cameras saw (depth, RGB, mask) at every step of a replay; scenes "
+                     "without cameras store nothing.",
              .group = "Recording",
              .when = ApplyWhen::Live});
     b.field(behaviourName, {.key = "behaviour_name",

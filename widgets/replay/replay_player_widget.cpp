@@ -28,6 +28,7 @@
 #include <QVBoxLayout>
 
 #include "core/base/input_error.h"
+#include "widgets/camera/camera_view_widget.h"
 #include "widgets/viewport/viewport_widget.h"
 
 namespace dojo::widgets {
@@ -83,8 +84,16 @@ void ReplayPlayerWidget::buildUi() {
   connect(m_plot, &QCustomPlot::mousePress, this, [this](QMouseEvent* event) {
     if (m_loaded) setFrame(static_cast<int>(std::lround(m_plot->xAxis->pixelToCoord(event->position().x()))));
   });
+  // The recorded camera images beside the view (shown only for episodes with cameras).
+  m_cameraView = new CameraViewWidget(this);
+  m_cameraView->hide();
+  auto* top = new QSplitter(Qt::Horizontal, this);
+  top->addWidget(m_viewport);
+  top->addWidget(m_cameraView);
+  top->setStretchFactor(0, 3);
+  top->setStretchFactor(1, 2);
   auto* splitter = new QSplitter(Qt::Vertical, this);
-  splitter->addWidget(m_viewport);
+  splitter->addWidget(top);
   splitter->addWidget(m_plot);
   splitter->setStretchFactor(0, 5);
   splitter->setStretchFactor(1, 2);
@@ -210,6 +219,8 @@ void ReplayPlayerWidget::setEpisode(core::ReplayEpisode episode, const QString& 
 
   // Scene, timeline, plot and weights for the new episode.
   m_viewport->setRenderDescription(h.render);
+  m_cameraView->setVisible(!m_episode.cameras.empty());
+  if (m_episode.cameras.empty()) m_cameraView->clear();
   {
     const QSignalBlocker block(m_timeline);
     m_timeline->setRange(0, std::max(0, m_episode.steps() - 1));
@@ -441,6 +452,11 @@ void ReplayPlayerWidget::updateFrameViews() {
   if (m_loaded && frameCount() > 0) {
     m_episode.poseSnapshot(m_frame, m_snapshot);
     m_viewport->setPoses(m_snapshot);
+    // What the agent's cameras saw at this step, in sync with the poses.
+    if (!m_episode.cameras.empty()) {
+      m_episode.cameraFrames(m_frame, m_cameraFrames);
+      m_cameraView->setFrames(m_cameraFrames);
+    }
   }
   m_overlay->setText(overlayText());
   placeOverlay();

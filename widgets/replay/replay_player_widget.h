@@ -21,6 +21,7 @@ class QTimer;
 
 namespace dojo::widgets {
 
+class CameraViewWidget;
 class ViewportWidget;
 
 /// Shows one replay: the recorded poses in a ViewportWidget with an overlay of the step's action,
@@ -88,6 +89,8 @@ class ReplayPlayerWidget : public QWidget {
 
   /// Parts, for tests and embedding.
   ViewportWidget* viewport() const { return m_viewport; }
+  /// The recorded camera images of the current frame (hidden for episodes without cameras).
+  CameraViewWidget* cameraView() const { return m_cameraView; }
   QSlider* timeline() const { return m_timeline; }
   QDoubleSpinBox* speedBox() const { return m_speedBox; }
   QPushButton* playButton() const { return m_playButton; }
@@ -132,6 +135,7 @@ class ReplayPlayerWidget : public QWidget {
   core::RescoreResult m_rescore;
   bool m_weightsEdited = false;
   core::PoseSnapshot m_snapshot;
+  std::vector<core::CameraFrame> m_cameraFrames;
   QString m_path;
   bool m_loaded = false;
   int m_frame = 0;
@@ -141,6 +145,7 @@ class ReplayPlayerWidget : public QWidget {
   QElapsedTimer m_clock;
 
   ViewportWidget* m_viewport = nullptr;
+  CameraViewWidget* m_cameraView = nullptr;
   QLabel* m_overlay = nullptr;
   QLabel* m_title = nullptr;
   QSlider* m_timeline = nullptr;

@@ -7,6 +7,7 @@
 #include "core/rl/register_algorithms.h"
 #include "core/train/catalog.h"
 #include "tests/core/env/test_envs.h"
+#include "tests/core/train/camera_test_scene.h"
 #include "tests/core/train/curriculum_test_scene.h"
 
 namespace dojo::core::testing {
@@ -25,13 +26,14 @@ inline void registerCountingScene(SceneRegistry& registry) {
                 .defaultAlgorithm = "ppo"});
 }
 
-/// The test scenes (counting, curriculum_counting) and every algorithm, filled on first use and kept for the whole test
-/// program.
+/// The test scenes (counting, curriculum_counting, camera_counting) and every algorithm, filled on first use and kept
+/// for the whole test program.
 inline const Catalog& testSceneCatalog() {
   static const Catalog filled = [] {
     Catalog c;
     registerCountingScene(c.scenes);
     registerCurriculumCountingScene(c.scenes);
+    registerCameraCountingScene(c.scenes);
     rl::registerAll(c.algorithms);
     return c;
   }();
