@@ -47,9 +47,11 @@ class EvalCommand final : public Command {
     core::RestoredRun run = core::restoreRun(appCatalog(), folderArgument(m_target));
     const core::TrainerConfig trainer = run.config.trainerConfig();
 
-    // The run's evaluation parameters, then --set (scene keys only), baked into the config.
+    // The run's evaluation parameters, then --set (scene keys only), baked into the config; one
+    // copy of the scene, so episode k is agent 0's first episode from the k-th seed.
     core::RunConfig evalConfig = core::withEvalSceneOverrides(run.config);
     evalConfig.trainer.set("eval_set", std::string());
+    evalConfig.trainer.set("n_envs", 1LL);
     for (const core::ConfigOverride& o : sets) core::applyOverride(evalConfig, o, {"scene"});
 
     // The fixed episode sequence on fresh envs.

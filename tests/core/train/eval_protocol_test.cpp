@@ -135,7 +135,9 @@ TEST(EpisodeSequence, SameEpisodesForEveryPolicyAndSeed) {
     session.start();
     session.wait();
     RestoredRun run = restoreRun(testSceneCatalog(), folder);
-    Evaluator evaluator([&] { return makeEvaluationEnv(testSceneCatalog(), run.config); });
+    RunConfig oneCopy = run.config;  // as robodojo eval: one copy, agent 0 plays episode k
+    oneCopy.trainer.set("n_envs", 1LL);
+    Evaluator evaluator([&] { return makeEvaluationEnv(testSceneCatalog(), oneCopy); });
     const EpisodeSequenceResult result = evaluateEpisodeSequence(evaluator, run.learnerPointers(), 30, 77);
     ASSERT_EQ(result.returns.size(), 30u);
     EXPECT_TRUE(result.definesSuccess);
