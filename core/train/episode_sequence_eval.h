@@ -47,8 +47,8 @@ struct EpisodeSequenceResult {
 /// Plays `episodes` episodes with predict(): episode k on a fresh env from `evaluator`'s maker,
 /// reset with sequenceEpisodeSeed(seed, k), one episode per behaviour (Evaluator::evaluate with 1:
 /// with several agents the last one plays it, so makers build one copy, trainer.n_envs = 1, and
-/// episode k is agent 0's first episode from that seed). `training` lends its frozen normalizer statistics as in Evaluator::evaluate. `progress`
-/// (optional) is called after each episode with the count done.
+/// episode k is agent 0's first episode from that seed). `training` lends its frozen normalizer statistics as in
+/// Evaluator::evaluate. `progress` (optional) is called after each episode with the count done.
 EpisodeSequenceResult evaluateEpisodeSequence(Evaluator& evaluator, const std::vector<rl::Algorithm*>& learners,
                                               int episodes, std::uint64_t seed, AgentBatchEnv* training = nullptr,
                                               const std::function<void(int)>& progress = {});
