@@ -61,7 +61,7 @@ class CameraViewTest : public QObject {
     QCOMPARE(depth.size(), QSize(CameraCountingEnv::kWidth, CameraCountingEnv::kHeight));
     // Depth rises along the row, so the colours differ; near is violet-dark, farther greener.
     QVERIFY(depth.pixel(0, 0) != depth.pixel(7, 0));
-    QCOMPARE(QColor(depth.pixel(0, 0)), dojo::widgets::depthColor((0.5 - 0.1) / 3.9).toRgb());
+    QCOMPARE(depth.pixel(0, 0), dojo::widgets::depthColor((0.5 - 0.1) / 3.9).rgb());
     // After 12 steps the right part is beyond far: black (nothing seen), its mask black too.
     const CameraFrame late = frameAfter(12);
     QCOMPARE(QColor(dojo::widgets::depthImage(late).pixel(7, 5)), QColor(0, 0, 0));
@@ -102,12 +102,12 @@ class CameraViewTest : public QObject {
   }
 
   void replayPlayerShowsTheRecordedImagesInSync() {
+    // Not shown: the offscreen platform has no OpenGL for the player's viewport.
     dojo::widgets::ReplayPlayerWidget player;
     player.resize(1000, 640);
-    player.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&player));
     player.setEpisode(recordedEpisode(), "camera.dreplay");
-    QVERIFY(player.cameraView()->isVisible());
+    QVERIFY(!player.cameraView()->isHidden());
+    player.cameraView()->resize(400, 200);
     QCOMPARE(player.cameraView()->cameraCount(), 1);
     const QImage first = player.cameraView()->grab().toImage();
     player.setFrame(5);
@@ -119,7 +119,7 @@ class CameraViewTest : public QObject {
     dojo::core::ReplayEpisode plain = recordedEpisode();
     plain.cameras.clear();
     player.setEpisode(plain, "plain.dreplay");
-    QVERIFY(!player.cameraView()->isVisible());
+    QVERIFY(player.cameraView()->isHidden());
   }
 };
 

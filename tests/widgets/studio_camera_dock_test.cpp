@@ -78,12 +78,10 @@ class StudioCameraDockTest : public QObject {
     QVERIFY(workspace.isValid());
     dojo::app::MainWindow window(workspace.path());
     window.setCloseQuestionHook([] { return true; });
-    window.resize(1280, 800);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    // Not shown: the offscreen platform has no OpenGL for the viewport; docks are checked by isHidden().
     // The default scene has no cameras: the dock stays hidden.
     QTest::qWait(100);
-    QVERIFY(!window.cameraDock()->isVisible());
+    QVERIFY(window.cameraDock()->isHidden());
 
     // Frames published as the session's bridge does: the dock opens and paints them.
     CameraCountingEnv env(10);
@@ -92,15 +90,16 @@ class StudioCameraDockTest : public QObject {
     std::vector<CameraFrame> frames;
     env.cameraFrames(frames);
     window.controller()->publishCameraFrames(frames);
-    QTRY_VERIFY_WITH_TIMEOUT(window.cameraDock()->isVisible(), 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(!window.cameraDock()->isHidden(), 5000);
     QTRY_COMPARE_WITH_TIMEOUT(window.cameraView()->cameraCount(), 1, 5000);
+    window.cameraView()->resize(480, 200);
     const QImage image = window.cameraView()->grab().toImage();
     const QString check = dojo::widgets_test::checkNotBlank(image, image.rect(), 16, 0.05);
     QVERIFY2(check.isEmpty(), qPrintable(check));
 
     // No frames (a scene without cameras): empty and hidden again.
     window.controller()->publishCameraFrames({});
-    QTRY_VERIFY_WITH_TIMEOUT(!window.cameraDock()->isVisible(), 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(window.cameraDock()->isHidden(), 5000);
     QCOMPARE(window.cameraView()->cameraCount(), 0);
   }
 };
