@@ -3,8 +3,8 @@
 
 #include "scenes/bimanual_reach/bimanual_reach_env.h"
 #include "scenes/cartpole/cartpole_env.h"
-#include "scenes/gripper_grasp/gripper_grasp_env.h"
 #include "scenes/crawler/crawler_env.h"
+#include "scenes/gripper_grasp/gripper_grasp_env.h"
 #include "scenes/lunar_lander/lunar_lander_env.h"
 #include "scenes/maze/maze_env.h"
 #include "scenes/pendulum/pendulum_env.h"

@@ -38,6 +38,7 @@ class DiscretizedActionEnv final : public AgentBatchEnv {
   RenderDescription renderDescription() const override { return m_inner->renderDescription(); }
   void poses(PoseSnapshot& out) const override { m_inner->poses(out); }
   void cameraFrames(std::vector<CameraFrame>& out) const override { m_inner->cameraFrames(out); }
+  bool applyPush(const ExternalPush& push) override { return m_inner->applyPush(push); }
 
   /// Behaviour b's mapping.
   const ActionDiscretizer& discretizer(int b) const { return m_behaviours.at(static_cast<std::size_t>(b)).map; }

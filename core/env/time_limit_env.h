@@ -32,6 +32,7 @@ class TimeLimitEnv final : public Env {
   RenderDescription renderDescription() const override { return m_inner->renderDescription(); }
   void poses(PoseSnapshot& out) const override { m_inner->poses(out); }
   void cameraFrames(std::vector<CameraFrame>& out) const override { m_inner->cameraFrames(out); }
+  bool applyPush(const ExternalPush& push) override { return m_inner->applyPush(push); }
 
   /// The step limit per episode.
   long long maxEpisodeSteps() const { return m_maxEpisodeSteps; }

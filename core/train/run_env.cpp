@@ -24,9 +24,9 @@ std::unique_ptr<AgentBatchEnv> makeRunEnv(const Catalog& catalog, const RunConfi
   const SceneEntry& scene = catalog.scene(config.sceneId, {"", 0, 0, "scene.id"});
   const TrainerConfig trainer = config.trainerConfig();
   // observation: encoder wraps every copy of the scene in the frozen encoder.
-  auto env = makeAgentBatchEnv(scene, config.scene, {}, trainer.nEnvs, normalizeOptionsOf(config), trainer.rewardEdits,
-                               trainer.behaviourName, trainer.actionDiscretization,
-                               observationWrapper(trainer.observation));
+  auto env =
+      makeAgentBatchEnv(scene, config.scene, {}, trainer.nEnvs, normalizeOptionsOf(config), trainer.rewardEdits,
+                        trainer.behaviourName, trainer.actionDiscretization, observationWrapper(trainer.observation));
   applyRewardWeights(*env, config.reward);
   return env;
 }

@@ -34,7 +34,8 @@ std::vector<std::string> concat(std::vector<std::string> a, const std::vector<st
 std::string encoderRun(const std::string& encoder, const std::string& scene = "pong") {
   return "scene:\n  id: " + scene +
          (scene == "pong" ? "\n  params: {grayscale: true, screen_size: 64, frame_stack: 1}" : "") +
-         "\nalgorithm:\n  id: dqn\n  params: {learning_starts: 50, train_freq: 1, buffer_size: 1000, net_arch: [16]}\n"
+         "\nalgorithm:\n  id: dqn\n  params: {extractor: mlp, learning_starts: 50, train_freq: 1, buffer_size: 1000, "
+         "net_arch: [16]}\n"
          "trainer:\n  seed: 2\n  steps: 120\n  eval_every: 0\n  checkpoint_every: 0\n  log_every: 0\n"
          "  observation: encoder\n  encoder_file: '" +
          encoder + "'\n";
