@@ -300,6 +300,7 @@ std::vector<std::pair<long long, double>> runSeries(const std::filesystem::path&
 std::vector<CurvePoint> meanCurve(const std::vector<std::filesystem::path>& runDirs, const StudyCurve& curve,
                                   long long totalSteps, StudySpread spread) {
   std::vector<std::vector<std::pair<long long, double>>> runs;
+  runs.reserve(runDirs.size());
   for (const auto& dir : runDirs) runs.push_back(runSeries(dir, curve));
 
   // The x range: trainer.steps, or the most episodes of any run.

@@ -141,8 +141,9 @@ CrawlerArena::CrawlerArena(const sim::SceneDescription& scene, const CrawlerScen
   for (int i = 0; i < numAgents; ++i) {
     Agent& agent = m_agents[static_cast<std::size_t>(i)];
     const float spacing = static_cast<float>(config.agentSpacing);
-    agent.origin =
-        Eigen::Vector3f(spacing * static_cast<float>(i % side), spacing * static_cast<float>(i / side), 0.0f);
+    const int column = i % side;
+    const int row = i / side;
+    agent.origin = Eigen::Vector3f(spacing * static_cast<float>(column), spacing * static_cast<float>(row), 0.0f);
     sim::Pose pose = m_startPose;
     pose.position += agent.origin;
     sim::RobotSpec spec = sim::buildCrawler(m_robotConfig, pose, entry.name + std::to_string(i));

@@ -261,6 +261,7 @@ void registerCrawler(core::SceneRegistry& registry) {
                     return std::make_unique<CrawlerBatchEnv>(scene, config, numAgents);
                   // A world per agent: plain envs with the pipeline's time limit, in a VecEnv.
                   std::vector<std::unique_ptr<core::Env>> copies;
+                  copies.reserve(static_cast<std::size_t>(numAgents));
                   for (int i = 0; i < numAgents; ++i)
                     copies.push_back(std::make_unique<core::TimeLimitEnv>(std::make_unique<CrawlerEnv>(scene, config),
                                                                           config.maxEpisodeSteps));

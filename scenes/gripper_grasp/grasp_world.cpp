@@ -49,6 +49,7 @@ std::vector<sim::Pose> settleObjects(const GraspScene& scene, const std::vector<
   }
   for (int s = 0; s < settleSteps; ++s) world.step();
   std::vector<sim::Pose> poses;
+  poses.reserve(indices.size());
   for (int index : indices) poses.push_back(world.bodyPose(index));
   return poses;
 }
