@@ -76,7 +76,8 @@ void expectNoneLostOrDuplicated(const std::vector<StatusRow>& rows, int budget, 
       EXPECT_EQ(retries[r.number], 1) << "failed trial " << r.number << " not retried\n" << out;
     }
   }
-  for (const auto& [failed, count] : retries) {
+  for (const auto& [retried, count] : retries) {
+    const int failed = retried;  // a plain copy: clang 14 cannot capture a structured binding
     const auto it = std::find_if(rows.begin(), rows.end(), [&](const StatusRow& r) { return r.number == failed; });
     EXPECT_TRUE(it != rows.end() && it->state == "FAIL") << "trial " << failed << " retried but not failed\n" << out;
     EXPECT_EQ(count, 1) << out;
