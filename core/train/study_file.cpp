@@ -10,6 +10,7 @@
 
 #include "core/base/atomic_file.h"
 #include "core/base/text_match.h"
+#include "core/params/yaml_fields.h"
 #include "core/params/yaml_load.h"
 
 namespace dojo::core {
@@ -35,62 +36,15 @@ const std::vector<std::string> kSourceNames = {"summary",
                                                "success_length_change"};
 const std::vector<std::string> kSpreadNames = {"2sigma", "2sem", "1sigma"};
 
-std::string joined(const std::vector<std::string>& words) {
-  std::string out;
-  for (const auto& w : words) out += (out.empty() ? "" : ", ") + w;
-  return out;
-}
-
 // The reading context: file name, folder and placeholder values.
-struct Reader {
-  std::string file;
+struct Reader : core::YamlFieldReader {
   std::filesystem::path folder;
   std::filesystem::path resourceDir;
 
-  InputLocation at(const YAML::Node& node, const std::string& key) const {
-    InputLocation where{file, 0, 0, key};
-    if (node.IsDefined() && node.Mark().line >= 0) {
-      where.line = node.Mark().line + 1;
-      where.column = node.Mark().column + 1;
-    }
-    return where;
-  }
-
-  // Rejects keys outside `allowed` (with a suggestion) and repeated keys.
-  void checkKeys(const YAML::Node& node, const std::string& path, const std::vector<std::string>& allowed) const {
-    if (!node.IsMap()) throw InputError(at(node, path), "expected a mapping with keys: " + joined(allowed));
-    std::set<std::string> seen;
-    for (const auto& item : node) {
-      const std::string key = item.first.Scalar();
-      const std::string qualified = path.empty() ? key : path + "." + key;
-      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
-        throw InputError(at(item.first, qualified),
-                         "unknown key" + didYouMean(key, allowed) + "; expected one of: " + joined(allowed));
-      if (!seen.insert(key).second) throw InputError(at(item.first, qualified), "key given twice");
-    }
-  }
-
+  // A scalar with ${resources} and ${study} expanded.
   std::string scalar(const YAML::Node& node, const std::string& key) const {
     if (!node.IsScalar()) throw InputError(at(node, key), "expected a single value");
     return expand(node.Scalar(), at(node, key));
-  }
-
-  long long integer(const YAML::Node& node, const std::string& key, long long min, long long max) const {
-    long long value = 0;
-    if (!node.IsScalar() || !YAML::convert<long long>::decode(node, value))
-      throw InputError(at(node, key), "expected an integer, got '" +
-                                          (node.IsScalar() ? node.Scalar() : std::string("a collection")) + "'");
-    if (value < min || value > max)
-      throw InputError(at(node, key), std::to_string(value) + " is out of range [" + std::to_string(min) + ", " +
-                                          std::to_string(max) + "]");
-    return value;
-  }
-
-  bool boolean(const YAML::Node& node, const std::string& key) const {
-    bool value = false;
-    if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value))
-      throw InputError(at(node, key), "expected true or false");
-    return value;
   }
 
   // A name usable in folder names: letters, digits, '_', '-', '.' (and '/' when `slash`).
@@ -168,7 +122,7 @@ std::vector<StudyOverride> configFileOverrides(const Reader& study, const YAML::
   } catch (const std::exception&) {
     throw InputError(study.at(node, key), "cannot read run config '" + path.string() + "'");
   }
-  Reader file{path.string(), path.parent_path(), study.resourceDir};
+  Reader file{{path.string()}, path.parent_path(), study.resourceDir};
   const YAML::Node root = loadYaml(text, file.file);
   std::vector<StudyOverride> out;
   if (!root.IsDefined() || root.IsNull()) return out;
@@ -253,15 +207,15 @@ std::vector<StudyMetric> parseMetrics(const Reader& r, const YAML::Node& node) {
     r.checkKeys(item, path, kMetricKeys);
     StudyMetric metric;
     if (!item["source"])
-      throw InputError(r.at(item, path + ".source"), "missing; expected one of: " + joined(kSourceNames));
+      throw InputError(r.at(item, path + ".source"), "missing; expected one of: " + core::joinedNames(kSourceNames));
     if (!item["column"])
       throw InputError(r.at(item, path + ".column"), "missing: the summary.json field or CSV column to read");
     const std::string source = r.scalar(item["source"], path + ".source");
     const auto found = std::find(kSourceNames.begin(), kSourceNames.end(), source);
     if (found == kSourceNames.end())
-      throw InputError(r.at(item["source"], path + ".source"), "unknown source '" + source + "'" +
-                                                                   didYouMean(source, kSourceNames) +
-                                                                   "; expected one of: " + joined(kSourceNames));
+      throw InputError(r.at(item["source"], path + ".source"),
+                       "unknown source '" + source + "'" + didYouMean(source, kSourceNames) +
+                           "; expected one of: " + core::joinedNames(kSourceNames));
     metric.source = static_cast<MetricSource>(found - kSourceNames.begin());
     metric.column = r.scalar(item["column"], path + ".column");
     metric.name =
@@ -286,7 +240,7 @@ std::vector<StudyMetric> defaultStudyMetrics() {
 
 StudyFile parseStudyText(const std::string& text, const std::string& fileName, const std::filesystem::path& folder,
                          const std::filesystem::path& resourceDir) {
-  const Reader r{fileName, folder, resourceDir};
+  const Reader r{{fileName}, folder, resourceDir};
   const YAML::Node root = loadYaml(text, fileName);
   StudyFile study;
   study.path = fileName;
@@ -331,7 +285,7 @@ StudyFile parseStudyText(const std::string& text, const std::string& fileName, c
     if (found == kSpreadNames.end())
       throw InputError(r.at(root["spread"], "spread"), "unknown spread '" + spread + "'" +
                                                            didYouMean(spread, kSpreadNames) +
-                                                           "; expected one of: " + joined(kSpreadNames));
+                                                           "; expected one of: " + core::joinedNames(kSpreadNames));
     const StudySpread spreads[] = {StudySpread::TwoSigma, StudySpread::TwoSem, StudySpread::OneSigma};
     study.spread = spreads[found - kSpreadNames.begin()];
   }
@@ -345,7 +299,7 @@ StudyFile parseStudyText(const std::string& text, const std::string& fileName, c
       const auto found = std::find(kCurveAxisNames.begin(), kCurveAxisNames.end(), x);
       if (found == kCurveAxisNames.end())
         throw InputError(r.at(curve["x"], "curve.x"), "unknown axis '" + x + "'" + didYouMean(x, kCurveAxisNames) +
-                                                          "; expected one of: " + joined(kCurveAxisNames));
+                                                          "; expected one of: " + core::joinedNames(kCurveAxisNames));
       study.curve.x = found == kCurveAxisNames.begin() ? CurveAxis::Steps : CurveAxis::Episodes;
     }
   }

@@ -12,6 +12,7 @@
 
 #include "core/base/atomic_file.h"
 #include "core/base/text_match.h"
+#include "core/params/yaml_fields.h"
 #include "core/params/yaml_load.h"
 #include "core/train/json_text.h"
 #include "core/train/study_plan.h"
@@ -33,77 +34,12 @@ const std::vector<std::string> kSourceNames = {"summary",      "metrics_final", 
                                                "metrics_mean", "eval_last",     "eval_best"};
 const std::vector<std::string> kDirectionNames = {"maximize", "minimize"};
 
-std::string joined(const std::vector<std::string>& words) {
-  std::string out;
-  for (const auto& w : words) out += (out.empty() ? "" : ", ") + w;
-  return out;
-}
-
 // The reading context: the file's name for locations.
-struct Reader {
-  std::string file;
-
-  InputLocation at(const YAML::Node& node, const std::string& key) const {
-    InputLocation where{file, 0, 0, key};
-    if (node.IsDefined() && node.Mark().line >= 0) {
-      where.line = node.Mark().line + 1;
-      where.column = node.Mark().column + 1;
-    }
-    return where;
-  }
-
-  void checkKeys(const YAML::Node& node, const std::string& path, const std::vector<std::string>& allowed) const {
-    if (!node.IsMap()) throw InputError(at(node, path), "expected a mapping with keys: " + joined(allowed));
-    std::set<std::string> seen;
-    for (const auto& item : node) {
-      const std::string key = item.first.Scalar();
-      const std::string qualified = path.empty() ? key : path + "." + key;
-      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
-        throw InputError(at(item.first, qualified),
-                         "unknown key" + didYouMean(key, allowed) + "; expected one of: " + joined(allowed));
-      if (!seen.insert(key).second) throw InputError(at(item.first, qualified), "key given twice");
-    }
-  }
-
+struct Reader : core::YamlFieldReader {
+  // A non-empty scalar.
   std::string scalar(const YAML::Node& node, const std::string& key) const {
     if (!node.IsScalar() || node.Scalar().empty()) throw InputError(at(node, key), "expected a single value");
     return node.Scalar();
-  }
-
-  double number(const YAML::Node& node, const std::string& key) const {
-    double value = 0.0;
-    if (!node.IsScalar() || !YAML::convert<double>::decode(node, value) || !std::isfinite(value))
-      throw InputError(at(node, key), "expected a finite number, got '" +
-                                          (node.IsScalar() ? node.Scalar() : std::string("a collection")) + "'");
-    return value;
-  }
-
-  long long integer(const YAML::Node& node, const std::string& key, long long min, long long max) const {
-    long long value = 0;
-    if (!node.IsScalar() || !YAML::convert<long long>::decode(node, value))
-      throw InputError(at(node, key), "expected an integer, got '" +
-                                          (node.IsScalar() ? node.Scalar() : std::string("a collection")) + "'");
-    if (value < min || value > max)
-      throw InputError(at(node, key), std::to_string(value) + " is out of range [" + std::to_string(min) + ", " +
-                                          std::to_string(max) + "]");
-    return value;
-  }
-
-  bool boolean(const YAML::Node& node, const std::string& key) const {
-    bool value = false;
-    if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value))
-      throw InputError(at(node, key), "expected true or false");
-    return value;
-  }
-
-  // One of `names`, with "did you mean" otherwise.
-  std::size_t choice(const YAML::Node& node, const std::string& key, const std::vector<std::string>& names) const {
-    const std::string text = scalar(node, key);
-    const auto found = std::find(names.begin(), names.end(), text);
-    if (found == names.end())
-      throw InputError(at(node, key), "unknown value '" + text + "'" + didYouMean(text, names) +
-                                          "; expected one of: " + joined(names));
-    return static_cast<std::size_t>(found - names.begin());
   }
 
   // A value as YAML text for --set: scalars as written (quoted ones stay quoted), sequences in flow style.
@@ -163,7 +99,8 @@ SweepParam parseParam(const Reader& r, const YAML::Node& keyNode, const YAML::No
   const std::string path = "space." + p.key;
   p.where = r.at(keyNode, p.key);
   r.checkKeys(body, path, kParamKeys);
-  if (!body["type"]) throw InputError(r.at(body, path + ".type"), "missing; expected one of: " + joined(kTypeNames));
+  if (!body["type"])
+    throw InputError(r.at(body, path + ".type"), "missing; expected one of: " + core::joinedNames(kTypeNames));
   p.type = static_cast<SweepParamType>(r.choice(body["type"], path + ".type", kTypeNames));
 
   // Categorical: a non-empty list of distinct choices, and nothing numeric.
@@ -226,8 +163,8 @@ SweepParam parseParam(const Reader& r, const YAML::Node& keyNode, const YAML::No
     for (const auto& v : values) {
       const std::string text = r.valueText(v, path + ".when");
       if (std::find(parent->choices.begin(), parent->choices.end(), text) == parent->choices.end())
-        throw InputError(r.at(v, path + ".when"),
-                         "'" + text + "' is not a choice of " + p.whenKey + " (" + joined(parent->choices) + ")");
+        throw InputError(r.at(v, path + ".when"), "'" + text + "' is not a choice of " + p.whenKey + " (" +
+                                                      core::joinedNames(parent->choices) + ")");
       p.whenValues.push_back(text);
     }
   }
@@ -266,7 +203,8 @@ void parseSweepPart(const Reader& r, const YAML::Node& root, SweepFile& sweep) {
   if (const YAML::Node sampler = root["sampler"]) {
     const YAML::Node name = sampler.IsMap() ? sampler["name"] : sampler;
     if (sampler.IsMap()) r.checkKeys(sampler, "sampler", kSamplerKeys);
-    if (!name) throw InputError(r.at(sampler, "sampler.name"), "missing; expected one of: " + joined(kSamplerNames));
+    if (!name)
+      throw InputError(r.at(sampler, "sampler.name"), "missing; expected one of: " + core::joinedNames(kSamplerNames));
     sweep.sampler = static_cast<SweepSampler>(r.choice(name, "sampler", kSamplerNames));
     if (sampler.IsMap() && sampler["seed"])
       sweep.samplerSeed = r.integer(sampler["seed"], "sampler.seed", 0, 4294967295LL);
@@ -276,7 +214,8 @@ void parseSweepPart(const Reader& r, const YAML::Node& root, SweepFile& sweep) {
   if (const YAML::Node pruner = root["pruner"]) {
     const YAML::Node name = pruner.IsMap() ? pruner["name"] : pruner;
     if (pruner.IsMap()) r.checkKeys(pruner, "pruner", kPrunerKeys);
-    if (!name) throw InputError(r.at(pruner, "pruner.name"), "missing; expected one of: " + joined(kPrunerNames));
+    if (!name)
+      throw InputError(r.at(pruner, "pruner.name"), "missing; expected one of: " + core::joinedNames(kPrunerNames));
     sweep.pruner = static_cast<SweepPruner>(r.choice(name, "pruner", kPrunerNames));
     if (pruner.IsMap() && pruner["startup_trials"])
       sweep.prunerStartupTrials =
@@ -329,7 +268,7 @@ std::string sweepValueText(const SweepParam& param, double value) {
 
 SweepFile parseSweepText(const std::string& text, const std::string& fileName, const std::filesystem::path& folder,
                          const std::filesystem::path& resourceDir) {
-  const Reader r{fileName};
+  const Reader r{{fileName}};
   const YAML::Node root = loadYaml(text, fileName);
   if (!root.IsDefined() || root.IsNull() || !root.IsMap())
     throw InputError({fileName}, "empty sweep file: expected at least `base` and `space`");

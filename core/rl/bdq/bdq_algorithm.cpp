@@ -44,38 +44,17 @@ BranchingQSpec networkSpec(const BdqConfig& config, const std::vector<int>& bran
   return spec;
 }
 
-std::unique_ptr<ReplayBuffer> makeBuffer(const BdqConfig& config, const BehaviourInfo& behaviour) {
-  const int observationSize = behaviour.observationSpace.flatSize();
-  const int actionSize = behaviour.actionSpace.flatSize();
-  const ObservationStorage storage = observationStorageFor(behaviour.observationSpace);
-  if (!config.prioritizedReplay)
-    return std::make_unique<ReplayBuffer>(config.bufferSize, observationSize, actionSize, storage);
-  PrioritizedReplayOptions options;
-  options.alpha = config.prioritizedReplayAlpha;
-  options.beta0 = config.prioritizedReplayBeta0;
-  options.epsilon = config.prioritizedReplayEps;
-  return std::make_unique<PrioritizedReplayBuffer>(config.bufferSize, observationSize, actionSize, options, storage);
-}
-
-// Linear from `start` to `end` over `steps` env steps, or over the run's first `fraction` when steps is 0.
-double ramp(double start, double end, long long steps, double fraction, const TrainingProgress& progress) {
-  if (steps > 0) {
-    const double done = std::min(1.0, static_cast<double>(progress.steps) / static_cast<double>(steps));
-    return start + done * (end - start);
-  }
-  return linearInterpolation(start, end, fraction, progress.remaining());
-}
-
 }  // namespace
 
 BdqAlgorithm::BdqAlgorithm(const BdqConfig& config, const BehaviourInfo& behaviour, std::uint64_t seed)
-    : OffPolicyAlgorithm(behaviour, config.loopSettings(), seed, makeBuffer(config, behaviour)),
+    : OffPolicyAlgorithm(behaviour, config.loopSettings(), seed,
+                         makeQReplayBuffer(config, behaviour, behaviour.actionSpace.flatSize())),
       m_config(config),
       m_params(core::paramSetOf(config)),
       m_branchSizes(branchSizesOf(behaviour.actionSpace)),
       m_workers(makeWorkers(config.features)),
       m_q(config.features, behaviour.observationSpace, networkSpec(config, m_branchSizes), rng()),
-      m_explorationRate(config.explorationInitialEps) {
+      m_exploration{config.explorationInitialEps, 0} {
   m_prioritized = dynamic_cast<PrioritizedReplayBuffer*>(&buffer());
   m_q.setWorkers(m_workers);
   m_actingQ = m_q;
@@ -97,7 +76,7 @@ void BdqAlgorithm::explore(const Eigen::MatrixXf& observations, Eigen::MatrixXf&
   for (Eigen::Index i = 0; i < observations.cols(); ++i)
     for (std::size_t d = 0; d < q.size(); ++d) {
       Eigen::Index choice = 0;
-      if (rng().uniform() < m_explorationRate)
+      if (rng().uniform() < m_exploration.explorationRate)
         choice = static_cast<Eigen::Index>(rng().integer(static_cast<std::uint64_t>(m_branchSizes[d])));
       else
         q[d].col(i).maxCoeff(&choice);
@@ -126,22 +105,17 @@ bool BdqAlgorithm::estimateValues(const Eigen::MatrixXf& observations, Eigen::Ve
 }
 
 void BdqAlgorithm::onStep(const TrainingProgress& progress) {
-  m_explorationRate = ramp(m_config.explorationInitialEps, m_config.explorationFinalEps, m_config.explorationSteps,
-                           m_config.explorationFraction, progress);
-  // 4. Hard target copy.
-  m_stepsSinceTargetUpdate += behaviour().numAgents;
-  if (m_stepsSinceTargetUpdate >= m_config.targetUpdateInterval) {
-    m_stepsSinceTargetUpdate = 0;
-    m_qTarget.copyFrom(m_q);
-  }
+  // ε follows the run's progress; 4. the hard target copy follows the env-step count.
+  if (m_exploration.advance(m_config, progress, behaviour().numAgents)) m_qTarget.copyFrom(m_q);
 }
 
 void BdqAlgorithm::train(int gradientSteps, const TrainingProgress& progress, std::vector<double>& phase) {
   const int batch = loopSettings().batchSize;
   for (auto& optimizer : m_optimizers) optimizer.setLearningRate(m_config.learningRate);
   if (m_prioritized)
-    m_prioritized->setBeta(
-        ramp(m_config.prioritizedReplayBeta0, 1.0, m_config.prioritizedReplayBetaSteps, 1.0, progress));
+    m_prioritized->setBeta(stepsOrFractionRamp(m_config.prioritizedReplayBeta0, 1.0,
+                                               m_config.prioritizedReplayBetaSteps, 1.0, progress.steps,
+                                               progress.remaining()));
 
   double lossSum = 0.0, qSum = 0.0;
   for (int step = 0; step < gradientSteps; ++step) {
@@ -180,7 +154,7 @@ void BdqAlgorithm::train(int gradientSteps, const TrainingProgress& progress, st
   const double n = std::max(1, gradientSteps);
   phase[m_statLoss] = lossSum / n;
   phase[m_statQMean] = qSum / n;
-  phase[m_statExplorationRate] = m_explorationRate;
+  phase[m_statExplorationRate] = m_exploration.explorationRate;
   phase[m_statLearningRate] = m_config.learningRate;
   phase[m_statUpdates] = static_cast<double>(numUpdates());
 }
@@ -192,7 +166,7 @@ void BdqAlgorithm::setParams(const ParamSet& params) {
 }
 
 UpdateStats BdqAlgorithm::scheduleValues() const {
-  return {{"train/exploration_rate", m_explorationRate}, {"train/learning_rate", m_config.learningRate}};
+  return {{"train/exploration_rate", m_exploration.explorationRate}, {"train/learning_rate", m_config.learningRate}};
 }
 
 void BdqAlgorithm::saveModel(core::BinaryWriter& out) const {
@@ -200,8 +174,7 @@ void BdqAlgorithm::saveModel(core::BinaryWriter& out) const {
   m_q.save(out);
   m_qTarget.save(out);
   for (const auto& optimizer : m_optimizers) optimizer.save(out);
-  out.write<double>(m_explorationRate);
-  out.write<std::int64_t>(m_stepsSinceTargetUpdate);
+  m_exploration.save(out);
 }
 
 void BdqAlgorithm::loadModel(core::BinaryReader& in) {
@@ -209,12 +182,7 @@ void BdqAlgorithm::loadModel(core::BinaryReader& in) {
   m_q.load(in);
   m_qTarget.load(in);
   for (auto& optimizer : m_optimizers) optimizer.load(in);
-  const double explorationRate = in.read<double>();
-  const auto stepsSinceTargetUpdate = in.read<std::int64_t>();
-  if (!(explorationRate >= 0.0 && explorationRate <= 1.0) || stepsSinceTargetUpdate < 0)
-    in.corrupt("BDQ exploration state");
-  m_explorationRate = explorationRate;
-  m_stepsSinceTargetUpdate = stepsSinceTargetUpdate;
+  m_exploration.load(in, "BDQ");
   m_actingQ.copyFrom(m_q);
 }
 

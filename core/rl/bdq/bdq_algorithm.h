@@ -29,7 +29,7 @@ class BdqAlgorithm final : public OffPolicyAlgorithm {
   bool estimateValues(const Eigen::MatrixXf& observations, Eigen::VectorXf& values) override;
 
   /// The current ε.
-  double explorationRate() const { return m_explorationRate; }
+  double explorationRate() const { return m_exploration.explorationRate; }
   /// The online network, for tests.
   BranchingQNetwork& network() { return m_q; }
   const BranchingQNetwork& targetNetwork() const { return m_qTarget; }
@@ -52,8 +52,7 @@ class BdqAlgorithm final : public OffPolicyAlgorithm {
   BranchingQNetwork m_actingQ;              // copy for act() and predict(), refreshed after each phase
   BranchingQNetwork m_qTarget;              // hard copy every target_update_interval env steps
   std::vector<nn::Optimizer> m_optimizers;  // one Adam per part of m_q
-  double m_explorationRate;
-  long long m_stepsSinceTargetUpdate = 0;
+  QExplorationState m_exploration;          // ε and the target clock
   int m_statLoss, m_statQMean, m_statExplorationRate, m_statLearningRate, m_statUpdates;
 
   // Per-update buffers.

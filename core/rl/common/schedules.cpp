@@ -23,4 +23,13 @@ double linearInterpolation(double start, double end, double endFraction, double 
   return start + done / endFraction * (end - start);
 }
 
+double stepsOrFractionRamp(double start, double end, long long steps, double fraction, long long stepsDone,
+                           double progressRemaining) {
+  if (steps > 0) {
+    const double done = std::min(1.0, static_cast<double>(stepsDone) / static_cast<double>(steps));
+    return start + done * (end - start);
+  }
+  return linearInterpolation(start, end, fraction, progressRemaining);
+}
+
 }  // namespace dojo::rl

@@ -26,4 +26,9 @@ double scheduleValue(ScheduleKind kind, double initial, double progressRemaining
 /// `endFraction` ∈ (0, 1] of training has passed, then staying at `end`.
 double linearInterpolation(double start, double end, double endFraction, double progressRemaining);
 
+/// Linear from `start` to `end` over `steps` env steps (`stepsDone` so far), or over the run's first
+/// `fraction` (linearInterpolation) when steps is 0.
+double stepsOrFractionRamp(double start, double end, long long steps, double fraction, long long stepsDone,
+                           double progressRemaining);
+
 }  // namespace dojo::rl

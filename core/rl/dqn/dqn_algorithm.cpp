@@ -43,27 +43,16 @@ nn::OptimizerOptions optimizerOptions(const DqnConfig& config) {
   return options;
 }
 
-std::unique_ptr<ReplayBuffer> makeBuffer(const DqnConfig& config, const BehaviourInfo& behaviour) {
-  const int observationSize = behaviour.observationSpace.flatSize();
-  const ObservationStorage storage = observationStorageFor(behaviour.observationSpace);
-  if (!config.prioritizedReplay) return std::make_unique<ReplayBuffer>(config.bufferSize, observationSize, 1, storage);
-  PrioritizedReplayOptions options;
-  options.alpha = config.prioritizedReplayAlpha;
-  options.beta0 = config.prioritizedReplayBeta0;
-  options.epsilon = config.prioritizedReplayEps;
-  return std::make_unique<PrioritizedReplayBuffer>(config.bufferSize, observationSize, 1, options, storage);
-}
-
 }  // namespace
 
 DqnAlgorithm::DqnAlgorithm(const DqnConfig& config, const BehaviourInfo& behaviour, std::uint64_t seed)
-    : OffPolicyAlgorithm(behaviour, config.loopSettings(), seed, makeBuffer(config, behaviour)),
+    : OffPolicyAlgorithm(behaviour, config.loopSettings(), seed, makeQReplayBuffer(config, behaviour, 1)),
       m_config(config),
       m_params(core::paramSetOf(config)),
       m_actionCount(behaviour.actionSpace.nvec.at(0)),
       m_workers(makeWorkers(config.features)),
       m_q(config, behaviour.observationSpace, m_actionCount, rng()),
-      m_explorationRate(config.explorationInitialEps) {
+      m_exploration{config.explorationInitialEps, 0} {
   m_prioritized = dynamic_cast<PrioritizedReplayBuffer*>(&buffer());
   m_q.setWorkers(m_workers);
   m_actingQ = m_q;
@@ -82,7 +71,7 @@ void DqnAlgorithm::explore(const Eigen::MatrixXf& observations, Eigen::MatrixXf&
   // Greedy values for every agent, then one coin per agent: a uniform action with probability ε.
   const Eigen::MatrixXf& q = m_actingQ.forward(observations);
   for (Eigen::Index i = 0; i < observations.cols(); ++i) {
-    if (rng().uniform() < m_explorationRate) {
+    if (rng().uniform() < m_exploration.explorationRate) {
       bufferActions(0, i) = static_cast<float>(rng().integer(static_cast<std::uint64_t>(m_actionCount)));
     } else {
       Eigen::Index best = 0;
@@ -110,20 +99,7 @@ bool DqnAlgorithm::estimateValues(const Eigen::MatrixXf& observations, Eigen::Ve
 
 void DqnAlgorithm::onStep(const TrainingProgress& progress) {
   // ε follows the run's progress; the target network follows the env-step count.
-  if (m_config.explorationSteps > 0) {
-    const double done =
-        std::min(1.0, static_cast<double>(progress.steps) / static_cast<double>(m_config.explorationSteps));
-    m_explorationRate =
-        m_config.explorationInitialEps + done * (m_config.explorationFinalEps - m_config.explorationInitialEps);
-  } else {
-    m_explorationRate = linearInterpolation(m_config.explorationInitialEps, m_config.explorationFinalEps,
-                                            m_config.explorationFraction, progress.remaining());
-  }
-  m_stepsSinceTargetUpdate += behaviour().numAgents;
-  if (m_stepsSinceTargetUpdate >= m_config.targetUpdateInterval) {
-    m_stepsSinceTargetUpdate = 0;
-    syncTarget();
-  }
+  if (m_exploration.advance(m_config, progress, behaviour().numAgents)) syncTarget();
 }
 
 void DqnAlgorithm::syncTarget() {
@@ -184,7 +160,7 @@ void DqnAlgorithm::train(int gradientSteps, const TrainingProgress& progress, st
   const double n = std::max(1, gradientSteps);
   phase[m_statLoss] = lossSum / n;
   phase[m_statQMean] = qSum / n;
-  phase[m_statExplorationRate] = m_explorationRate;
+  phase[m_statExplorationRate] = m_exploration.explorationRate;
   phase[m_statLearningRate] = m_config.learningRate;
   phase[m_statUpdates] = static_cast<double>(numUpdates());
 }
@@ -208,7 +184,7 @@ void DqnAlgorithm::setParams(const ParamSet& params) {
 }
 
 UpdateStats DqnAlgorithm::scheduleValues() const {
-  return {{"train/exploration_rate", m_explorationRate}, {"train/learning_rate", m_config.learningRate}};
+  return {{"train/exploration_rate", m_exploration.explorationRate}, {"train/learning_rate", m_config.learningRate}};
 }
 
 void DqnAlgorithm::saveModel(core::BinaryWriter& out) const {
@@ -216,8 +192,7 @@ void DqnAlgorithm::saveModel(core::BinaryWriter& out) const {
   m_q.save(out);
   m_qTarget.save(out);
   for (const auto& optimizer : m_optimizers) optimizer.save(out);
-  out.write<double>(m_explorationRate);
-  out.write<std::int64_t>(m_stepsSinceTargetUpdate);
+  m_exploration.save(out);
 }
 
 void DqnAlgorithm::loadModel(core::BinaryReader& in) {
@@ -225,12 +200,7 @@ void DqnAlgorithm::loadModel(core::BinaryReader& in) {
   m_q.load(in);
   m_qTarget.load(in);
   for (auto& optimizer : m_optimizers) optimizer.load(in);
-  const double explorationRate = in.read<double>();
-  const auto stepsSinceTargetUpdate = in.read<std::int64_t>();
-  if (!(explorationRate >= 0.0 && explorationRate <= 1.0) || stepsSinceTargetUpdate < 0)
-    in.corrupt("DQN exploration state");
-  m_explorationRate = explorationRate;
-  m_stepsSinceTargetUpdate = stepsSinceTargetUpdate;
+  m_exploration.load(in, "DQN");
   m_actingQ.copyFrom(m_q);
 }
 

@@ -10,6 +10,7 @@
 #include "core/rl/common/feature_extractor.h"
 #include "core/rl/common/off_policy_algorithm.h"
 #include "core/rl/common/prioritized_replay_buffer.h"
+#include "core/rl/common/q_learning_settings.h"
 #include "core/rl/dqn/dqn_q_function.h"
 
 namespace dojo::rl {
@@ -22,54 +23,29 @@ enum class DqnLoss {
 };
 
 /// DQN hyperparameters, with Stable-Baselines3's key names and defaults (plus Double DQN,
-/// prioritized replay, the optimizer and hidden-layer normalization).
-struct DqnConfig : OffPolicySettings {
-  /// SB3's DQN loop defaults: 32 transitions per gradient step, an update phase every 4 vector steps.
-  DqnConfig() : OffPolicySettings{.batchSize = 32, .trainFreq = 4} {}
+/// prioritized replay, the optimizer and hidden-layer normalization). The keys every Q-learner
+/// shares are QLearningSettings'.
+struct DqnConfig : QLearningSettings {
+  /// SB3's DQN defaults: 32 transitions per gradient step, an update phase every 4 vector steps, a
+  /// target copy every 10,000 env steps, final ε 0.05.
+  DqnConfig() : QLearningSettings({.batchSize = 32, .trainFreq = 4}, 10000, 0.05) {}
 
-  /// Optimizer step size (learning_rate, > 0).
-  double learningRate = 1e-4;
   /// Target update coefficient: 1 copies the network, < 1 is Polyak averaging (tau, in (0, 1]).
   double tau = 1.0;
-  /// Discount factor (gamma, in [0, 1]).
-  double gamma = 0.99;
-  /// Env steps (summed over agents) between target-network updates (target_update_interval, ≥ 1).
-  int targetUpdateInterval = 10000;
-  /// Fraction of the run over which ε falls from its initial to its final value (exploration_fraction, in [0, 1]).
-  double explorationFraction = 0.1;
-  /// Env steps over which ε falls to its final value; when > 0 it replaces exploration_fraction, so
-  /// the ramp does not depend on the run length (exploration_steps, ≥ 0).
-  long long explorationSteps = 0;
-  /// ε at the start (exploration_initial_eps, in [0, 1]).
-  double explorationInitialEps = 1.0;
-  /// ε after the decay (exploration_final_eps, in [0, 1]).
-  double explorationFinalEps = 0.05;
   /// Loss on the TD error, mean over the batch (loss).
   DqnLoss loss = DqnLoss::Huber;
-  /// Global gradient-norm limit; 0 disables clipping (max_grad_norm, ≥ 0).
-  double maxGradNorm = 10.0;
   /// Hidden layer widths of the Q-network (net_arch).
   std::vector<int> netArch = {64, 64};
   /// Hidden activation (activation_fn).
   nn::Activation activationFn = nn::Activation::Relu;
   /// Normalization after each hidden linear layer (normalization).
   nn::Normalization normalization = nn::Normalization::None;
-  /// Use Double-DQN targets: the online network picks a′, the target network scores it (double_q).
-  bool doubleQ = false;
   /// Dueling streams Q = V + A − mean A, each of net_arch, over the extractor's features (dueling).
   bool dueling = false;
   /// Optimizer (optimizer).
   nn::OptimizerOptions::Kind optimizer = nn::OptimizerOptions::Kind::Adam;
   /// L2 penalty (adam, sgd) or decoupled weight decay (adamw) (weight_decay, ≥ 0).
   double weightDecay = 0.0;
-  /// Sample transitions in proportion to their TD error (prioritized_replay).
-  bool prioritizedReplay = false;
-  /// Prioritization exponent α (prioritized_replay_alpha, in [0, 1]).
-  double prioritizedReplayAlpha = 0.6;
-  /// Initial importance exponent β, annealed linearly to 1 over the run (prioritized_replay_beta0, in [0, 1]).
-  double prioritizedReplayBeta0 = 0.4;
-  /// Added to |TD error| for the priority (prioritized_replay_eps, > 0).
-  double prioritizedReplayEps = 1e-6;
   /// The feature extractor under the Q head (extractor, conv, features_dim, extra_channels, learner_threads).
   ExtractorSettings features;
 
@@ -79,14 +55,7 @@ struct DqnConfig : OffPolicySettings {
   template <class Binder>
   void describe(Binder& b) {
     using core::ApplyWhen;
-    b.field(learningRate, {.key = "learning_rate",
-                           .label = "Learning rate",
-                           .help = "Optimizer step size.",
-                           .min = 1e-7,
-                           .max = 1.0,
-                           .logScale = true,
-                           .group = "Optimizer",
-                           .when = ApplyWhen::Live});
+    describeLearningRate(b);
     describeReplay(b);
     b.field(tau, {.key = "tau",
                   .label = "Target τ",
@@ -95,58 +64,11 @@ struct DqnConfig : OffPolicySettings {
                   .max = 1.0,
                   .group = "Targets",
                   .when = ApplyWhen::Live});
-    b.field(gamma, {.key = "gamma",
-                    .label = "Discount γ",
-                    .help = "Discount factor per step.",
-                    .min = 0.0,
-                    .max = 1.0,
-                    .group = "Targets"});
+    describeGamma(b);
     describeSchedule(b);
-    b.field(targetUpdateInterval, {.key = "target_update_interval",
-                                   .label = "Target interval",
-                                   .help = "Env steps between target-network updates.",
-                                   .min = 1,
-                                   .max = 1e9,
-                                   .unit = "steps",
-                                   .group = "Targets",
-                                   .when = ApplyWhen::Live});
-    b.field(explorationFraction, {.key = "exploration_fraction",
-                                  .label = "ε decay fraction",
-                                  .help = "Fraction of the run over which ε falls to its final value.",
-                                  .min = 0.0,
-                                  .max = 1.0,
-                                  .group = "Exploration",
-                                  .when = ApplyWhen::Live});
-    b.field(explorationSteps, {.key = "exploration_steps",
-                               .label = "ε decay steps",
-                               .help = "Env steps over which ε falls to its final value; 0 uses exploration_fraction "
-                                       "of the run instead.",
-                               .min = 0,
-                               .max = 1e12,
-                               .unit = "steps",
-                               .group = "Exploration",
-                               .when = ApplyWhen::Live});
-    b.field(explorationInitialEps, {.key = "exploration_initial_eps",
-                                    .label = "Initial ε",
-                                    .help = "Probability of a random action at the start.",
-                                    .min = 0.0,
-                                    .max = 1.0,
-                                    .group = "Exploration",
-                                    .when = ApplyWhen::Live});
-    b.field(explorationFinalEps, {.key = "exploration_final_eps",
-                                  .label = "Final ε",
-                                  .help = "Probability of a random action after the decay.",
-                                  .min = 0.0,
-                                  .max = 1.0,
-                                  .group = "Exploration",
-                                  .when = ApplyWhen::Live});
-    b.field(maxGradNorm, {.key = "max_grad_norm",
-                          .label = "Max gradient norm",
-                          .help = "Global L2 norm the gradient is clipped to; 0 disables clipping.",
-                          .min = 0.0,
-                          .max = 1e6,
-                          .group = "Optimizer",
-                          .when = ApplyWhen::Live});
+    describeTargetInterval(b);
+    describeExploration(b);
+    describeGradientClip(b);
     b.enumField(loss,
                 {.key = "loss",
                  .label = "Loss",
@@ -170,10 +92,7 @@ struct DqnConfig : OffPolicySettings {
                  .help = "Normalization after each hidden linear layer.",
                  .group = "Network"},
                 nn::normalizationChoices());
-    b.field(doubleQ, {.key = "double_q",
-                      .label = "Double DQN",
-                      .help = "The online network picks the next action and the target network scores it.",
-                      .group = "Targets"});
+    describeDoubleQ(b);
     b.field(dueling, {.key = "dueling",
                       .label = "Dueling",
                       .help = "Separate value and advantage streams (each of net_arch) combined as Q = V + A − mean A, "
@@ -190,29 +109,7 @@ struct DqnConfig : OffPolicySettings {
                           .min = 0.0,
                           .max = 1.0,
                           .group = "Optimizer"});
-    b.field(prioritizedReplay, {.key = "prioritized_replay",
-                                .label = "Prioritized replay",
-                                .help = "Sample transitions in proportion to their TD error (Schaul et al. 2016).",
-                                .group = "Replay"});
-    b.field(prioritizedReplayAlpha, {.key = "prioritized_replay_alpha",
-                                     .label = "Priority α",
-                                     .help = "Prioritization exponent; 0 is uniform sampling.",
-                                     .min = 0.0,
-                                     .max = 1.0,
-                                     .group = "Replay"});
-    b.field(prioritizedReplayBeta0, {.key = "prioritized_replay_beta0",
-                                     .label = "Initial β",
-                                     .help = "Importance-sampling exponent at the start, annealed to 1.",
-                                     .min = 0.0,
-                                     .max = 1.0,
-                                     .group = "Replay"});
-    b.field(prioritizedReplayEps, {.key = "prioritized_replay_eps",
-                                   .label = "Priority ε",
-                                   .help = "Added to the absolute TD error to form the priority.",
-                                   .min = 1e-12,
-                                   .max = 1.0,
-                                   .logScale = true,
-                                   .group = "Replay"});
+    describePrioritizedReplay(b);
     features.describeExtractor(b);
   }
 };
@@ -235,7 +132,7 @@ class DqnAlgorithm final : public OffPolicyAlgorithm {
   bool estimateValues(const Eigen::MatrixXf& observations, Eigen::VectorXf& values) override;
 
   /// The current ε.
-  double explorationRate() const { return m_explorationRate; }
+  double explorationRate() const { return m_exploration.explorationRate; }
   /// The online Q-network (plain form; empty when dueling), for tests and export.
   const nn::Network& qNetwork() const { return m_q.plain(); }
   /// The online Q-function, plain or dueling.
@@ -263,8 +160,7 @@ class DqnAlgorithm final : public OffPolicyAlgorithm {
   DqnQFunction m_actingQ;          // copy of m_q for act() and predict(), synced after each phase
   DqnQFunction m_qTarget;
   std::vector<nn::Optimizer> m_optimizers;  // one per part of m_q (one when plain)
-  double m_explorationRate;
-  long long m_stepsSinceTargetUpdate = 0;
+  QExplorationState m_exploration;          // ε and the target clock
   // Statistics of a phase (means over its gradient steps).
   int m_statLoss, m_statQMean, m_statExplorationRate, m_statLearningRate, m_statUpdates;
 

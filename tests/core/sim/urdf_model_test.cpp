@@ -77,7 +77,8 @@ TEST(UrdfModel, TestArmParsesWithItsJointsLimitsAndShapes) {
 
 TEST(UrdfModel, NonDiagonalInertiaIsDiagonalisedIntoThePrincipalFrame) {
   // ixx = iyy = 0.0095, ixy = 0.0004: moments 0.0091 and 0.0099 about the xy diagonals.
-  const UrdfLink& arm = loadUrdfModel(kRobots / "test_arm.urdf").links[1];
+  const UrdfModel model = loadUrdfModel(kRobots / "test_arm.urdf");
+  const UrdfLink& arm = model.links[1];
   std::vector<double> moments(arm.principalMoments.data(), arm.principalMoments.data() + 3);
   std::sort(moments.begin(), moments.end());
   EXPECT_NEAR(moments[0], 0.001, 1e-12);
