@@ -39,7 +39,8 @@ StudyRunner::StudyRunner(const Catalog& catalog, StudyPlan plan, std::filesystem
   const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   m_jobs = std::clamp(jobs > 0 ? jobs : hardware, 1, std::max(1, static_cast<int>(m_plan.runs.size())));
 
-  // Existing run folders must belong to this plan: same resolved config, byte for byte.
+  // Existing run folders must belong to this plan: the same config once resolved again, so a key
+  // added to the program since (at its default) or a new key order does not orphan finished runs.
   m_progress.total = static_cast<int>(m_plan.runs.size());
   for (const auto& run : m_plan.runs) {
     const auto dir = m_studyDir / run.folder;
@@ -48,7 +49,7 @@ StudyRunner::StudyRunner(const Catalog& catalog, StudyPlan plan, std::filesystem
     if (std::filesystem::exists(configPath, error)) {
       std::string existing;
       try {
-        existing = readWholeFile(configPath);
+        existing = resolveRunConfig(m_catalog, {.file = configPath}).toYaml();
       } catch (const std::exception&) {
       }
       if (existing != m_plan.runConfig(run).toYaml())

@@ -409,6 +409,27 @@ TEST(StudyRunner, RefusesRunFoldersMadeWithAnotherConfig) {
   }
 }
 
+TEST(StudyRunner, KeepsRunFoldersWhoseConfigOnlyLacksKeysAtTheirDefaults) {
+  // A run made before a key existed (here trainer.tensorboard, at its default) still belongs to the
+  // plan; the same run with another learning rate does not.
+  ScratchDir dir;
+  const StudyPlan p = plan(tinyStudy());
+  const StudyRun& run = p.runs.front();
+  std::string yaml = p.runConfig(run).toYaml();
+  const auto line = yaml.find("  tensorboard: false\n");
+  ASSERT_NE(line, std::string::npos) << yaml;
+  yaml.erase(line, std::string("  tensorboard: false\n").size());
+  std::filesystem::create_directories(dir / run.folder);
+  writeFileAtomically(dir / run.folder / "config.yaml", yaml);
+  EXPECT_NO_THROW(StudyRunner(testing::catalog(), p, dir.path(), 1));
+
+  const auto rate = yaml.find("learning_rate: ") + std::string("learning_rate: ").size();
+  ASSERT_GT(rate, std::string("learning_rate: ").size());
+  yaml.replace(rate, yaml.find('\n', rate) - rate, "0.000123");
+  writeFileAtomically(dir / run.folder / "config.yaml", yaml);
+  EXPECT_THROW(StudyRunner(testing::catalog(), p, dir.path(), 1), InputError);
+}
+
 // Runs a study to the end and returns the reports.
 std::vector<StudyRunReport> runStudy(const StudyPlan& p, const std::filesystem::path& dir, int jobs) {
   std::vector<StudyRunReport> reports;
