@@ -4,7 +4,8 @@
 //    episode between the static bodies and the robot, so the drawables are ordered static bodies,
 //    objects, gripper links.
 // 2. Objects settle in a world without the gripper (the seed adds it afterwards, and the gripper's
-//    multibody at 150 solver iterations would cost more than the whole settle).
+//    multibody at 150 solver iterations would cost more than the whole settle). Settling is 90 % of
+//    a reset, so each phase may end once every object is at rest (settle_rest_speed).
 #include "scenes/gripper_grasp/grasp_world.h"
 
 #include "core/base/input_error.h"
@@ -37,17 +38,35 @@ GraspScene loadGraspScene(const std::string& scene, int solverIterations) {
   return out;
 }
 
-std::vector<sim::Pose> settleObjects(const GraspScene& scene, const std::vector<sim::BodySpec>& objects, int dropSteps,
-                                     int settleSteps) {
+namespace {
+
+// Runs up to `maxSteps` physics steps, stopping once every body in `bodies` has moved slower than
+// `restSpeed` for kSettleRestSteps steps in a row (never with restSpeed 0).
+void stepUntilRest(sim::World& world, const std::vector<int>& bodies, int maxSteps, double restSpeed) {
+  int slowSteps = 0;
+  for (int s = 0; s < maxSteps; ++s) {
+    world.step();
+    if (restSpeed <= 0.0) continue;
+    bool slow = true;
+    for (int body : bodies) slow = slow && world.bodyLinearVelocity(body).norm() < restSpeed;
+    slowSteps = slow ? slowSteps + 1 : 0;
+    if (slowSteps >= kSettleRestSteps) return;
+  }
+}
+
+}  // namespace
+
+std::vector<sim::Pose> settleObjects(const GraspScene& scene, const std::vector<sim::BodySpec>& objects,
+                                     const SettleSteps& steps) {
   // Static scenery, then one object at a time, then all together.
   sim::World world(scene.description.world);
   for (const sim::BodySpec& body : scene.description.bodies) world.addBody(body);
   std::vector<int> indices;
   for (const sim::BodySpec& object : objects) {
     indices.push_back(world.addBody(object));
-    for (int s = 0; s < dropSteps; ++s) world.step();
+    stepUntilRest(world, indices, steps.drop, steps.restSpeed);
   }
-  for (int s = 0; s < settleSteps; ++s) world.step();
+  stepUntilRest(world, indices, steps.settle, steps.restSpeed);
   std::vector<sim::Pose> poses;
   poses.reserve(indices.size());
   for (int index : indices) poses.push_back(world.bodyPose(index));

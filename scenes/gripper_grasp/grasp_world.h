@@ -27,10 +27,24 @@ struct GraspScene {
 /// camera. `solverIterations` replaces the file's. Errors name the file and the key.
 GraspScene loadGraspScene(const std::string& scene, int solverIterations);
 
-/// Drops each object alone at its pose, `dropSteps` physics steps apart, then lets them all settle
-/// for `settleSteps`, in a world of the scene's static bodies only; returns the resting poses.
-std::vector<sim::Pose> settleObjects(const GraspScene& scene, const std::vector<sim::BodySpec>& objects, int dropSteps,
-                                     int settleSteps);
+/// How long objects fall and settle at reset.
+struct SettleSteps {
+  /// Physics steps each object falls alone before the next is dropped.
+  int drop = 96;
+  /// Physics steps all settle together at the end.
+  int settle = 240;
+  /// A phase ends early once every object has moved slower than this (m/s) for kSettleRestSteps
+  /// steps in a row; 0 runs every step.
+  double restSpeed = 0.0;
+};
+
+/// Consecutive slow steps that count as rest.
+inline constexpr int kSettleRestSteps = 12;
+
+/// Drops each object alone at its pose, then lets them all settle, as `steps` says, in a world of
+/// the scene's static bodies only; returns the resting poses.
+std::vector<sim::Pose> settleObjects(const GraspScene& scene, const std::vector<sim::BodySpec>& objects,
+                                     const SettleSteps& steps);
 
 /// The episode's world: static bodies, then the objects (at their specs' poses), then the gripper,
 /// with the scene's first camera on it.

@@ -59,6 +59,9 @@ struct GripperGraspConfig {
   int dropSteps = 96;
   /// Physics steps everything settles before the gripper is added (1 s), in [0, 10000].
   int settleSteps = 240;
+  /// A drop or the settle ends early once every object has moved slower than this for
+  /// kSettleRestSteps physics steps in a row, m/s; 0 always runs the full steps (the seed), in [0, 1].
+  double settleRestSpeed = 0.005;
   /// A grasp is detected when closed with a width above this, m, in [0, 0.05].
   double graspWidth = 0.005;
   /// Simplified: descent per step, m, in [0.001, 0.05].
@@ -247,6 +250,17 @@ struct GripperGraspConfig {
                           .unit = "steps",
                           .group = "Physics",
                           .when = R});
+    b.field(settleRestSpeed,
+            {.key = "settle_rest_speed",
+             .label = "Rest speed",
+             .help = "A drop or the settle at reset ends early once every object has moved slower than "
+                     "this for 12 physics steps in a row; 0 always runs drop_steps and settle_steps, "
+                     "as the seed.",
+             .min = 0.0,
+             .max = 1.0,
+             .unit = "m/s",
+             .group = "Physics",
+             .when = R});
     b.field(graspWidth, {.key = "grasp_width",
                          .label = "Grasp width",
                          .help = "A grasp is detected while closed with a finger width above this, in m.",

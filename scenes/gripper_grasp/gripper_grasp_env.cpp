@@ -171,7 +171,9 @@ void GripperGraspEnv::startEpisode() {
       body.pose.orientation = randomOrientation(m_rng);
       objects.push_back(std::move(body));
     }
-    const std::vector<sim::Pose> rest = settleObjects(m_scene, objects, m_config.dropSteps, m_config.settleSteps);
+    const std::vector<sim::Pose> rest = settleObjects(
+        m_scene, objects,
+        {.drop = m_config.dropSteps, .settle = m_config.settleSteps, .restSpeed = m_config.settleRestSpeed});
     for (std::size_t k = 0; k < objects.size(); ++k) objects[k].pose = rest[k];
     m_world = std::make_unique<GraspWorld>(m_scene, objects);
     const double h0 =

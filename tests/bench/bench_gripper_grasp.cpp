@@ -94,6 +94,20 @@ Row measure(const core::SceneEntry& entry, int iterations, int steps) {
   return row;
 }
 
+// CPU ms per reset at 150 iterations with the scene parameters `set` (name, value pairs).
+double resetCpuMs(const core::SceneEntry& entry, const std::vector<std::pair<std::string, core::ParamValue>>& set) {
+  core::ParamSet params(entry.paramSpecs());
+  for (const auto& [key, value] : set) params.set(key, value);
+  scenes::GripperGraspEnv env(scenes::gripperGraspConfigFrom(params));
+  Eigen::VectorXf observation;
+  env.reset(1, observation);
+  constexpr int kResets = 20;
+  const Cost c = timed([&] {
+    for (int i = 0; i < kResets; ++i) env.reset(std::nullopt, observation);
+  });
+  return 1e3 * c.cpu / kResets;
+}
+
 }  // namespace
 }  // namespace dojo
 
@@ -121,5 +135,13 @@ int main(int argc, char** argv) {
   }
   std::printf("ratio 50 / 150 iterations, env steps/s (cpu): %.2f\n",
               (rows[1].steps / rows[1].envSteps.cpu) / (rows[0].steps / rows[0].envSteps.cpu));
+  // Where a reset's time goes: the objects' drop and settle against the rest (world, camera).
+  const double toRest = resetCpuMs(entry, {});
+  const double full = resetCpuMs(entry, {{"settle_rest_speed", 0.0}});
+  const double noSettle = resetCpuMs(entry, {{"drop_steps", 0LL}, {"settle_steps", 0LL}});
+  std::printf(
+      "reset cpu ms at 150 iterations: %.1f settling to rest (default), %.1f with every drop and settle step "
+      "(settle_rest_speed 0), %.1f without settling; full / to-rest %.2f\n",
+      toRest, full, noSettle, full / toRest);
   return 0;
 }
