@@ -14,6 +14,7 @@ option(DOJO_WERROR "Treat compiler warnings as errors" OFF)
 option(DOJO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DOJO_BUILD_GUI "Build the Qt studio (widgets/ and the GUI parts of app/)" ON)
 option(DOJO_BUILD_TESTS "Build the test suite" ON)
+option(DOJO_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; libraries instrumented with ASan+UBSan)" OFF)
 option(DOJO_NATIVE "Optimize for this machine's CPU (AVX2/FMA for Eigen); the project always builds where it runs" ON)
 
 # Compiler cache when present: rebuilds after a branch switch take seconds.
@@ -39,6 +40,17 @@ endif()
 # an ASan finding, so a test cannot pass with a UBSan report in its log.
 if(DOJO_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
+endif()
+
+# `bash scripts/dojo fuzz` builds with this in build-fuzz/ (clang, no GUI, no tests): every library gets
+# libFuzzer's coverage hooks and the sanitizers; only the targets in tests/fuzz link the fuzzer's main.
+if(DOJO_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "DOJO_FUZZ needs clang (CXX=clang++): libFuzzer is part of clang")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -gline-tables-only)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
 endif()
 
@@ -70,6 +82,10 @@ if(DOJO_BUILD_GUI)
   add_subdirectory(widgets)
 endif()
 add_subdirectory(app)
+
+if(DOJO_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(DOJO_BUILD_TESTS)
   enable_testing()
