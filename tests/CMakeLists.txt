@@ -125,3 +125,8 @@ if(TARGET dojo_widgets)
     set_tests_properties(widgets.${stem} PROPERTIES LABELS gui TIMEOUT 120)
   endforeach()
 endif()
+
+# Fuzz targets: the regression replayer fuzz.regressions.<kind> (the libFuzzer build is -DDOJO_FUZZ=ON).
+if(NOT DOJO_FUZZ)
+  add_subdirectory(fuzz)
+endif()

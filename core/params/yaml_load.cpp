@@ -29,8 +29,14 @@ void walk(const YAML::Node& node, const std::string& file, const std::string& pa
   if (!node.IsMap()) return;
 
   // Each scalar key once per mapping: the second occurrence is the error, the first is named in it.
+  // A list or mapping as a key (YAML's `? [a, b]: 1`) names nothing in any of our files.
   std::map<std::string, std::pair<int, int>> seen;
   for (const auto& item : node) {
+    if (item.first.IsSequence() || item.first.IsMap()) {
+      const std::pair<int, int> at = positionOf(item.first);
+      throw InputError({file, at.first, at.second, path},
+                       std::string("a key must be a name, not a ") + (item.first.IsMap() ? "mapping" : "list"));
+    }
     if (!item.first.IsScalar()) {
       walk(item.second, file, path);
       continue;

@@ -42,6 +42,13 @@ TEST(YamlLoad, AcceptsTheSameKeyInDifferentMappings) {
   EXPECT_TRUE(loadYamlText("", "f.yaml").IsNull());
 }
 
+// Found by fuzz_scene_file (tests/fuzz/regressions/scene_file/list_as_key.yaml): a complex key
+// reached a loader's key.as<std::string>() and escaped as YAML::TypedBadConversion.
+TEST(YamlLoad, RefusesAListOrAMappingAsAKey) {
+  EXPECT_STREQ(errorOf("bodies:\n  ? [a, b]\n  : 1\n").what(), "f.yaml:2:5: bodies: a key must be a name, not a list");
+  EXPECT_STREQ(errorOf("? {a: 1}\n: 2\n").what(), "f.yaml:1:3: a key must be a name, not a mapping");
+}
+
 TEST(YamlLoad, LeavesSyntaxErrorsToTheCaller) { EXPECT_THROW(loadYamlText("a: [1, 2\n", "f.yaml"), YAML::Exception); }
 
 TEST(YamlLoad, SetValuesRefuseDuplicateKeysToo) {

@@ -16,7 +16,6 @@ namespace {
 // Removes the scratch folder when the fuzzer exits normally (a crash leaves it for inspection).
 void removeScratch() {
   std::error_code ignored;
-  std::filesystem::current_path(std::filesystem::temp_directory_path(), ignored);
   std::filesystem::remove_all(scratchDir(), ignored);
 }
 
@@ -33,7 +32,6 @@ const std::filesystem::path& scratchDir() {
         std::filesystem::temp_directory_path() / ("dojo-fuzz-" + std::to_string(static_cast<long>(getpid())));
     std::filesystem::remove_all(path);
     std::filesystem::create_directories(path);
-    std::filesystem::current_path(path);
     std::atexit(removeScratch);
     return path;
   }();
@@ -94,13 +92,14 @@ std::string sealContainer(std::string_view magic8, std::string_view versionAndPa
 
 std::pair<std::string, std::vector<std::string>> splitAtMarker(const std::string& input, const std::string& marker) {
   // The document ends at the marker line; each later line is one value.
-  const std::string needle = "\n" + marker + "\n";
-  const std::size_t at = input.find(needle);
+  const std::string line = marker + "\n";
+  std::size_t at = input.rfind(line, 0) == 0 ? 0 : input.find("\n" + line);
   if (at == std::string::npos) return {input, {}};
+  if (at > 0) ++at;  // the document keeps its last newline
   std::vector<std::string> lines;
-  std::istringstream rest(input.substr(at + needle.size()));
-  for (std::string line; std::getline(rest, line);) lines.push_back(line);
-  return {input.substr(0, at + 1), lines};
+  std::istringstream rest(input.substr(at + line.size()));
+  for (std::string value; std::getline(rest, value);) lines.push_back(value);
+  return {input.substr(0, at), lines};
 }
 
 }  // namespace dojo::fuzz

@@ -16,8 +16,8 @@ namespace dojo::fuzz {
 /// The fuzzer's bytes as a string.
 std::string inputBytes(const std::uint8_t* data, std::size_t size);
 
-/// This process's scratch folder (created on first use, removed at exit); it is also the working
-/// directory, so relative paths in an input resolve inside it.
+/// This process's scratch folder (created on first use, removed at exit). It is not the working
+/// directory: libFuzzer reads its corpus and writes its findings by the paths it was given.
 const std::filesystem::path& scratchDir();
 
 /// Writes `bytes` to `name` in the scratch folder (a plain write: the loaders read whole files)
