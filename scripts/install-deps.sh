@@ -25,8 +25,9 @@ packages=(
   libonnx-dev libprotobuf-dev protobuf-compiler
   # URDF robots: liburdfdom, tinyxml2 for line numbers, assimp for meshes.
   liburdfdom-dev libtinyxml2-dev libassimp-dev
-  # dojo fuzz: the zstd tool unpacks replay seeds (tests/fuzz/make_corpus.py); libFuzzer is clang's.
-  zstd python3
+  # dojo fuzz: the zstd tool unpacks replay seeds (tests/fuzz/make_corpus.py), time measures CPU
+  # seconds per target; libFuzzer is clang's.
+  zstd python3 time
 )
 # Benchmarks compare against PyTorch on the CPU (Debian's build, run with /usr/bin/python3).
 # Debian's torch calls BLAS through libblas.so.3; OpenBLAS registers itself as that alternative with
