@@ -11,14 +11,16 @@
 namespace dojo::core {
 namespace {
 
-// The location of a node: file, line, column and dotted key.
+// The location of a node: file, line, column and dotted key (no line for a node that is not there,
+// such as a child looked up in a scalar: yaml-cpp throws when asked its mark).
 InputLocation at(const std::string& file, const YAML::Node& node, const std::string& key) {
+  if (!node.IsDefined()) return {file, 0, 0, key};
   return {file, node.Mark().line + 1, node.Mark().column + 1, key};
 }
 
 // A required child of a mapping.
 YAML::Node child(const YAML::Node& map, const std::string& name, const std::string& file, const std::string& key) {
-  if (!map.IsMap()) throw InputError(at(file, map, key), "expected a mapping");
+  if (!map.IsDefined() || !map.IsMap()) throw InputError(at(file, map, key), "expected a mapping");
   const YAML::Node node = map[name];
   if (!node) throw InputError(at(file, map, key.empty() ? name : key + "." + name), "missing field");
   return node;

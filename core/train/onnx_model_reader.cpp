@@ -59,6 +59,13 @@ class GraphView {
       if (n->op_type() == type) return *n;
     throw error("graph.node " + group, "expected a " + type + " node");
   }
+  // Input `i` of a node, required (a node with fewer inputs is refused, not indexed past its end).
+  const std::string& inputOf(const onnx::NodeProto& n, int i) const {
+    if (i >= n.input_size())
+      throw error("graph.node " + n.name(), "expected " + n.op_type() + " with at least " + std::to_string(i + 1) +
+                                                " inputs, found " + std::to_string(n.input_size()));
+    return n.input(i);
+  }
   static long long attribute(const onnx::NodeProto& n, const std::string& name, long long fallback) {
     for (const auto& a : n.attribute())
       if (a.name() == name) return a.type() == onnx::AttributeProto::INTS && a.ints_size() ? a.ints(0) : a.i();
@@ -82,23 +89,23 @@ LayerData linearOf(const GraphView& g, const std::string& group) {
   const onnx::NodeProto& gemm = g.op(g.group(group), "Gemm", group);
   if (gemm.input_size() != 3 || GraphView::attribute(gemm, "transB", 0) != 1)
     throw g.error("graph.node " + group, "expected Gemm(x, W, b) with transB = 1");
-  const auto dims = g.dims(gemm.input(1));
-  if (dims.size() != 2) throw g.error("initializer " + gemm.input(1), "expected a matrix");
+  const auto dims = g.dims(g.inputOf(gemm, 1));
+  if (dims.size() != 2) throw g.error("initializer " + g.inputOf(gemm, 1), "expected a matrix");
   LayerData d;
   d.kind = "linear";
   d.out = static_cast<int>(dims[0]);
   d.in = static_cast<int>(dims[1]);
-  d.weight = g.floats(gemm.input(1), dims[0] * dims[1]);
-  d.bias = g.floats(gemm.input(2), dims[0]);
+  d.weight = g.floats(g.inputOf(gemm, 1), dims[0] * dims[1]);
+  d.bias = g.floats(g.inputOf(gemm, 2), dims[0]);
   return d;
 }
 
 // A Conv group over a c × h × w input.
 LayerData convOf(const GraphView& g, const std::string& group, int c, int h, int w) {
   const onnx::NodeProto& conv = g.op(g.group(group), "Conv", group);
-  const auto dims = g.dims(conv.input(1));
+  const auto dims = g.dims(g.inputOf(conv, 1));
   if (dims.size() != 4 || dims[1] != c || dims[2] != dims[3])
-    throw g.error("initializer " + conv.input(1), "expected filters [out, " + std::to_string(c) + ", k, k]");
+    throw g.error("initializer " + g.inputOf(conv, 1), "expected filters [out, " + std::to_string(c) + ", k, k]");
   LayerData d;
   d.kind = "conv2d";
   d.conv = {c,
@@ -111,8 +118,8 @@ LayerData convOf(const GraphView& g, const std::string& group, int c, int h, int
   if (d.conv.padding != 0) throw g.error("graph.node " + group, "only valid (unpadded) convolutions are read");
   d.in = d.conv.inputSize();
   d.out = d.conv.outputSize();
-  d.weight = g.floats(conv.input(1), dims[0] * dims[1] * dims[2] * dims[3]);
-  d.bias = g.floats(conv.input(2), dims[0]);
+  d.weight = g.floats(g.inputOf(conv, 1), dims[0] * dims[1] * dims[2] * dims[3]);
+  d.bias = g.floats(g.inputOf(conv, 2), dims[0]);
   return d;
 }
 
@@ -120,16 +127,20 @@ LayerData convOf(const GraphView& g, const std::string& group, int c, int h, int
 LayerData imageFeaturesOf(const GraphView& g, const std::string& group, int in) {
   LayerData d;
   d.kind = "image_features";
-  const auto shape = g.ints(g.op(g.group(group), "Reshape", group).input(1));
+  const auto shape = g.ints(g.inputOf(g.op(g.group(group), "Reshape", group), 1));
   if (shape.size() != 4) throw g.error("initializer " + group + ".shape", "expected [-1, C, H, W]");
   d.image.channels = static_cast<int>(shape[1]);
   d.image.height = static_cast<int>(shape[2]);
   d.image.width = static_cast<int>(shape[3]);
   d.image.imageChannels = d.image.channels;
   for (const auto* n : g.group(group)) {
-    if (n->op_type() == "Slice") d.image.imageChannels = static_cast<int>(g.ints(n->input(2)).at(0));
+    if (n->op_type() == "Slice") {
+      const auto ends = g.ints(g.inputOf(*n, 2));
+      if (ends.empty()) throw g.error("initializer " + g.inputOf(*n, 2), "expected the channel count");
+      d.image.imageChannels = static_cast<int>(ends[0]);
+    }
     if (n->op_type() == "Gather")
-      for (long long index : g.ints(n->input(1))) d.image.extraIndices.push_back(static_cast<int>(index));
+      for (long long index : g.ints(g.inputOf(*n, 1))) d.image.extraIndices.push_back(static_cast<int>(index));
   }
   // The inner groups in order: conv, relu, …, linear, relu.
   int c = d.image.imageChannels, h = d.image.height, w = d.image.width, features = 0;
@@ -174,11 +185,11 @@ LayerData layerOf(const GraphView& g, const std::string& group, int in) {
     const onnx::NodeProto& n = *nodes.front();
     d.kind = first == "LayerNormalization" ? "layer_norm" : "batch_norm";
     d.in = d.out = in;
-    d.weight = g.floats(n.input(1), in);
-    d.bias = g.floats(n.input(2), in);
+    d.weight = g.floats(g.inputOf(n, 1), in);
+    d.bias = g.floats(g.inputOf(n, 2), in);
     if (d.kind == "batch_norm") {
-      d.runningMean = g.floats(n.input(3), in);
-      d.runningVariance = g.floats(n.input(4), in);
+      d.runningMean = g.floats(g.inputOf(n, 3), in);
+      d.runningVariance = g.floats(g.inputOf(n, 4), in);
     }
   } else if (first == "Sigmoid" && nodes.size() == 2 && nodes[1]->op_type() == "Mul") {
     d.kind = "swish";
@@ -247,9 +258,9 @@ PolicyModel readModelOnnx(const std::string& bytes, const std::string& file) {
     int size = m.observationSpace.flatSize();
     if (g.hasGroup(prefix + "normalize")) {
       const auto& nodes = g.group(prefix + "normalize");
-      const auto mean = g.floats(g.op(nodes, "Sub", prefix + "normalize").input(1), size);
-      const auto scale = g.floats(g.op(nodes, "Div", prefix + "normalize").input(1), size);
-      const auto clip = g.floats(g.op(nodes, "Clip", prefix + "normalize").input(2), 1);
+      const auto mean = g.floats(g.inputOf(g.op(nodes, "Sub", prefix + "normalize"), 1), size);
+      const auto scale = g.floats(g.inputOf(g.op(nodes, "Div", prefix + "normalize"), 1), size);
+      const auto clip = g.floats(g.inputOf(g.op(nodes, "Clip", prefix + "normalize"), 2), 1);
       // √(var + ε) was stored as one float: var = scale², ε = 0 gives the same divisor.
       ObservationNormalization n;
       n.mean = Eigen::Map<const Eigen::VectorXf>(mean.data(), size).cast<double>();

@@ -32,7 +32,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fuzz::expectInputErrorOnly([&] {
     const core::ReplayEpisode episode = core::readReplayFile(file);
     std::map<std::string, double> changes;
-    for (const auto& term : episode.header.rewardTerms) changes[term.key] = 2.0;
+    for (const auto& term : episode.header.terms) changes[term.key] = 2.0;
     (void)core::rescoreEpisode(episode, changes);
   });
   fuzz::requireNothingWritten({"episode.dreplay"});

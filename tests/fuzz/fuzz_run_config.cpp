@@ -11,8 +11,9 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace dojo;
-  const auto [yaml, sets] = fuzz::splitAtMarker(fuzz::inputBytes(data, size), "#--set");
-  const auto file = fuzz::writeScratchFile("run.yaml", yaml);
+  const auto split = fuzz::splitAtMarker(fuzz::inputBytes(data, size), "#--set");
+  const std::vector<std::string>& sets = split.second;
+  const auto file = fuzz::writeScratchFile("run.yaml", split.first);
   fuzz::expectInputErrorOnly([&] {
     // The train command's sources: the file, each --set parsed as the CLI parses it, the presets.
     core::RunConfigSources sources;
