@@ -1,6 +1,7 @@
 // readModelSpace (the model files' space reader, JSON and ONNX): a space that is not a mapping, or
 // not there at all, is an InputError naming the key, never a yaml-cpp exception.
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include "core/base/input_error.h"
 #include "core/train/model_file_reader.h"
