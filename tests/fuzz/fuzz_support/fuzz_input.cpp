@@ -39,7 +39,7 @@ const std::filesystem::path& scratchDir() {
 }
 
 std::filesystem::path writeScratchFile(const std::string& name, std::string_view bytes) {
-  const std::filesystem::path path = scratchDir() / name;
+  std::filesystem::path path = scratchDir() / name;
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   if (!out) {
