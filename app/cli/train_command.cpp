@@ -93,6 +93,8 @@ class TrainCommand final : public Command {
     const std::string runDir = session->runDirectory().root().string();
     std::cout << (m_resume.empty() ? "training " : "resuming ") << session->initialConfig().sceneId << " with "
               << session->initialConfig().algorithmId << " in " << runDir << std::endl;
+    if (const auto stale = session->staleLockTakenOver())
+      std::cout << "took over the stale run.lock of " << stale->describe() << " (that process is gone)" << std::endl;
 
     // The worker must not take the stop signals: block them while it starts, then take them here.
     const bool terminal = stdoutIsTerminal();
@@ -107,7 +109,8 @@ class TrainCommand final : public Command {
     // Wait, redrawing the bar on a terminal and passing a stop signal on as a clean stop.
     bool stopSent = false;
     while (!session->waitFor(std::chrono::milliseconds(terminal ? 200 : 100))) {
-      if (g_stopSignal.load() != 0 && !stopSent) {
+      // A stop signal, or the divergence guard's pause (headless, nobody can fork): a clean stop.
+      if ((g_stopSignal.load() != 0 || session->state().diverged) && !stopSent) {
         session->stop();
         stopSent = true;
       }
@@ -117,6 +120,14 @@ class TrainCommand final : public Command {
     int stepsPerEnvStep = 0;
     for (const core::BehaviourInfo& behaviour : session->behaviours()) stepsPerEnvStep += behaviour.numAgents;
     printer.printFinal(state, runDir, stepsPerEnvStep);
+    if (state.diverged) {
+      std::cerr << "robodojo train: training diverged: " << oneLine(state.divergenceMessage)
+                << (state.lastGoodCheckpoint.empty() ? "; start again with other parameters"
+                                                     : "; continue from it with robodojo train --resume " + runDir +
+                                                           " (or fork it with other parameters in the studio)")
+                << std::endl;
+      return kExitInternal;
+    }
     if (state.status == core::RunStatus::Failed) {
       std::cerr << "robodojo train: training failed: " << oneLine(state.error) << std::endl;
       return kExitInternal;

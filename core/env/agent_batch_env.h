@@ -31,6 +31,8 @@ struct EpisodeSummary {
   bool truncated = false;
   /// Σ over the episode of each unweighted reward term, in rewardTerms() order.
   Eigen::VectorXd termSums;
+  /// Non-empty when a physics bound ended it (StepResult::instability): the session's sim_unstable event.
+  std::string simUnstable;
 };
 
 /// Static facts about one behaviour.

@@ -32,6 +32,11 @@ struct StepResult {
   Eigen::VectorXd rewardTerms;
   /// For scenes that define success: true on the step that achieves it.
   bool success = false;
+  /// Non-empty when a physics bound ended the episode on this step (what exceeded which bound, e.g.
+  /// "body 'cube' speed 3.1e+04 m/s > 1000"); the scene then sets `truncated`. VecEnv clears it
+  /// before every step, treats the step's non-finite reward and terms as 0 and keeps the observation
+  /// before the step as the final one, so a blown-up world cannot poison a learner.
+  std::string instability;
 };
 
 /// A single-agent environment. Scenes implement this; wrappers (time limit, ...) decorate it.

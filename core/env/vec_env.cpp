@@ -12,6 +12,7 @@
 #include "core/env/vec_env.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "core/base/binary_io.h"
@@ -151,8 +152,17 @@ void VecEnv::step() {
     m_result.terminated = false;
     m_result.truncated = false;
     m_result.success = false;
+    m_result.instability.clear();
     m_envs[i]->step(m_action, m_result);
     if (m_result.rewardTerms.size() != terms) throw std::logic_error("scene reported the wrong number of reward terms");
+    // A world that blew up: its step's non-finite numbers count as 0, its last stable observation is final.
+    const bool unstable = !m_result.instability.empty();
+    if (unstable) {
+      if (!std::isfinite(m_result.reward)) m_result.reward = 0.0;
+      m_result.rewardTerms = m_result.rewardTerms.unaryExpr([](double v) { return std::isfinite(v) ? v : 0.0; });
+      m_result.observation = m_batch.observations.col(column);
+      m_result.truncated = true;
+    }
 
     // Record the outcome and add it to the episode.
     const auto reward = static_cast<float>(m_result.reward);
@@ -170,6 +180,7 @@ void VecEnv::step() {
     if (m_result.terminated || m_result.truncated) {
       m_batch.finalObservations.col(column) = m_result.observation;
       finishEpisode(i, m_result.truncated && !m_result.terminated);
+      if (unstable) m_batch.finishedEpisodes.back().simUnstable = m_result.instability;
       applyPendingParams(i);
       m_envs[i]->reset(std::nullopt, m_resetObservation);
       m_batch.observations.col(column) = m_resetObservation;

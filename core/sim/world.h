@@ -12,6 +12,7 @@
 #include "core/base/binary_io.h"
 #include "core/sim/multibody_robot.h"
 #include "core/sim/shapes.h"
+#include "core/sim/stability_bounds.h"
 
 class btCollisionShape;
 class btRigidBody;
@@ -116,6 +117,12 @@ class World {
   /// Robot r.
   MultiBodyRobot& robot(int r) { return *m_robots[static_cast<std::size_t>(r)]; }
   const MultiBodyRobot& robot(int r) const { return *m_robots[static_cast<std::size_t>(r)]; }
+
+  /// After a step: true when any body, robot base or link is beyond `bounds` (speed, angular or
+  /// joint speed, distance from the origin) or not finite, with `reason` naming the first one found
+  /// and the value ("body 'cube' speed 3.1e+04 m/s > 1000"); false leaves `reason` untouched.
+  /// Reads Bullet's state only (world_stability.cpp); allocates nothing unless it finds something.
+  bool findInstability(const StabilityBounds& bounds, std::string& reason) const;
 
   /// Advances one fixed time step (no interpolation, no accumulated remainder).
   void step();

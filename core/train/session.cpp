@@ -161,6 +161,15 @@ std::unique_ptr<Session> Session::resumeRun(const Catalog& catalog, const std::f
   std::error_code error;
   if (!std::filesystem::is_directory(runDir, error))
     throw InputError({runDir.string(), 0, 0, "--resume"}, "no such run folder");
+  // Own the run before touching it: a live holder is refused (InputError naming its pid and host),
+  // a dead one's stale lock is taken over. A folder that cannot hold a lock file still resumes.
+  std::unique_ptr<RunLock> lock;
+  try {
+    lock = std::make_unique<RunLock>(runDir);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::runtime_error&) {
+  }
   RunDirectory run(runDir);
 
   // Newest checkpoint first; one that cannot be read or loaded is skipped with its reason noted.
@@ -200,8 +209,15 @@ std::unique_ptr<Session> Session::resumeRun(const Catalog& catalog, const std::f
     if (step > data.steps) std::filesystem::remove(path, error);
   run.removeStaleTemporaries();
   session->m_run.reopen(data.logLines);
+  session->m_runLock = std::move(lock);
   session->emitEvent("resume_from_checkpoint", [&](JsonObject& o) {
     o.string("checkpoint", std::filesystem::relative(used, runDir, error).string());
+    // A stale lock (its process died, e.g. kill -9) that this resume took over.
+    if (const auto& stale = session->staleLockTakenOver()) {
+      JsonObject holder;
+      holder.integer("pid", stale->pid).string("host", stale->host);
+      o.raw("stale_lock", holder.str());
+    }
   });
   session->writeSummary(RunStatus::Running);
   session->publishState();
@@ -279,9 +295,9 @@ void Session::start(bool paused) {
   m_started = true;
   m_running = !paused;
   m_state.phase = paused ? SessionState::Phase::Paused : SessionState::Phase::Running;
-  // The lock is a hint for browsers; a folder that refuses it still trains.
+  // A resumed run holds its lock already; a new one takes it now (a folder that refuses it still trains).
   try {
-    m_runLock = std::make_unique<RunLock>(m_run.root());
+    if (!m_runLock) m_runLock = std::make_unique<RunLock>(m_run.root());
   } catch (const std::exception&) {
   }
   m_worker = std::thread([this] { workerMain(); });
@@ -383,6 +399,8 @@ void Session::workerMain() {
       }
       const bool wasRunning = m_running;
       for (const Command& command : m_takenCommands) {
+        // A diverged learner stays paused: only stop (and pause) still mean something.
+        if (m_divergence && command.kind != CommandKind::Stop && command.kind != CommandKind::Pause) continue;
         switch (command.kind) {
           case CommandKind::Pause:
             if (m_running) emitEvent("pause", {});
@@ -519,7 +537,10 @@ bool Session::stepOnce() {
     const AgentBatch& batch = m_env->batch(b);
     const rl::TrainingProgress p = progress(b);
     learner.observe(batch, p);
-    for (const EpisodeSummary& episode : batch.finishedEpisodes) logEpisode(b, episode);
+    for (const EpisodeSummary& episode : batch.finishedEpisodes) {
+      logEpisode(b, episode);
+      if (!episode.simUnstable.empty()) logSimUnstable(b, episode);
+    }
     if (!learner.wantsUpdate()) continue;
     UpdateRecord record;
     record.stats = learner.update(p);
@@ -535,7 +556,10 @@ bool Session::stepOnce() {
     m_run.append(RunLog::Train, m_logWriter->updateRow(record));
     if (m_tensorboard) m_tensorboard->update(record);
     for (auto* callback : m_callbacks) callback->onUpdate(record);
+    guardUpdate(b, record.stats);
   }
+  // A diverged learner is paused here: nothing more is evaluated or checkpointed.
+  if (m_divergence) return m_updatedThisStep;
 
   // What is due at this step: progress, then evaluation, then a checkpoint.
   if (crossed(before, m_steps, m_trainer.logEvery)) {
@@ -604,7 +628,7 @@ void Session::runEvaluation() {
   m_lastEval = result;
   if (best) m_bestEval = result;
   for (auto* callback : m_callbacks) callback->onEvaluation(result, best);
-  if (best) {
+  if (best && !refuseNonFiniteCheckpoint()) {
     m_run.sync();
     writeCheckpoint(m_run.bestCheckpointPath(), checkpointData());
     for (auto* callback : m_callbacks) callback->onCheckpoint(m_run.bestCheckpointPath().string(), m_steps);
@@ -672,6 +696,8 @@ CheckpointData Session::checkpointData() const {
 }
 
 void Session::writePeriodicCheckpoint() {
+  // Never a checkpoint with non-finite weights (the guard pauses the learner instead).
+  if (refuseNonFiniteCheckpoint()) return;
   // The latest episode's replay, then the logs, reach the disk before the checkpoint.
   m_recorder->flush();
   m_run.sync();
@@ -682,10 +708,15 @@ void Session::writePeriodicCheckpoint() {
   for (auto* callback : m_callbacks) callback->onCheckpoint(path.string(), m_steps);
 }
 
-void Session::finish(RunStatus status, const std::string& error) {
+void Session::finish(RunStatus status, std::string error) {
   // The closing event first (so a resume keeps it), then the final checkpoint and summary.
   try {
-    if (status == RunStatus::Failed) {
+    if (m_divergence) {
+      // Diverged: the error event is written; no checkpoint of the non-finite state.
+      if (m_push) finishPush();
+      if (status != RunStatus::Failed) error = m_divergence->message();
+      status = RunStatus::Failed;
+    } else if (status == RunStatus::Failed) {
       emitEvent("error", [&](JsonObject& o) { o.string("message", error); });
     } else {
       // Rewritten even when this step has one already, so its line counts include the closing event.
@@ -737,6 +768,12 @@ void Session::publishState() {
   m_state.meanReturn = m_recentReturns.empty() ? 0.0 : m_recentReturnSum / static_cast<double>(m_recentReturns.size());
   m_state.curriculumEnabled = m_curriculum != nullptr;
   m_state.curriculumLevel = m_curriculum ? m_curriculum->level() : 0.0;
+  if (m_divergence && !m_state.diverged) {
+    m_state.diverged = true;
+    m_state.divergedStatistic = m_divergence->statistic;
+    m_state.divergenceMessage = m_divergence->message();
+    m_state.lastGoodCheckpoint = m_divergence->lastGoodCheckpoint;
+  }
 }
 
 void Session::writeSummary(RunStatus status, const std::string& error) {
@@ -757,6 +794,15 @@ void Session::writeSummary(RunStatus status, const std::string& error) {
   o.raw("latest_checkpoint",
         checkpoints.empty() ? "null" : jsonString("checkpoints/" + checkpoints.front().second.filename().string()));
   if (status == RunStatus::Failed) o.string("error", error);
+  if (m_divergence) {
+    JsonObject d;
+    d.string("statistic", m_divergence->statistic).string("value", m_divergence->valueText());
+    d.string("behaviour", m_divergence->behaviourName).integer("step", m_divergence->step);
+    d.integer("update", m_divergence->update);
+    d.raw("last_good_checkpoint",
+          m_divergence->lastGoodCheckpoint.empty() ? "null" : jsonString(m_divergence->lastGoodCheckpoint));
+    o.raw("divergence", d.str());
+  }
   // The scene file the run is built from (a resumed run: its scene.yaml copy).
   if (const auto sceneFile = sceneFileOf(m_config); !sceneFile.empty()) o.string("scene_file", sceneFile.string());
   // A forked run names its parent (parent.json, written by forkRun) in its summary too.

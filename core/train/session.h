@@ -21,6 +21,7 @@
 #include "core/rl/common/algorithm.h"
 #include "core/train/checkpoint.h"
 #include "core/train/curriculum_schedule.h"
+#include "core/train/divergence_guard.h"
 #include "core/train/episode_recorder.h"
 #include "core/train/evaluator.h"
 #include "core/train/run_config.h"
@@ -106,6 +107,10 @@ class Session {
   const std::vector<BehaviourInfo>& behaviours() const { return m_behaviours; }
   /// The run folder.
   const RunDirectory& runDirectory() const { return m_run; }
+  /// The dead process whose stale run.lock resumeRun() took over (kill -9, a crash), if any.
+  std::optional<RunLockHolder> staleLockTakenOver() const {
+    return m_runLock ? m_runLock->takenOver() : std::optional<RunLockHolder>();
+  }
   /// The folder episode replays are kept in (<run>/replays, created at the first kept episode).
   std::filesystem::path replaysDir() const { return m_run.root() / "replays"; }
 
@@ -141,8 +146,15 @@ class Session {
   RecordingRules recordingRules() const;
   Eigen::VectorXd recordedWeights() const;
   void writePeriodicCheckpoint();
+  // The divergence guard (session_guard.cpp): a learner's report or parameters checked after an
+  // update, every learner's parameters before a checkpoint, and the pause with its error event.
+  void guardUpdate(int behaviour, const rl::UpdateStats& stats);
+  bool refuseNonFiniteCheckpoint();
+  void diverged(Divergence found);
+  // A finished episode that a physics bound ended (EpisodeSummary::simUnstable) as a sim_unstable event.
+  void logSimUnstable(int behaviour, const EpisodeSummary& summary);
   CheckpointData checkpointData() const;
-  void finish(RunStatus status, const std::string& error = {});
+  void finish(RunStatus status, std::string error = {});
   void publishState();
   void writeSummary(RunStatus status, const std::string& error = {});
   // Opens the TensorBoard event file when the trainer asks for one (resumedAtStep < 0: a fresh run).
@@ -192,6 +204,8 @@ class Session {
   std::optional<EvalResult> m_lastEval;
   std::optional<EvalResult> m_bestEval;
   bool m_updatedThisStep = false;
+  // Set once the divergence guard found a NaN or an infinity: the learner stays paused.
+  std::optional<Divergence> m_divergence;
 
   // Time: wall time before this process took over, and where this process started counting.
   double m_wallTimeBase = 0.0;

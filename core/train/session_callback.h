@@ -67,7 +67,8 @@ struct EvalResult {
 struct SessionEvent {
   /// Session step when it happened.
   long long step = 0;
-  /// "start", "pause", "resume", "stop", "finish", "param", "curriculum", "resume_from_checkpoint", "error".
+  /// "start", "pause", "resume", "stop", "finish", "param", "curriculum", "resume_from_checkpoint", "error",
+  /// "sim_unstable", "push", "fork".
   std::string type;
   /// The whole JSON line, including step, type and wall_time.
   std::string json;
@@ -110,6 +111,14 @@ struct SessionState {
   bool curriculumEnabled = false;
   /// The curriculum level λ in [0, 1] now (0 without a curriculum).
   double curriculumLevel = 0.0;
+  /// The divergence guard found a NaN or an infinity: the learner is paused for good (resume and
+  /// step are ignored; stop ends the run as failed without writing a checkpoint).
+  bool diverged = false;
+  /// Then: the statistic that held it ("train/value_loss", "parameters/actor"), the one-line message,
+  /// and the newest step checkpoint with finite weights relative to the run folder ("" when none).
+  std::string divergedStatistic;
+  std::string divergenceMessage;
+  std::string lastGoodCheckpoint;
 };
 
 /// Receives a session's reports. Every method has an empty default; all run on the worker thread.

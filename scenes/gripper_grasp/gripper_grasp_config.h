@@ -6,6 +6,7 @@
 
 #include "core/params/param_binding.h"
 #include "core/sim/grasp_objects.h"
+#include "core/sim/stability_bounds.h"
 
 namespace dojo::scenes {
 
@@ -76,6 +77,9 @@ struct GripperGraspConfig {
   bool renderRgb = false;
 
   /// Declares every field's ParamSpec once.
+  /// Physics blow-up bounds (unstable_speed, unstable_angular_speed, unstable_distance; core/sim/stability_bounds.h).
+  sim::StabilityBounds stability;
+
   template <class Binder>
   void describe(Binder& b) {
     using core::ApplyWhen;
@@ -306,6 +310,7 @@ struct GripperGraspConfig {
                         .help = "Render the camera's RGB image even for depth observations (for the camera dock).",
                         .group = "Observation",
                         .when = R});
+    stability.describe(b);
   }
 };
 

@@ -218,6 +218,8 @@ void GripperGraspEnv::step(const Eigen::VectorXf& action, core::StepResult& out)
   out.terminated = m_state.done;
   out.truncated = false;
   writeObservation(out.observation);
+  // A world that blew up ends the episode (sim_unstable; VecEnv keeps the observation before it).
+  if (m_world->world().findInstability(m_config.stability, out.instability)) out.truncated = true;
 }
 
 void GripperGraspEnv::writeObservation(Eigen::VectorXf& observation) const {
@@ -238,6 +240,7 @@ void GripperGraspEnv::setParams(const core::ParamSet& params) {
   const GripperGraspConfig next = core::configFrom<GripperGraspConfig>(params);
   m_nextSettings = settingsOf(next);
   m_config.maxEpisodeSteps = next.maxEpisodeSteps;
+  m_config.stability = next.stability;
 }
 
 std::string GripperGraspEnv::snapshot() const {

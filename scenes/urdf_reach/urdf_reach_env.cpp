@@ -100,6 +100,8 @@ void UrdfReachEnv::step(const Eigen::VectorXf& action, core::StepResult& out) {
   out.terminated = out.success;
   out.truncated = false;
   writeObservation(out.observation);
+  // A world that blew up ends the episode (sim_unstable; VecEnv keeps the observation before it).
+  if (m_world->findInstability(m_config.stability, out.instability)) out.truncated = true;
 }
 
 void UrdfReachEnv::setParams(const core::ParamSet& params) {
@@ -107,6 +109,7 @@ void UrdfReachEnv::setParams(const core::ParamSet& params) {
   const auto next = core::configFrom<UrdfReachConfig>(params);
   m_config.actionScale = next.actionScale;
   m_config.successDistance = next.successDistance;
+  m_config.stability = next.stability;
 }
 
 Eigen::Vector3f UrdfReachEnv::tipPosition() const { return robot().linkPose(m_tip).position; }

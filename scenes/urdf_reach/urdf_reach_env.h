@@ -12,6 +12,7 @@
 #include "core/env/scene_registry.h"
 #include "core/params/param_binding.h"
 #include "core/sim/scene_file.h"
+#include "core/sim/stability_bounds.h"
 #include "core/sim/world.h"
 
 namespace dojo::scenes {
@@ -31,6 +32,9 @@ struct UrdfReachConfig {
   double successDistance = 0.03;
   /// Time limit in actions, in [1, 100000].
   int maxEpisodeSteps = 150;
+
+  /// Physics blow-up bounds (unstable_speed, unstable_angular_speed, unstable_distance; core/sim/stability_bounds.h).
+  sim::StabilityBounds stability;
 
   template <class Binder>
   void describe(Binder& b) {
@@ -71,6 +75,7 @@ struct UrdfReachConfig {
                               .max = 100000,
                               .unit = "steps",
                               .group = "Task"});
+    stability.describe(b);
   }
 };
 

@@ -47,6 +47,10 @@ class A2cAlgorithm final : public OnlineAlgorithm {
   void setParams(const ParamSet& params) override;
   const ParamSet& params() const override { return m_params; }
   PolicyExport exportPolicy() const override { return {"argmax", &m_actor.network()}; }
+  /// The actor and the critic, for the divergence guard.
+  std::vector<ParameterBlock> parameterBlocks() const override {
+    return {networkBlock("actor", m_actor.network()), networkBlock("critic", m_critic)};
+  }
   /// The critic's V(s) per column.
   bool estimateValues(const Eigen::MatrixXf& observations, Eigen::VectorXf& values) override;
 

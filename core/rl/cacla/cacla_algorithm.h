@@ -35,6 +35,10 @@ class CaclaAlgorithm final : public OnlineAlgorithm {
   UpdateStats scheduleValues() const override;
   /// The actor network with the "clip" rule.
   PolicyExport exportPolicy() const override { return {"clip", &m_actor}; }
+  /// The actor and the critic, for the divergence guard.
+  std::vector<ParameterBlock> parameterBlocks() const override {
+    return {networkBlock("actor", m_actor), networkBlock("critic", m_critic)};
+  }
 
   /// The hyperparameters in effect.
   const CaclaConfig& config() const { return m_config; }

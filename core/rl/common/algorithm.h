@@ -49,6 +49,22 @@ struct PolicyExport {
   const nn::Network* network = nullptr;
 };
 
+/// One named block of a learner's trained parameters (a network's flat vector, a log σ vector), read
+/// by the session's divergence guard (core/train/divergence_guard.h) for NaN and infinities.
+struct ParameterBlock {
+  /// What the block is ("policy", "critic", "q1"), named in the guard's error event.
+  std::string name;
+  /// The values (not owned; valid while the algorithm lives and is not updated).
+  const float* values = nullptr;
+  /// Number of values.
+  std::size_t size = 0;
+};
+
+/// The block of a network's flat parameter vector.
+inline ParameterBlock networkBlock(std::string name, const nn::Network& network) {
+  return {std::move(name), network.parameters().data(), static_cast<std::size_t>(network.parameters().size())};
+}
+
 /// A reinforcement-learning algorithm instance bound to one behaviour's spaces and agent count.
 class Algorithm {
  public:
@@ -79,6 +95,14 @@ class Algorithm {
   /// The deterministic policy as a network and an action rule (what predict() computes); an
   /// empty rule means the algorithm cannot be exported.
   virtual PolicyExport exportPolicy() const { return {}; }
+
+  /// The trained parameters, for the divergence guard. The default is the exported policy network
+  /// (nothing when the learner does not export); learners with critics or extra vectors add them.
+  virtual std::vector<ParameterBlock> parameterBlocks() const {
+    const PolicyExport policy = exportPolicy();
+    if (!policy.network) return {};
+    return {networkBlock("policy", *policy.network)};
+  }
 
   /// The learner's state-value estimate for each observation column (DQN: max over its Q-values;
   /// actor-critics: the critic's V), written as one value per column, for value maps. Returns false,

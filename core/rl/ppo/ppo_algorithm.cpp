@@ -168,6 +168,14 @@ void PpoAlgorithm::policyMode(const Eigen::MatrixXf& observations, Eigen::Matrix
   m_policy.mode(observations, actions);
 }
 
+std::vector<ParameterBlock> PpoAlgorithm::parameterBlocks() const {
+  std::vector<ParameterBlock> blocks{networkBlock("actor", m_policy.actor()),
+                                     networkBlock("critic", m_policy.critic())};
+  if (m_policy.hasLogStd())
+    blocks.push_back({"log_std", m_policy.logStd().data(), static_cast<std::size_t>(m_policy.logStd().size())});
+  return blocks;
+}
+
 PolicyExport PpoAlgorithm::exportPolicy() const {
   // The actor's outputs are logits (argmax per branch) or the Gaussian mean (clipped to the bounds).
   const auto kind = behaviour().actionSpace.kind;

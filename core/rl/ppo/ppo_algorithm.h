@@ -25,6 +25,8 @@ class PpoAlgorithm : public OnPolicyAlgorithm {
   /// The hyperparameters in effect, as a ParamSet of PpoConfig's specs.
   const ParamSet& params() const override { return m_params; }
   PolicyExport exportPolicy() const override;
+  /// The actor, the critic and (Box actions) the log σ vector, for the divergence guard.
+  std::vector<ParameterBlock> parameterBlocks() const override;
   /// Current learning rate, clip range, entropy coefficient and (Box actions) mean σ.
   UpdateStats scheduleValues() const override;
 

@@ -121,6 +121,11 @@ class SacAlgorithm final : public OffPolicyAlgorithm {
   void setParams(const ParamSet& params) override;
   const ParamSet& params() const override { return m_params; }
   PolicyExport exportPolicy() const override;
+  /// The actor, the critics' shared trunk and both critics, for the divergence guard.
+  std::vector<ParameterBlock> parameterBlocks() const override {
+    return {networkBlock("actor", m_actor), networkBlock("critic_trunk", m_criticTrunk), networkBlock("q1", m_q1),
+            networkBlock("q2", m_q2)};
+  }
   UpdateStats scheduleValues() const override;
 
   /// The current entropy coefficient α.
