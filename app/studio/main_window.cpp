@@ -93,6 +93,7 @@ MainWindow::MainWindow(const QString& workspace, QWidget* parent) : QMainWindow(
 
   // The scene editor follows the session's scene file and offers a crash's unsaved edits.
   connectSceneEditor();
+  connectDivergenceBanner();
 }
 
 MainWindow::~MainWindow() = default;

@@ -21,6 +21,7 @@ class QTimer;
 
 namespace dojo::widgets {
 class CameraViewWidget;
+class DivergenceBanner;
 class MetricSeriesModel;
 class ParamPanel;
 class PlotPanel;
@@ -145,6 +146,12 @@ class MainWindow : public QMainWindow {
   /// The camera dock's view of agent 0's cameras (live while training, at most 10 frames a second).
   widgets::CameraViewWidget* cameraView() const { return m_cameraView; }
 
+  /// The strip over the central view that reports a diverged run and offers the fork.
+  widgets::DivergenceBanner* divergenceBanner() const { return m_divergenceBanner; }
+  /// Forks the session's diverged run from its last good checkpoint through the fork dialog (the
+  /// banner's button). False when there is no diverged run or checkpoint, or the fork was cancelled.
+  bool forkFromLastGoodCheckpoint();
+
   /// Toolbar actions, for menus and tests (owned by sessionActions()).
   QAction* newSessionAction() const;
   QAction* trainAction() const;
@@ -165,6 +172,8 @@ class MainWindow : public QMainWindow {
   void buildToolbarAndMenus();
   void buildCentralTabs();
   void connectSceneEditor();
+  // The divergence banner (main_window_divergence.cpp): shown on a diverged state, its fork offer.
+  void connectDivergenceBanner();
   void buildDocks();
   void connectControllers();
   void rebuildParams();
@@ -188,6 +197,9 @@ class MainWindow : public QMainWindow {
   widgets::ViewportWidget* m_viewport = nullptr;
   widgets::SceneEditorWidget* m_sceneEditor = nullptr;
   QTabWidget* m_centralTabs = nullptr;
+  widgets::DivergenceBanner* m_divergenceBanner = nullptr;
+  // The diverged run the banner shows (folder and checkpoint path); empty while none.
+  QString m_divergedRun, m_divergedCheckpoint;
   std::vector<QDockWidget*> m_docksBeforeEditing;
   widgets::ParamPanel* m_params = nullptr;
   widgets::PlotPanel* m_plots = nullptr;

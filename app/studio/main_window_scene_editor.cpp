@@ -3,9 +3,11 @@
 #include <QDockWidget>
 #include <QTabWidget>
 #include <QTimer>
+#include <QVBoxLayout>
 
 #include "app/studio/main_window.h"
 #include "app/studio/scene_edit_controller.h"
+#include "widgets/common/divergence_banner.h"
 #include "widgets/editor/scene_editor_widget.h"
 #include "widgets/viewport/viewport_widget.h"
 
@@ -27,7 +29,15 @@ void MainWindow::buildCentralTabs() {
   m_centralTabs->addTab(m_viewport, tr("Train"));
   m_sceneEditor = new widgets::SceneEditorWidget(this);
   m_centralTabs->addTab(m_sceneEditor, tr("Edit scene"));
-  setCentralWidget(m_centralTabs);
+  // Above the tabs, the banner a diverged run shows (hidden otherwise).
+  auto* central = new QWidget(this);
+  auto* column = new QVBoxLayout(central);
+  column->setContentsMargins(0, 0, 0, 0);
+  column->setSpacing(0);
+  m_divergenceBanner = new widgets::DivergenceBanner(central);
+  column->addWidget(m_divergenceBanner);
+  column->addWidget(m_centralTabs, 1);
+  setCentralWidget(central);
 
   // The editor gets the whole window: the training docks step aside while it is shown and come
   // back as they were on the Train tab.
