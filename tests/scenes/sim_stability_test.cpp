@@ -52,13 +52,14 @@ TEST(SimStability, AnInjectedHugeForceTruncatesTheStepWithTheReason) {
 TEST(SimStability, VecEnvKeepsTheLastStableObservationAndReportsTheEpisode) {
   std::vector<std::unique_ptr<core::Env>> copies;
   copies.push_back(std::make_unique<UrdfReachEnv>(UrdfReachConfig{}));
+  const core::Env& arm = *copies.front();
   core::VecEnv env(std::move(copies));
   env.reset(5);
   core::AgentBatch& batch = env.batch(0);
   batch.actions.setZero();
   env.step();
   const Eigen::VectorXf before = batch.observations.col(0);
-  ASSERT_TRUE(env.applyPush(hugePush(env)));
+  ASSERT_TRUE(env.applyPush(hugePush(arm)));
   env.step();
   ASSERT_EQ(batch.finishedEpisodes.size(), 1u);
   EXPECT_FALSE(batch.finishedEpisodes[0].simUnstable.empty());
