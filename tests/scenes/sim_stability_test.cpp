@@ -1,4 +1,4 @@
-// Physics blow-ups: a huge injected force makes the URDF arm's world exceed the stability bounds;
+// Physics blow-ups: a huge injected force makes the URDF arm exceed a stability bound;
 // the step is truncated with the reason, VecEnv hands the learner the last stable observation and
 // a finite reward, and a session logs each such episode as a sim_unstable event.
 #include <gtest/gtest.h>
@@ -23,6 +23,14 @@ int toolDrawable(const core::Env& env) {
   return -1;
 }
 
+// The arm with a joint-speed bound of 50 rad/s: Bullet caps a multibody's joint speeds at 100 rad/s,
+// so a fixed-base arm can only exceed a bound below that.
+UrdfReachConfig tightConfig() {
+  UrdfReachConfig config;
+  config.stability.maxAngularSpeed = 50.0;
+  return config;
+}
+
 // A push far beyond anything the arm's motors can hold: 1e9 N on the tool.
 core::ExternalPush hugePush(const core::Env& env) {
   core::PoseSnapshot poses;
@@ -32,7 +40,7 @@ core::ExternalPush hugePush(const core::Env& env) {
 }
 
 TEST(SimStability, AnInjectedHugeForceTruncatesTheStepWithTheReason) {
-  UrdfReachEnv env{UrdfReachConfig{}};
+  UrdfReachEnv env{tightConfig()};
   Eigen::VectorXf observation;
   env.reset(3, observation);
   core::StepResult out;
@@ -46,12 +54,13 @@ TEST(SimStability, AnInjectedHugeForceTruncatesTheStepWithTheReason) {
   env.step(Eigen::VectorXf::Zero(env.actionSpace().flatSize()), out);
   EXPECT_TRUE(out.truncated);
   EXPECT_NE(out.instability.find("robot 'arm'"), std::string::npos) << out.instability;
-  EXPECT_NE(out.instability.find(" > "), std::string::npos) << out.instability;
+  EXPECT_NE(out.instability.find("joint speed"), std::string::npos) << out.instability;
+  EXPECT_NE(out.instability.find(" > 50"), std::string::npos) << out.instability;
 }
 
 TEST(SimStability, VecEnvKeepsTheLastStableObservationAndReportsTheEpisode) {
   std::vector<std::unique_ptr<core::Env>> copies;
-  copies.push_back(std::make_unique<UrdfReachEnv>(UrdfReachConfig{}));
+  copies.push_back(std::make_unique<UrdfReachEnv>(tightConfig()));
   const core::Env& arm = *copies.front();
   core::VecEnv env(std::move(copies));
   env.reset(5);
