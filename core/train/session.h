@@ -49,8 +49,10 @@ class Session {
   /// Prepares to continue the run in `runDir` from its newest checkpoint that loads (older ones
   /// are tried when newer ones are corrupt): logs are rolled back to that checkpoint's line counts
   /// and a resume event is appended. `overrides` (such as trainer.steps) are applied to the
-  /// checkpoint's config. Throws InputError when the folder has no usable checkpoint. The session
-  /// keeps a reference to `catalog`.
+  /// checkpoint's config. Before reading anything it takes the folder's run.lock (RunLock): a live
+  /// holder is refused with an InputError naming its pid and host, a dead one's stale lock taken
+  /// over (staleLockTakenOver()). Throws InputError when the folder has no usable checkpoint. The
+  /// session keeps a reference to `catalog`.
   static std::unique_ptr<Session> resumeRun(const Catalog& catalog, const std::filesystem::path& runDir,
                                             const std::vector<ConfigOverride>& overrides = {});
 
