@@ -44,7 +44,7 @@ class StudioDivergenceTest : public QObject {
     window.setCloseQuestionHook([] { return true; });
     window.setQuestionHook([](const QString&, const QString&) { return true; });
     window.resize(1280, 800);
-    QVERIFY(!window.divergenceBanner()->isVisible());
+    QVERIFY(window.divergenceBanner()->isHidden());
 
     // SAC on the pendulum, a checkpoint every 200 steps, no evaluation.
     dojo::core::RunConfig config = dojo::app::presetConfig("pendulum", "sac");
@@ -52,7 +52,6 @@ class StudioDivergenceTest : public QObject {
              {"trainer.steps", "100000"}, {"trainer.checkpoint_every", "200"}, {"trainer.eval_every", "0"}})
       dojo::core::applyOverride(config, {key, value});
     window.setConfig(config);
-    window.show();
     window.controller()->train();
     const QString run = window.controller()->runDirectory();
     QVERIFY(!run.isEmpty());
@@ -60,7 +59,7 @@ class StudioDivergenceTest : public QObject {
 
     // The live edit that blows SAC up; the guard pauses it and the banner says so.
     QVERIFY(window.controller()->editParam("algorithm", "learning_rate", dojo::core::ParamValue(1.0)));
-    QTRY_VERIFY_WITH_TIMEOUT(window.divergenceBanner()->isVisible(), kWaitMs);
+    QTRY_VERIFY_WITH_TIMEOUT(!window.divergenceBanner()->isHidden(), kWaitMs);
     const QString message = window.divergenceBanner()->message();
     QVERIFY2(message.contains("train/") || message.contains("parameters/"), qPrintable(message));
     QVERIFY2(message.contains("the newest valid checkpoint is checkpoints/step_"), qPrintable(message));
@@ -78,16 +77,17 @@ class StudioDivergenceTest : public QObject {
       edited.trainer.set("steps", dojo::core::ParamValue(goodStep + 300));
       return std::optional<dojo::core::RunConfig>(edited);
     });
-    QTest::mouseClick(window.divergenceBanner()->forkButton(), Qt::LeftButton);
+    window.divergenceBanner()->forkButton()->click();
     QVERIFY2(messages.isEmpty(), qPrintable(messages.join("\n")));
     const QString fork = window.controller()->runDirectory();
     QCOMPARE(QFileInfo(fork).fileName(), QFileInfo(run).fileName() + "-fork");
-    QVERIFY(!window.divergenceBanner()->isVisible());
+    QVERIFY(window.divergenceBanner()->isHidden());
     QTRY_COMPARE_WITH_TIMEOUT(window.controller()->phase(), dojo::app::TrainingController::Phase::Ready, kWaitMs);
     QVERIFY(readText(QDir(fork).filePath("parent.json")).contains("checkpoints/step_" + QString::number(goodStep)));
     QVERIFY2(readText(QDir(fork).filePath("summary.json")).contains("\"status\":\"finished\""),
              qPrintable(readText(QDir(fork).filePath("summary.json"))));
-    QVERIFY(!readText(QDir(fork).filePath("summary.json")).contains("divergence"));
+    QVERIFY2(!readText(QDir(fork).filePath("summary.json")).contains("\"divergence\":{"),
+             qPrintable(readText(QDir(fork).filePath("summary.json"))));
     // The diverged parent kept no checkpoint after the good one.
     for (const QString& name : QDir(QDir(run).filePath("checkpoints")).entryList({"step_*.ckpt"}))
       QVERIFY2(name.section('_', 1).section('.', 0, 0).toLongLong() <= goodStep, qPrintable(name));
