@@ -23,11 +23,11 @@ int toolDrawable(const core::Env& env) {
   return -1;
 }
 
-// The arm with a joint-speed bound of 50 rad/s: Bullet caps a multibody's joint speeds at 100 rad/s,
+// The arm with a joint-speed bound of 1 rad/s: Bullet caps a multibody's joint speeds (100 rad/s),
 // so a fixed-base arm can only exceed a bound below that.
 UrdfReachConfig tightConfig() {
   UrdfReachConfig config;
-  config.stability.maxAngularSpeed = 50.0;
+  config.stability.maxAngularSpeed = 1.0;
   return config;
 }
 
@@ -55,7 +55,7 @@ TEST(SimStability, AnInjectedHugeForceTruncatesTheStepWithTheReason) {
   EXPECT_TRUE(out.truncated);
   EXPECT_NE(out.instability.find("robot 'arm'"), std::string::npos) << out.instability;
   EXPECT_NE(out.instability.find("joint speed"), std::string::npos) << out.instability;
-  EXPECT_NE(out.instability.find(" > 50"), std::string::npos) << out.instability;
+  EXPECT_NE(out.instability.find(" > 1"), std::string::npos) << out.instability;
 }
 
 TEST(SimStability, VecEnvKeepsTheLastStableObservationAndReportsTheEpisode) {
