@@ -23,8 +23,8 @@ int toolDrawable(const core::Env& env) {
   return -1;
 }
 
-// The arm with a joint-speed bound of 1 rad/s: Bullet caps a multibody's joint speeds (100 rad/s),
-// so a fixed-base arm can only exceed a bound below that.
+// The arm with a joint-speed bound of 1 rad/s: its fixed base and Bullet's cap on multibody joint
+// speeds keep even a huge push far below the default bounds, which only a real blow-up reaches.
 UrdfReachConfig tightConfig() {
   UrdfReachConfig config;
   config.stability.maxAngularSpeed = 1.0;
