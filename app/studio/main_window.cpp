@@ -21,6 +21,7 @@
 #include "app/studio/autoencoder_window.h"
 #include "app/studio/export_controller.h"
 #include "app/studio/maze_editor_widget.h"
+#include "app/studio/model_play_controller.h"
 #include "app/studio/new_session_dialog.h"
 #include "app/studio/replay_window.h"
 #include "app/studio/run_config_sections.h"
@@ -57,6 +58,7 @@ MainWindow::MainWindow(const QString& workspace, QWidget* parent) : QMainWindow(
   buildDocks();
   m_runActions = new RunActionsController(m_controller, m_model, m_runs, this);
   m_exports = new ExportController(m_controller, m_model, m_plots, m_runs, this);
+  m_modelPlay = new ModelPlayController(m_controller, this, statusBar());
   buildToolbarAndMenus();
   m_status = new SessionStatusController(m_controller, statusBar());
   connectControllers();
@@ -112,11 +114,17 @@ void MainWindow::buildToolbarAndMenus() {
   toolbar->addSeparator();
   toolbar->addWidget(new QLabel(tr(" Speed "), this));
   toolbar->addWidget(actions->speedCombo());
+  // While a model plays: play it again from the start, record its episodes.
+  toolbar->addAction(m_modelPlay->restartAction());
+  toolbar->addAction(m_modelPlay->recordAction());
+  for (QAction* action : {m_modelPlay->restartAction(), m_modelPlay->recordAction()}) action->setVisible(false);
 
   // File: configs, replays (in a player window of their own), studies, quit.
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(actions->newSessionAction());
   file->addAction(actions->openConfigAction());
+  // A policy-only model file (resources/models/, robodojo export) played in a scene, no training.
+  file->addAction(m_modelPlay->openAction());
   file->addAction(tr("Open replay…"), this, [this] {
     const QString path =
         QFileDialog::getOpenFileName(this, tr("Open replay"), workspaceRunsFolder(m_controller->workspace()),
@@ -255,6 +263,16 @@ void MainWindow::connectControllers() {
           [this](const QString& run) { setWindowTitle(tr("RoboDojo Studio — %1").arg(run)); });
   connect(m_runActions, &RunActionsController::openRecordingRequested, this, &MainWindow::openRecordingRequested);
   connect(m_exports, &ExportController::problem, this, &MainWindow::showMessage);
+  connect(m_modelPlay, &ModelPlayController::problem, this, &MainWindow::showMessage);
+  connect(m_modelPlay, &ModelPlayController::logMessage, this, &MainWindow::appendLog);
+  // Playing a model: its actions show, the title names it, and it is watched at the scene's own pace.
+  connect(m_controller, &TrainingController::playChanged, this, [this] {
+    const bool playing = m_controller->isPlaying();
+    for (QAction* action : {m_modelPlay->restartAction(), m_modelPlay->recordAction()}) action->setVisible(playing);
+    if (!playing) return;
+    setWindowTitle(tr("RoboDojo Studio — %1").arg(m_modelPlay->modelPath()));
+    speedCombo()->setCurrentIndex(static_cast<int>(TrainingSpeed::RealTime));
+  });
   connect(m_exports, &ExportController::logMessage, this, &MainWindow::appendLog);
 }
 

@@ -32,6 +32,7 @@ class ViewportWidget;
 namespace dojo::app {
 
 class ExportController;
+class ModelPlayController;
 class SceneEditController;
 class SessionActionsController;
 class SessionStatusController;
@@ -87,6 +88,8 @@ class MainWindow : public QMainWindow {
   SessionStatusController* sessionStatus() const { return m_status; }
   /// The Edit scene tab's link to the session.
   SceneEditController* sceneEdit() const { return m_sceneEdit; }
+  /// File ▸ Open model… and the play of a model file (Restart, Record, the episode read-out).
+  ModelPlayController* modelPlay() const { return m_modelPlay; }
 
   /// As RunActionsController::openRunPlots.
   bool openRunPlots(const QStringList& runDirs);
@@ -184,6 +187,7 @@ class MainWindow : public QMainWindow {
   ExportController* m_exports = nullptr;
   SessionStatusController* m_status = nullptr;
   SceneEditController* m_sceneEdit = nullptr;
+  ModelPlayController* m_modelPlay = nullptr;
 
   widgets::ViewportWidget* m_viewport = nullptr;
   widgets::SceneEditorWidget* m_sceneEditor = nullptr;

@@ -46,6 +46,7 @@ SessionActionsController::SessionActionsController(TrainingController* controlle
           [controller](int index) { controller->setSpeed(static_cast<TrainingSpeed>(index)); });
 
   connect(controller, &TrainingController::phaseChanged, this, &SessionActionsController::updateEnabled);
+  connect(controller, &TrainingController::playChanged, this, &SessionActionsController::updateEnabled);
   updateEnabled();
 }
 
@@ -60,6 +61,14 @@ void SessionActionsController::updateEnabled() {
   m_stop->setEnabled(m_controller->isSessionActive() && !stopping);
   m_new->setEnabled(!stopping);
   m_open->setEnabled(!stopping);
+
+  // Playing a model: Train plays, no learner ever updates, and Stop writes nothing.
+  const bool playing = m_controller->isPlaying();
+  m_train->setText(playing ? tr("Play") : tr("Train"));
+  m_train->setToolTip(playing ? tr("Play the model (deterministic actions, nothing is learned)")
+                              : tr("Start or continue training (Space)"));
+  m_stop->setToolTip(playing ? tr("End the play (nothing is written)") : tr("End the run (a checkpoint is written)"));
+  if (playing) m_stepUpdate->setEnabled(false);
 }
 
 }  // namespace dojo::app

@@ -44,6 +44,7 @@ SessionStatusController::SessionStatusController(TrainingController* controller,
 
   // Follow the controller; a new config shows its own step total until its run reports.
   connect(controller, &TrainingController::phaseChanged, this, &SessionStatusController::showPhase);
+  connect(controller, &TrainingController::playChanged, this, &SessionStatusController::showPhase);
   connect(controller, &TrainingController::stateUpdated, this, &SessionStatusController::showState);
   connect(controller, &TrainingController::configChanged, this, [this] {
     if (!m_controller->isSessionActive()) showState({});
@@ -57,7 +58,7 @@ QString SessionStatusController::phaseText() const {
     case TrainingController::Phase::Ready:
       return tr("Ready");
     case TrainingController::Phase::Running:
-      return tr("Training");
+      return m_controller->isPlaying() ? tr("Playing") : tr("Training");
     case TrainingController::Phase::Paused:
       return tr("Paused");
     case TrainingController::Phase::Stopping:
@@ -77,12 +78,16 @@ void SessionStatusController::showState(const core::SessionState& state) {
   long long total = state.totalSteps;
   const core::ParamSet& trainer = m_controller->config().trainer;
   if (total <= 0 && trainer.has("steps")) total = static_cast<long long>(trainer.number("steps"));
-  m_step->setText(tr("Step %L1 / %L2").arg(state.steps).arg(total));
+  // A play has no step total.
+  if (m_controller->isPlaying())
+    m_step->setText(tr("Step %L1").arg(state.steps));
+  else
+    m_step->setText(tr("Step %L1 / %L2").arg(state.steps).arg(total));
   m_episode->setText(tr("Episode %L1").arg(state.episodes));
   m_return->setText(state.recentEpisodes > 0 ? tr("Return %1").arg(state.meanReturn, 0, 'f', 1) : tr("Return —"));
   m_speed->setText(tr("%L1 steps/s").arg(state.stepsPerSecond, 0, 'f', 0));
   const bool running = m_controller->phase() == TrainingController::Phase::Running;
-  m_eta->setText(tr("ETA %1").arg(formatDuration(running ? state.etaSeconds : -1.0)));
+  m_eta->setText(tr("ETA %1").arg(formatDuration(running && !m_controller->isPlaying() ? state.etaSeconds : -1.0)));
   // The curriculum level, only for runs that have one.
   m_curriculum->setText(state.curriculumEnabled ? tr("Level λ %1").arg(state.curriculumLevel, 0, 'f', 3) : QString());
   m_curriculum->setVisible(state.curriculumEnabled);

@@ -112,6 +112,7 @@ TrainingController::~TrainingController() {
 void TrainingController::setConfig(const core::RunConfig& config) {
   // A run in progress ends first (checkpointed); the next train() starts the new config.
   if (isSessionActive()) stopAndWait();
+  leavePlay();
   m_config = config;
   buildPreview();
   emit configChanged();
@@ -143,8 +144,9 @@ QString TrainingController::runDirectory() const {
 }
 
 bool TrainingController::ensureSession() {
-  // Reuse a live session; otherwise start a new run of the current config, paused.
+  // Reuse a live session; in play mode play again; otherwise start a new run of the current config, paused.
   if (m_session && m_sessionActive) return true;
+  if (isPlaying()) return startPlaySession();
   const QString runDir = freshRunDirectory(m_workspace, QString::fromStdString(m_config.sceneId),
                                            QString::fromStdString(m_config.algorithmId));
   std::unique_ptr<core::Session> session;
@@ -160,7 +162,7 @@ bool TrainingController::ensureSession() {
   return true;
 }
 
-void TrainingController::attachSession(std::unique_ptr<core::Session> session) {
+void TrainingController::attachSession(std::unique_ptr<core::Session> session, const QString& runId) {
   // The bridge reports to the GUI (the session itself keeps run.lock while it trains).
   m_session.reset();
   m_bridge = std::make_unique<SessionBridge>(session->behaviours());
@@ -168,9 +170,9 @@ void TrainingController::attachSession(std::unique_ptr<core::Session> session) {
   m_bridge->setCameraSink([this](const std::vector<core::CameraFrame>& frames) { publishCameraFrames(frames); });
   session->addCallback(m_bridge.get());
   m_session = std::move(session);
-  // The run gets its own traces in the plots.
+  // The run gets its own traces in the plots (a play session: under the name it was given).
   const QString runDir = runDirectory();
-  m_runId = QFileInfo(runDir).fileName();
+  m_runId = runId.isEmpty() ? QFileInfo(runDir).fileName() : runId;
   // Legends name runs by folder, so overlaid runs of one scene and algorithm stay apart.
   if (!m_model->hasRun(m_runId)) m_model->addRun({m_runId, m_runId, QColor(), true});
   m_session->start(true);
@@ -182,6 +184,7 @@ void TrainingController::attachSession(std::unique_ptr<core::Session> session) {
 bool TrainingController::adoptSession(std::unique_ptr<core::Session> session) {
   if (!session || m_phase == Phase::Stopping) return false;
   if (isSessionActive()) stopAndWait();
+  leavePlay();
   // The run's config (edits queued in a fork included) becomes the one the panel edits.
   m_config = session->currentConfig();
   buildPreview();
@@ -197,6 +200,57 @@ bool TrainingController::adoptSession(std::unique_ptr<core::Session> session) {
   setPhase(Phase::Paused);
   emit message(tr("Continuing %1 at step %2").arg(runDir).arg(m_lastState.steps), false);
   return true;
+}
+
+bool TrainingController::play(PlayFactory factory, const QString& title) {
+  if (!factory || m_phase == Phase::Stopping) return false;
+  if (isSessionActive()) stopAndWait();
+  m_playFactory = std::move(factory);
+  m_playTitle = title;
+  if (!startPlaySession()) {
+    leavePlay();
+    return false;
+  }
+  // The play's scene and config are what the window shows; the episodes get a trace of their own.
+  m_config = m_session->currentConfig();
+  buildPreview();
+  emit configChanged();
+  emit sceneChanged();
+  emit playChanged();
+  setPhase(Phase::Paused);
+  return true;
+}
+
+bool TrainingController::restartPlay() {
+  if (!isPlaying() || m_phase == Phase::Stopping) return false;
+  if (isSessionActive()) stopAndWait();
+  buildPreview();
+  emit sceneChanged();
+  if (!startPlaySession()) return false;
+  setPhase(Phase::Paused);
+  return true;
+}
+
+bool TrainingController::startPlaySession() {
+  // A fresh session from the factory; the plots start the title's traces over.
+  std::unique_ptr<core::Session> session;
+  try {
+    session = m_playFactory();
+  } catch (const std::exception& e) {
+    emit message(tr("Cannot play %1: %2").arg(m_playTitle, e.what()), true);
+    return false;
+  }
+  if (m_model->hasRun(m_playTitle)) m_model->removeRun(m_playTitle);
+  attachSession(std::move(session), m_playTitle);
+  emit message(tr("Playing %1 (nothing is learned or written)").arg(m_playTitle), false);
+  return true;
+}
+
+void TrainingController::leavePlay() {
+  if (!isPlaying()) return;
+  m_playFactory = nullptr;
+  m_playTitle.clear();
+  emit playChanged();
 }
 
 void TrainingController::setPhase(Phase phase) {

@@ -1,6 +1,7 @@
 #pragma once
 // TrainingController: owns the studio's core::Session and carries its reports to the GUI thread.
 
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -56,7 +57,20 @@ class TrainingController : public QObject {
   /// edited one and it starts paused (train() runs it). False (and an error message) on failure.
   bool adoptSession(std::unique_ptr<core::Session> session);
 
-  /// Starts (or resumes) training at the current speed.
+  /// Makes a play session (Session::play: policies that do not learn, no run folder), not started.
+  using PlayFactory = std::function<std::unique_ptr<core::Session>()>;
+  /// Enters play mode: a running session is stopped first, `factory` makes the play session, its
+  /// config becomes the shown one (the viewport shows its scene) and it waits paused under
+  /// `title` in the plots; train() then plays, pause() and stepOnce() work as for a run, and
+  /// after stop() the next train() plays again from the start. setConfig() or adoptSession()
+  /// leave play mode. False (and an error message) when the factory throws.
+  bool play(PlayFactory factory, const QString& title);
+  /// Plays again from the first episode (a fresh play session, paused). False when not playing.
+  bool restartPlay();
+  /// True in play mode.
+  bool isPlaying() const { return static_cast<bool>(m_playFactory); }
+
+  /// Starts (or resumes) training (in play mode: playing) at the current speed.
   void train();
   /// Pauses training.
   void pause();
@@ -117,6 +131,8 @@ class TrainingController : public QObject {
   void message(const QString& text, bool error);
   /// phase() or isSessionActive() changed.
   void phaseChanged();
+  /// Play mode began or ended (isPlaying()).
+  void playChanged();
   /// A new config was set (editors should be rebuilt).
   void configChanged();
   /// The scene to show changed (a new config).
@@ -128,7 +144,9 @@ class TrainingController : public QObject {
 
  private:
   bool ensureSession();
-  void attachSession(std::unique_ptr<core::Session> session);
+  void attachSession(std::unique_ptr<core::Session> session, const QString& runId = {});
+  bool startPlaySession();
+  void leavePlay();
   void setPhase(Phase phase);
   void buildPreview();
   void pace();
@@ -140,6 +158,9 @@ class TrainingController : public QObject {
   std::unique_ptr<core::Session> m_session;
   // run.lock in the active run's folder, so browsers see the run as live (released when it ends).
   QString m_runId;
+  // Play mode: what makes its sessions, and the name its episodes have in the plots.
+  PlayFactory m_playFactory;
+  QString m_playTitle;
   Phase m_phase = Phase::Ready;
   bool m_sessionActive = false;
   core::SessionState m_lastState;

@@ -21,6 +21,9 @@
 //    of λ (an advance or a live edit of curriculum.level) sets the scene parameters at the new λ,
 //    which each agent takes at its next episode, and is a "curriculum" event. Evaluations build
 //    their env at λ = 1 and feed nothing. λ and the window are saved in checkpoints.
+// 9. A play session (Session::play) runs given policies that never learn through the same loop,
+//    commands and callbacks, but writes no run folder: its logs, summary, checkpoints, evaluations
+//    and lock are skipped, and replays are kept only in its recording folder when record_every_n is on.
 #include "core/train/session.h"
 
 #include <algorithm>
@@ -148,6 +151,42 @@ Session::Session(ResumeTag, const Catalog& catalog, const CheckpointData& checkp
   openTensorBoard(m_steps);
 }
 
+std::unique_ptr<Session> Session::play(const Catalog& catalog, RunConfig config,
+                                       std::vector<std::unique_ptr<rl::Algorithm>> policies,
+                                       const std::filesystem::path& recordDir) {
+  return std::unique_ptr<Session>(new Session(PlayTag{}, catalog, std::move(config), std::move(policies), recordDir));
+}
+
+Session::Session(PlayTag, const Catalog& catalog, RunConfig config,
+                 std::vector<std::unique_ptr<rl::Algorithm>> policies, const std::filesystem::path& recordDir)
+    : m_catalog(catalog),
+      m_config(std::move(config)),
+      m_run(recordDir),
+      m_playing(true),
+      m_playPolicies(std::move(policies)) {
+  // Nothing is due but stepping: no end, evaluation, checkpoint, TensorBoard file or curriculum,
+  // and no replay until record_every_n is turned on.
+  ParamSet& trainer = m_config.trainer;
+  trainer.set("steps", 1000000000000LL);
+  trainer.set("eval_every", 0LL);
+  trainer.set("checkpoint_every", 0LL);
+  trainer.set("tensorboard", false);
+  trainer.set("curriculum.enabled", false);
+  trainer.set("record_every_n", 0LL);
+  for (const char* rule : {"record_best", "record_worst", "record_latest", "record_eval"}) trainer.set(rule, false);
+  m_initialConfig = m_config;
+
+  // The env and the given policies, reset from the seed as a new run would be; no file is written.
+  m_rng.reseed(static_cast<std::uint64_t>(m_config.trainerConfig().seed));
+  buildRun();
+  m_env->reset(m_rng.next());
+  m_recorder->markEpisodeStart();
+  m_pendingConfig = m_config;
+  m_startTime = std::chrono::steady_clock::now();
+  emitEvent("start", {});
+  publishState();
+}
+
 void Session::openTensorBoard(long long resumedAtStep) {
   // One new event file per session; a resume marks the checkpoint's step.
   if (!m_trainer.tensorboard) return;
@@ -240,9 +279,17 @@ void Session::buildRun(const std::string& curriculumState, const std::string& st
   m_learnerPointers.clear();
   m_behaviours.clear();
   m_totalAgents = 0;
+  if (m_playing && m_playPolicies.size() != static_cast<std::size_t>(m_env->numBehaviours()))
+    throw InputError({"", 0, 0, "behaviours"}, std::to_string(m_playPolicies.size()) + " policies to play but scene '" +
+                                                   m_config.sceneId + "' has " +
+                                                   std::to_string(m_env->numBehaviours()) + " behaviours");
   for (int b = 0; b < m_env->numBehaviours(); ++b) {
     m_behaviours.push_back(m_env->behaviour(b));
-    m_learners.push_back(m_algorithmEntry->create(m_config.algorithm, m_env->behaviour(b), seeds.next()));
+    // A play session takes its given policy; a run creates a learner.
+    if (m_playing)
+      m_learners.push_back(std::move(m_playPolicies[static_cast<std::size_t>(b)]));
+    else
+      m_learners.push_back(m_algorithmEntry->create(m_config.algorithm, m_env->behaviour(b), seeds.next()));
     m_learnerPointers.push_back(m_learners.back().get());
     m_totalAgents += m_env->behaviour(b).numAgents;
   }
@@ -279,9 +326,9 @@ void Session::start(bool paused) {
   m_started = true;
   m_running = !paused;
   m_state.phase = paused ? SessionState::Phase::Paused : SessionState::Phase::Running;
-  // The lock is a hint for browsers; a folder that refuses it still trains.
+  // The lock is a hint for browsers; a folder that refuses it still trains (a play session has no run to lock).
   try {
-    m_runLock = std::make_unique<RunLock>(m_run.root());
+    if (!m_playing) m_runLock = std::make_unique<RunLock>(m_run.root());
   } catch (const std::exception&) {
   }
   m_worker = std::thread([this] { workerMain(); });
@@ -469,6 +516,8 @@ void Session::applyEdits(const std::vector<Edit>& edits) {
 
 RecordingRules Session::recordingRules() const {
   RecordingRules rules;
+  // A play session without a recording folder keeps nothing, whatever the rules say.
+  if (m_playing && m_run.root().empty()) return rules;
   rules.everyN = m_trainer.recordEveryN;
   rules.best = m_trainer.recordBest;
   rules.worst = m_trainer.recordWorst;
@@ -569,8 +618,8 @@ void Session::logEpisode(int behaviour, const EpisodeSummary& summary) {
     m_recentReturns.pop_front();
   }
 
-  // One metrics.csv row; term columns this behaviour lacks stay empty.
-  m_run.append(RunLog::Metrics, m_logWriter->episodeRow(record));
+  // One metrics.csv row (none while playing); term columns this behaviour lacks stay empty.
+  if (!m_playing) m_run.append(RunLog::Metrics, m_logWriter->episodeRow(record));
   if (m_tensorboard) m_tensorboard->episode(record);
   m_recorder->episodeFinished(record);
   for (auto* callback : m_callbacks) callback->onEpisode(record);
@@ -672,6 +721,11 @@ CheckpointData Session::checkpointData() const {
 }
 
 void Session::writePeriodicCheckpoint() {
+  // A play session has no checkpoints: only its recordings reach the disk.
+  if (m_playing) {
+    m_recorder->flush();
+    return;
+  }
   // The latest episode's replay, then the logs, reach the disk before the checkpoint.
   m_recorder->flush();
   m_run.sync();
@@ -740,6 +794,7 @@ void Session::publishState() {
 }
 
 void Session::writeSummary(RunStatus status, const std::string& error) {
+  if (m_playing) return;
   JsonObject o;
   o.string("status", runStatusName(status)).string("scene", m_config.sceneId).string("algorithm", m_config.algorithmId);
   // steps run and requested; a run ends at the first multiple of steps_per_env_step ≥ total_steps.
@@ -770,7 +825,7 @@ void Session::emitEvent(const std::string& type, const std::function<void(JsonOb
   if (fields) fields(o);
   o.number("wall_time", std::round(wallTime() * 1000.0) / 1000.0);
   SessionEvent event{m_steps, type, o.str()};
-  m_run.append(RunLog::Events, event.json);
+  if (!m_playing) m_run.append(RunLog::Events, event.json);
   if (m_tensorboard) m_tensorboard->event(m_steps, type, event.json);
   for (auto* callback : m_callbacks) callback->onEvent(event);
 }

@@ -53,6 +53,18 @@ class Session {
   static std::unique_ptr<Session> resumeRun(const Catalog& catalog, const std::filesystem::path& runDir,
                                             const std::vector<ConfigOverride>& overrides = {});
 
+  /// Plays `policies` (one per behaviour of the scene, such as a model file's ModelPolicy) in
+  /// `config`'s scene without learning and without a run folder: no config.yaml, logs, summary,
+  /// checkpoints, evaluations, TensorBoard file or run.lock are written, and the run never ends by
+  /// itself (trainer.steps is set to its maximum). With `recordDir` non-empty every episode of
+  /// behaviour 0's agent 0 is kept as a replay in `recordDir`/replays once trainer.record_every_n
+  /// is turned on (a Live edit; it starts at 0), the only files written; without `recordDir` none is.
+  /// Callbacks see steps, episodes and events as in a run; commands and Live edits work as usual.
+  /// Throws InputError when the policies do not match the scene's behaviours.
+  static std::unique_ptr<Session> play(const Catalog& catalog, RunConfig config,
+                                       std::vector<std::unique_ptr<rl::Algorithm>> policies,
+                                       const std::filesystem::path& recordDir = {});
+
   /// Stops the worker (checkpointing like stop()) and waits for it.
   ~Session();
   Session(const Session&) = delete;
@@ -104,13 +116,18 @@ class Session {
   RunConfig currentConfig() const;
   /// The behaviours of the env (names, spaces, agent counts), fixed for the session's lifetime.
   const std::vector<BehaviourInfo>& behaviours() const { return m_behaviours; }
-  /// The run folder.
+  /// The run folder (for a play() session: the recording folder, or empty).
   const RunDirectory& runDirectory() const { return m_run; }
+  /// True for a session made by play(): nothing but chosen replays is written.
+  bool isPlaying() const { return m_playing; }
   /// The folder episode replays are kept in (<run>/replays, created at the first kept episode).
   std::filesystem::path replaysDir() const { return m_run.root() / "replays"; }
 
  private:
   struct ResumeTag {};
+  struct PlayTag {};
+  Session(PlayTag, const Catalog& catalog, RunConfig config, std::vector<std::unique_ptr<rl::Algorithm>> policies,
+          const std::filesystem::path& recordDir);
   Session(ResumeTag, const Catalog& catalog, const CheckpointData& checkpoint,
           const std::filesystem::path& checkpointPath, const std::filesystem::path& runDir, const RunConfig& config);
 
@@ -161,6 +178,9 @@ class Session {
   TrainerConfig m_trainer;
   RunDirectory m_run;
   const rl::AlgorithmEntry* m_algorithmEntry = nullptr;
+  // A play() session: the given policies act instead of new learners, and no run folder is written.
+  bool m_playing = false;
+  std::vector<std::unique_ptr<rl::Algorithm>> m_playPolicies;
 
   // What is stepped and who learns.
   std::unique_ptr<AgentBatchEnv> m_env;
