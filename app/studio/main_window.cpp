@@ -287,8 +287,8 @@ void MainWindow::setConfig(const core::RunConfig& config) {
 }
 
 void MainWindow::rebuildParams() {
-  // One section per config section, from the controller's config.
-  showRunConfig(*m_params, m_controller->config());
+  // One section per config section, from the controller's config (a played model has no algorithm to tune).
+  showRunConfig(*m_params, m_controller->config(), !m_controller->isPlaying());
   m_params->setTrainingActive(m_controller->isSessionActive());
 }
 

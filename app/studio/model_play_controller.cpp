@@ -159,24 +159,24 @@ core::EpisodeTallyState ModelPlayController::tally() const {
 QString ModelPlayController::statusText() const { return m_label->text(); }
 
 void ModelPlayController::refresh() {
-  // "model in scene · episode k · step t · return r · last r' · mean r̄ over n".
+  // "model · episode k, step t, return r · last r'" (the status bar's Return has the mean, the title the path).
   if (!m_controller->isPlaying() || m_path.isEmpty()) {
     m_label->clear();
     return;
   }
   const core::EpisodeTallyState t = tally();
-  QString text = tr("%1 in %2 · episode %L3 · step %L4 · return %5")
-                     .arg(QFileInfo(m_path).fileName(), QString::fromStdString(m_config.sceneId))
+  QString text = tr("%1 · episode %L2, step %L3, return %4")
+                     .arg(QFileInfo(m_path).completeBaseName())
                      .arg(t.finishedEpisodes + 1)
                      .arg(t.episodeSteps)
                      .arg(t.episodeReturn, 0, 'f', 1);
   if (t.lastReturn) {
     text += tr(" · last %1").arg(*t.lastReturn, 0, 'f', 1);
     if (t.lastSuccess) text += *t.lastSuccess ? tr(" (success)") : tr(" (no success)");
-    text += tr(" · mean %1 over %L2").arg(t.meanReturn, 0, 'f', 1).arg(t.finishedEpisodes);
   }
   if (m_record->isChecked()) text += tr(" · recording");
   m_label->setText(text);
+  m_label->setToolTip(tr("%1 in %2").arg(m_path, QString::fromStdString(m_config.sceneId)));
 }
 
 }  // namespace dojo::app

@@ -27,7 +27,7 @@ class TrainingController;
 /// Play, Pause, Step and Stop, the viewport, the plots and the status bar work as for a run. Adds
 /// Restart (play again from the first episode), Record (keep every episode as a replay in
 /// `<workspace>/recordings/<model>-<time>/replays`; nothing is written otherwise) and a status bar
-/// label with the model, the episode, its steps and return so far, and the last and mean returns.
+/// label with the model, the episode, its steps and return so far, and the last episode's return.
 /// Create it after the controller (it must outlive this object); GUI thread only.
 class ModelPlayController : public QObject {
   Q_OBJECT

@@ -14,10 +14,11 @@ std::vector<RunConfigSection> runConfigSections() {
           {QStringLiteral("trainer"), QCoreApplication::translate("dojo::app::RunConfigSection", "Trainer")}};
 }
 
-void showRunConfig(widgets::ParamPanel& panel, const core::RunConfig& config) {
+void showRunConfig(widgets::ParamPanel& panel, const core::RunConfig& config, bool withAlgorithm) {
   panel.clear();
   for (const RunConfigSection& section : runConfigSections())
-    panel.addSection(section.key, section.title, config.section(section.key.toStdString()));
+    if (withAlgorithm || section.key != QStringLiteral("algorithm"))
+      panel.addSection(section.key, section.title, config.section(section.key.toStdString()));
 }
 
 core::RunConfig runConfigFromPanel(const widgets::ParamPanel& panel, core::RunConfig base) {

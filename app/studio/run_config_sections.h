@@ -22,8 +22,9 @@ struct RunConfigSection {
 /// The run config's sections in display order: scene, algorithm, reward, trainer.
 std::vector<RunConfigSection> runConfigSections();
 
-/// Replaces the panel's sections with one per config section of `config`.
-void showRunConfig(widgets::ParamPanel& panel, const core::RunConfig& config);
+/// Replaces the panel's sections with one per config section of `config` (without the algorithm's
+/// when `withAlgorithm` is false: a played model file has none to tune).
+void showRunConfig(widgets::ParamPanel& panel, const core::RunConfig& config, bool withAlgorithm = true);
 
 /// `base` with each config section replaced by the panel's values of the section with that key.
 core::RunConfig runConfigFromPanel(const widgets::ParamPanel& panel, core::RunConfig base);

@@ -62,7 +62,7 @@ class StudioModelPlayScreenshotTest : public QObject {
     }
     if (plots == 0) problems << "the plot dock shows no plot";
     QVERIFY2(problems.isEmpty(), qPrintable(problems.join('\n')));
-    QVERIFY(play->statusText().contains("lunar_lander_ppo.json in lunar_lander"));
+    QVERIFY(play->statusText().contains("lunar_lander_ppo · episode"));
     window.controller()->stopAndWait();
   }
 };

@@ -14,6 +14,7 @@
 #include "app/studio/model_play_controller.h"
 #include "app/studio/session_actions_controller.h"
 #include "core/base/resource_dir.h"
+#include "widgets/params/param_panel.h"
 #include "widgets/plots/metric_series_model.h"
 
 using dojo::app::TrainingController;
@@ -65,15 +66,21 @@ class StudioModelPlayTest : public QObject {
     QVERIFY(!m_window->stepUpdateAction()->isEnabled());
     QVERIFY(play->restartAction()->isEnabled());
     QVERIFY(!controller->renderDescription().bodies.empty());
+    // The parameters show the scene, reward and trainer, not the algorithm the model was trained with.
+    QVERIFY(m_window->paramPanel()->params("scene") != nullptr);
+    QVERIFY(m_window->paramPanel()->params("algorithm") == nullptr);
 
-    // Step: one env step, the return of the episode under way moves.
-    m_window->stepAction()->trigger();
-    QTRY_COMPARE_WITH_TIMEOUT(controller->session()->state().steps, 1LL, kWaitMs);
-    for (int i = 0; i < 29; ++i) m_window->stepAction()->trigger();
-    QTRY_COMPARE_WITH_TIMEOUT(controller->session()->state().steps, 30LL, kWaitMs);
+    // Step: one env step each (the session takes a step command queued during another as its
+    // budget, so each is awaited); the return of the episode under way moves.
+    for (long long i = 1; i <= 30; ++i) {
+      m_window->stepAction()->trigger();
+      QTRY_COMPARE_WITH_TIMEOUT(controller->session()->state().steps, i, kWaitMs);
+      QTRY_VERIFY_WITH_TIMEOUT(controller->session()->state().phase == dojo::core::SessionState::Phase::Paused,
+                               kWaitMs);
+    }
     QTRY_COMPARE_WITH_TIMEOUT(play->tally().episodeSteps, 30LL, kWaitMs);
     QVERIFY(play->tally().episodeReturn != 0.0);
-    QTRY_VERIFY_WITH_TIMEOUT(play->statusText().contains("episode 1 · step 30"), kWaitMs);
+    QTRY_VERIFY_WITH_TIMEOUT(play->statusText().contains("episode 1, step 30"), kWaitMs);
 
     // Play at full speed: episodes end, land, and their returns reach the plots under the play's name.
     m_window->speedCombo()->setCurrentIndex(static_cast<int>(dojo::app::TrainingSpeed::Fastest));
@@ -166,6 +173,7 @@ class StudioModelPlayTest : public QObject {
     QVERIFY(!m_window->controller()->isPlaying());
     QCOMPARE(m_window->trainAction()->text(), QString("Train"));
     QVERIFY(!m_window->modelPlay()->restartAction()->isEnabled());
+    QVERIFY(m_window->paramPanel()->params("algorithm") != nullptr);
   }
 
  private:

@@ -123,15 +123,15 @@ TEST(ModelPlay, RecordingKeepsEveryEpisodeOnceTurnedOn) {
   session->stop();
   session->wait();
 
-  // One replay per episode begun after the switch (every one but the first), each with the logged
-  // return; nothing else in the folder.
+  // Turned on before the first step: one replay per episode, each with the logged return; nothing
+  // else in the folder.
   const std::vector<double> returns = log.returns();
   ASSERT_GE(returns.size(), 3u);
   std::vector<double> recorded;
   for (const auto& entry : std::filesystem::directory_iterator(dir / "rec" / "replays"))
     if (entry.path().extension() == ".dreplay") recorded.push_back(readReplayFile(entry.path()).header.recordedReturn);
   std::sort(recorded.begin(), recorded.end());
-  std::vector<double> expected(returns.begin() + 1, returns.end());
+  std::vector<double> expected = returns;
   std::sort(expected.begin(), expected.end());
   EXPECT_EQ(recorded, expected);
   EXPECT_EQ(entriesIn(dir / "rec"), 1);
