@@ -517,7 +517,11 @@ void Session::applyEdits(const std::vector<Edit>& edits) {
 RecordingRules Session::recordingRules() const {
   RecordingRules rules;
   // A play session without a recording folder keeps nothing, whatever the rules say.
-  if (m_playing && m_run.root().empty()) return rules;
+  if (m_playing && m_run.root().empty()) {
+    rules.best = false;
+    rules.latest = false;
+    return rules;
+  }
   rules.everyN = m_trainer.recordEveryN;
   rules.best = m_trainer.recordBest;
   rules.worst = m_trainer.recordWorst;

@@ -93,10 +93,14 @@ TEST(ModelPlay, ShippedModelLandsWithoutLearningOrWritingAnything) {
 
 TEST(ModelPlay, SameConfigPlaysTheSameEpisodes) {
   const OpenedModel opened = openLanderModel();
-  const RunConfig config = modelPlayConfig(opened);
+  RunConfig config = modelPlayConfig(opened);
+  // Without a recording folder even a record rule keeps nothing (nothing lands in the working folder).
+  config.trainer.set("record_every_n", 1LL);
+  const auto replaysBefore = std::filesystem::exists("replays");
   std::vector<double> first;
   for (int round = 0; round < 2; ++round) {
     auto session = playModel(testing::catalog(), opened.model, config);
+    session->submit("trainer", "record_every_n", "1");
     ReturnLog log;
     session->addCallback(&log);
     session->start(true);
@@ -109,6 +113,7 @@ TEST(ModelPlay, SameConfigPlaysTheSameEpisodes) {
     else
       EXPECT_EQ(log.returns(), first);
   }
+  EXPECT_EQ(std::filesystem::exists("replays"), replaysBefore);
 }
 
 TEST(ModelPlay, RecordingKeepsEveryEpisodeOnceTurnedOn) {
