@@ -90,12 +90,15 @@ TEST_F(MazeBatteryDistributed, TwoWorkersOnPostgresWriteTheLocalAggregateSlow) {
   ScratchDir dir;
   writeText(dir / "battery.yaml", reducedBattery());
 
-  // The same study locally and as trials of two workers sharing the database.
-  const ProcessResult local = runRobodojo({"study", "battery.yaml", "--out", "local", "--jobs", "2"}, dir.path());
+  // The same study locally and as trials of two workers sharing the database (each given more than
+  // runRobodojo's minute: 40 lifetimes, and a Python worker's start per trial).
+  const ProcessResult local =
+      RobodojoProcess({"study", "battery.yaml", "--out", "local", "--jobs", "2"}, dir.path()).wait(240);
   ASSERT_EQ(local.exitCode, 0) << local.out << local.err;
-  const ProcessResult dist = runRobodojo(
-      {"study", "battery.yaml", "--out", "dist", "--storage", s_cluster->url("maze_battery"), "--workers", "2"},
-      dir.path());
+  const ProcessResult dist = RobodojoProcess({"study", "battery.yaml", "--out", "dist", "--storage",
+                                              s_cluster->url("maze_battery"), "--workers", "2"},
+                                             dir.path())
+                                 .wait(240);
   ASSERT_EQ(dist.exitCode, 0) << dist.out << dist.err;
 
   // Every planned run finished in both: 10 methods × 2 mazes, 2 runs each.
