@@ -15,7 +15,8 @@ int runGuarded(Command& command) {
   try {
     return command.run();
   } catch (const core::InputError& e) {
-    std::cerr << oneLine(e.what()) << std::endl;
+    // Formatted again from its parts: what() ends at the first NUL a quoted value may hold.
+    std::cerr << oneLine(core::InputError::format(e.where(), e.message())) << std::endl;
     return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "robodojo: internal error: " << oneLine(e.what()) << std::endl;

@@ -17,6 +17,19 @@ std::filesystem::path presetDir() { return resourceDir() / "configs"; }
 
 std::filesystem::path folderArgument(const std::string& text) { return core::folderPath(text); }
 
+void requireOwnFolder(const std::filesystem::path& folder, const std::vector<std::string>& markers,
+                      const std::string& flag, const std::string& what) {
+  std::error_code error;
+  if (!std::filesystem::exists(folder, error)) return;
+  if (!std::filesystem::is_directory(folder, error))
+    throw core::InputError({folder.string(), 0, 0, flag}, "exists and is not a folder");
+  if (std::filesystem::is_empty(folder, error)) return;
+  for (const auto& marker : markers)
+    if (std::filesystem::exists(folder / marker, error)) return;
+  throw core::InputError({folder.string(), 0, 0, flag},
+                         "folder is not empty and is not " + what + "; choose another " + flag);
+}
+
 long long parseIntegerFlag(const std::string& text, const std::string& flag, long long min, long long max) {
   // Whole-text decimal integers only, then the range.
   std::size_t used = 0;
@@ -47,11 +60,26 @@ std::string formatDuration(double seconds) {
   return buffer;
 }
 
-std::string oneLine(std::string text) {
-  for (char& c : text)
-    if (c == '\n' || c == '\r') c = ' ';
-  while (!text.empty() && text.back() == ' ') text.pop_back();
-  return text;
+std::string oneLine(const std::string& text) {
+  // Line breaks become spaces; other control bytes (a NUL or escape from a binary file) \xHH.
+  constexpr std::size_t kMaxChars = 2000, kKeepHead = 1400, kKeepTail = 400;
+  std::string out;
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (c == '\n' || c == '\r') {
+      out += ' ';
+    } else if ((byte < 0x20 && c != '\t') || byte == 0x7f) {
+      const char* digits = "0123456789abcdef";
+      out += std::string("\\x") + digits[byte >> 4] + digits[byte & 15];
+    } else {
+      out += c;
+    }
+  }
+  while (!out.empty() && out.back() == ' ') out.pop_back();
+  // A message quoting megabytes of input keeps its start and end.
+  if (out.size() <= kMaxChars) return out;
+  return out.substr(0, kKeepHead) + " [... " + std::to_string(out.size() - kKeepHead - kKeepTail) +
+         " characters left out ...] " + out.substr(out.size() - kKeepTail);
 }
 
 }  // namespace dojo::app

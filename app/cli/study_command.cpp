@@ -92,6 +92,7 @@ class StudyCommand final : public Command {
                                "no study folder with runs/ here; run the study first");
       return printResults(plan, studyDir);
     }
+    requireOwnFolder(studyDir, {"runs", "configs"}, "--out", "a study folder");
     if (!m_storage.empty()) {
       const int workers = m_workers.empty() ? 1 : static_cast<int>(parseIntegerFlag(m_workers, "--workers", 1, 64));
       return runDistributed(plan, std::filesystem::absolute(studyDir), m_storage, workers);

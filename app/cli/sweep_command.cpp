@@ -57,6 +57,7 @@ class SweepCommand final : public Command {
       return runOptunaWorkerOnce("status", spec);
     }
 
+    requireOwnFolder(sweepDir, {"sweep.json", "optuna.db", "trials"}, "--out", "a sweep folder");
     // Schema and study once, before any worker (serialized across machines by the worker program).
     if (storage.rfind("sqlite:///", 0) == 0) std::filesystem::create_directories(sweepDir);
     if (const int code = runOptunaWorkerOnce("create", spec); code != kExitOk) return code;

@@ -3,6 +3,8 @@
 #include <map>
 #include <utility>
 
+#include <yaml-cpp/depthguard.h>
+
 #include "core/base/input_error.h"
 
 namespace dojo::core {
@@ -20,10 +22,25 @@ std::string joined(const std::string& prefix, const std::string& key) {
   return prefix.empty() ? key : prefix + "." + key;
 }
 
-void walk(const YAML::Node& node, const std::string& file, const std::string& path) {
+// Values visited by one walk. Aliases share nodes, so a small file can stand for a huge tree (the
+// "billion laughs"); the walk and every reader after it would expand it, so past this many it stops.
+constexpr long long kMaxYamlValues = 5'000'000;
+
+struct Walk {
+  std::string file;
+  long long visited = 0;
+};
+
+void walk(const YAML::Node& node, Walk& w, const std::string& path) {
+  if (++w.visited > kMaxYamlValues) {
+    const auto [line, column] = positionOf(node);
+    throw InputError({w.file, line, column, path},
+                     "the document expands to more than " + std::to_string(kMaxYamlValues) +
+                         " values (aliases of aliases?); refusing to read it");
+  }
   if (node.IsSequence()) {
     // Sequence items are named by their index.
-    for (std::size_t i = 0; i < node.size(); ++i) walk(node[i], file, path + "[" + std::to_string(i) + "]");
+    for (std::size_t i = 0; i < node.size(); ++i) walk(node[i], w, path + "[" + std::to_string(i) + "]");
     return;
   }
   if (!node.IsMap()) return;
@@ -31,9 +48,10 @@ void walk(const YAML::Node& node, const std::string& file, const std::string& pa
   // Each scalar key once per mapping: the second occurrence is the error, the first is named in it.
   std::map<std::string, std::pair<int, int>> seen;
   for (const auto& item : node) {
+    // Keys are plain values; a list or mapping as a key ("? [a, b]: 1") has no dotted path.
     if (!item.first.IsScalar()) {
-      walk(item.second, file, path);
-      continue;
+      const auto [line, column] = positionOf(item.first);
+      throw InputError({w.file, line, column, path}, "a key must be a plain value, not a list or mapping");
     }
     const std::string& key = item.first.Scalar();
     const std::pair<int, int> at = positionOf(item.first);
@@ -42,20 +60,27 @@ void walk(const YAML::Node& node, const std::string& file, const std::string& pa
       const auto [line, column] = first->second;
       const std::string firstAt =
           line > 0 ? " (first at line " + std::to_string(line) + ", column " + std::to_string(column) + ")" : "";
-      throw InputError({file, at.first, at.second, joined(path, key)}, "duplicate key '" + key + "'" + firstAt);
+      throw InputError({w.file, at.first, at.second, joined(path, key)}, "duplicate key '" + key + "'" + firstAt);
     }
-    walk(item.second, file, joined(path, key));
+    walk(item.second, w, joined(path, key));
   }
 }
 
 }  // namespace
 
 void rejectDuplicateKeys(const YAML::Node& node, const std::string& file, const std::string& keyPrefix) {
-  walk(node, file, keyPrefix);
+  Walk w{file};
+  walk(node, w, keyPrefix);
 }
 
 YAML::Node loadYamlText(const std::string& text, const std::string& file, const std::string& keyPrefix) {
-  YAML::Node root = YAML::Load(text);
+  // yaml-cpp stops nesting deeper than its guard with the message "bad file"; say what it means.
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    throw YAML::ParserException(e.mark, "nested deeper than " + std::to_string(e.depth()) + " levels");
+  }
   rejectDuplicateKeys(root, file, keyPrefix);
   return root;
 }

@@ -130,6 +130,9 @@ UrdfCollision collisionOf(const urdf::Collision& c, const std::string& key, int 
       out.shape.kind = ShapeKind::Box;
       out.shape.size =
           Eigen::Vector3f(static_cast<float>(b.dim.x), static_cast<float>(b.dim.y), static_cast<float>(b.dim.z));
+      // liburdfdom takes any three numbers; a box needs three positive finite sides.
+      if (!out.shape.size.allFinite() || (out.shape.size.array() <= 0.0f).any())
+        throw InputError({.file = file, .line = line, .key = key + ".box"}, "the box's sides must be positive");
       break;
     }
     case urdf::Geometry::CYLINDER: {

@@ -44,13 +44,15 @@ bool sameSpace(const Space& a, const Space& b) {
 }  // namespace
 
 PolicyModel readModelFile(const std::filesystem::path& path) {
-  // The bytes, then the format by content: JSON opens with '{', anything else is tried as ONNX.
+  // The bytes, then the format by content: JSON opens with '{', anything else is tried as ONNX, except
+  // that a .json file is read as JSON whatever it holds (so its error is about JSON, not protobuf).
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path.string(), 0, 0, "--model"}, "cannot read the model file");
+  if (!in || std::filesystem::is_directory(path))
+    throw InputError({path.string(), 0, 0, "--model"}, "cannot read the model file");
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const auto first = bytes.find_first_not_of(" \t\r\n");
-  PolicyModel model = first != std::string::npos && bytes[first] == '{' ? readModelJson(bytes, path.string())
-                                                                        : readModelOnnx(bytes, path.string());
+  const bool json = (first != std::string::npos && bytes[first] == '{') || path.extension() == ".json";
+  PolicyModel model = json ? readModelJson(bytes, path.string()) : readModelOnnx(bytes, path.string());
   for (std::size_t b = 0; b < model.behaviours.size(); ++b)
     requireRuleFits(model.behaviours[b], static_cast<int>(b), path.string());
   return model;

@@ -68,9 +68,7 @@ std::vector<float> rows(const YAML::Node& node, const std::string& file, const s
   return out;
 }
 
-}  // namespace
-
-Space readModelSpace(const YAML::Node& node, const std::string& file, const std::string& key) {
+Space readSpaceFields(const YAML::Node& node, const std::string& file, const std::string& key) {
   const auto kind = scalar<std::string>(child(node, "kind", file, key), file, key + ".kind");
   if (kind == "discrete") return Space::discrete(scalar<int>(child(node, "n", file, key), file, key + ".n"));
   if (kind == "multi_discrete")
@@ -83,6 +81,18 @@ Space readModelSpace(const YAML::Node& node, const std::string& file, const std:
   return Space::box(Eigen::Map<const Eigen::VectorXf>(low.data(), static_cast<Eigen::Index>(low.size())),
                     Eigen::Map<const Eigen::VectorXf>(high.data(), static_cast<Eigen::Index>(high.size())),
                     integers(child(node, "shape", file, key), file, key + ".shape"));
+}
+
+}  // namespace
+
+Space readModelSpace(const YAML::Node& node, const std::string& file, const std::string& key) {
+  // The space's own checks (a shape that does not hold the bounds, no choices) name no file.
+  try {
+    return readSpaceFields(node, file, key);
+  } catch (const InputError& e) {
+    if (!e.where().file.empty()) throw;
+    throw InputError(at(file, node, key), e.message());
+  }
 }
 
 namespace {

@@ -10,6 +10,7 @@
 #include "core/params/yaml_load.h"
 #include "core/rl/common/algorithm.h"
 #include "core/train/encoder_observation.h"
+#include "core/train/run_size_limits.h"
 #include "core/train/eval_scene_overrides.h"
 
 namespace dojo::core {
@@ -363,7 +364,33 @@ RunConfig resolveRunConfig(const Catalog& catalog, const RunConfigSources& sourc
   // encoder` makes them (which also checks the encoder file now, before anything is written), the
   // discretized actions when the run discretizes them (a bad discretization is reported where it was set).
   const ActionDiscretization discretization = config.trainerConfig().actionDiscretization;
-  const auto observed = observedSpaces(config.trainerConfig().observation, scene, probe.spaces);
+  // Errors of these checks name only a key ("trainer.encoder_file", see also run_size_limits.h); they
+  // are reported where the setting was written: the last --set of it, else the file's line, else the preset's.
+  auto whereWritten = [&](const std::string& key) {
+    const auto dot = key.find('.');
+    const std::string section = key.substr(0, dot), bare = key.substr(dot + 1);
+    InputLocation where{doc.file, 0, 0, key};
+    if (section == "scene") {
+      if (present(doc.sceneParams)) where = locate(doc.sceneParams, doc.file, key);
+      return where;
+    }
+    const char* infix = section == "algorithm" ? "params." : "";
+    for (const RunDocument* from : {&preset, &doc}) {
+      const YAML::Node& node = section == "algorithm" ? from->algorithmParams : from->trainer;
+      if (present(node) && present(node[bare])) where = locate(node[bare], from->file, section + "." + infix + bare);
+    }
+    for (const auto& o : sources.overrides)
+      if (o.key == key || o.key == bare) where = overrideWhere(o);
+    return where;
+  };
+  std::vector<std::pair<Space, Space>> observed;
+  try {
+    observed = observedSpaces(config.trainerConfig().observation, scene, probe.spaces);
+    checkRunSizeLimits(config, observed);
+  } catch (const InputError& e) {
+    if (!e.where().file.empty() || e.where().key.find('.') == std::string::npos) throw;
+    throw InputError(whereWritten(e.where().key), e.message());
+  }
   if (algorithm.supports)
     for (const auto& [observation, sceneAction] : observed) {
       Space action;

@@ -24,7 +24,16 @@ RunDirectory::RunDirectory(const std::filesystem::path& root) : m_root(folderPat
 
 void RunDirectory::requireFreshFolder(const std::filesystem::path& root, const std::string& flag) {
   std::error_code error;
-  if (!std::filesystem::exists(root, error)) return;
+  if (!std::filesystem::exists(root, error)) {
+    // A new folder is made with its parents: the nearest one that exists must be a folder.
+    for (auto up = root.parent_path(); !up.empty() && up != up.parent_path(); up = up.parent_path())
+      if (std::filesystem::exists(up, error)) {
+        if (!std::filesystem::is_directory(up, error))
+          throw InputError({root.string(), 0, 0, flag}, "cannot be made: " + up.string() + " is a file, not a folder");
+        break;
+      }
+    return;
+  }
   if (!std::filesystem::is_directory(root, error))
     throw InputError({root.string(), 0, 0, flag}, "exists and is not a folder");
   if (!std::filesystem::is_empty(root, error))

@@ -1,5 +1,6 @@
 #include "bad_input_generators.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -49,6 +50,12 @@ std::string aliasBomb(long long levels) {
   return text;
 }
 
+// A manifest word with '~' standing for a space (words are split on spaces).
+std::string spaced(std::string word) {
+  std::replace(word.begin(), word.end(), '~', ' ');
+  return word;
+}
+
 // An offset from the start, or from the end when negative.
 std::size_t offsetIn(const std::string& bytes, long long offset) {
   const long long at = offset < 0 ? static_cast<long long>(bytes.size()) + offset : offset;
@@ -78,7 +85,7 @@ void editCheckpoint(const fs::path& file, const Words& args, const fs::path& fol
   core::CheckpointData data = core::readCheckpoint(file);
   const std::string& edit = args.at(1);
   if (edit == "config_replace") {
-    replaceAll(data.configYaml, args.at(2), args.at(3), "checkpoint config");
+    replaceAll(data.configYaml, spaced(args.at(2)), spaced(args.at(3)), "checkpoint config");
   } else if (edit == "learner_from") {
     data.algorithmStates = core::readCheckpoint(folder / args.at(2)).algorithmStates;
   } else if (edit == "env_state_from") {
@@ -213,10 +220,7 @@ const std::map<std::string, Generator>& generators() {
          // Replace every OLD by NEW in a text file ('~' in NEW stands for a space).
          needWords(s, 3, 3);
          std::string text = readText(dir / s.args[0]);
-         std::string to = s.args[2];
-         for (char& c : to)
-           if (c == '~') c = ' ';
-         replaceAll(text, s.args[1], to, s.args[0]);
+         replaceAll(text, spaced(s.args[1]), spaced(s.args[2]), s.args[0]);
          writeBytes(dir / s.args[0], text);
        }},
       {"checkpoint",

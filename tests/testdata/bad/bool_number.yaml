@@ -1,0 +1,4 @@
+# A bool given as a number.
+scene: {id: cartpole}
+trainer:
+  normalize_observation: 2

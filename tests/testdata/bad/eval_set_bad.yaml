@@ -1,0 +1,4 @@
+# An evaluation override without "=".
+scene: {id: cartpole}
+trainer:
+  eval_set: max_episode_steps

@@ -1,0 +1,5 @@
+# A discount factor that is not a number.
+scene: {id: cartpole}
+algorithm:
+  id: ppo
+  params: {gamma: .nan}

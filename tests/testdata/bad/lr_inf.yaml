@@ -1,0 +1,5 @@
+# An infinite learning rate.
+scene: {id: cartpole}
+algorithm:
+  id: ppo
+  params: {learning_rate: .inf}

@@ -1,0 +1,2 @@
+behaviors:
+  - Crawler

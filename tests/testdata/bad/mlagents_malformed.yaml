@@ -1,0 +1,4 @@
+behaviors:
+  Crawler:
+    trainer_type: ppo
+    hyperparameters: {batch_size: 64

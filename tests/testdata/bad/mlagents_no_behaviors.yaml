@@ -1,0 +1,2 @@
+engine_settings:
+  time_scale: 20

@@ -1,0 +1,5 @@
+behaviors:
+  Crawler:
+    trainer_type: poca
+    hyperparameters:
+      batch_size: 64

@@ -1,0 +1,2 @@
+# A run config with nothing but comments.
+# scene: {id: cartpole}

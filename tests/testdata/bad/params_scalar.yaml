@@ -1,0 +1,2 @@
+# scene.params as a number.
+scene: {id: cartpole, params: 5}

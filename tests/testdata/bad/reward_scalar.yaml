@@ -1,0 +1,3 @@
+# The reward section as a number.
+scene: {id: cartpole}
+reward: 3

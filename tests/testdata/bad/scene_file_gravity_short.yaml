@@ -1,0 +1,2 @@
+# Gravity with two components.
+gravity: [0, -9.81]

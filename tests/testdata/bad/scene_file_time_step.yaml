@@ -1,0 +1,2 @@
+# A time step of zero.
+time_step: 0

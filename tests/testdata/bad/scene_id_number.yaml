@@ -1,0 +1,2 @@
+# A scene id that is a number.
+scene: {id: 42}

@@ -1,0 +1,2 @@
+# The scene section as a list.
+scene: [cartpole]

@@ -1,0 +1,5 @@
+seeds: 1
+base_config: no_such_base.yaml
+axes:
+  method:
+    ppo: {algorithm: ppo}

@@ -1,0 +1,4 @@
+seeds: 1
+base:
+  scene: {id: cartpole}
+axes: {}

@@ -1,0 +1,7 @@
+seeds: 1
+jobs: 0
+base:
+  scene: {id: cartpole}
+axes:
+  method:
+    ppo: {algorithm: ppo}

@@ -1,0 +1,8 @@
+name: s8
+base:
+  scene: {id: cartpole}
+  algorithm: {id: ppo}
+  trainer: {steps: 1000}
+space:
+  algorithm.gamma: {type: float, low: 0.9, high: 0.99}
+objective: {source: tensorboard, column: mean_return}

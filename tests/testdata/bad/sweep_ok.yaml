@@ -1,0 +1,10 @@
+# A valid sweep (for the flag and storage cases).
+name: flag_sweep
+base:
+  scene: {id: cartpole}
+  algorithm: {id: ppo}
+  trainer: {steps: 1000}
+space:
+  algorithm.gamma: {type: float, low: 0.9, high: 0.99}
+objective: {source: summary, column: mean_return}
+trials: 2

@@ -1,0 +1,8 @@
+name: s14
+base:
+  scene: {id: cartpole}
+  algorithm: {id: ppo}
+  trainer: {steps: 1000}
+spaces:
+  algorithm.gamma: {type: float, low: 0.9, high: 0.99}
+objective: {source: summary, column: mean_return}

@@ -1,0 +1,8 @@
+name: s13
+base:
+  scene: {id: cartpole}
+  algorithm: {id: ppo}
+  trainer: {steps: 1000}
+space:
+  algorithm.gamma: {type: uniform, low: 0.9, high: 0.99}
+objective: {source: summary, column: mean_return}

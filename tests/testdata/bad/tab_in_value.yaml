@@ -1,0 +1,2 @@
+# The tab character inside a quoted value.
+scene: {id: "cart	pole"}
