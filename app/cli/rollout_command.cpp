@@ -50,7 +50,8 @@ class ActionReader {
       : m_name(path == "-" ? "<stdin>" : path), m_space(space) {
     if (path != "-") {
       // A folder opens as an empty stream on Linux; it is not a list of actions.
-      if (std::filesystem::is_directory(path)) throw core::InputError({path, 0, 0, "--actions"}, "is a folder, not a file");
+      if (std::filesystem::is_directory(path))
+        throw core::InputError({path, 0, 0, "--actions"}, "is a folder, not a file");
       m_file.open(path);
       if (!m_file)
         throw core::InputError({path, 0, 0, "--actions"},

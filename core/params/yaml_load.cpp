@@ -34,9 +34,9 @@ struct Walk {
 void walk(const YAML::Node& node, Walk& w, const std::string& path) {
   if (++w.visited > kMaxYamlValues) {
     const auto [line, column] = positionOf(node);
-    throw InputError({w.file, line, column, path},
-                     "the document expands to more than " + std::to_string(kMaxYamlValues) +
-                         " values (aliases of aliases?); refusing to read it");
+    throw InputError({w.file, line, column, path}, "the document expands to more than " +
+                                                       std::to_string(kMaxYamlValues) +
+                                                       " values (aliases of aliases?); refusing to read it");
   }
   if (node.IsSequence()) {
     // Sequence items are named by their index.

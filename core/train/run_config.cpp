@@ -10,8 +10,8 @@
 #include "core/params/yaml_load.h"
 #include "core/rl/common/algorithm.h"
 #include "core/train/encoder_observation.h"
-#include "core/train/run_size_limits.h"
 #include "core/train/eval_scene_overrides.h"
+#include "core/train/run_size_limits.h"
 
 namespace dojo::core {
 namespace {

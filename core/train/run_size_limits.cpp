@@ -12,9 +12,9 @@ void checkRunSizeLimits(const RunConfig& config, const std::vector<std::pair<Spa
     // Observations: one agent's, then a whole step's.
     const long long values = observation.flatSize();
     if (values > kMaxObservationValues)
-      throw InputError({"", 0, 0, "scene.params"},
-                       "an observation of " + std::to_string(values) + " values (" + observation.describe() +
-                           ") is larger than the limit of " + std::to_string(kMaxObservationValues));
+      throw InputError({"", 0, 0, "scene.params"}, "an observation of " + std::to_string(values) + " values (" +
+                                                       observation.describe() + ") is larger than the limit of " +
+                                                       std::to_string(kMaxObservationValues));
     if (values * copies > kMaxStepObservationValues)
       throw InputError({"", 0, 0, "trainer.n_envs"},
                        std::to_string(copies) + " copies of an observation of " + std::to_string(values) +
@@ -30,9 +30,9 @@ void checkRunSizeLimits(const RunConfig& config, const std::vector<std::pair<Spa
         weights += inputs * width;
         inputs = width;
         if (weights > kMaxNetworkWeights)
-          throw InputError({"", 0, 0, "algorithm." + spec.key},
-                           "the hidden layers (" + std::to_string(widths.size()) + ") need more than " +
-                               std::to_string(kMaxNetworkWeights) + " weights");
+          throw InputError({"", 0, 0, "algorithm." + spec.key}, "the hidden layers (" + std::to_string(widths.size()) +
+                                                                    ") need more than " +
+                                                                    std::to_string(kMaxNetworkWeights) + " weights");
       }
     }
   }
