@@ -136,12 +136,18 @@ TEST(BadInputCorpus, EveryCorpusFileIsUsedByACase) {
     for (const auto& step : c.setup)
       for (const auto& a : step.args) allWords += " " + a + " ";
   }
+  // Files that corpus files name (a maze named by a run config, a URDF by a scene file) count too.
+  std::string corpusText;
+  for (const auto& entry : fs::directory_iterator(kCorpus))
+    if (entry.is_regular_file() && entry.path().extension() != ".txt" && entry.path().extension() != ".md")
+      corpusText += readText(entry.path());
   for (const auto& entry : fs::directory_iterator(kCorpus)) {
     const std::string name = entry.path().filename().string();
     if (name == "manifest.txt" || name == "README.md") continue;
-    // A file is used when a case names it, or a path inside it (folder/file).
-    const bool used =
-        allWords.find(" " + name + " ") != std::string::npos || allWords.find(" " + name + "/") != std::string::npos;
+    // A file is used when a case names it, or a path inside it (folder/file), or a corpus file does.
+    const bool used = allWords.find(" " + name + " ") != std::string::npos ||
+                      allWords.find(" " + name + "/") != std::string::npos ||
+                      corpusText.find(": " + name) != std::string::npos;
     EXPECT_TRUE(used) << name << " is not used by any case";
   }
 }

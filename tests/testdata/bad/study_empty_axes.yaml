@@ -1,4 +1,0 @@
-seeds: 1
-base:
-  scene: {id: cartpole}
-axes: {}

@@ -1,7 +1,0 @@
-seeds: 1
-jobs: 0
-base:
-  scene: {id: cartpole}
-axes:
-  method:
-    ppo: {algorithm: ppo}
