@@ -201,7 +201,9 @@ TEST_F(CliSweepPostgres, KilledWorkerTrialIsRetriedAndNoneIsLostOrDuplicatedSlow
   ASSERT_TRUE(s_cluster->createDatabase("sweep_kill"));
   const std::string url = s_cluster->url("sweep_kill");
   ScratchDir dir;
-  writeText(dir / "s.yaml", tinySweep(8, 3200));
+  // Trials of about 4 s on an idle machine, so the kill below lands inside one (at 3200 steps a
+  // trial ended before the kill whenever the machine was quiet).
+  writeText(dir / "s.yaml", tinySweep(8, 24000));
 
   // Two sweep processes at the same moment on the new database: the schema and study are made once.
   RobodojoProcess a({"sweep", "s.yaml", "--storage", url, "--out", "shared"}, dir.path());
@@ -215,7 +217,7 @@ TEST_F(CliSweepPostgres, KilledWorkerTrialIsRetriedAndNoneIsLostOrDuplicatedSlow
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   ASSERT_GT(worker, 0) << "a's worker never started a trial";
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1000));
   ::kill(worker, SIGKILL);
 
   const ProcessResult ra = a.wait(240);
