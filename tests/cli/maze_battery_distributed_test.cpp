@@ -71,19 +71,7 @@ std::string withoutTimeColumns(const std::string& csv, std::vector<double>& time
   return out;
 }
 
-class MazeBatteryDistributed : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() { s_cluster = PostgresCluster::start(s_whyNot); }
-  static void TearDownTestSuite() { s_cluster.reset(); }
-  void SetUp() override {
-    if (!optunaAvailable()) GTEST_SKIP() << "/usr/bin/python3 cannot import optuna and psycopg2";
-    if (!s_cluster) GTEST_SKIP() << s_whyNot;
-  }
-  static std::unique_ptr<PostgresCluster> s_cluster;
-  static std::string s_whyNot;
-};
-std::unique_ptr<PostgresCluster> MazeBatteryDistributed::s_cluster;
-std::string MazeBatteryDistributed::s_whyNot;
+class MazeBatteryDistributed : public PostgresClusterTest<MazeBatteryDistributed> {};
 
 TEST_F(MazeBatteryDistributed, TwoWorkersOnPostgresWriteTheLocalAggregateSlow) {
   ASSERT_TRUE(s_cluster->createDatabase("maze_battery"));

@@ -3,6 +3,8 @@
 // a temporary folder on a free local port, stopped and removed at scope exit. As root (PostgreSQL
 // refuses to run as root) the server runs as the `postgres` user through runuser.
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -34,5 +36,20 @@ class PostgresCluster {
 
 /// The project's Python (/usr/bin/python3) can import optuna and psycopg2.
 bool optunaAvailable();
+
+/// A fixture with one cluster per test suite (`Suite` is the derived fixture, so each suite gets
+/// its own); its tests skip when Optuna or PostgreSQL is missing.
+template <class Suite>
+class PostgresClusterTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { s_cluster = PostgresCluster::start(s_whyNot); }
+  static void TearDownTestSuite() { s_cluster.reset(); }
+  void SetUp() override {
+    if (!optunaAvailable()) GTEST_SKIP() << "/usr/bin/python3 cannot import optuna and psycopg2";
+    if (!s_cluster) GTEST_SKIP() << s_whyNot;
+  }
+  inline static std::unique_ptr<PostgresCluster> s_cluster;
+  inline static std::string s_whyNot;
+};
 
 }  // namespace dojo::cli_test

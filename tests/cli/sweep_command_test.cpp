@@ -183,19 +183,7 @@ TEST(CliSweep, SqliteSweepWithTwoWorkersRunsItsBudgetAndContinuesSlow) {
 }
 
 // A PostgreSQL cluster for the tests below, started once (skipped when the binaries are missing).
-class CliSweepPostgres : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() { s_cluster = PostgresCluster::start(s_whyNot); }
-  static void TearDownTestSuite() { s_cluster.reset(); }
-  void SetUp() override {
-    if (!optunaAvailable()) GTEST_SKIP() << "/usr/bin/python3 cannot import optuna and psycopg2";
-    if (!s_cluster) GTEST_SKIP() << s_whyNot;
-  }
-  static std::unique_ptr<PostgresCluster> s_cluster;
-  static std::string s_whyNot;
-};
-std::unique_ptr<PostgresCluster> CliSweepPostgres::s_cluster;
-std::string CliSweepPostgres::s_whyNot;
+class CliSweepPostgres : public PostgresClusterTest<CliSweepPostgres> {};
 
 TEST_F(CliSweepPostgres, KilledWorkerTrialIsRetriedAndNoneIsLostOrDuplicatedSlow) {
   ASSERT_TRUE(s_cluster->createDatabase("sweep_kill"));
