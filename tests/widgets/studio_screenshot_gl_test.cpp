@@ -160,8 +160,11 @@ class StudioScreenshotTest : public QObject {
     const auto state = window.controller()->session()->state();
     qInfo("plotted %zu episodes, last at step %.0f (episode %.0f); session at step %lld, episode %lld", returns->size(),
           last.step, last.episode, state.steps, state.episodes);
-    QVERIFY(last.step <= static_cast<double>(state.steps));
-    QVERIFY(last.episode <= static_cast<double>(state.episodes));
+    // The session publishes its counters just after it hands out the episode, so under load the
+    // state may lag the newest point for a moment; it must catch up.
+    QTRY_VERIFY_WITH_TIMEOUT(last.step <= static_cast<double>(window.controller()->session()->state().steps), 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(last.episode <= static_cast<double>(window.controller()->session()->state().episodes),
+                             5000);
 
     // Grab the whole window (the GL viewport included) and keep it as an artifact.
     for (dojo::widgets::PlotWidget* plot : window.plotPanel()->shownPlots()) plot->replotNow();
